@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.25)
+project(concord VERSION 0.1.0 LANGUAGES C CXX)
+
+# Distributed whole-body MPC for legged robots: see README.md and docs/.
+
+option(CONCORD_WERROR "Treat warnings of concord's own targets as errors (on in CI)" OFF)
+option(CONCORD_BUILD_TESTS "Build the ctest suite" ON)
+option(CONCORD_BUILD_BENCHMARKS "Build the benchmarks (never part of ctest)" ON)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(ConcordDependencies)
+include(ConcordWarnings)
+include(ConcordLcmTypes)
+include(ConcordTesting)
+
+# Paths the programs and tests find the robot models and configs by (no absolute paths in the sources).
+set(CONCORD_MODELS_DIR ${PROJECT_SOURCE_DIR}/models)
+set(CONCORD_CONFIG_DIR ${PROJECT_SOURCE_DIR}/config)
+
+add_subdirectory(lcmtypes)
+add_subdirectory(common)
+add_subdirectory(tools)
+
+if(CONCORD_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(test)
+endif()
+if(CONCORD_BUILD_BENCHMARKS)
+  add_subdirectory(benchmark)
+endif()

@@ -1,0 +1,4 @@
+add_executable(bench_rbd bench_rbd.cpp)
+target_link_libraries(bench_rbd PRIVATE concord_rbd benchmark::benchmark)
+target_compile_definitions(bench_rbd PRIVATE CONCORD_MODELS_DIR="${CONCORD_MODELS_DIR}")
+concord_warnings(bench_rbd)

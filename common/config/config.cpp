@@ -1,0 +1,200 @@
+#include "common/config/config.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+#include <stdexcept>
+
+namespace concord::config {
+namespace {
+
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  [[noreturn]] void fail(const std::string& field, const std::string& what) const {
+    throw std::runtime_error(file_ + ": " + field + ": " + what);
+  }
+
+  YAML::Node child(const YAML::Node& node, const std::string& path, const std::string& key) const {
+    if (!node.IsMap()) fail(path, "expected a map");
+    const YAML::Node c = node[key];
+    if (!c) fail(path.empty() ? key : path + "." + key, "missing");
+    return c;
+  }
+
+  double number(const YAML::Node& node, const std::string& path, const std::string& key) const {
+    const YAML::Node c = child(node, path, key);
+    const std::string full = path + "." + key;
+    double value = 0;
+    try {
+      value = c.as<double>();
+    } catch (const YAML::Exception&) {
+      fail(full, "expected a number, got '" + (c.IsScalar() ? c.Scalar() : std::string("non-scalar")) + "'");
+    }
+    if (!std::isfinite(value)) fail(full, "must be finite");
+    return value;
+  }
+
+  double non_negative(const YAML::Node& node, const std::string& path, const std::string& key) const {
+    const double v = number(node, path, key);
+    if (v < 0) fail(path + "." + key, "must be >= 0, got " + std::to_string(v));
+    return v;
+  }
+
+  double positive(const YAML::Node& node, const std::string& path, const std::string& key) const {
+    const double v = number(node, path, key);
+    if (!(v > 0)) fail(path + "." + key, "must be > 0, got " + std::to_string(v));
+    return v;
+  }
+
+  std::string text(const YAML::Node& node, const std::string& path, const std::string& key) const {
+    const YAML::Node c = child(node, path, key);
+    if (!c.IsScalar()) fail(path + "." + key, "expected a string");
+    return c.Scalar();
+  }
+
+  std::vector<std::string> list(const YAML::Node& node, const std::string& path,
+                                const std::string& key) const {
+    const YAML::Node c = child(node, path, key);
+    std::vector<std::string> out;
+    if (c.IsScalar() && c.Scalar() == "all") return {"all"};
+    if (!c.IsSequence()) fail(path + "." + key, "expected a list or 'all'");
+    for (const auto& e : c) out.push_back(e.as<std::string>());
+    return out;
+  }
+
+  std::string path_relative_to_file(const std::string& p) const {
+    const std::filesystem::path fp(p);
+    if (fp.is_absolute()) return p;
+    return (std::filesystem::path(file_).parent_path() / fp).lexically_normal().string();
+  }
+
+ private:
+  std::string file_;
+};
+
+CostWeights read_weights(const Reader& r, const YAML::Node& node) {
+  const std::string p = "ocp.weights";
+  CostWeights w;
+  w.base_height = r.non_negative(node, p, "base_height");
+  w.base_xy = r.non_negative(node, p, "base_xy");
+  w.base_orientation = r.non_negative(node, p, "base_orientation");
+  w.base_linear_velocity = r.non_negative(node, p, "base_linear_velocity");
+  w.base_angular_velocity = r.non_negative(node, p, "base_angular_velocity");
+  w.joint_posture = r.non_negative(node, p, "joint_posture");
+  w.joint_velocity = r.non_negative(node, p, "joint_velocity");
+  w.swing_foot_height = r.non_negative(node, p, "swing_foot_height");
+  w.swing_foot_xy = r.non_negative(node, p, "swing_foot_xy");
+  w.torque = r.non_negative(node, p, "torque");
+  w.force = r.non_negative(node, p, "force");
+  w.terminal_factor = r.non_negative(node, p, "terminal_factor");
+  return w;
+}
+
+}  // namespace
+
+const SubsystemConfig& Config::subsystem(const std::string& name) const {
+  for (const auto& s : subsystems) {
+    if (s.name == name) return s;
+  }
+  std::string known;
+  for (const auto& s : subsystems) known += (known.empty() ? "" : ", ") + s.name;
+  throw std::runtime_error(source + ": no subsystem '" + name + "' (known: " + known + ")");
+}
+
+Config load(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path)) {
+    throw std::runtime_error(path + ": configuration file not found");
+  }
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error(path + ": malformed YAML: " + e.what());
+  }
+  const Reader r(path);
+  Config c;
+  c.source = path;
+
+  const YAML::Node robot = r.child(root, "", "robot");
+  c.robot.urdf = r.path_relative_to_file(r.text(robot, "robot", "urdf"));
+  if (robot["mjcf"]) c.robot.mjcf = r.path_relative_to_file(r.text(robot, "robot", "mjcf"));
+  c.robot.feet = r.list(robot, "robot", "feet");
+  c.robot.foot_radius = r.non_negative(robot, "robot", "foot_radius");
+  const YAML::Node nominal = r.child(robot, "robot", "nominal_joints");
+  if (!nominal.IsMap()) r.fail("robot.nominal_joints", "expected a map joint: angle");
+  for (const auto& kv : nominal) {
+    const std::string name = kv.first.as<std::string>();
+    c.robot.nominal_joints[name] = r.number(nominal, "robot.nominal_joints", name);
+  }
+
+  const YAML::Node subs = r.child(root, "", "subsystems");
+  if (!subs.IsMap() || subs.size() == 0) r.fail("subsystems", "expected a non-empty map");
+  for (const auto& kv : subs) {
+    SubsystemConfig s;
+    s.name = kv.first.as<std::string>();
+    const std::string p = "subsystems." + s.name;
+    s.joints = r.list(kv.second, p, "joints");
+    s.feet = r.list(kv.second, p, "feet");
+    if (s.feet.size() == 1 && s.feet[0] == "all") s.feet = c.robot.feet;
+    s.base_share = r.non_negative(kv.second, p, "base_share");
+    if (s.base_share > 1.0) r.fail(p + ".base_share", "must lie in [0, 1]");
+    for (const auto& f : s.feet) {
+      if (std::find(c.robot.feet.begin(), c.robot.feet.end(), f) == c.robot.feet.end()) {
+        r.fail(p + ".feet", "unknown foot '" + f + "' (not in robot.feet)");
+      }
+    }
+    c.subsystems.push_back(s);
+  }
+
+  const YAML::Node ocp = r.child(root, "", "ocp");
+  const YAML::Node horizon = r.child(ocp, "ocp", "horizon");
+  if (!horizon.IsSequence() || horizon.size() == 0) r.fail("ocp.horizon", "expected a list of {count, dt}");
+  for (std::size_t i = 0; i < horizon.size(); ++i) {
+    const std::string p = "ocp.horizon[" + std::to_string(i) + "]";
+    const double count = r.number(horizon[i], p, "count");
+    if (!(count >= 1) || count != std::floor(count)) {
+      r.fail(p + ".count", "must be a positive integer, got " + std::to_string(count));
+    }
+    const double dt = r.positive(horizon[i], p, "dt");
+    for (int k = 0; k < static_cast<int>(count); ++k) c.ocp.stage_dt.push_back(dt);
+  }
+  c.ocp.friction_mu = r.positive(ocp, "ocp", "friction_mu");
+  c.ocp.max_normal_force = r.positive(ocp, "ocp", "max_normal_force");
+  c.ocp.weights = read_weights(r, r.child(ocp, "ocp", "weights"));
+
+  const YAML::Node gait = r.child(root, "", "gait");
+  c.gait.type = r.text(gait, "gait", "type");
+  if (c.gait.type != "stand" && c.gait.type != "trot" && c.gait.type != "pace" && c.gait.type != "crawl") {
+    r.fail("gait.type", "unknown gait '" + c.gait.type + "' (stand, trot, pace, crawl)");
+  }
+  c.gait.frequency = r.positive(gait, "gait", "frequency");
+  c.gait.duty = r.positive(gait, "gait", "duty");
+  if (c.gait.duty > 1.0) r.fail("gait.duty", "must lie in (0, 1]");
+  c.gait.step_height = r.non_negative(gait, "gait", "step_height");
+  c.gait.base_height = r.positive(gait, "gait", "base_height");
+  c.gait.raibert_gain = r.non_negative(gait, "gait", "raibert_gain");
+  return c;
+}
+
+void check_subsystem(const Config& config, const SubsystemConfig& sub,
+                     const std::vector<std::string>& robot_joints) {
+  for (const auto& j : sub.joints) {
+    if (j == "all") continue;
+    if (std::find(robot_joints.begin(), robot_joints.end(), j) == robot_joints.end()) {
+      throw std::runtime_error(config.source + ": subsystems." + sub.name + ".joints: unknown joint '" +
+                               j + "' (not in " + config.robot.urdf + ")");
+    }
+  }
+  for (const auto& j : robot_joints) {
+    if (!config.robot.nominal_joints.count(j)) {
+      throw std::runtime_error(config.source + ": robot.nominal_joints: missing joint '" + j + "'");
+    }
+  }
+}
+
+}  // namespace concord::config

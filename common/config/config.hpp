@@ -1,0 +1,75 @@
+#pragma once
+// The robot, subsystem, OCP and gait configuration read from one YAML file (config/*.yaml).
+// Every error names the file, the field and the value; nothing is solved with a bad config.
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace concord::config {
+
+struct HorizonSegment {
+  int count = 0;    ///< number of stages
+  double dt = 0.0;  ///< s, duration of each
+};
+
+/// Weights of the OCP cost terms; every stage term is multiplied by its stage's dt.
+struct CostWeights {
+  double base_height = 0, base_xy = 0, base_orientation = 0;
+  double base_linear_velocity = 0, base_angular_velocity = 0;
+  double joint_posture = 0, joint_velocity = 0;
+  double swing_foot_height = 0, swing_foot_xy = 0;
+  double torque = 0, force = 0;
+  double terminal_factor = 0;
+};
+
+struct OcpConfig {
+  std::vector<double> stage_dt;  ///< s, one per stage (expanded from the horizon segments)
+  double friction_mu = 0.5;
+  double max_normal_force = 400;  ///< N
+  CostWeights weights;
+};
+
+struct SubsystemConfig {
+  std::string name;
+  std::vector<std::string> joints;  ///< movable joints, in the robot's order
+  std::vector<std::string> feet;    ///< foot frames
+  double base_share = 1.0;          ///< share of the trunk's spatial inertia and base costs
+};
+
+struct GaitConfig {
+  std::string type = "trot";  ///< stand | trot | pace | crawl
+  double frequency = 1.4;     ///< Hz
+  double duty = 0.65;         ///< stance fraction
+  double step_height = 0.08;  ///< m
+  double base_height = 0.375;  ///< m
+  double raibert_gain = 0.03;  ///< s
+};
+
+struct RobotConfig {
+  std::string urdf;  ///< absolute or relative to the working directory (resolved from the file)
+  std::string mjcf;
+  std::vector<std::string> feet;
+  double foot_radius = 0.0265;
+  std::map<std::string, double> nominal_joints;
+};
+
+struct Config {
+  std::string source;  ///< the file read
+  RobotConfig robot;
+  std::vector<SubsystemConfig> subsystems;
+  OcpConfig ocp;
+  GaitConfig gait;
+
+  /// The subsystem of this name; throws std::runtime_error listing the known ones.
+  const SubsystemConfig& subsystem(const std::string& name) const;
+};
+
+/// Reads and checks a configuration file. Throws std::runtime_error naming file, field and value.
+Config load(const std::string& path);
+
+/// Checks a subsystem against the robot's joint list (unknown joint, unknown foot); throws naming it.
+void check_subsystem(const Config& config, const SubsystemConfig& sub,
+                     const std::vector<std::string>& robot_joints);
+
+}  // namespace concord::config

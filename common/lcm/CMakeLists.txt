@@ -1,0 +1,10 @@
+# concord_lcm_util: what every process needs around LCM (channel names, URL, message checks). It knows
+# the message types but not the processes; the processes' logic libraries do not link it.
+add_library(concord_lcm_util
+  src/lcm_url.cpp
+  src/message_filter.cpp
+  src/validate.cpp)
+add_library(concord::lcm_util ALIAS concord_lcm_util)
+target_include_directories(concord_lcm_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(concord_lcm_util PUBLIC concord::lcmtypes concord::lcm)
+concord_warnings(concord_lcm_util)

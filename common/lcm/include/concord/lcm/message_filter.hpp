@@ -1,0 +1,75 @@
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "concord/lcm/validate.hpp"
+
+namespace concord::lcmutil {
+
+/// What to do with a received message.
+enum class Verdict {
+  kOk,       ///< newer than anything accepted before on its stream, and valid: use it
+  kStale,    ///< seq <= the last accepted seq of its stream (a duplicate or out of order): drop it
+  kInvalid,  ///< could not be decoded or failed validation: drop it
+};
+
+/// "ok", "stale" or "invalid".
+const char* to_string(Verdict verdict);
+
+/// Counters of one stream.
+struct StreamCounts {
+  std::uint64_t ok = 0;
+  std::uint64_t stale = 0;
+  std::uint64_t invalid = 0;
+  std::optional<std::int64_t> last_seq;  ///< seq of the last accepted message, if any
+  std::string last_error;                ///< why the last invalid message was dropped
+};
+
+/// Counts and classifies received messages per stream, so that a process can "count and drop"
+/// stale or invalid messages instead of applying them.
+///
+/// A stream is normally one channel; when several publishers share a channel with their own
+/// sequence numbers (the solvers on SUBSYSTEM_SOLUTION), use one key per publisher, e.g. the
+/// channel and the subsystem name. Only accepted messages move a stream's last seq: an invalid
+/// message, or a stale one, never makes later messages look stale. Not thread-safe; LCM handlers
+/// run on the thread that calls handle().
+class MessageFilter {
+ public:
+  /// Classifies one decoded message of stream `key` with sequence number seq, given the result of
+  /// validating it (std::nullopt: valid), and counts it. Invalid takes precedence over stale.
+  Verdict classify(std::string_view key, std::int64_t seq,
+                   const std::optional<std::string>& validation_error);
+
+  /// Validates msg (see validate()) and classifies it: the usual call in a handler,
+  ///   if (filter.check(channels::ROBOT_STATE, msg, nj) != Verdict::kOk) return;
+  template <class Msg, class... Expected>
+  Verdict check(std::string_view key, const Msg& msg, Expected... expected) {
+    return classify(key, msg.seq, validate(msg, expected...));
+  }
+
+  /// Counts a message of stream `key` that could not be decoded (error: what decode() returned).
+  Verdict reject(std::string_view key, std::string error);
+
+  /// Counters of stream `key` (all zero for a stream never seen).
+  const StreamCounts& counts(std::string_view key) const;
+
+  /// Sum over all streams of the messages accepted, and of those dropped (stale or invalid).
+  std::uint64_t total_ok() const;
+  std::uint64_t total_dropped() const;
+
+  /// Forgets the last seq of stream `key` (keeping its counters), so that a publisher that
+  /// restarted its sequence numbers is heard again.
+  void reset_seq(std::string_view key);
+
+ private:
+  StreamCounts& stream(std::string_view key);
+
+  std::map<std::string, StreamCounts, std::less<>> streams_;
+};
+
+}  // namespace concord::lcmutil

@@ -1,0 +1,80 @@
+#include "concord/lcm/message_filter.hpp"
+
+#include <utility>
+
+namespace concord::lcmutil {
+
+const char* to_string(Verdict verdict) {
+  switch (verdict) {
+    case Verdict::kOk:
+      return "ok";
+    case Verdict::kStale:
+      return "stale";
+    case Verdict::kInvalid:
+      return "invalid";
+  }
+  return "unknown";
+}
+
+StreamCounts& MessageFilter::stream(std::string_view key) {
+  auto it = streams_.find(key);
+  if (it == streams_.end()) {
+    it = streams_.emplace(std::string(key), StreamCounts{}).first;
+  }
+  return it->second;
+}
+
+Verdict MessageFilter::classify(std::string_view key, std::int64_t seq,
+                                const std::optional<std::string>& validation_error) {
+  StreamCounts& s = stream(key);
+  if (validation_error) {
+    ++s.invalid;
+    s.last_error = *validation_error;
+    return Verdict::kInvalid;
+  }
+  if (s.last_seq && seq <= *s.last_seq) {
+    ++s.stale;
+    return Verdict::kStale;
+  }
+  ++s.ok;
+  s.last_seq = seq;
+  return Verdict::kOk;
+}
+
+Verdict MessageFilter::reject(std::string_view key, std::string error) {
+  StreamCounts& s = stream(key);
+  ++s.invalid;
+  s.last_error = std::move(error);
+  return Verdict::kInvalid;
+}
+
+const StreamCounts& MessageFilter::counts(std::string_view key) const {
+  static const StreamCounts kNone{};
+  const auto it = streams_.find(key);
+  return it == streams_.end() ? kNone : it->second;
+}
+
+std::uint64_t MessageFilter::total_ok() const {
+  std::uint64_t total = 0;
+  for (const auto& entry : streams_) {
+    total += entry.second.ok;
+  }
+  return total;
+}
+
+std::uint64_t MessageFilter::total_dropped() const {
+  std::uint64_t total = 0;
+  for (const auto& entry : streams_) {
+    total += entry.second.stale + entry.second.invalid;
+  }
+  return total;
+}
+
+void MessageFilter::reset_seq(std::string_view key) {
+  const auto it = streams_.find(key);
+  if (it != streams_.end()) {
+    it->second.last_seq.reset();
+  }
+}
+
+}  // namespace concord::lcmutil

@@ -1,0 +1,3 @@
+add_subdirectory(rbd)
+add_subdirectory(lcm)
+add_subdirectory(platform)

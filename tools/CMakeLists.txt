@@ -1,0 +1,3 @@
+add_executable(concord_model_info model_info.cpp)
+target_link_libraries(concord_model_info PRIVATE concord_rbd)
+concord_warnings(concord_model_info)

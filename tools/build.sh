@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Configures and builds concord into build/ (or $CONCORD_BUILD_DIR). Used by tools/run.sh and
+# tools/test.sh; CONCORD_WERROR=ON turns the project's warnings into errors (CI does).
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build=${CONCORD_BUILD_DIR:-$root/build}
+jobs=${CONCORD_JOBS:-$(nproc)}
+generator=()
+command -v ninja >/dev/null && generator=(-G Ninja)
+if [[ ! -f "$build/CMakeCache.txt" ]]; then
+  cmake -S "$root" -B "$build" "${generator[@]}" -DCMAKE_BUILD_TYPE=Release \
+    -DCONCORD_WERROR="${CONCORD_WERROR:-OFF}"
+else
+  cmake -S "$root" -B "$build" -DCONCORD_WERROR="${CONCORD_WERROR:-OFF}" >/dev/null
+fi
+cmake --build "$build" -j "$jobs"
