@@ -27,6 +27,7 @@ set(CONCORD_CONFIG_DIR ${PROJECT_SOURCE_DIR}/config)
 
 add_subdirectory(lcmtypes)
 add_subdirectory(common)
+add_subdirectory(solver)
 add_subdirectory(tools)
 
 if(CONCORD_BUILD_TESTS)

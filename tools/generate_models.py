@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Generate the robot descriptions in models/ from the physical facts in models/facts/*.yaml.
 
-Outputs (all deterministic; floats are written with %.12g, -0 as 0):
+Outputs (all deterministic; floats are written with %.12g, -0 as 0, except the MJCF principal inertias and
+their quaternions, which are written with the shortest repr that round-trips exactly in double):
   models/aliengo.urdf            Aliengo, root link `trunk` (no world link, no floating joint)
   models/aliengo_z1.urdf         Aliengo + Unitree Z1 arm (arm_link00..arm_link06, arm_joint1..6, ee)
   models/aliengo_scene.xml       MuJoCo 2.2.2 scene of the same robot (free joint `floating_base`)
@@ -11,10 +12,13 @@ Outputs (all deterministic; floats are written with %.12g, -0 as 0):
 Run:  /usr/bin/python3 tools/generate_models.py      (needs yaml and numpy)
 
 Conventions (see also the comments written into the outputs):
-  * URDF and MJCF carry identical numbers: every inertia is written as a full matrix about the centre of
-    mass in the link frame (URDF: inertial origin rpy = com_rpy of the facts, which is 0 for every link;
-    MJCF: fullinertia rotated into the link frame). The Z1 facts give principal inertias and a principal
-    axes quaternion; the quaternion is normalized and the matrix R diag(I) R^T is written with rpy 0.
+  * URDF and MJCF carry the same inertias: the URDF writes every inertia as a full matrix about the centre
+    of mass (inertial origin rpy = com_rpy of the facts, which is 0 for every link). The Z1 facts give
+    principal inertias and a principal axes quaternion; the quaternion is normalized and the matrix
+    R diag(I) R^T is written with rpy 0. The MJCF writes `diaginertia` + `quat`: the eigendecomposition
+    (numpy.linalg.eigh, double) of exactly the matrix the URDF writes, rotated into the link frame, printed
+    so that R diag R^T reproduces it to ~1e-16. Not `fullinertia`: MuJoCo 2.2.2 diagonalizes that with
+    mju_eig3, which stops early and leaves errors up to ~5e-7 relative in the compiled inertias.
   * Body/link names and joint names are identical in URDF and MJCF. Fixed URDF joints become welded child
     bodies (no MJCF joint). Children are always written sorted by the name of the joint that attaches them,
     depth-first, which is the order the controller uses; MuJoCo's qpos/qvel/actuator order therefore is
@@ -72,6 +76,19 @@ def fv(v):
     return " ".join(f(x) for x in v)
 
 
+def fx(x):
+    """Exact float: shortest string that parses back to the same double (-0 as 0)."""
+    x = float(x)
+    if x == 0.0:
+        return "0"
+    s = repr(x)
+    return s[:-2] if s.endswith(".0") else s
+
+
+def fxv(v):
+    return " ".join(fx(x) for x in v)
+
+
 # --- rotations ---------------------------------------------------------------------------------------
 def rot_x(a):
     c, s = math.cos(a), math.sin(a)
@@ -125,6 +142,39 @@ def R_to_quat(R):
     return q
 
 
+def principal_axes(I):
+    """Symmetric positive definite 3x3 I -> (d, q): principal moments d and unit quaternion q (w x y z,
+    w >= 0) of a proper rotation R (det +1) with R diag(d) R^T = I, from numpy.linalg.eigh in double.
+    Deterministic choice among the equivalent decompositions: the eigenvector columns are permuted to be
+    as close to the link axes as possible (max sum |R_ii|), signed so R_ii >= 0, and if that gives a
+    reflection the least aligned column is negated."""
+    I = np.asarray(I, dtype=float)
+    assert np.array_equal(I, I.T)
+    w, V = np.linalg.eigh(I)
+    best = None
+    for perm in ((0, 1, 2), (0, 2, 1), (1, 0, 2), (1, 2, 0), (2, 0, 1), (2, 1, 0)):
+        score = sum(abs(V[i, perm[i]]) for i in range(3))
+        if best is None or score > best[0] + 1e-12:
+            best = (score, perm)
+    perm = list(best[1])
+    d, R = w[perm], V[:, perm].copy()
+    for i in range(3):
+        if R[i, i] < 0:
+            R[:, i] = -R[:, i]
+    if np.linalg.det(R) < 0:
+        k = int(np.argmin(np.abs(np.diag(R))))
+        R[:, k] = -R[:, k]
+    assert np.linalg.det(R) > 0 and min(d) > 0
+    q = R_to_quat(R)
+    # Check the round trip through the written strings, the way MuJoCo rebuilds the inertia.
+    d2 = np.array([float(fx(x)) for x in d])
+    q2 = np.array([float(fx(x)) for x in q])
+    R2 = quat_to_R(q2 / np.linalg.norm(q2))
+    err = np.abs(R2 @ np.diag(d2) @ R2.T - I).max() / np.abs(I).max()
+    assert err < 1e-14, err
+    return d, q
+
+
 def axis_angle_R(axis, a):
     k = np.asarray(axis, dtype=float)
     k = k / np.linalg.norm(k)
@@ -145,10 +195,6 @@ class Link:
         self.com_rpy = [float(x) for x in com_rpy]
         self.inertia = inertia              # 3x3 about com, in the frame given by com_rpy
         self.collisions = []                # dicts: type, size (URDF semantics), xyz, rpy
-
-    def inertia_in_link_frame(self):
-        R = rpy_to_R(self.com_rpy)
-        return R @ self.inertia @ R.T
 
 
 class Joint:
@@ -476,8 +522,9 @@ def write_mjcf(m, path, stand_qpos, extra_comments=()):
     L = ['<mujoco model="%s">' % m.name,
          "  <!-- %s -->" % HEADER,
          "  <!-- Same robot as models/%s.urdf: same body (= link) names, joint names, axes, ranges and inertials"
-         " (fullinertia = the URDF's matrix about the centre of mass, link frame). URDF fixed joints are"
-         " welded child bodies without joints. -->" % m.name,
+         " (diaginertia + quat = principal moments and axes of the URDF's matrix about the centre of mass, link"
+         " frame, exact in double; not fullinertia, which MuJoCo 2.2.2's mju_eig3 diagonalizes only to ~5e-7)."
+         " URDF fixed joints are welded child bodies without joints. -->" % m.name,
          "  <!-- Body order: children sorted by joint name, depth-first (the controller's order), so"
          " qpos = [floating_base (x y z qw qx qy qz), %s]; qvel and the actuators follow the same joint order."
          " -->" % " ".join(j.name for j in act),
@@ -530,10 +577,14 @@ def write_mjcf(m, path, stand_qpos, extra_comments=()):
                 L.append('%s  <joint name="%s" type="hinge" axis="%s" range="%s %s"/>'
                          % (ind, joint.name, fv(joint.axis), f(joint.lower), f(joint.upper)))
         if link.mass is not None:
-            I = link.inertia_in_link_frame()
-            L.append('%s  <inertial pos="%s" mass="%s" fullinertia="%s"/>'
-                     % (ind, fv(link.com), f(link.mass),
-                        fv([I[0, 0], I[1, 1], I[2, 2], I[0, 1], I[0, 2], I[1, 2]])))
+            # Exactly the matrix the URDF writes (its %.12g entries), rotated into the link frame.
+            Iu = np.array([[float(f(link.inertia[min(r, c), max(r, c)])) for c in range(3)] for r in range(3)])
+            R = rpy_to_R(link.com_rpy)
+            I = R @ Iu @ R.T
+            I = 0.5 * (I + I.T)
+            d, q = principal_axes(I)
+            L.append('%s  <inertial pos="%s" mass="%s" diaginertia="%s" quat="%s"/>'
+                     % (ind, fv(link.com), f(link.mass), fxv(d), fxv(q)))
         for c in link.collisions:
             L.append(mj_geom(link, c, ind + "  "))
         if link.name.startswith(ARM_PREFIX):

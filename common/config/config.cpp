@@ -33,13 +33,15 @@ class Reader {
     try {
       value = c.as<double>();
     } catch (const YAML::Exception&) {
-      fail(full, "expected a number, got '" + (c.IsScalar() ? c.Scalar() : std::string("non-scalar")) + "'");
+      fail(full, "expected a number, got '" +
+                     (c.IsScalar() ? c.Scalar() : std::string("non-scalar")) + "'");
     }
     if (!std::isfinite(value)) fail(full, "must be finite");
     return value;
   }
 
-  double non_negative(const YAML::Node& node, const std::string& path, const std::string& key) const {
+  double non_negative(const YAML::Node& node, const std::string& path,
+                      const std::string& key) const {
     const double v = number(node, path, key);
     if (v < 0) fail(path + "." + key, "must be >= 0, got " + std::to_string(v));
     return v;
@@ -153,7 +155,8 @@ Config load(const std::string& path) {
 
   const YAML::Node ocp = r.child(root, "", "ocp");
   const YAML::Node horizon = r.child(ocp, "ocp", "horizon");
-  if (!horizon.IsSequence() || horizon.size() == 0) r.fail("ocp.horizon", "expected a list of {count, dt}");
+  if (!horizon.IsSequence() || horizon.size() == 0)
+    r.fail("ocp.horizon", "expected a list of {count, dt}");
   for (std::size_t i = 0; i < horizon.size(); ++i) {
     const std::string p = "ocp.horizon[" + std::to_string(i) + "]";
     const double count = r.number(horizon[i], p, "count");
@@ -169,7 +172,8 @@ Config load(const std::string& path) {
 
   const YAML::Node gait = r.child(root, "", "gait");
   c.gait.type = r.text(gait, "gait", "type");
-  if (c.gait.type != "stand" && c.gait.type != "trot" && c.gait.type != "pace" && c.gait.type != "crawl") {
+  if (c.gait.type != "stand" && c.gait.type != "trot" && c.gait.type != "pace" &&
+      c.gait.type != "crawl") {
     r.fail("gait.type", "unknown gait '" + c.gait.type + "' (stand, trot, pace, crawl)");
   }
   c.gait.frequency = r.positive(gait, "gait", "frequency");
@@ -186,8 +190,9 @@ void check_subsystem(const Config& config, const SubsystemConfig& sub,
   for (const auto& j : sub.joints) {
     if (j == "all") continue;
     if (std::find(robot_joints.begin(), robot_joints.end(), j) == robot_joints.end()) {
-      throw std::runtime_error(config.source + ": subsystems." + sub.name + ".joints: unknown joint '" +
-                               j + "' (not in " + config.robot.urdf + ")");
+      throw std::runtime_error(config.source + ": subsystems." + sub.name +
+                               ".joints: unknown joint '" + j + "' (not in " + config.robot.urdf +
+                               ")");
     }
   }
   for (const auto& j : robot_joints) {

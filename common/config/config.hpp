@@ -38,10 +38,10 @@ struct SubsystemConfig {
 };
 
 struct GaitConfig {
-  std::string type = "trot";  ///< stand | trot | pace | crawl
-  double frequency = 1.4;     ///< Hz
-  double duty = 0.65;         ///< stance fraction
-  double step_height = 0.08;  ///< m
+  std::string type = "trot";   ///< stand | trot | pace | crawl
+  double frequency = 1.4;      ///< Hz
+  double duty = 0.65;          ///< stance fraction
+  double step_height = 0.08;   ///< m
   double base_height = 0.375;  ///< m
   double raibert_gain = 0.03;  ///< s
 };
@@ -68,7 +68,8 @@ struct Config {
 /// Reads and checks a configuration file. Throws std::runtime_error naming file, field and value.
 Config load(const std::string& path);
 
-/// Checks a subsystem against the robot's joint list (unknown joint, unknown foot); throws naming it.
+/// Checks a subsystem against the robot's joint list (unknown joint, unknown foot); throws naming
+/// it.
 void check_subsystem(const Config& config, const SubsystemConfig& sub,
                      const std::vector<std::string>& robot_joints);
 

@@ -29,11 +29,12 @@ namespace concord::rbd {
 namespace {
 
 constexpr int kSamples = 120;
-// The floor of the agreement is MuJoCo's, not ours: its compiler diagonalizes each `fullinertia`
-// with mju_eig3, which stops once the Jacobi rotation's cosine exceeds 1 - 1e-12 (a residual
-// rotation up to ~1.4e-6 rad), so the compiled inertias are off by up to ~5e-7 of their size (the
-// trunk's by 1.3e-7 kg m^2), which shows here as ~5e-9 in M and b. With the same inertias written
-// as `diaginertia` + `quat` (exact in double) M and b agree to ~2e-15, like the kinematics.
+// The scenes write every inertia as `diaginertia` + `quat` (principal moments and axes of the
+// URDF's matrix, exact in double; tools/generate_models.py), not `fullinertia`: MuJoCo 2.2.2's
+// compiler diagonalizes a `fullinertia` with mju_eig3, which stops once the Jacobi rotation's
+// cosine exceeds 1 - 1e-12 (a residual rotation up to ~1.4e-6 rad), so the compiled inertias were
+// off by up to ~5e-7 of their size, which showed here as ~5e-9 in M and b. Now M and b agree to
+// ~2e-15, like the kinematics; the tolerance keeps a wide margin for other MuJoCo builds.
 constexpr double kRelTol = 1e-8;
 constexpr double kPi = 3.14159265358979323846;
 

@@ -1,0 +1,251 @@
+#include "solver/ipopt_solver.hpp"
+
+#include <IpTNLP.hpp>
+#include <chrono>
+#include <stdexcept>
+
+namespace concord::solver {
+namespace {
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+}  // namespace
+
+/// The TNLP: sparsity once, values per point, evaluation once per new x.
+class IpoptTnlp : public Ipopt::TNLP {
+ public:
+  explicit IpoptTnlp(OcpProblem& p) : p_(p) {
+    x_.setZero(p.num_variables());
+    z_l_.setZero(p.num_variables());
+    z_u_.setZero(p.num_variables());
+    lambda_.setZero(p.num_constraints());
+  }
+
+  bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac, Ipopt::Index& nnz_h,
+                    IndexStyleEnum& style) override {
+    n = p_.num_variables();
+    m = p_.num_constraints();
+    nnz_jac = p_.nnz_jacobian();
+    nnz_h = p_.nnz_hessian();
+    style = C_STYLE;
+    return true;
+  }
+  bool get_bounds_info(Ipopt::Index, Ipopt::Number* x_l, Ipopt::Number* x_u, Ipopt::Index,
+                       Ipopt::Number* g_l, Ipopt::Number* g_u) override {
+    p_.bounds(x_l, x_u, g_l, g_u);
+    return true;
+  }
+  bool get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* x, bool init_z,
+                          Ipopt::Number* z_l, Ipopt::Number* z_u, Ipopt::Index m, bool init_lambda,
+                          Ipopt::Number* lambda) override {
+    if (init_x) std::copy(x_.data(), x_.data() + n, x);
+    if (init_z) {
+      std::copy(z_l_.data(), z_l_.data() + n, z_l);
+      std::copy(z_u_.data(), z_u_.data() + n, z_u);
+    }
+    if (init_lambda) std::copy(lambda_.data(), lambda_.data() + m, lambda);
+    return true;
+  }
+  bool eval_f(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ipopt::Number& f) override {
+    update(x, new_x);
+    f = p_.cost();
+    return std::isfinite(f);
+  }
+  bool eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Number* g) override {
+    update(x, new_x);
+    std::copy(p_.gradient().data(), p_.gradient().data() + n, g);
+    return true;
+  }
+  bool eval_g(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ipopt::Index m,
+              Ipopt::Number* g) override {
+    update(x, new_x);
+    std::copy(p_.constraints().data(), p_.constraints().data() + m, g);
+    return p_.constraints().allFinite();
+  }
+  bool eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ipopt::Index, Ipopt::Index nele,
+                  Ipopt::Index* rows, Ipopt::Index* cols, Ipopt::Number* values) override {
+    if (values == nullptr) {
+      p_.jacobian_structure(rows, cols);
+      return true;
+    }
+    update(x, new_x);
+    std::copy(p_.jacobian_values().data(), p_.jacobian_values().data() + nele, values);
+    return true;
+  }
+  bool eval_h(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ipopt::Number obj_factor,
+              Ipopt::Index, const Ipopt::Number*, bool, Ipopt::Index nele, Ipopt::Index* rows,
+              Ipopt::Index* cols, Ipopt::Number* values) override {
+    if (values == nullptr) {
+      p_.hessian_structure(rows, cols);
+      return true;
+    }
+    update(x, new_x);
+    // Gauss-Newton: the cost's J^T W J, without the constraints' curvature.
+    const auto& h = p_.hessian_values();
+    for (Ipopt::Index i = 0; i < nele; ++i) values[i] = obj_factor * h[i];
+    return true;
+  }
+  bool intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index iter, Ipopt::Number, Ipopt::Number,
+                             Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number,
+                             Ipopt::Number, Ipopt::Number, Ipopt::Index, const Ipopt::IpoptData*,
+                             Ipopt::IpoptCalculatedQuantities*) override {
+    iterations_ = iter;
+    return !(budget_ > 0 && seconds_since(call_start_) > budget_);
+  }
+  void finalize_solution(Ipopt::SolverReturn, Ipopt::Index n, const Ipopt::Number* x,
+                         const Ipopt::Number* z_l, const Ipopt::Number* z_u, Ipopt::Index m,
+                         const Ipopt::Number*, const Ipopt::Number* lambda, Ipopt::Number obj,
+                         const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    const Eigen::Map<const VectorX> xs(x, n), ls(lambda, m);
+    finite_ = xs.allFinite() && ls.allFinite();
+    if (!finite_) return;  // keep the previous iterate
+    x_ = xs;
+    z_l_ = Eigen::Map<const VectorX>(z_l, n);
+    z_u_ = Eigen::Map<const VectorX>(z_u, n);
+    lambda_ = ls;
+    cost_ = obj;
+    has_solution_ = true;
+  }
+
+  void begin_call(double budget) {
+    call_start_ = Clock::now();
+    budget_ = budget;
+    eval_time_ = 0;
+    iterations_ = 0;
+    finite_ = false;
+  }
+
+  OcpProblem& p_;
+  VectorX x_, z_l_, z_u_, lambda_;
+  double cost_ = 0, budget_ = 0, eval_time_ = 0;
+  int iterations_ = 0;
+  bool finite_ = false, has_solution_ = false;
+  Clock::time_point call_start_;
+
+ private:
+  void update(const Ipopt::Number* x, bool new_x) {
+    if (!new_x && evaluated_) return;
+    const auto t0 = Clock::now();
+    p_.evaluate(x);
+    evaluated_ = true;
+    eval_time_ += seconds_since(t0);
+  }
+  bool evaluated_ = false;
+};
+
+SubsystemSolver::SubsystemSolver(OcpProblem& problem, const SolverOptions& options)
+    : problem_(problem),
+      options_(options),
+      app_(IpoptApplicationFactory()),
+      tnlp_(new IpoptTnlp(problem)) {
+  auto o = app_->Options();
+  o->SetStringValue("sb", "yes");  // no banner
+  o->SetIntegerValue("print_level", options.print_level);
+  o->SetStringValue("linear_solver", "mumps");
+  o->SetStringValue("hessian_approximation", "exact");  // our eval_h is the Gauss-Newton matrix
+  o->SetStringValue("nlp_scaling_method", "none");
+  o->SetStringValue("mu_strategy", options.mu_strategy);
+  o->SetNumericValue("mu_init", options.mu_init);
+  o->SetNumericValue("tol", options.tolerance);
+  o->SetIntegerValue("max_iter", options.max_iterations);
+  o->SetNumericValue("warm_start_bound_push", options.warm_start_push);
+  o->SetNumericValue("warm_start_bound_frac", options.warm_start_push);
+  o->SetNumericValue("warm_start_slack_bound_push", options.warm_start_push);
+  o->SetNumericValue("warm_start_slack_bound_frac", options.warm_start_push);
+  o->SetNumericValue("warm_start_mult_bound_push", options.warm_start_push);
+  // An ipopt.opt in the working directory would silently override all of this.
+  if (app_->Initialize("") != Ipopt::Solve_Succeeded) {
+    throw std::runtime_error("Ipopt failed to initialize");
+  }
+}
+
+SubsystemSolver::~SubsystemSolver() = default;
+
+void SubsystemSolver::set_max_iterations(int n) {
+  options_.max_iterations = n;
+  app_->Options()->SetIntegerValue("max_iter", n);
+}
+
+void SubsystemSolver::set_time_budget(double seconds) { options_.time_budget = seconds; }
+
+void SubsystemSolver::reset() { first_call_ = true; }
+
+const VectorX& SubsystemSolver::x() const { return tnlp_->x_; }
+VectorX& SubsystemSolver::mutable_x() { return tnlp_->x_; }
+const VectorX& SubsystemSolver::constraint_multipliers() const { return tnlp_->lambda_; }
+bool SubsystemSolver::has_solution() const { return tnlp_->has_solution_; }
+
+SolveResult SubsystemSolver::solve() {
+  IpoptTnlp& t = *tnlp_;
+  const bool cold = first_call_ || !t.has_solution_;
+  if (cold) {
+    t.x_ = problem_.initial_guess();
+    t.z_l_.setZero();
+    t.z_u_.setZero();
+    t.lambda_.setZero();
+  }
+  problem_.prepare_warm_start(t.x_, t.z_l_, t.z_u_, t.lambda_);
+  app_->Options()->SetStringValue("warm_start_init_point", cold ? "no" : "yes");
+  t.begin_call(options_.time_budget);
+  const auto t0 = Clock::now();
+  const Ipopt::ApplicationReturnStatus status =
+      first_call_ ? app_->OptimizeTNLP(tnlp_) : app_->ReOptimizeTNLP(tnlp_);
+  first_call_ = false;
+  SolveResult r;
+  r.wall_time = seconds_since(t0);
+  r.status = status;
+  r.status_text = status_name(status);
+  r.iterations = t.iterations_;
+  r.eval_time = t.eval_time_;
+  r.cost = t.cost_;
+  // A fixed-iteration call ends in Maximum_Iterations_Exceeded (or User_Requested_Stop on the
+  // time budget) by design: its iterate is what ADMM and the MPC use.
+  const bool expected =
+      status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level ||
+      status == Ipopt::Maximum_Iterations_Exceeded || status == Ipopt::User_Requested_Stop ||
+      status == Ipopt::Maximum_CpuTime_Exceeded;
+  r.usable = expected && t.finite_;
+  problem_.evaluate(t.x_.data());
+  r.max_dynamics_residual = problem_.max_dynamics_residual();
+  return r;
+}
+
+std::string status_name(int status) {
+  switch (status) {
+    case Ipopt::Solve_Succeeded:
+      return "Solve_Succeeded";
+    case Ipopt::Solved_To_Acceptable_Level:
+      return "Solved_To_Acceptable_Level";
+    case Ipopt::Infeasible_Problem_Detected:
+      return "Infeasible_Problem_Detected";
+    case Ipopt::Search_Direction_Becomes_Too_Small:
+      return "Search_Direction_Becomes_Too_Small";
+    case Ipopt::Diverging_Iterates:
+      return "Diverging_Iterates";
+    case Ipopt::User_Requested_Stop:
+      return "User_Requested_Stop";
+    case Ipopt::Feasible_Point_Found:
+      return "Feasible_Point_Found";
+    case Ipopt::Maximum_Iterations_Exceeded:
+      return "Maximum_Iterations_Exceeded";
+    case Ipopt::Restoration_Failed:
+      return "Restoration_Failed";
+    case Ipopt::Error_In_Step_Computation:
+      return "Error_In_Step_Computation";
+    case Ipopt::Maximum_CpuTime_Exceeded:
+      return "Maximum_CpuTime_Exceeded";
+    case Ipopt::Not_Enough_Degrees_Of_Freedom:
+      return "Not_Enough_Degrees_Of_Freedom";
+    case Ipopt::Invalid_Problem_Definition:
+      return "Invalid_Problem_Definition";
+    case Ipopt::Invalid_Option:
+      return "Invalid_Option";
+    case Ipopt::Invalid_Number_Detected:
+      return "Invalid_Number_Detected";
+    default:
+      return "Ipopt_status_" + std::to_string(status);
+  }
+}
+
+}  // namespace concord::solver

@@ -1,0 +1,69 @@
+#pragma once
+// Ipopt on one OcpProblem: one IpoptApplication and one TNLP for the solver's lifetime, the first
+// call cold, every later call warm-started (primal and all multipliers) through ReOptimizeTNLP.
+// Two uses: solve to tolerance, or a fixed number of iterations per call (one, for ADMM).
+
+#include <IpIpoptApplication.hpp>
+#include <string>
+
+#include "solver/ocp.hpp"
+
+namespace concord::solver {
+
+struct SolverOptions {
+  int max_iterations = 1;   ///< per call; 1 for the real-time iteration / ADMM
+  double tolerance = 1e-8;  ///< Ipopt's tol, when solving to convergence
+  double mu_init = 1e-4;    ///< barrier parameter each call starts from (docs/ocp.md)
+  std::string mu_strategy = "monotone";
+  double warm_start_push = 1e-9;  ///< all four warm_start_*_push options
+  double time_budget = 0;         ///< s per call, 0 = none (checked in intermediate_callback)
+  int print_level = 0;
+};
+
+struct SolveResult {
+  int status = 0;  ///< Ipopt::ApplicationReturnStatus
+  int iterations = 0;
+  double cost = 0;
+  double wall_time = 0;              ///< s, the whole call
+  double eval_time = 0;              ///< s, inside our evaluation callbacks
+  double max_dynamics_residual = 0;  ///< at the returned iterate
+  bool usable = false;               ///< the iterate is finite and may be applied
+  std::string status_text;
+};
+
+class IpoptTnlp;
+
+class SubsystemSolver {
+ public:
+  SubsystemSolver(OcpProblem& problem, const SolverOptions& options);
+  ~SubsystemSolver();
+  SubsystemSolver(const SubsystemSolver&) = delete;
+  SubsystemSolver& operator=(const SubsystemSolver&) = delete;
+
+  /// One call of Ipopt on the problem's current inputs. The first call (or after reset()) starts
+  /// from problem.initial_guess(); later ones from the last iterate via prepare_warm_start.
+  SolveResult solve();
+  /// Changes the iterations per call (e.g. many on the first tick, then one).
+  void set_max_iterations(int n);
+  void set_time_budget(double seconds);
+  /// Forgets the warm start: the next solve is cold.
+  void reset();
+  /// The last iterate (all variables) and its multipliers.
+  const VectorX& x() const;
+  VectorX& mutable_x();
+  const VectorX& constraint_multipliers() const;
+  bool has_solution() const;
+  const SolverOptions& options() const { return options_; }
+
+ private:
+  OcpProblem& problem_;
+  SolverOptions options_;
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app_;
+  Ipopt::SmartPtr<IpoptTnlp> tnlp_;
+  bool first_call_ = true;
+};
+
+/// Ipopt's status as text, e.g. "Maximum_Iterations_Exceeded".
+std::string status_name(int status);
+
+}  // namespace concord::solver

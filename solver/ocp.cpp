@@ -1,0 +1,587 @@
+#include "solver/ocp.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "common/rbd/lie.hpp"
+
+namespace concord::solver {
+namespace {
+
+constexpr double kInf = 2e19;  // beyond Ipopt's nlp_{lower,upper}_bound_inf (1e19)
+constexpr double kGravity = 9.81;
+
+/// Left-multiplication matrix: a (x) b = left(a) b, quaternions as (w, x, y, z).
+Eigen::Matrix4d quat_left(const Eigen::Vector4d& a) {
+  Eigen::Matrix4d m;
+  m << a[0], -a[1], -a[2], -a[3],  //
+      a[1], a[0], -a[3], a[2],     //
+      a[2], a[3], a[0], -a[1],     //
+      a[3], -a[2], a[1], a[0];
+  return m;
+}
+/// Right-multiplication matrix: a (x) b = right(b) a.
+Eigen::Matrix4d quat_right(const Eigen::Vector4d& b) {
+  Eigen::Matrix4d m;
+  m << b[0], -b[1], -b[2], -b[3],  //
+      b[1], b[0], b[3], -b[2],     //
+      b[2], -b[3], b[0], b[1],     //
+      b[3], b[2], -b[1], b[0];
+  return m;
+}
+/// e(w) = Exp(w) as a quaternion (w, x, y, z), and its 4 x 3 derivative.
+void quat_exp_with_derivative(const Vector3& w, Eigen::Vector4d& e,
+                              Eigen::Matrix<double, 4, 3>& de) {
+  const double t = w.norm();
+  double s, c2;  // s = sin(t/2)/t, c2 = (ds/dt)/t
+  if (t < 1e-4) {
+    s = 0.5 - t * t / 48.0;
+    c2 = -1.0 / 24.0 + t * t / 960.0;
+  } else {
+    s = std::sin(0.5 * t) / t;
+    c2 = (0.5 * t * std::cos(0.5 * t) - std::sin(0.5 * t)) / (t * t * t);
+  }
+  e << std::cos(0.5 * t), s * w;
+  de.row(0) = -0.5 * s * w.transpose();
+  de.bottomRows<3>() = s * rbd::Matrix3::Identity() + c2 * w * w.transpose();
+}
+
+}  // namespace
+
+struct OcpProblem::StageCache {
+  explicit StageCache(const rbd::Model& m, int nf)
+      : data(m),
+        T(m.nv, m.nq),
+        dyn(m.nv),
+        dyn_q(m.nv, m.nq),
+        dyn_v(m.nv, m.nv),
+        Jc(nf),
+        integ(m.nq),
+        dpos_dquat(3, 4),
+        dquat_dquat(4, 4),
+        dquat_dw(4, 3),
+        slip(nf),
+        slip_qc(nf),
+        foot_pos(nf),
+        foot_pos_qc(nf),
+        q(m.nq) {
+    forces.resize(nf);
+  }
+  rbd::Data data;
+  MatrixX T;  // tangent_from_coordinates at q_k
+  VectorX dyn;
+  MatrixX dyn_q, dyn_v;  // d dyn / d q_k (coordinates), d dyn / d v_k; d / d v_{k+1} is data.M
+  std::vector<rbd::Matrix3X> Jc;  // linear Jacobians of the feet at q_k (3 x nv)
+  VectorX integ;                  // q_{k+1} - f(q_k, v_{k+1})
+  Eigen::Matrix3d R, Rdt;         // base orientation; d pos / d v_lin
+  MatrixX dpos_dquat, dquat_dquat, dquat_dw;
+  std::vector<Vector3> slip;         // foot velocity at (q_k, v_{k+1})
+  std::vector<MatrixX> slip_qc;      // 3 x nq
+  std::vector<Vector3> foot_pos;     // at q_k
+  std::vector<MatrixX> foot_pos_qc;  // 3 x nq
+  std::vector<rbd::PointForce> forces;
+  VectorX q;  // q_k with its quaternion normalized
+  rbd::Matrix6X J6;
+  rbd::Matrix3X dvdq, dvdv;
+  MatrixX Hq;  // dense q-block of the cost Hessian
+};
+
+OcpProblem::OcpProblem(const config::Config& config, const std::string& name, int threads)
+    : config_(config), sub_(config.subsystem(name)), threads_(std::max(1, threads)) {
+  // The robot's joint list, to check the subsystem against it and map its joints.
+  const rbd::Model robot = rbd::build_model(config.robot.urdf, {{}, 1.0, config.robot.feet});
+  const std::vector<std::string> robot_joints = robot.joint_names();
+  config::check_subsystem(config, sub_, robot_joints);
+  rbd::ModelOptions options;
+  if (!(sub_.joints.size() == 1 && sub_.joints[0] == "all")) options.joints = sub_.joints;
+  options.base_inertia_share = sub_.base_share;
+  options.required_frames = sub_.feet;
+  model_ = rbd::build_model(config.robot.urdf, options);
+
+  dt_ = config.ocp.stage_dt;
+  N_ = static_cast<int>(dt_.size());
+  nv_ = model_.nv;
+  nq_ = model_.nq;
+  nj_ = model_.num_joints();
+  nf_ = static_cast<int>(sub_.feet.size());
+  nx_ = nv_ + nq_;
+  nu_ = nj_ + 3 * nf_;
+  n_ = N_ * (nx_ + nu_) + nx_;
+  rows_per_stage_ = nv_ + nq_ + 7 * nf_;
+  m_ = N_ * rows_per_stage_;
+
+  for (const auto& j : model_.joint_names()) {
+    joint_robot_index_.push_back(static_cast<int>(
+        std::find(robot_joints.begin(), robot_joints.end(), j) - robot_joints.begin()));
+  }
+  posture_.resize(nj_);
+  for (int j = 0; j < nj_; ++j)
+    posture_[j] = config.robot.nominal_joints.at(model_.joint_names()[j]);
+
+  // Which tangent indices can couple in M, dtau/dq, dtau/dv: ancestors and descendants.
+  std::vector<int> body_of(nv_);
+  for (std::size_t b = 0; b < model_.bodies.size(); ++b) {
+    for (int i = 0; i < model_.bodies[b].nv; ++i)
+      body_of[model_.bodies[b].idx_v + i] = static_cast<int>(b);
+  }
+  auto is_ancestor = [&](int a, int b) {  // a is b or an ancestor of b
+    for (int x = b; x >= 0; x = model_.bodies[x].parent) {
+      if (x == a) return true;
+    }
+    return false;
+  };
+  related_.setZero(nv_, nv_);
+  for (int r = 0; r < nv_; ++r) {
+    for (int c = 0; c < nv_; ++c) {
+      related_(r, c) = is_ancestor(body_of[r], body_of[c]) || is_ancestor(body_of[c], body_of[r]);
+    }
+  }
+  for (const auto& foot : sub_.feet) {
+    const int frame = model_.frame_id(foot);
+    foot_frame_.push_back(frame);
+    foot_body_.push_back(model_.frames[frame].body);
+    foot_robot_index_.push_back(
+        static_cast<int>(std::find(config.robot.feet.begin(), config.robot.feet.end(), foot) -
+                         config.robot.feet.begin()));
+    std::vector<int> chain(nv_, 0);
+    for (int c = 0; c < nv_; ++c) chain[c] = is_ancestor(body_of[c], foot_body_.back());
+    foot_chain_v_.push_back(chain);
+  }
+
+  for (int k = 0; k <= N_; ++k) {
+    cache_.push_back(std::make_unique<StageCache>(model_, nf_));
+    cache_.back()->Hq.setZero(nq_, nq_);
+  }
+  int count = 0;
+  emit_jacobian([&](int, int, double) { ++count; });
+  nnz_jac_ = count;
+  count = 0;
+  emit_hessian([&](int, int, double) { ++count; });
+  nnz_hess_ = count;
+  grad_.setZero(n_);
+  g_.setZero(m_);
+  jac_.setZero(nnz_jac_);
+  hess_.setZero(nnz_hess_);
+
+  q0_ = model_.neutral();
+  q0_[2] = config.gait.base_height;
+  for (int j = 0; j < nj_; ++j) q0_[7 + j] = posture_[j];
+  v0_.setZero(nv_);
+  ref_.assign(N_ + 1, StageReference{});
+  const double weight =
+      robot.total_mass() * kGravity / std::max<std::size_t>(1, config.robot.feet.size());
+  for (auto& r : ref_) {
+    r.base_position = q0_.head<3>();
+    r.contact.assign(config.robot.feet.size(), true);
+    r.foot_position.assign(config.robot.feet.size(), Vector3::Zero());
+    r.nominal_force = weight;
+  }
+  admm_.z.assign(N_ + 1, Vector6::Zero());
+  admm_.y.assign(N_ + 1, Vector6::Zero());
+  admm_.wrench.assign(N_, Vector6::Zero());
+  admm_.x_prev.setZero(n_);
+}
+
+void OcpProblem::set_initial_state(const VectorX& q, const VectorX& v) {
+  if (q.size() != nq_ || v.size() != nv_) {
+    throw std::invalid_argument("subsystem '" + sub_.name + "': initial state has sizes " +
+                                std::to_string(q.size()) + "/" + std::to_string(v.size()) +
+                                ", expected nq " + std::to_string(nq_) + ", nv " +
+                                std::to_string(nv_));
+  }
+  if (!q.allFinite() || !v.allFinite()) {
+    throw std::invalid_argument("subsystem '" + sub_.name + "': initial state is not finite");
+  }
+  rbd::check_quaternion(q, 1e-3);
+  q0_ = q;
+  q0_.segment<4>(3).normalize();
+  v0_ = v;
+}
+
+void OcpProblem::set_reference(const std::vector<StageReference>& reference) {
+  if (static_cast<int>(reference.size()) != N_ + 1) {
+    throw std::invalid_argument("subsystem '" + sub_.name + "': reference has " +
+                                std::to_string(reference.size()) +
+                                " stages, expected N + 1 = " + std::to_string(N_ + 1));
+  }
+  for (const auto& r : reference) {
+    if (r.contact.size() != config_.robot.feet.size() ||
+        r.foot_position.size() != config_.robot.feet.size()) {
+      throw std::invalid_argument("subsystem '" + sub_.name +
+                                  "': reference needs one contact flag and "
+                                  "one foot position per robot foot");
+    }
+  }
+  ref_ = reference;
+}
+
+void OcpProblem::bounds(double* x_l, double* x_u, double* g_l, double* g_u) const {
+  std::fill(x_l, x_l + n_, -kInf);
+  std::fill(x_u, x_u + n_, kInf);
+  for (int i = 0; i < nv_; ++i) x_l[idx_v(0) + i] = x_u[idx_v(0) + i] = v0_[i];
+  for (int i = 0; i < nq_; ++i) x_l[idx_q(0) + i] = x_u[idx_q(0) + i] = q0_[i];
+  for (int k = 1; k <= N_; ++k) {
+    for (int j = 0; j < nj_; ++j) {
+      const rbd::Body& b = model_.bodies[j + 1];
+      x_l[idx_q(k) + 7 + j] = std::max(-kInf, b.lower);
+      x_u[idx_q(k) + 7 + j] = std::min(kInf, b.upper);
+      x_l[idx_v(k) + 6 + j] = std::max(-kInf, -b.velocity);
+      x_u[idx_v(k) + 6 + j] = std::min(kInf, b.velocity);
+    }
+  }
+  const double mu = config_.ocp.friction_mu, fmax = config_.ocp.max_normal_force;
+  for (int k = 0; k < N_; ++k) {
+    for (int j = 0; j < nj_; ++j) {
+      const double e = std::min(kInf, model_.bodies[j + 1].effort);
+      x_l[idx_tau(k) + j] = -e;
+      x_u[idx_tau(k) + j] = e;
+    }
+    const int off = constraint_offset(k);
+    for (int r = 0; r < nv_ + nq_; ++r) g_l[off + r] = g_u[off + r] = 0.0;
+    for (int i = 0; i < nf_; ++i) {
+      const bool stance = ref_[k].contact[foot_robot_index_[i]];
+      const int il = idx_lambda(k) + 3 * i;
+      for (int d = 0; d < 3; ++d) {
+        x_l[il + d] = stance ? (d == 2 ? 0.0 : -mu * fmax) : 0.0;
+        x_u[il + d] = stance ? (d == 2 ? fmax : mu * fmax) : 0.0;
+      }
+      const int fr = off + nv_ + nq_ + 4 * i;
+      for (int r = 0; r < 4; ++r) {
+        g_l[fr + r] = -kInf;
+        g_u[fr + r] = stance ? 0.0 : kInf;
+      }
+      const int sr = off + nv_ + nq_ + 4 * nf_ + 3 * i;
+      for (int r = 0; r < 3; ++r) {
+        g_l[sr + r] = stance ? 0.0 : -kInf;
+        g_u[sr + r] = stance ? 0.0 : kInf;
+      }
+    }
+  }
+}
+
+template <typename Emit>
+void OcpProblem::emit_jacobian(Emit&& emit) const {
+  const double mu = config_.ocp.friction_mu;
+  for (int k = 0; k < N_; ++k) {
+    const StageCache& c = *cache_[k];
+    const double dt = dt_[k];
+    const int off = constraint_offset(k);
+    const int iq = idx_q(k), iv = idx_v(k), ivn = idx_v(k + 1), iqn = idx_q(k + 1);
+    // Dynamics: dt * rnea(q_k, v_k, (v_{k+1} - v_k)/dt, lambda_k) - dt S tau_k - dt J_F^T F_k.
+    for (int r = 0; r < nv_; ++r) {
+      for (int col = 0; col < nq_; ++col) {
+        if (col < 7 || related(r, col - 1)) emit(off + r, iq + col, c.dyn_q(r, col));
+      }
+      for (int col = 0; col < nv_; ++col) {
+        if (related(r, col)) emit(off + r, iv + col, c.dyn_v(r, col));
+      }
+      for (int col = 0; col < nv_; ++col) {
+        if (related(r, col)) emit(off + r, ivn + col, c.data.M(r, col));
+      }
+      if (r >= 6) emit(off + r, idx_tau(k) + r - 6, -dt);
+      for (int i = 0; i < nf_; ++i) {
+        if (!foot_chain_v_[i][r]) continue;
+        for (int d = 0; d < 3; ++d) emit(off + r, idx_lambda(k) + 3 * i + d, -dt * c.Jc[i](d, r));
+      }
+    }
+    // Integration: q_{k+1} - (q_k (+) v_{k+1} dt), in coordinates.
+    const int oi = off + nv_;
+    for (int r = 0; r < 3; ++r) {
+      emit(oi + r, iq + r, -1.0);
+      for (int col = 0; col < 4; ++col) emit(oi + r, iq + 3 + col, -c.dpos_dquat(r, col));
+      emit(oi + r, iqn + r, 1.0);
+      for (int col = 0; col < 3; ++col) emit(oi + r, ivn + col, -c.Rdt(r, col));
+    }
+    for (int r = 0; r < 4; ++r) {
+      for (int col = 0; col < 4; ++col) emit(oi + 3 + r, iq + 3 + col, -c.dquat_dquat(r, col));
+      emit(oi + 3 + r, iqn + 3 + r, 1.0);
+      for (int col = 0; col < 3; ++col) emit(oi + 3 + r, ivn + 3 + col, -c.dquat_dw(r, col));
+    }
+    for (int j = 0; j < nj_; ++j) {
+      emit(oi + 7 + j, iq + 7 + j, -1.0);
+      emit(oi + 7 + j, iqn + 7 + j, 1.0);
+      emit(oi + 7 + j, ivn + 6 + j, -dt);
+    }
+    // Friction pyramid: +-lambda_x - mu lambda_z <= 0, +-lambda_y - mu lambda_z <= 0.
+    const int of = oi + nq_;
+    for (int i = 0; i < nf_; ++i) {
+      const int il = idx_lambda(k) + 3 * i;
+      for (int r = 0; r < 4; ++r) {
+        emit(of + 4 * i + r, il + r / 2, (r % 2 == 0) ? 1.0 : -1.0);
+        emit(of + 4 * i + r, il + 2, -mu);
+      }
+    }
+    // No slip: the stance foot's velocity at (q_k, v_{k+1}) is zero.
+    const int os = of + 4 * nf_;
+    for (int i = 0; i < nf_; ++i) {
+      for (int d = 0; d < 3; ++d) {
+        for (int col = 0; col < nq_; ++col) {
+          if (col < 7 || foot_chain_v_[i][col - 1])
+            emit(os + 3 * i + d, iq + col, c.slip_qc[i](d, col));
+        }
+        for (int col = 0; col < nv_; ++col) {
+          if (foot_chain_v_[i][col]) emit(os + 3 * i + d, ivn + col, c.Jc[i](d, col));
+        }
+      }
+    }
+  }
+}
+
+template <typename Emit>
+void OcpProblem::emit_hessian(Emit&& emit) const {
+  // Lower triangle. hess_diag is folded in through the per-stage dense q block and diagonals.
+  for (int k = 0; k <= N_; ++k) {
+    const StageCache& c = *cache_[k];
+    for (int i = 0; i < nv_; ++i) emit(idx_v(k) + i, idx_v(k) + i, 0.0);
+    for (int i = 0; i < nq_; ++i) {
+      for (int j = 0; j <= i; ++j) emit(idx_q(k) + i, idx_q(k) + j, c.Hq(i, j));
+    }
+    if (k == N_) break;
+    for (int i = 0; i < nu_; ++i) emit(idx_tau(k) + i, idx_tau(k) + i, 0.0);
+  }
+}
+
+void OcpProblem::jacobian_structure(int* rows, int* cols) const {
+  int n = 0;
+  emit_jacobian([&](int r, int c, double) {
+    rows[n] = r;
+    cols[n] = c;
+    ++n;
+  });
+}
+
+void OcpProblem::hessian_structure(int* rows, int* cols) const {
+  int n = 0;
+  emit_hessian([&](int r, int c, double) {
+    rows[n] = r;
+    cols[n] = c;
+    ++n;
+  });
+}
+
+void OcpProblem::evaluate_stage(int k, const double* x) {
+  StageCache& c = *cache_[k];
+  const Eigen::Map<const VectorX> q(x + idx_q(k), nq_);
+  c.q = q;
+  c.q.segment<4>(3).normalize();
+  c.T = rbd::tangent_from_coordinates(model_, q);
+  const bool terminal = k == N_;
+  if (terminal) {
+    rbd::forward_kinematics(model_, c.data, c.q);
+  } else {
+    const double dt = dt_[k];
+    const Eigen::Map<const VectorX> v(x + idx_v(k), nv_), vn(x + idx_v(k + 1), nv_);
+    const Eigen::Map<const VectorX> tau(x + idx_tau(k), nj_), lambda(x + idx_lambda(k), 3 * nf_);
+    for (int i = 0; i < nf_; ++i) c.forces[i] = {foot_frame_[i], lambda.segment<3>(3 * i)};
+    rbd::rnea_derivatives(model_, c.data, c.q, v, (vn - v) / dt, c.forces);
+    c.dyn = dt * c.data.tau;
+    c.dyn.tail(nj_) -= dt * tau;
+    c.dyn.head<6>() -= dt * admm_.wrench[k];
+    c.dyn_q.noalias() = dt * c.data.dtau_dq * c.T;
+    c.dyn_v = dt * c.data.dtau_dv - c.data.M;
+
+    // Integration q_{k+1} = q_k (+) v_{k+1} dt on R^3 x SO(3), in q's coordinates.
+    const Eigen::Map<const VectorX> qn(x + idx_q(k + 1), nq_);
+    const Eigen::Vector4d cq = q.segment<4>(3);
+    const double norm = cq.norm();
+    const Eigen::Vector4d r = cq / norm;
+    c.R = Eigen::Quaterniond(r[0], r[1], r[2], r[3]).toRotationMatrix();
+    c.Rdt = c.R * dt;
+    Eigen::Vector4d e;
+    Eigen::Matrix<double, 4, 3> de;
+    quat_exp_with_derivative(vn.segment<3>(3) * dt, e, de);
+    c.integ.head<3>() = qn.head<3>() - (q.head<3>() + c.R * vn.head<3>() * dt);
+    c.integ.segment<4>(3) = qn.segment<4>(3) - quat_left(r) * e;
+    c.integ.tail(nj_) = qn.tail(nj_) - (q.tail(nj_) + vn.tail(nj_) * dt);
+    c.dpos_dquat = -c.R * rbd::skew(vn.head<3>() * dt) * c.T.block<3, 4>(3, 3);
+    c.dquat_dquat = quat_right(e) * (Eigen::Matrix4d::Identity() - r * r.transpose()) / norm;
+    c.dquat_dw = quat_left(r) * de * dt;
+  }
+  for (int i = 0; i < nf_; ++i) {
+    rbd::frame_jacobian(model_, c.data, foot_frame_[i], rbd::ReferenceFrame::kLocalWorldAligned,
+                        c.J6);
+    c.Jc[i] = c.J6.topRows<3>();
+    rbd::Matrix3 Rf;
+    rbd::frame_placement(model_, c.data, foot_frame_[i], Rf, c.foot_pos[i]);
+    c.foot_pos_qc[i].noalias() = c.Jc[i] * c.T;
+    if (!terminal) {
+      const Eigen::Map<const VectorX> vn(x + idx_v(k + 1), nv_);
+      c.slip[i] = rbd::frame_velocity(model_, c.data, foot_frame_[i], vn).head<3>();
+      rbd::frame_velocity_derivatives(model_, c.data, foot_frame_[i], vn, c.dvdq, c.dvdv);
+      c.slip_qc[i].noalias() = c.dvdq * c.T;
+    }
+  }
+}
+
+void OcpProblem::add_costs(const double* xp) {
+  const Eigen::Map<const VectorX> x(xp, n_);
+  const config::CostWeights& W = config_.ocp.weights;
+  const double share = sub_.base_share;
+  cost_ = 0;
+  grad_.setZero();
+  VectorX& hd = hess_diag_;
+  hd.setZero(n_);
+  auto diag_term = [&](int i, double w, double r) {
+    cost_ += 0.5 * w * r * r;
+    grad_[i] += w * r;
+    hd[i] += w;
+  };
+  for (int k = 0; k <= N_; ++k) {
+    StageCache& c = *cache_[k];
+    c.Hq.setZero();
+    const StageReference& ref = ref_[k];
+    const double wk = k < N_ ? dt_[k] : W.terminal_factor * dt_[N_ - 1];
+    const int iq = idx_q(k), iv = idx_v(k);
+    // Base position and orientation (the subsystem's share of them).
+    for (int d = 0; d < 3; ++d) {
+      const double w = (d < 2 ? W.base_xy : W.base_height) * wk * share;
+      const double r = x[iq + d] - ref.base_position[d];
+      cost_ += 0.5 * w * r * r;
+      grad_[iq + d] += w * r;
+      c.Hq(d, d) += w;
+    }
+    {
+      const Eigen::Quaterniond a = ref.base_orientation.conjugate();
+      Eigen::Matrix<double, 3, 4> Jo;
+      Jo.col(0) = a.vec();
+      Jo.rightCols<3>() = a.w() * rbd::Matrix3::Identity() + rbd::skew(a.vec());
+      const Vector3 r = Jo * x.segment<4>(iq + 3);
+      const double w = W.base_orientation * wk * share;
+      cost_ += 0.5 * w * r.squaredNorm();
+      grad_.segment<4>(iq + 3) += w * Jo.transpose() * r;
+      c.Hq.block<4, 4>(3, 3) += w * Jo.transpose() * Jo;
+    }
+    for (int d = 0; d < 3; ++d) {
+      diag_term(iv + d, W.base_linear_velocity * wk * share,
+                x[iv + d] - ref.base_linear_velocity[d]);
+      diag_term(iv + 3 + d, W.base_angular_velocity * wk * share,
+                x[iv + 3 + d] - ref.base_angular_velocity[d]);
+    }
+    for (int j = 0; j < nj_; ++j) {
+      const double w = W.joint_posture * wk, r = x[iq + 7 + j] - posture_[j];
+      cost_ += 0.5 * w * r * r;
+      grad_[iq + 7 + j] += w * r;
+      c.Hq(7 + j, 7 + j) += w;
+      diag_term(iv + 6 + j, W.joint_velocity * wk, x[iv + 6 + j]);
+    }
+    // Swing feet follow their trajectories (Gauss-Newton: J^T W J).
+    const StageReference& contact_ref = ref_[std::min(k, N_ - 1)];
+    for (int i = 0; i < nf_; ++i) {
+      if (contact_ref.contact[foot_robot_index_[i]]) continue;
+      const Vector3 target = ref.foot_position[foot_robot_index_[i]];
+      for (int d = 0; d < 3; ++d) {
+        const double w = (d == 2 ? W.swing_foot_height : W.swing_foot_xy) * wk;
+        if (w == 0) continue;
+        const double r = c.foot_pos[i][d] - target[d];
+        const auto J = c.foot_pos_qc[i].row(d);
+        cost_ += 0.5 * w * r * r;
+        grad_.segment(iq, nq_) += w * r * J.transpose();
+        c.Hq.noalias() += w * J.transpose() * J;
+      }
+    }
+    if (k < N_) {
+      for (int j = 0; j < nj_; ++j) diag_term(idx_tau(k) + j, W.torque * wk, x[idx_tau(k) + j]);
+      for (int i = 0; i < nf_; ++i) {
+        const bool stance = ref.contact[foot_robot_index_[i]];
+        for (int d = 0; d < 3; ++d) {
+          const double target = (stance && d == 2) ? ref.nominal_force : 0.0;
+          diag_term(idx_lambda(k) + 3 * i + d, W.force * wk, x[idx_lambda(k) + 3 * i + d] - target);
+        }
+      }
+    }
+    // ADMM consensus on the base twist of stages 1..N.
+    if (k >= 1 && admm_.rho > 0) {
+      for (int d = 0; d < 6; ++d) {
+        diag_term(iv + d, admm_.rho * admm_.twist_weight[d],
+                  x[iv + d] - admm_.z[k][d] + admm_.y[k][d]);
+      }
+    }
+  }
+  if (admm_.sigma > 0) {
+    for (int i = 0; i < n_; ++i) diag_term(i, admm_.sigma, x[i] - admm_.x_prev[i]);
+  }
+}
+
+void OcpProblem::evaluate(const double* x) {
+#pragma omp parallel for num_threads(threads_) schedule(static)
+  for (int k = 0; k <= N_; ++k) evaluate_stage(k, x);
+  add_costs(x);
+  for (int k = 0; k < N_; ++k) {
+    const StageCache& c = *cache_[k];
+    const int off = constraint_offset(k);
+    g_.segment(off, nv_) = c.dyn;
+    g_.segment(off + nv_, nq_) = c.integ;
+    for (int i = 0; i < nf_; ++i) {
+      const Eigen::Map<const Vector3> l(x + idx_lambda(k) + 3 * i);
+      const double mu = config_.ocp.friction_mu;
+      const int of = off + nv_ + nq_ + 4 * i;
+      g_[of + 0] = l.x() - mu * l.z();
+      g_[of + 1] = -l.x() - mu * l.z();
+      g_[of + 2] = l.y() - mu * l.z();
+      g_[of + 3] = -l.y() - mu * l.z();
+      g_.segment<3>(off + nv_ + nq_ + 4 * nf_ + 3 * i) = c.slip[i];
+    }
+  }
+  int n = 0;
+  emit_jacobian([&](int, int, double v) { jac_[n++] = v; });
+  // Hessian values: the q blocks carry their diagonal terms too.
+  n = 0;
+  for (int k = 0; k <= N_; ++k) {
+    const StageCache& c = *cache_[k];
+    for (int i = 0; i < nv_; ++i) hess_[n++] = hess_diag_[idx_v(k) + i];
+    for (int i = 0; i < nq_; ++i) {
+      for (int j = 0; j <= i; ++j)
+        hess_[n++] = c.Hq(i, j) + (i == j ? hess_diag_[idx_q(k) + i] : 0.0);
+    }
+    if (k == N_) break;
+    for (int i = 0; i < nu_; ++i) hess_[n++] = hess_diag_[idx_tau(k) + i];
+  }
+}
+
+double OcpProblem::max_dynamics_residual() const {
+  double worst = 0;
+  for (int k = 0; k < N_; ++k) {
+    worst = std::max(worst, g_.segment(constraint_offset(k), nv_ + nq_).cwiseAbs().maxCoeff());
+  }
+  return worst;
+}
+
+VectorX OcpProblem::initial_guess() const {
+  VectorX x = VectorX::Zero(n_);
+  for (int k = 0; k <= N_; ++k) {
+    x.segment(idx_v(k), nv_) = k == 0 ? v0_ : VectorX::Zero(nv_);
+    x.segment(idx_q(k), nq_) = q0_;
+    if (k == N_) break;
+    for (int i = 0; i < nf_; ++i) {
+      if (ref_[k].contact[foot_robot_index_[i]])
+        x[idx_lambda(k) + 3 * i + 2] = ref_[k].nominal_force;
+    }
+  }
+  return x;
+}
+
+void OcpProblem::prepare_warm_start(VectorX& x, VectorX& z_l, VectorX& z_u, VectorX& lambda) const {
+  x.segment(idx_v(0), nv_) = v0_;
+  x.segment(idx_q(0), nq_) = q0_;
+  for (int k = 0; k < N_; ++k) {
+    for (int i = 0; i < nf_; ++i) {
+      const int il = idx_lambda(k) + 3 * i;
+      if (!ref_[k].contact[foot_robot_index_[i]] || x[il + 2] >= 1.0) continue;
+      // A foot that just became a stance foot: away from the pyramid's apex (docs/ocp.md).
+      x.segment<3>(il) = Vector3(0, 0, ref_[k].nominal_force);
+      z_l.segment<3>(il).setZero();
+      z_u.segment<3>(il).setZero();
+      lambda.segment<4>(constraint_offset(k) + nv_ + nq_ + 4 * i).setZero();
+    }
+  }
+  warm_l_.resize(n_);
+  warm_u_.resize(n_);
+  warm_gl_.resize(m_);
+  warm_gu_.resize(m_);
+  bounds(warm_l_.data(), warm_u_.data(), warm_gl_.data(), warm_gu_.data());
+  x = x.cwiseMax(warm_l_).cwiseMin(warm_u_);
+}
+
+}  // namespace concord::solver
