@@ -28,6 +28,8 @@ set(CONCORD_CONFIG_DIR ${PROJECT_SOURCE_DIR}/config)
 add_subdirectory(lcmtypes)
 add_subdirectory(common)
 add_subdirectory(solver)
+add_subdirectory(simulator)
+add_subdirectory(coordinator)
 add_subdirectory(tools)
 
 if(CONCORD_BUILD_TESTS)

@@ -2,3 +2,8 @@ add_executable(bench_rbd bench_rbd.cpp)
 target_link_libraries(bench_rbd PRIVATE concord_rbd benchmark::benchmark)
 target_compile_definitions(bench_rbd PRIVATE CONCORD_MODELS_DIR="${CONCORD_MODELS_DIR}")
 concord_warnings(bench_rbd)
+
+add_executable(bench_ocp bench_ocp.cpp)
+target_link_libraries(bench_ocp PRIVATE concord_solver)
+target_compile_definitions(bench_ocp PRIVATE CONCORD_CONFIG_DIR="${CONCORD_CONFIG_DIR}")
+concord_warnings(bench_ocp)

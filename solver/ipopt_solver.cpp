@@ -2,6 +2,7 @@
 
 #include <IpTNLP.hpp>
 #include <chrono>
+#include <cstdlib>
 #include <stdexcept>
 
 namespace concord::solver {
@@ -143,6 +144,10 @@ SubsystemSolver::SubsystemSolver(OcpProblem& problem, const SolverOptions& optio
   o->SetStringValue("sb", "yes");  // no banner
   o->SetIntegerValue("print_level", options.print_level);
   o->SetStringValue("linear_solver", "mumps");
+  // MC64 permutation and scaling of the KKT matrix cost about 40 % of a one-iteration call on these
+  // problems and buy nothing at this conditioning (benchmark/bench_ocp --ipopt ... to compare).
+  o->SetIntegerValue("mumps_permuting_scaling", 0);
+  o->SetIntegerValue("mumps_scaling", 0);
   o->SetStringValue("hessian_approximation", "exact");  // our eval_h is the Gauss-Newton matrix
   o->SetStringValue("nlp_scaling_method", "none");
   o->SetStringValue("mu_strategy", options.mu_strategy);
@@ -154,6 +159,16 @@ SubsystemSolver::SubsystemSolver(OcpProblem& problem, const SolverOptions& optio
   o->SetNumericValue("warm_start_slack_bound_push", options.warm_start_push);
   o->SetNumericValue("warm_start_slack_bound_frac", options.warm_start_push);
   o->SetNumericValue("warm_start_mult_bound_push", options.warm_start_push);
+  for (const auto& [name, value] : options.extra) {
+    char* end = nullptr;
+    const long i = std::strtol(value.c_str(), &end, 10);
+    if (*end == '\0' && o->SetIntegerValue(name, static_cast<Ipopt::Index>(i))) continue;
+    const double d = std::strtod(value.c_str(), &end);
+    if (*end == '\0' && o->SetNumericValue(name, d)) continue;
+    if (!o->SetStringValue(name, value)) {
+      throw std::runtime_error("Ipopt rejected the option " + name + " = " + value);
+    }
+  }
   // An ipopt.opt in the working directory would silently override all of this.
   if (app_->Initialize("") != Ipopt::Solve_Succeeded) {
     throw std::runtime_error("Ipopt failed to initialize");

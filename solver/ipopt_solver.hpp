@@ -5,6 +5,8 @@
 
 #include <IpIpoptApplication.hpp>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "solver/ocp.hpp"
 
@@ -18,6 +20,8 @@ struct SolverOptions {
   double warm_start_push = 1e-9;  ///< all four warm_start_*_push options
   double time_budget = 0;         ///< s per call, 0 = none (checked in intermediate_callback)
   int print_level = 0;
+  /// Any further Ipopt options, name -> value (parsed as integer, number or string, in that order).
+  std::vector<std::pair<std::string, std::string>> extra;
 };
 
 struct SolveResult {

@@ -184,6 +184,8 @@ OcpProblem::OcpProblem(const config::Config& config, const std::string& name, in
   admm_.x_prev.setZero(n_);
 }
 
+OcpProblem::~OcpProblem() = default;
+
 void OcpProblem::set_initial_state(const VectorX& q, const VectorX& v) {
   if (q.size() != nq_ || v.size() != nv_) {
     throw std::invalid_argument("subsystem '" + sub_.name + "': initial state has sizes " +

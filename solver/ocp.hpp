@@ -48,6 +48,9 @@ class OcpProblem {
   /// Builds the model of subsystem `name` of `config` and the problem structure; throws naming the
   /// config entry on an unknown subsystem or joint.
   OcpProblem(const config::Config& config, const std::string& name, int threads = 1);
+  ~OcpProblem();
+  OcpProblem(const OcpProblem&) = delete;
+  OcpProblem& operator=(const OcpProblem&) = delete;
 
   // Sizes and layout.
   int num_stages() const { return N_; }

@@ -1,3 +1,6 @@
 add_subdirectory(rbd)
 add_subdirectory(lcm)
 add_subdirectory(platform)
+add_subdirectory(solver)
+add_subdirectory(config)
+add_subdirectory(closed_loop)

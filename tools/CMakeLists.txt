@@ -1,3 +1,14 @@
 add_executable(concord_model_info model_info.cpp)
 target_link_libraries(concord_model_info PRIVATE concord_rbd)
 concord_warnings(concord_model_info)
+
+# The in-process closed loop (tests and development).
+add_library(concord_in_process_loop in_process_loop.cpp)
+target_include_directories(concord_in_process_loop PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(concord_in_process_loop PUBLIC concord_coordinator concord_simulator)
+concord_warnings(concord_in_process_loop)
+
+add_executable(concord_closed_loop closed_loop.cpp)
+target_link_libraries(concord_closed_loop PRIVATE concord_in_process_loop)
+target_compile_definitions(concord_closed_loop PRIVATE CONCORD_CONFIG_DIR="${CONCORD_CONFIG_DIR}")
+concord_warnings(concord_closed_loop)

@@ -1,0 +1,114 @@
+// Ipopt on the subsystem OCP: per-call time of a warm-started one-iteration call (one MPC tick)
+// split into our evaluation and the rest (Ipopt's per-call work, MUMPS), and a full solve from
+// cold, for the whole quadruped and its front half at the default horizon.
+// Run: build/benchmark/bench_ocp [--calls N] [--threads T]   (docs/benchmarks.md)
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "common/config/config.hpp"
+#include "solver/ipopt_solver.hpp"
+
+namespace {
+using namespace concord;
+using solver::VectorX;
+
+double percentile(std::vector<double> v, double p) {
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<std::size_t>(p * (v.size() - 1) + 0.5))];
+}
+
+void standing(solver::OcpProblem& p) {
+  VectorX q = p.model().neutral(), v = VectorX::Zero(p.model().nv);
+  q[2] = 0.3748;
+  const auto names = p.model().joint_names();
+  for (std::size_t j = 0; j < names.size(); ++j)
+    q[7 + j] = p.config().robot.nominal_joints.at(names[j]);
+  p.set_initial_state(q, v);
+  std::vector<solver::StageReference> ref(p.num_stages() + 1);
+  const auto& feet = p.config().robot.feet;
+  for (int k = 0; k <= p.num_stages(); ++k) {
+    ref[k].base_position = {0, 0, 0.375};
+    ref[k].base_linear_velocity = {0.3, 0, 0};
+    ref[k].contact.assign(feet.size(), true);
+    ref[k].foot_position.assign(feet.size(), {0, 0, 0.0265});
+    // A trot-like pattern: the FL/RR pair swings over the middle of the horizon.
+    if (k >= 3 && k < 9) {
+      ref[k].contact[0] = ref[k].contact[3] = false;
+      ref[k].foot_position[0].z() = ref[k].foot_position[3].z() = 0.08;
+    }
+    int n = 0;
+    for (bool c : ref[k].contact) n += c;
+    ref[k].nominal_force = 24.937 * 9.81 / n;
+  }
+  p.set_reference(ref);
+}
+
+std::vector<std::pair<std::string, std::string>> g_extra;
+
+void run(const config::Config& cfg, const std::string& name, int calls, int threads) {
+  solver::OcpProblem p(cfg, name, threads);
+  standing(p);
+  std::printf(
+      "\n%s: %d stages, %d variables per stage (x %d + u %d), n = %d, m = %d, nnz(J) = %d, nnz(H) "
+      "= %d\n",
+      name.c_str(), p.num_stages(), p.stage_size(), p.model().nv + p.model().nq,
+      p.stage_size() - p.model().nv - p.model().nq, p.num_variables(), p.num_constraints(),
+      p.nnz_jacobian(), p.nnz_hessian());
+  {
+    solver::SolverOptions o;
+    o.max_iterations = 300;
+    o.extra = g_extra;
+    std::vector<double> t;
+    int iters = 0;
+    for (int rep = 0; rep < 5; ++rep) {
+      solver::SubsystemSolver s(p, o);
+      const auto r = s.solve();
+      t.push_back(r.wall_time);
+      iters = r.iterations;
+    }
+    std::printf("  full solve from cold: median %.2f ms, %d iterations\n", 1e3 * percentile(t, 0.5),
+                iters);
+  }
+  solver::SolverOptions rti;
+  rti.extra = g_extra;
+  solver::SubsystemSolver s(p, rti);
+  std::vector<double> wall, eval;
+  for (int i = 0; i < calls + 10; ++i) {
+    const auto r = s.solve();
+    if (i < 10) continue;  // the first calls converge from cold
+    wall.push_back(r.wall_time);
+    eval.push_back(r.eval_time);
+  }
+  const double w50 = percentile(wall, 0.5), e50 = percentile(eval, 0.5);
+  std::printf("  one-iteration warm call: median %.3f ms, p90 %.3f ms\n", 1e3 * w50,
+              1e3 * percentile(wall, 0.9));
+  std::printf("    evaluation (model, derivatives, assembly): median %.3f ms (%.0f %%)\n",
+              1e3 * e50, 100 * e50 / w50);
+  std::printf("    Ipopt and MUMPS (the rest): median %.3f ms\n", 1e3 * (w50 - e50));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int calls = 200, threads = 1;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--help")) {
+      std::printf("usage: bench_ocp [--calls N] [--threads T] [--ipopt NAME VALUE]...\n");
+      return 0;
+    }
+    if (!std::strcmp(argv[i], "--calls") && i + 1 < argc) calls = std::atoi(argv[++i]);
+    if (!std::strcmp(argv[i], "--threads") && i + 1 < argc) threads = std::atoi(argv[++i]);
+    if (!std::strcmp(argv[i], "--ipopt") && i + 2 < argc) {  // --ipopt NAME VALUE, repeatable
+      g_extra.emplace_back(argv[i + 1], argv[i + 2]);
+      i += 2;
+    }
+  }
+  const auto cfg = config::load(std::string(CONCORD_CONFIG_DIR) + "/aliengo.yaml");
+  std::printf("bench_ocp: %d warm calls per problem, %d evaluation thread(s)\n", calls, threads);
+  run(cfg, "whole", calls, threads);
+  run(cfg, "front", calls, threads);
+  return 0;
+}

@@ -1,0 +1,170 @@
+#include "coordinator/gait.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "common/rbd/algorithms.hpp"
+
+namespace concord::coordinator {
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+double gait_offset(const std::string& type, const std::string& foot) {
+  const std::string leg = foot.substr(0, 2);
+  const std::vector<std::string> legs = {"FL", "FR", "RL", "RR"};
+  double trot[] = {0.0, 0.5, 0.5, 0.0}, pace[] = {0.0, 0.5, 0.0, 0.5},
+         crawl[] = {0.0, 0.5, 0.75, 0.25};
+  for (int i = 0; i < 4; ++i) {
+    if (legs[i] != leg) continue;
+    if (type == "trot") return trot[i];
+    if (type == "pace") return pace[i];
+    if (type == "crawl") return crawl[i];
+    return 0.0;
+  }
+  throw std::runtime_error("gait: cannot place foot '" + foot +
+                           "' (expected a name starting FL, FR, RL or RR)");
+}
+
+Eigen::Quaterniond yaw_rotation(double yaw) {
+  return Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Vector3::UnitZ()));
+}
+
+double yaw_of(const VectorX& q) {
+  const Eigen::Quaterniond r(q[3], q[4], q[5], q[6]);
+  const Eigen::Matrix3d R = r.normalized().toRotationMatrix();
+  return std::atan2(R(1, 0), R(0, 0));
+}
+}  // namespace
+
+ContactScheduler::ContactScheduler(const config::GaitConfig& gait,
+                                   const std::vector<std::string>& feet)
+    : duty_(gait.type == "crawl" ? std::max(gait.duty, 0.75) : gait.duty),
+      frequency_(gait.frequency),
+      stand_(gait.type == "stand") {
+  for (const auto& f : feet) offset_.push_back(gait_offset(gait.type, f));
+}
+
+double ContactScheduler::phase(int foot, double t) const {
+  const double p = frequency_ * (t - t_start_) + offset_[foot];
+  return p - std::floor(p);
+}
+
+bool ContactScheduler::stance(int foot, double t) const {
+  if (stand_ || t < t_start_) return true;
+  return phase(foot, t) < duty_;
+}
+
+double ContactScheduler::swing_phase(int foot, double t) const {
+  if (stance(foot, t)) return 0.0;
+  return (phase(foot, t) - duty_) / (1.0 - duty_);
+}
+
+double ContactScheduler::next_touchdown(int foot, double t) const {
+  if (stance(foot, t)) return t;
+  return t + (1.0 - phase(foot, t)) / frequency_;
+}
+
+ReferenceGenerator::ReferenceGenerator(const config::Config& config, const rbd::Model& robot)
+    : config_(config), robot_(robot), scheduler_(config.gait, config.robot.feet) {
+  rbd::Data data(robot);
+  VectorX q = robot.neutral();
+  const auto names = robot.joint_names();
+  for (std::size_t j = 0; j < names.size(); ++j)
+    q[7 + j] = config.robot.nominal_joints.at(names[j]);
+  rbd::forward_kinematics(robot, data, q);
+  for (const auto& foot : config.robot.feet) {
+    foot_frames_.push_back(robot.frame_id(foot));
+    rbd::Matrix3 R;
+    Vector3 p;
+    rbd::frame_placement(robot, data, foot_frames_.back(), R, p);
+    nominal_foot_base_.push_back(p);
+  }
+  liftoff_.assign(foot_frames_.size(), Vector3::Zero());
+  was_stance_.assign(foot_frames_.size(), true);
+  weight_ = robot.total_mass() * 9.81;
+}
+
+std::vector<Vector3> ReferenceGenerator::foot_positions(const VectorX& q) const {
+  rbd::Data data(robot_);
+  VectorX qn = q;
+  qn.segment<4>(3).normalize();
+  rbd::forward_kinematics(robot_, data, qn);
+  std::vector<Vector3> out;
+  for (int f : foot_frames_) {
+    rbd::Matrix3 R;
+    Vector3 p;
+    rbd::frame_placement(robot_, data, f, R, p);
+    out.push_back(p);
+  }
+  return out;
+}
+
+std::vector<solver::StageReference> ReferenceGenerator::make(double t, const VectorX& q,
+                                                             const VectorX& v) {
+  const auto& dt = config_.ocp.stage_dt;
+  const int N = static_cast<int>(dt.size());
+  const int nf = static_cast<int>(foot_frames_.size());
+  const double radius = config_.robot.foot_radius;
+  const double yaw0 = yaw_of(q);
+  const Vector3 p0 = q.head<3>();
+  const Vector3 v_cmd(command_.forward, command_.lateral, 0);
+  // Measured velocity in the heading frame, for the Raibert correction.
+  const Eigen::Quaterniond r(q[3], q[4], q[5], q[6]);
+  const Vector3 v_world = r.normalized() * v.head<3>();
+  const Vector3 v_heading = yaw_rotation(yaw0).conjugate() * v_world;
+
+  const std::vector<Vector3> feet_now = foot_positions(q);
+  for (int i = 0; i < nf; ++i) {
+    const bool s = scheduler_.stance(i, t);
+    if (s || was_stance_[i]) liftoff_[i] = feet_now[i];  // last position on the ground
+    was_stance_[i] = s;
+  }
+
+  auto base_at = [&](double tk, Vector3& p, double& yaw) {
+    const double h = tk - t;
+    yaw = yaw0 + command_.yaw_rate * h;
+    p = p0 + yaw_rotation(yaw0 + 0.5 * command_.yaw_rate * h) * v_cmd * h;
+    p.z() = config_.gait.base_height;
+  };
+
+  std::vector<solver::StageReference> ref(N + 1);
+  double tk = t;
+  for (int k = 0; k <= N; ++k) {
+    solver::StageReference& s = ref[k];
+    double yaw;
+    base_at(tk, s.base_position, yaw);
+    s.base_orientation = yaw_rotation(yaw);
+    s.base_linear_velocity = v_cmd;
+    s.base_angular_velocity = Vector3(0, 0, command_.yaw_rate);
+    s.contact.resize(nf);
+    s.foot_position.resize(nf);
+    int stance = 0;
+    for (int i = 0; i < nf; ++i) {
+      s.contact[i] = scheduler_.stance(i, tk);
+      stance += s.contact[i];
+      if (s.contact[i]) {
+        s.foot_position[i] = feet_now[i];
+        continue;
+      }
+      // Raibert foothold: under the hip at touchdown, ahead by half a stance of travel.
+      const double td = scheduler_.next_touchdown(i, tk);
+      Vector3 p_td;
+      double yaw_td;
+      base_at(td, p_td, yaw_td);
+      Vector3 foothold =
+          p_td + yaw_rotation(yaw_td) *
+                     (nominal_foot_base_[i] + 0.5 * scheduler_.stance_duration() * v_cmd +
+                      config_.gait.raibert_gain * (v_heading - v_cmd));
+      const double s_phase = scheduler_.swing_phase(i, tk);
+      const double blend = s_phase * s_phase * (3 - 2 * s_phase);  // smoothstep
+      s.foot_position[i] = liftoff_[i] + blend * (foothold - liftoff_[i]);
+      s.foot_position[i].z() =
+          radius + config_.gait.step_height * 0.5 * (1 - std::cos(2 * kPi * s_phase));
+    }
+    s.nominal_force = weight_ / std::max(1, stance);
+    if (k < N) tk += dt[k];
+  }
+  return ref;
+}
+
+}  // namespace concord::coordinator

@@ -1,0 +1,73 @@
+#pragma once
+// Gait and references: which feet are in stance when, where the base should be, and where the
+// swing feet go (a smooth bump of step_height, toward Raibert-style footholds).
+
+#include <string>
+#include <vector>
+
+#include "common/config/config.hpp"
+#include "common/rbd/model.hpp"
+#include "solver/ocp.hpp"
+
+namespace concord::coordinator {
+
+using rbd::Vector3;
+using rbd::VectorX;
+
+/// Periodic contact schedule: foot i is in stance when frac(f (t - t_start) + offset_i) < duty.
+class ContactScheduler {
+ public:
+  /// Offsets by foot name prefix (FL, FR, RL, RR): trot pairs diagonals, pace pairs sides, crawl
+  /// moves one foot at a time; stand keeps every foot down. Throws on a foot it cannot place.
+  ContactScheduler(const config::GaitConfig& gait, const std::vector<std::string>& feet);
+  /// The gait starts at t_start; before that every foot is in stance.
+  void start(double t_start) { t_start_ = t_start; }
+  bool stance(int foot, double t) const;
+  /// Progress through the current swing in [0, 1) (0 when in stance).
+  double swing_phase(int foot, double t) const;
+  /// Time of the next touchdown of a swinging foot (t itself when in stance).
+  double next_touchdown(int foot, double t) const;
+  double stance_duration() const { return duty_ / frequency_; }
+  int num_feet() const { return static_cast<int>(offset_.size()); }
+
+ private:
+  double phase(int foot, double t) const;
+  std::vector<double> offset_;
+  double duty_, frequency_, t_start_ = 0;
+  bool stand_;
+};
+
+/// Velocity command in the base's heading frame.
+struct VelocityCommand {
+  double forward = 0;   ///< m/s
+  double lateral = 0;   ///< m/s
+  double yaw_rate = 0;  ///< rad/s
+};
+
+/// Builds the N + 1 stage references of the OCP from the measured state of the whole robot.
+class ReferenceGenerator {
+ public:
+  /// robot: the whole robot's model (to place the feet under the hips and weigh the robot).
+  ReferenceGenerator(const config::Config& config, const rbd::Model& robot);
+  ContactScheduler& scheduler() { return scheduler_; }
+  void set_command(const VelocityCommand& c) { command_ = c; }
+  const VelocityCommand& command() const { return command_; }
+  /// References for stages starting at t, t + dt_0, ... (q, v: the whole robot, measured).
+  std::vector<solver::StageReference> make(double t, const VectorX& q, const VectorX& v);
+  /// World positions of the feet at q (robot foot order).
+  std::vector<Vector3> foot_positions(const VectorX& q) const;
+
+ private:
+  config::Config config_;
+  const rbd::Model& robot_;
+  ContactScheduler scheduler_;
+  VelocityCommand command_;
+  std::vector<int> foot_frames_;
+  std::vector<Vector3>
+      nominal_foot_base_;         ///< foot under its hip, base frame, at the nominal posture
+  std::vector<Vector3> liftoff_;  ///< where each foot last left the ground
+  std::vector<bool> was_stance_;
+  double weight_;  ///< N
+};
+
+}  // namespace concord::coordinator

@@ -1,0 +1,164 @@
+#include "simulator/mujoco_plant.hpp"
+
+#include <mujoco/mujoco.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <stdexcept>
+
+namespace concord::simulator {
+
+MujocoPlant::MujocoPlant(const std::string& mjcf, const std::vector<std::string>& joints,
+                         const std::vector<std::string>& feet) {
+  char error[1000] = "";
+  m_ = mj_loadXML(mjcf.c_str(), nullptr, error, sizeof(error));
+  if (!m_) throw std::runtime_error(mjcf + ": MuJoCo could not load the scene: " + error);
+  d_ = mj_makeData(m_);
+  for (int j = 0; j < m_->njnt; ++j) {
+    if (m_->jnt_type[j] == mjJNT_FREE) {
+      free_qpos_ = m_->jnt_qposadr[j];
+      free_dof_ = m_->jnt_dofadr[j];
+      trunk_ = m_->jnt_bodyid[j];
+    }
+  }
+  if (trunk_ < 0)
+    throw std::runtime_error(mjcf + ": no free joint (the floating base) in the scene");
+  for (const auto& name : joints) {
+    const int j = mj_name2id(m_, mjOBJ_JOINT, name.c_str());
+    if (j < 0) throw std::runtime_error(mjcf + ": no joint '" + name + "'");
+    qpos_adr_.push_back(m_->jnt_qposadr[j]);
+    dof_adr_.push_back(m_->jnt_dofadr[j]);
+    int act = -1;
+    for (int a = 0; a < m_->nu; ++a) {
+      if (m_->actuator_trntype[a] == mjTRN_JOINT && m_->actuator_trnid[2 * a] == j) act = a;
+    }
+    if (act < 0) throw std::runtime_error(mjcf + ": no actuator drives joint '" + name + "'");
+    actuator_.push_back(act);
+  }
+  for (const auto& name : feet) {
+    const int b = mj_name2id(m_, mjOBJ_BODY, name.c_str());
+    if (b < 0) throw std::runtime_error(mjcf + ": no foot body '" + name + "'");
+    int geom = -1;
+    for (int g = 0; g < m_->ngeom; ++g) {
+      if (m_->geom_bodyid[g] == b && m_->geom_type[g] == mjGEOM_SPHERE) geom = g;
+    }
+    if (geom < 0) throw std::runtime_error(mjcf + ": foot body '" + name + "' has no sphere geom");
+    foot_geom_.push_back(geom);
+  }
+  for (int g = 0; g < m_->ngeom; ++g) {
+    if (m_->geom_type[g] == mjGEOM_PLANE) floor_geom_ = g;
+  }
+  const int n = num_joints();
+  command_.tau_ff.setZero(n);
+  command_.q_des.setZero(n);
+  command_.v_des.setZero(n);
+  command_.kp.setZero(n);
+  command_.kd.setZero(n);
+  last_tau_.setZero(n);
+  reset("stand");
+}
+
+MujocoPlant::~MujocoPlant() {
+  if (d_) mj_deleteData(d_);
+  if (m_) mj_deleteModel(m_);
+}
+
+void MujocoPlant::reset(const std::string& keyframe) {
+  mj_resetData(m_, d_);
+  if (!keyframe.empty()) {
+    const int key = mj_name2id(m_, mjOBJ_KEY, keyframe.c_str());
+    if (key < 0) throw std::runtime_error("the scene has no keyframe '" + keyframe + "'");
+    mj_resetDataKeyframe(m_, d_, key);
+  }
+  mj_forward(m_, d_);
+  // Until a command arrives, hold the keyframe posture.
+  const PlantState s = state();
+  command_.q_des = s.q.tail(num_joints());
+  command_.v_des.setZero();
+  command_.tau_ff.setZero();
+  command_.kp.setConstant(20);
+  command_.kd.setConstant(3);
+  command_.damping = false;
+  push_until_ = -1;
+}
+
+void MujocoPlant::set_command(const JointCommand& c) {
+  const int n = num_joints();
+  for (const Eigen::VectorXd* v : {&c.tau_ff, &c.q_des, &c.v_des, &c.kp, &c.kd}) {
+    if (v->size() != n) {
+      throw std::invalid_argument("joint command has " + std::to_string(v->size()) +
+                                  " entries, the robot " + std::to_string(n) + " joints");
+    }
+    if (!v->allFinite()) throw std::invalid_argument("joint command carries a NaN or Inf");
+  }
+  command_ = c;
+}
+
+void MujocoPlant::set_damping(double kd) {
+  command_.damping = true;
+  command_.kd.setConstant(kd);
+}
+
+void MujocoPlant::push(const Eigen::Vector3d& force, double duration) {
+  push_force_ = force;
+  push_until_ = d_->time + duration;
+}
+
+void MujocoPlant::apply_control() {
+  for (int i = 0; i < num_joints(); ++i) {
+    const double q = d_->qpos[qpos_adr_[i]], v = d_->qvel[dof_adr_[i]];
+    double tau = command_.damping ? -command_.kd[i] * v
+                                  : command_.tau_ff[i] + command_.kp[i] * (command_.q_des[i] - q) +
+                                        command_.kd[i] * (command_.v_des[i] - v);
+    const int a = actuator_[i];
+    if (m_->actuator_ctrllimited[a]) {
+      tau = std::clamp(tau, m_->actuator_ctrlrange[2 * a], m_->actuator_ctrlrange[2 * a + 1]);
+    }
+    d_->ctrl[a] = tau;
+    last_tau_[i] = tau;
+  }
+  for (int k = 0; k < 6; ++k) d_->xfrc_applied[6 * trunk_ + k] = 0;
+  if (d_->time < push_until_) {
+    for (int k = 0; k < 3; ++k) d_->xfrc_applied[6 * trunk_ + k] = push_force_[k];
+  }
+}
+
+void MujocoPlant::step(int n) {
+  for (int i = 0; i < n; ++i) {
+    apply_control();
+    mj_step(m_, d_);
+  }
+}
+
+PlantState MujocoPlant::state() const {
+  const int n = num_joints();
+  PlantState s;
+  s.time = d_->time;
+  s.q.resize(7 + n);
+  s.v.resize(6 + n);
+  const mjtNum* qp = d_->qpos + free_qpos_;
+  const mjtNum* qv = d_->qvel + free_dof_;
+  for (int k = 0; k < 7; ++k) s.q[k] = qp[k];  // MuJoCo's quaternion is (w, x, y, z) too
+  const Eigen::Quaterniond r(qp[3], qp[4], qp[5], qp[6]);
+  const Eigen::Vector3d v_world(qv[0], qv[1], qv[2]);
+  s.v.head<3>() = r.normalized().toRotationMatrix().transpose() * v_world;  // to the base frame
+  for (int k = 0; k < 3; ++k) s.v[3 + k] = qv[3 + k];                       // already body frame
+  for (int i = 0; i < n; ++i) {
+    s.q[7 + i] = d_->qpos[qpos_adr_[i]];
+    s.v[6 + i] = d_->qvel[dof_adr_[i]];
+  }
+  s.tau = last_tau_;
+  s.contact.assign(foot_geom_.size(), false);
+  for (int c = 0; c < d_->ncon; ++c) {
+    const mjContact& con = d_->contact[c];
+    for (std::size_t f = 0; f < foot_geom_.size(); ++f) {
+      if (con.geom1 == foot_geom_[f] || con.geom2 == foot_geom_[f]) s.contact[f] = true;
+    }
+  }
+  return s;
+}
+
+double MujocoPlant::time() const { return d_->time; }
+double MujocoPlant::timestep() const { return m_->opt.timestep; }
+
+}  // namespace concord::simulator

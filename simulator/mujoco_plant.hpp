@@ -1,0 +1,69 @@
+#pragma once
+// The robot: a MuJoCo 2.2 model stepped at its timestep with the joint command's PD law applied at
+// every step. Knows nothing of LCM (the simulator process wires it). State and command use the
+// controller's conventions (docs/conventions.md): q = [p, quat (w,x,y,z), joints], v = [base
+// linear velocity in the base frame, angular velocity in the base frame, joint rates]; the
+// conversion from MuJoCo's free joint happens here and nowhere else.
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+struct mjModel_;
+struct mjData_;
+
+namespace concord::simulator {
+
+/// tau = tau_ff + kp (q_des - q) + kd (v_des - v), clamped to the actuator limits; per joint in
+/// the controller's joint order. In damping mode only tau = -kd v is applied.
+struct JointCommand {
+  Eigen::VectorXd tau_ff, q_des, v_des, kp, kd;
+  bool damping = false;
+};
+
+struct PlantState {
+  double time = 0;            ///< s, simulated
+  Eigen::VectorXd q, v;       ///< controller conventions
+  Eigen::VectorXd tau;        ///< N m, torque applied in the last step
+  std::vector<bool> contact;  ///< per foot: its sphere touches the floor
+};
+
+class MujocoPlant {
+ public:
+  /// Loads the MJCF scene; joints are looked up by name in the controller's order, feet by body
+  /// name. Throws std::runtime_error naming the file or the missing element.
+  MujocoPlant(const std::string& mjcf, const std::vector<std::string>& joints,
+              const std::vector<std::string>& feet);
+  ~MujocoPlant();
+  MujocoPlant(const MujocoPlant&) = delete;
+  MujocoPlant& operator=(const MujocoPlant&) = delete;
+
+  /// Resets to a keyframe of the scene (e.g. "stand"), or to the model's default if empty.
+  void reset(const std::string& keyframe = "stand");
+  /// Sets the command applied from now on; throws std::invalid_argument on a wrong size or NaN.
+  void set_command(const JointCommand& command);
+  /// Damping mode with the given gain (the fallback of a stale command).
+  void set_damping(double kd);
+  /// Advances n timesteps.
+  void step(int n = 1);
+  /// An external force on the trunk (world frame, at its centre of mass) for `duration` s.
+  void push(const Eigen::Vector3d& force, double duration);
+  PlantState state() const;
+  double time() const;
+  double timestep() const;
+  int num_joints() const { return static_cast<int>(qpos_adr_.size()); }
+  const mjModel_* model() const { return m_; }
+
+ private:
+  void apply_control();
+  mjModel_* m_ = nullptr;
+  mjData_* d_ = nullptr;
+  std::vector<int> qpos_adr_, dof_adr_, actuator_, foot_geom_;
+  int trunk_ = -1, free_qpos_ = 0, free_dof_ = 0, floor_geom_ = -1;
+  JointCommand command_;
+  double push_until_ = -1;
+  Eigen::Vector3d push_force_ = Eigen::Vector3d::Zero();
+  Eigen::VectorXd last_tau_;
+};
+
+}  // namespace concord::simulator

@@ -1,0 +1,2 @@
+concord_add_test(test_centralized_trot SOURCES test_centralized_trot.cpp LIBS concord_in_process_loop
+                 LABELS component TIMEOUT 600)

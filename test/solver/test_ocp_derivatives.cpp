@@ -1,0 +1,150 @@
+// The NLP's constraint Jacobian, cost gradient and Gauss-Newton Hessian against central finite
+// differences, for the whole quadruped and for its front half with the ADMM terms switched on.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "ocp_fixtures.hpp"
+
+namespace concord::solver {
+namespace {
+
+using testing::aliengo_config;
+using testing::standing_reference;
+using testing::standing_state;
+
+MatrixX dense(int rows, int cols, const std::vector<int>& r, const std::vector<int>& c,
+              const VectorX& v) {
+  MatrixX m = MatrixX::Zero(rows, cols);
+  for (std::size_t i = 0; i < r.size(); ++i) m(r[i], c[i]) += v[i];
+  return m;
+}
+
+/// A random point near the standing guess, with forces, velocities and torques perturbed.
+VectorX random_point(OcpProblem& p, std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-1, 1);
+  VectorX x = p.initial_guess();
+  for (int i = 0; i < x.size(); ++i) x[i] += 0.05 * u(rng);
+  for (int k = 0; k < p.num_stages(); ++k) {
+    for (int i = 0; i < p.num_feet(); ++i) x[p.idx_lambda(k) + 3 * i + 2] += 20 * u(rng);
+  }
+  return x;
+}
+
+struct Case {
+  const char* subsystem;
+  bool admm;
+};
+
+class OcpDerivatives : public ::testing::TestWithParam<Case> {};
+
+TEST_P(OcpDerivatives, JacobianAndGradientMatchFiniteDifferences) {
+  const auto config = aliengo_config();
+  OcpProblem p(config, GetParam().subsystem);
+  VectorX q, v;
+  standing_state(p, q, v);
+  p.set_initial_state(q, v);
+  p.set_reference(standing_reference(p, {0, 3}, 2, 9));  // FL and RR swing in stages 2..8
+  std::mt19937 rng(11);
+  if (GetParam().admm) {
+    std::uniform_real_distribution<double> u(-1, 1);
+    auto& a = p.admm();
+    a.rho = 3.0;
+    a.sigma = 0.2;
+    for (auto& z : a.z) z = Vector6::NullaryExpr([&] { return u(rng); });
+    for (auto& y : a.y) y = Vector6::NullaryExpr([&] { return 0.1 * u(rng); });
+    for (auto& f : a.wrench) f = Vector6::NullaryExpr([&] { return 20 * u(rng); });
+    a.x_prev = random_point(p, rng);
+  }
+  const int n = p.num_variables(), m = p.num_constraints();
+  std::vector<int> jr(p.nnz_jacobian()), jc(p.nnz_jacobian());
+  p.jacobian_structure(jr.data(), jc.data());
+  const VectorX x = random_point(p, rng);
+  p.evaluate(x.data());
+  const MatrixX J = dense(m, n, jr, jc, p.jacobian_values());
+  const VectorX grad = p.gradient();
+  MatrixX J_fd(m, n);
+  VectorX grad_fd(n);
+  const double h = 1e-6;
+  for (int i = 0; i < n; ++i) {
+    VectorX xp = x, xm = x;
+    xp[i] += h;
+    xm[i] -= h;
+    p.evaluate(xp.data());
+    const VectorX gp = p.constraints();
+    const double fp = p.cost();
+    p.evaluate(xm.data());
+    J_fd.col(i) = (gp - p.constraints()) / (2 * h);
+    grad_fd[i] = (fp - p.cost()) / (2 * h);
+  }
+  const double jac_err =
+      (J - J_fd).cwiseAbs().maxCoeff() / std::max(1.0, J_fd.cwiseAbs().maxCoeff());
+  EXPECT_LT(jac_err, 1e-6) << "worst Jacobian entry differs by " << jac_err << " (relative)";
+  const double grad_err =
+      (grad - grad_fd).cwiseAbs().maxCoeff() / std::max(1.0, grad_fd.cwiseAbs().maxCoeff());
+  EXPECT_LT(grad_err, 1e-6);
+  // Every non-zero of the finite differences lies inside the declared structure.
+  MatrixX mask = MatrixX::Zero(m, n);
+  for (std::size_t i = 0; i < jr.size(); ++i) mask(jr[i], jc[i]) = 1;
+  double outside = 0;
+  for (int c = 0; c < n; ++c) {
+    for (int r = 0; r < m; ++r) {
+      if (mask(r, c) == 0) outside = std::max(outside, std::abs(J_fd(r, c)));
+    }
+  }
+  EXPECT_LT(outside, 1e-7) << "a derivative outside the declared sparsity";
+}
+
+TEST_P(OcpDerivatives, GaussNewtonHessianIsExactWhenResidualsAreLinear) {
+  // With every foot in stance all cost residuals are linear in the variables, so the
+  // Gauss-Newton Hessian must equal the exact Hessian of the cost.
+  const auto config = aliengo_config();
+  OcpProblem p(config, GetParam().subsystem);
+  VectorX q, v;
+  standing_state(p, q, v);
+  p.set_initial_state(q, v);
+  p.set_reference(standing_reference(p));
+  if (GetParam().admm) {
+    p.admm().rho = 2.0;
+    p.admm().sigma = 0.5;
+  }
+  std::mt19937 rng(5);
+  const VectorX x = random_point(p, rng);
+  const int n = p.num_variables();
+  std::vector<int> hr(p.nnz_hessian()), hc(p.nnz_hessian());
+  p.hessian_structure(hr.data(), hc.data());
+  for (std::size_t i = 0; i < hr.size(); ++i) ASSERT_GE(hr[i], hc[i]) << "not lower triangular";
+  p.evaluate(x.data());
+  MatrixX H = dense(n, n, hr, hc, p.hessian_values());
+  H = H.selfadjointView<Eigen::Lower>();
+  MatrixX H_fd(n, n);
+  const double h = 1e-5;
+  for (int i = 0; i < n; ++i) {
+    VectorX xp = x, xm = x;
+    xp[i] += h;
+    xm[i] -= h;
+    p.evaluate(xp.data());
+    const VectorX gp = p.gradient();
+    p.evaluate(xm.data());
+    H_fd.col(i) = (gp - p.gradient()) / (2 * h);
+  }
+  const double err = (H - H_fd).cwiseAbs().maxCoeff() / std::max(1.0, H_fd.cwiseAbs().maxCoeff());
+  EXPECT_LT(err, 1e-6);
+}
+
+INSTANTIATE_TEST_SUITE_P(Subsystems, OcpDerivatives,
+                         ::testing::Values(Case{"whole", false}, Case{"front", true}),
+                         [](const ::testing::TestParamInfo<Case>& param) {
+                           return std::string(param.param.subsystem) +
+                                  (param.param.admm ? "_admm" : "");
+                         });
+
+TEST(OcpSizes, StageSizesMatchThePaper) {
+  const auto config = aliengo_config();
+  EXPECT_EQ(OcpProblem(config, "whole").stage_size(), 61);
+  EXPECT_EQ(OcpProblem(config, "front").stage_size(), 37);
+  EXPECT_EQ(OcpProblem(config, "hind").stage_size(), 37);
+}
+
+}  // namespace
+}  // namespace concord::solver

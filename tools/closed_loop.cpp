@@ -1,0 +1,102 @@
+// concord_closed_loop: the centralized MPC on the MuJoCo plant in one process (a development
+// harness for the OCP; the product is the multi-process system). Prints a trace and a summary.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "common/config/config.hpp"
+#include "tools/in_process_loop.hpp"
+
+using namespace concord;
+
+namespace {
+void usage() {
+  std::printf(
+      "usage: concord_closed_loop [--config FILE] [--stand S] [--duration S] [--speed V] [--rate "
+      "HZ]\n"
+      "                           [--iterations N] [--threads T] [--quiet]\n"
+      "Runs the centralized MPC on the MuJoCo plant in one process: stand for --stand seconds, "
+      "then\n"
+      "the config's gait at --speed m/s until --duration. Prints a trace per second and a "
+      "summary;\n"
+      "exits 1 if the robot falls.\n");
+}
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string config_path = std::string(CONCORD_CONFIG_DIR) + "/aliengo.yaml";
+  tools::LoopSettings loop;
+  coordinator::MpcSettings settings;
+  bool quiet = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto next = [&]() -> const char* {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "concord_closed_loop: %s needs a value\n", a.c_str());
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "--help" || a == "-h") {
+      usage();
+      return 0;
+    } else if (a == "--config") {
+      config_path = next();
+    } else if (a == "--stand") {
+      loop.stand = std::atof(next());
+    } else if (a == "--duration") {
+      loop.duration = std::atof(next());
+    } else if (a == "--speed") {
+      loop.speed = std::atof(next());
+    } else if (a == "--rate") {
+      loop.rate = std::atof(next());
+    } else if (a == "--iterations") {
+      settings.solver.max_iterations = std::atoi(next());
+    } else if (a == "--threads") {
+      settings.threads = std::atoi(next());
+    } else if (a == "--quiet") {
+      quiet = true;
+    } else {
+      std::fprintf(stderr, "concord_closed_loop: unknown argument '%s' (see --help)\n", a.c_str());
+      return 2;
+    }
+  }
+  try {
+    const config::Config cfg = config::load(config_path);
+    coordinator::MpcController mpc(cfg, settings);
+    simulator::MujocoPlant plant(cfg.robot.mjcf, mpc.robot().joint_names(), cfg.robot.feet);
+    int tick = 0;
+    const int every = std::max(1, static_cast<int>(loop.rate));
+    const auto result = tools::run_in_process_loop(
+        mpc, plant, loop,
+        [&](double t, const simulator::PlantState& s, const coordinator::TickInfo& info) {
+          if (quiet || tick++ % every != 0) return;
+          const Eigen::Quaterniond r(s.q[3], s.q[4], s.q[5], s.q[6]);
+          std::printf(
+              "t %5.2f  x %6.3f  y %6.3f  z %5.3f  vx %6.3f  solve %6.2f ms  %s  max dyn residual "
+              "%.1e\n",
+              t, s.q[0], s.q[1], s.q[2], (r.normalized() * s.v.head<3>()).x(),
+              1e3 * info.solve.wall_time, info.solve.status_text.c_str(),
+              info.solve.max_dynamics_residual);
+        });
+    std::printf(
+        "summary: %s, %d ticks, mean forward speed %.3f m/s over the last %.1f s (command %.2f), "
+        "mean height "
+        "%.3f m (reference %.3f), solve median %.2f ms, fallbacks %d\n",
+        result.fell ? "FELL" : (result.non_finite ? "NaN" : "no fall"), result.ticks,
+        result.mean_speed, loop.window, loop.speed, result.mean_height, cfg.gait.base_height,
+        1e3 * median(result.solve_times), result.fallbacks);
+    if (result.fell) std::printf("fell at t = %.2f s\n", result.fall_time);
+    return result.fell || result.non_finite ? 1 : 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "concord_closed_loop: %s\n", e.what());
+    return 2;
+  }
+}
