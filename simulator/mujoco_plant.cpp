@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace concord::simulator {
@@ -64,22 +65,30 @@ MujocoPlant::~MujocoPlant() {
 }
 
 void MujocoPlant::reset(const std::string& keyframe) {
+  const int key = keyframe.empty() ? -1 : mj_name2id(m_, mjOBJ_KEY, keyframe.c_str());
+  // Checked before touching the data, so that a bad name leaves the plant as it was.
+  if (!keyframe.empty() && key < 0)
+    throw std::runtime_error("the scene has no keyframe '" + keyframe + "'");
   mj_resetData(m_, d_);
-  if (!keyframe.empty()) {
-    const int key = mj_name2id(m_, mjOBJ_KEY, keyframe.c_str());
-    if (key < 0) throw std::runtime_error("the scene has no keyframe '" + keyframe + "'");
-    mj_resetDataKeyframe(m_, d_, key);
-  }
+  if (key >= 0) mj_resetDataKeyframe(m_, d_, key);
   mj_forward(m_, d_);
   // Until a command arrives, hold the keyframe posture.
   const PlantState s = state();
   command_.q_des = s.q.tail(num_joints());
   command_.v_des.setZero();
   command_.tau_ff.setZero();
-  command_.kp.setConstant(20);
-  command_.kd.setConstant(3);
+  command_.kp.setConstant(hold_kp_);
+  command_.kd.setConstant(hold_kd_);
   command_.damping = false;
   push_until_ = -1;
+  last_tau_.setZero();
+}
+
+void MujocoPlant::set_hold_gains(double kp, double kd) {
+  if (!(std::isfinite(kp) && std::isfinite(kd) && kp >= 0 && kd >= 0))
+    throw std::invalid_argument("hold gains must be finite and >= 0");
+  hold_kp_ = kp;
+  hold_kd_ = kd;
 }
 
 void MujocoPlant::set_command(const JointCommand& c) {

@@ -38,8 +38,15 @@ class MujocoPlant {
   MujocoPlant(const MujocoPlant&) = delete;
   MujocoPlant& operator=(const MujocoPlant&) = delete;
 
-  /// Resets to a keyframe of the scene (e.g. "stand"), or to the model's default if empty.
+  /// Resets to a keyframe of the scene (e.g. "stand"), or to the model's default if empty, and
+  /// holds its posture (PD with the hold gains, by default kp 20, kd 3) until the next command. An
+  /// unknown keyframe throws std::runtime_error and leaves the plant as it was. MuJoCo's time
+  /// restarts at 0.
   void reset(const std::string& keyframe = "stand");
+  /// Gains of the posture hold applied by reset() (N m/rad, N m s/rad, every joint), from the next
+  /// reset on. With no feed-forward, kp 20 does not carry the Aliengo: the trunk sinks from 0.376
+  /// to 0.20 m in 0.5 s; kp 200, kd 5 holds it at 0.36 m.
+  void set_hold_gains(double kp, double kd);
   /// Sets the command applied from now on; throws std::invalid_argument on a wrong size or NaN.
   void set_command(const JointCommand& command);
   /// Damping mode with the given gain (the fallback of a stale command).
@@ -53,6 +60,10 @@ class MujocoPlant {
   double timestep() const;
   int num_joints() const { return static_cast<int>(qpos_adr_.size()); }
   const mjModel_* model() const { return m_; }
+  /// MuJoCo's data (read-only, e.g. for a viewer); valid as long as the plant.
+  const mjData_* data() const { return d_; }
+  /// MuJoCo body id of the trunk (the body of the free joint).
+  int trunk_body() const { return trunk_; }
 
  private:
   void apply_control();
@@ -61,6 +72,7 @@ class MujocoPlant {
   std::vector<int> qpos_adr_, dof_adr_, actuator_, foot_geom_;
   int trunk_ = -1, free_qpos_ = 0, free_dof_ = 0, floor_geom_ = -1;
   JointCommand command_;
+  double hold_kp_ = 20, hold_kd_ = 3;
   double push_until_ = -1;
   Eigen::Vector3d push_force_ = Eigen::Vector3d::Zero();
   Eigen::VectorXd last_tau_;

@@ -184,7 +184,15 @@ void SubsystemSolver::set_max_iterations(int n) {
 
 void SubsystemSolver::set_time_budget(double seconds) { options_.time_budget = seconds; }
 
-void SubsystemSolver::reset() { first_call_ = true; }
+void SubsystemSolver::reset() { tnlp_->has_solution_ = false; }
+
+void SubsystemSolver::warm_start_from(const VectorX& x) {
+  tnlp_->x_ = x;
+  tnlp_->z_l_.setZero();
+  tnlp_->z_u_.setZero();
+  tnlp_->lambda_.setZero();
+  tnlp_->has_solution_ = true;
+}
 
 const VectorX& SubsystemSolver::x() const { return tnlp_->x_; }
 VectorX& SubsystemSolver::mutable_x() { return tnlp_->x_; }
@@ -193,7 +201,7 @@ bool SubsystemSolver::has_solution() const { return tnlp_->has_solution_; }
 
 SolveResult SubsystemSolver::solve() {
   IpoptTnlp& t = *tnlp_;
-  const bool cold = first_call_ || !t.has_solution_;
+  const bool cold = !t.has_solution_;
   if (cold) {
     t.x_ = problem_.initial_guess();
     t.z_l_.setZero();

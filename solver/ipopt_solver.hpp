@@ -52,6 +52,8 @@ class SubsystemSolver {
   void set_time_budget(double seconds);
   /// Forgets the warm start: the next solve is cold.
   void reset();
+  /// The next solve starts warm from x (multipliers zero), e.g. from another solver's solution.
+  void warm_start_from(const VectorX& x);
   /// The last iterate (all variables) and its multipliers.
   const VectorX& x() const;
   VectorX& mutable_x();

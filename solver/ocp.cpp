@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include <Eigen/Cholesky>
+
 #include "common/rbd/lie.hpp"
 
 namespace concord::solver {
@@ -542,12 +544,46 @@ void OcpProblem::evaluate(const double* x) {
   }
 }
 
+void OcpProblem::interface_terms(const double* x, int k, Vector6& free_twist,
+                                 rbd::Matrix6& mobility) const {
+  const StageCache& c = *cache_[k];
+  VectorX r0 = c.dyn;
+  r0.head<6>() += dt_[k] * admm_.wrench[k];
+  const Eigen::LLT<MatrixX> llt(c.data.M);
+  const VectorX dv = llt.solve(r0);
+  const Eigen::Map<const VectorX> vn(x + idx_v(k + 1), nv_);
+  free_twist = vn.head<6>() - dv.head<6>();
+  const MatrixX Minv_JT = llt.solve(MatrixX::Identity(nv_, 6));
+  mobility = Minv_JT.topRows<6>();
+}
+
 double OcpProblem::max_dynamics_residual() const {
   double worst = 0;
   for (int k = 0; k < N_; ++k) {
     worst = std::max(worst, g_.segment(constraint_offset(k), nv_ + nq_).cwiseAbs().maxCoeff());
   }
   return worst;
+}
+
+VectorX OcpProblem::restrict_from(const OcpProblem& whole, const VectorX& xc) const {
+  VectorX x = VectorX::Zero(n_);
+  const auto& joints = joint_robot_index_;
+  for (int k = 0; k <= N_; ++k) {
+    x.segment(idx_v(k), 6) = xc.segment(whole.idx_v(k), 6);
+    x.segment(idx_q(k), 7) = xc.segment(whole.idx_q(k), 7);
+    for (std::size_t j = 0; j < joints.size(); ++j) {
+      x[idx_v(k) + 6 + j] = xc[whole.idx_v(k) + 6 + joints[j]];
+      x[idx_q(k) + 7 + j] = xc[whole.idx_q(k) + 7 + joints[j]];
+    }
+    if (k == N_) break;
+    for (std::size_t j = 0; j < joints.size(); ++j)
+      x[idx_tau(k) + j] = xc[whole.idx_tau(k) + joints[j]];
+    for (int f = 0; f < nf_; ++f) {
+      x.segment<3>(idx_lambda(k) + 3 * f) =
+          xc.segment<3>(whole.idx_lambda(k) + 3 * foot_robot_index_[f]);
+    }
+  }
+  return x;
 }
 
 VectorX OcpProblem::initial_guess() const {

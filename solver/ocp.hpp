@@ -96,9 +96,16 @@ class OcpProblem {
   const VectorX& constraints() const { return g_; }
   const VectorX& jacobian_values() const { return jac_; }
   const VectorX& hessian_values() const { return hess_; }  ///< cost Hessian (obj_factor = 1)
+  /// The coupling terms of stage k < N at the last evaluated point x (DESIGN.md section 2): the
+  /// base twist at stage k+1 without the interface wrench, free_twist = J_F (v_{k+1} - M^-1 r0)
+  /// with r0 the dynamics residual without F, and the interface mobility A = J_F M^-1 J_F^T.
+  void interface_terms(const double* x, int k, Vector6& free_twist, rbd::Matrix6& mobility) const;
   /// Largest absolute dynamics (and integration) residual at the last evaluated point.
   double max_dynamics_residual() const;
 
+  /// This subsystem's variables taken out of those of `whole` (a problem over the whole robot with
+  /// the same horizon), e.g. to start a subsystem from the centralized solution.
+  VectorX restrict_from(const OcpProblem& whole, const VectorX& x_whole) const;
   /// A feasible-looking start: every stage at the measured state, stance forces at their share.
   VectorX initial_guess() const;
   /// The receding-horizon warm start: keep the last solution unshifted, overwrite the initial

@@ -7,7 +7,8 @@
 #include <string>
 
 #include "common/config/config.hpp"
-#include "tools/in_process_loop.hpp"
+#include "common/config/scenario.hpp"
+#include "tools/in_process_admm.hpp"
 
 using namespace concord;
 
@@ -17,11 +18,14 @@ void usage() {
       "usage: concord_closed_loop [--config FILE] [--stand S] [--duration S] [--speed V] [--rate "
       "HZ]\n"
       "                           [--iterations N] [--threads T] [--quiet]\n"
+      "       concord_closed_loop --scenario FILE [--duration S] [--quiet]\n"
       "Runs the centralized MPC on the MuJoCo plant in one process: stand for --stand seconds, "
       "then\n"
       "the config's gait at --speed m/s until --duration. Prints a trace per second and a "
       "summary;\n"
-      "exits 1 if the robot falls.\n");
+      "exits 1 if the robot falls. With --scenario, the scenario's coordinator and all its solvers "
+      "run\n"
+      "in this process through the LCM message types (ADMM for a distributed scenario).\n");
 }
 double median(std::vector<double> v) {
   if (v.empty()) return 0;
@@ -35,6 +39,7 @@ int main(int argc, char** argv) {
   tools::LoopSettings loop;
   coordinator::MpcSettings settings;
   bool quiet = false;
+  std::string scenario_path;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> const char* {
@@ -61,6 +66,8 @@ int main(int argc, char** argv) {
       settings.solver.max_iterations = std::atoi(next());
     } else if (a == "--threads") {
       settings.threads = std::atoi(next());
+    } else if (a == "--scenario") {
+      scenario_path = next();
     } else if (a == "--quiet") {
       quiet = true;
     } else {
@@ -69,6 +76,37 @@ int main(int argc, char** argv) {
     }
   }
   try {
+    if (!scenario_path.empty()) {
+      const config::Scenario sc = config::load_scenario(scenario_path);
+      tools::InProcessAdmm controller(sc);
+      controller.start_from_centralized(std::getenv("CONCORD_FROM_CENTRAL") != nullptr);
+      simulator::MujocoPlant plant(sc.config.robot.mjcf,
+                                   controller.coordinator().robot().joint_names(),
+                                   sc.config.robot.feet);
+      int tick = 0;
+      const auto result = tools::run_in_process_admm(
+          controller, plant, loop, [&](double t, const simulator::PlantState& s) {
+            if (quiet ||
+                (tick++ % (std::getenv("CONCORD_EVERY") ? std::atoi(std::getenv("CONCORD_EVERY"))
+                                                        : 100)) != 0)
+              return;
+            const auto& st = controller.status();
+            std::printf(
+                "t %5.2f  x %6.3f  y %6.3f  z %5.3f  ADMM %d it, primal %.2e dual %.2e, tick %.2f "
+                "ms (sum of solvers)\n",
+                t, s.q[0], s.q[1], s.q[2], st.num_iterations,
+                st.num_iterations ? st.primal_residual.back() : 0.0,
+                st.num_iterations ? st.dual_residual.back() : 0.0,
+                1e3 * controller.timing().tick_time);
+          });
+      std::printf(
+          "summary: %s, %d ticks, mean forward speed %.3f m/s over the last %.1f s (command %.2f), "
+          "mean height %.3f m, fallbacks %d\n",
+          result.fell ? "FELL" : (result.non_finite ? "NaN" : "no fall"), result.ticks,
+          result.mean_speed, loop.window, sc.speed, result.mean_height, result.fallbacks);
+      if (result.fell) std::printf("fell at t = %.2f s\n", result.fall_time);
+      return result.fell || result.non_finite ? 1 : 0;
+    }
     const config::Config cfg = config::load(config_path);
     coordinator::MpcController mpc(cfg, settings);
     simulator::MujocoPlant plant(cfg.robot.mjcf, mpc.robot().joint_names(), cfg.robot.feet);

@@ -1,5 +1,6 @@
 // MessageFilter: stale and duplicate sequence numbers and invalid messages are dropped and counted.
 
+#include <limits>
 #include <optional>
 #include <random>
 #include <string>
@@ -93,6 +94,126 @@ TEST(MessageFilter, CheckValidatesAndClassifies) {
   EXPECT_EQ(filter.check(channels::JOINT_COMMAND, command, 12), Verdict::kOk);
   EXPECT_EQ(filter.total_ok(), 2u);
   EXPECT_EQ(filter.total_dropped(), 2u);
+}
+
+// The per-iteration messages: mis-sized (flat and nested) and NaN-carrying messages are invalid,
+// counted and never move the seq; a duplicate is stale.
+TEST(MessageFilter, CheckAdmmIterate) {
+  std::mt19937_64 rng(12);
+  MessageFilter filter;
+  const std::string channel = channels::admm_iterate("front");
+  auto check = [&](const concord::admm_iterate_t& msg) {
+    return filter.check(channel, msg, kSampleStages, kSampleQ, kSampleV, kSampleFeet);
+  };
+  concord::admm_iterate_t msg = random_admm_iterate(rng);
+  msg.seq = 1;
+  EXPECT_EQ(check(msg), Verdict::kOk);
+  EXPECT_EQ(check(msg), Verdict::kStale);  // duplicate
+
+  concord::admm_iterate_t short_array = random_admm_iterate(rng);
+  short_array.seq = 2;
+  short_array.v.pop_back();
+  EXPECT_EQ(check(short_array), Verdict::kInvalid);
+  EXPECT_NE(filter.counts(channel).last_error.find("admm_iterate_t.v has 17 entries"),
+            std::string::npos)
+      << filter.counts(channel).last_error;
+
+  concord::admm_iterate_t short_row = random_admm_iterate(rng);
+  short_row.seq = 3;
+  short_row.foot_position[4][2].pop_back();
+  EXPECT_EQ(check(short_row), Verdict::kInvalid);
+  EXPECT_NE(filter.counts(channel).last_error.find("admm_iterate_t.foot_position[4][2]"),
+            std::string::npos)
+      << filter.counts(channel).last_error;
+
+  concord::admm_iterate_t nan = random_admm_iterate(rng);
+  nan.seq = 4;
+  nan.z[6][1] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(check(nan), Verdict::kInvalid);
+  EXPECT_NE(filter.counts(channel).last_error.find("admm_iterate_t.z[6][1] is nan"),
+            std::string::npos)
+      << filter.counts(channel).last_error;
+
+  // Not stale after the dropped ones: only accepted messages move the seq.
+  msg.seq = 2;
+  EXPECT_EQ(check(msg), Verdict::kOk);
+
+  const lcmutil::StreamCounts& counts = filter.counts(channel);
+  EXPECT_EQ(counts.ok, 2u);
+  EXPECT_EQ(counts.stale, 1u);
+  EXPECT_EQ(counts.invalid, 3u);
+  EXPECT_EQ(counts.last_seq, 2);
+  EXPECT_EQ(filter.total_dropped(), 4u);
+}
+
+TEST(MessageFilter, CheckSubsystemSolution) {
+  std::mt19937_64 rng(13);
+  MessageFilter filter;
+  const std::string front = channels::subsystem_solution("front");
+  const std::string back = channels::subsystem_solution("back");
+  concord::subsystem_solution_t msg = random_subsystem_solution(rng);
+  msg.seq = 7;
+  EXPECT_EQ(filter.check(front, msg, kSampleStages), Verdict::kOk);
+  EXPECT_EQ(filter.check(back, msg, kSampleStages), Verdict::kOk);  // another stream
+  EXPECT_EQ(filter.check(front, msg, kSampleStages), Verdict::kStale);
+
+  concord::subsystem_solution_t short_row = msg;
+  short_row.seq = 8;
+  short_row.mobility[10].resize(30);
+  EXPECT_EQ(filter.check(front, short_row, kSampleStages), Verdict::kInvalid);
+  EXPECT_NE(filter.counts(front).last_error.find("subsystem_solution_t.mobility[10]"),
+            std::string::npos);
+
+  concord::subsystem_solution_t short_array = msg;
+  short_array.seq = 9;
+  short_array.tau.pop_back();
+  EXPECT_EQ(filter.check(front, short_array, kSampleStages), Verdict::kInvalid);
+  EXPECT_NE(filter.counts(front).last_error.find("subsystem_solution_t.tau"), std::string::npos);
+
+  concord::subsystem_solution_t nan = msg;
+  nan.seq = 10;
+  nan.free_twist[0][5] = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(filter.check(front, nan, kSampleStages), Verdict::kInvalid);
+  EXPECT_NE(filter.counts(front).last_error.find("subsystem_solution_t.free_twist[0][5] is inf"),
+            std::string::npos);
+
+  concord::subsystem_solution_t wrong_stages = random_subsystem_solution(rng, 11);
+  wrong_stages.seq = 11;
+  EXPECT_EQ(filter.check(front, wrong_stages, kSampleStages), Verdict::kInvalid);
+
+  EXPECT_EQ(filter.counts(front).ok, 1u);
+  EXPECT_EQ(filter.counts(front).stale, 1u);
+  EXPECT_EQ(filter.counts(front).invalid, 4u);
+  EXPECT_EQ(filter.counts(back).ok, 1u);
+}
+
+TEST(MessageFilter, CheckLogAndControlMessages) {
+  std::mt19937_64 rng(14);
+  MessageFilter filter;
+  concord::admm_status_t status = random_admm_status(rng);
+  status.seq = 1;
+  EXPECT_EQ(filter.check(channels::ADMM_STATUS, status), Verdict::kOk);
+  EXPECT_EQ(filter.check(channels::ADMM_STATUS, status), Verdict::kStale);
+  status.seq = 2;
+  status.rho.pop_back();
+  EXPECT_EQ(filter.check(channels::ADMM_STATUS, status), Verdict::kInvalid);
+
+  concord::mpc_timing_t timing = random_mpc_timing(rng);
+  timing.seq = 1;
+  EXPECT_EQ(filter.check(channels::MPC_TIMING, timing), Verdict::kOk);
+  timing.seq = 2;
+  timing.round_trip[0] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(filter.check(channels::MPC_TIMING, timing), Verdict::kInvalid);
+
+  concord::sim_control_t control = random_sim_control(rng);
+  control.seq = 1;
+  EXPECT_EQ(filter.check(channels::SIM_CONTROL, control), Verdict::kOk);
+  control.seq = 2;
+  control.action = 9;
+  EXPECT_EQ(filter.check(channels::SIM_CONTROL, control), Verdict::kInvalid);
+
+  EXPECT_EQ(filter.total_ok(), 3u);
+  EXPECT_EQ(filter.total_dropped(), 4u);
 }
 
 TEST(MessageFilter, VerdictNames) {

@@ -2,51 +2,20 @@
 // buffers.
 
 #include <cstdint>
+#include <iostream>
 #include <random>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "concord/lcm/decode.hpp"
+#include "message_compare.hpp"
 #include "message_samples.hpp"
 
 namespace concord::test {
 namespace {
-
-void expect_same(const concord::robot_state_t& a, const concord::robot_state_t& b) {
-  EXPECT_EQ(a.utime, b.utime);
-  EXPECT_EQ(a.seq, b.seq);
-  EXPECT_EQ(a.tick, b.tick);
-  EXPECT_EQ(a.sim_time, b.sim_time);
-  for (int i = 0; i < 3; ++i) {
-    EXPECT_EQ(a.base_position[i], b.base_position[i]) << i;
-    EXPECT_EQ(a.base_linear_velocity[i], b.base_linear_velocity[i]) << i;
-    EXPECT_EQ(a.base_angular_velocity[i], b.base_angular_velocity[i]) << i;
-  }
-  for (int i = 0; i < 4; ++i) {
-    EXPECT_EQ(a.base_quaternion[i], b.base_quaternion[i]) << i;
-  }
-  EXPECT_EQ(a.num_joints, b.num_joints);
-  EXPECT_EQ(a.q, b.q);
-  EXPECT_EQ(a.v, b.v);
-  EXPECT_EQ(a.tau, b.tau);
-  EXPECT_EQ(a.num_feet, b.num_feet);
-  EXPECT_EQ(a.contact, b.contact);
-}
-
-void expect_same(const concord::joint_command_t& a, const concord::joint_command_t& b) {
-  EXPECT_EQ(a.utime, b.utime);
-  EXPECT_EQ(a.seq, b.seq);
-  EXPECT_EQ(a.tick, b.tick);
-  EXPECT_EQ(a.num_joints, b.num_joints);
-  EXPECT_EQ(a.tau_ff, b.tau_ff);
-  EXPECT_EQ(a.q_des, b.q_des);
-  EXPECT_EQ(a.v_des, b.v_des);
-  EXPECT_EQ(a.kp, b.kp);
-  EXPECT_EQ(a.kd, b.kd);
-  EXPECT_EQ(a.mode, b.mode);
-}
 
 template <class Msg>
 std::vector<std::uint8_t> encode(const Msg& msg) {
@@ -82,6 +51,93 @@ TEST(LcmMessages, JointCommandRoundTrip) {
   }
 }
 
+// Encodes sent, decodes into a fresh message (twice: with the generated decode() and with the
+// helper) and expects every field equal.
+template <class Msg>
+void expect_round_trip(const Msg& sent) {
+  const std::vector<std::uint8_t> buffer = encode(sent);
+  Msg received;
+  ASSERT_EQ(received.decode(buffer.data(), 0, static_cast<int>(buffer.size())),
+            static_cast<int>(buffer.size()));
+  expect_same(sent, received);
+  Msg helper;
+  ASSERT_EQ(lcmutil::decode(buffer.data(), static_cast<int>(buffer.size()), helper), std::nullopt);
+  expect_same(sent, helper);
+}
+
+TEST(LcmMessages, AdmmIterateRoundTrip) {
+  std::mt19937_64 rng(20240611);
+  expect_round_trip(random_admm_iterate(rng));  // realistic sizes
+  for (int trial = 0; trial < 30; ++trial) {
+    SCOPED_TRACE(trial);
+    // Every count 0 at some point, so the nested arrays' empty rows round-trip too.
+    expect_round_trip(random_admm_iterate(rng, trial % 17, trial % 26, trial % 25, trial % 5));
+  }
+}
+
+TEST(LcmMessages, SubsystemSolutionRoundTrip) {
+  std::mt19937_64 rng(20240612);
+  expect_round_trip(random_subsystem_solution(rng));
+  for (int trial = 0; trial < 30; ++trial) {
+    SCOPED_TRACE(trial);
+    expect_round_trip(random_subsystem_solution(rng, trial % 17, trial % 19));
+  }
+}
+
+TEST(LcmMessages, AdmmStatusRoundTrip) {
+  std::mt19937_64 rng(20240613);
+  for (int trial = 0; trial < 30; ++trial) {
+    SCOPED_TRACE(trial);
+    expect_round_trip(random_admm_status(rng, trial % 5, trial % 11));
+  }
+}
+
+TEST(LcmMessages, MpcTimingRoundTrip) {
+  std::mt19937_64 rng(20240614);
+  for (int trial = 0; trial < 30; ++trial) {
+    SCOPED_TRACE(trial);
+    expect_round_trip(random_mpc_timing(rng, trial % 5, trial % 11));
+  }
+}
+
+TEST(LcmMessages, SimControlRoundTrip) {
+  std::mt19937_64 rng(20240615);
+  for (int trial = 0; trial < 30; ++trial) {
+    SCOPED_TRACE(trial);
+    expect_round_trip(random_sim_control(rng));
+  }
+}
+
+// DESIGN.md: LCM loopback delivers messages up to 32 KB in ~35-55 us; above ~64 KB most are
+// dropped. The two per-iteration messages, at the realistic sizes (and with the arm: 25/24/18).
+TEST(LcmMessages, PerIterationMessagesStayUnder32KB) {
+  constexpr int kLimit = 32 * 1024;
+  std::mt19937_64 rng(20240616);
+  concord::admm_iterate_t iterate = random_admm_iterate(rng);
+  iterate.subsystem = "front";
+  concord::admm_iterate_t iterate_arm = random_admm_iterate(rng, kSampleStages, 25, 24);
+  iterate_arm.subsystem = "whole";
+  concord::subsystem_solution_t solution = random_subsystem_solution(rng);
+  solution.subsystem = "front";
+  concord::subsystem_solution_t solution_arm = random_subsystem_solution(rng, kSampleStages, 18);
+  solution_arm.subsystem = "whole";
+  // getEncodedSize() includes the 8-byte fingerprint: it is the datagram's payload.
+  const int sizes[] = {iterate.getEncodedSize(), iterate_arm.getEncodedSize(),
+                       solution.getEncodedSize(), solution_arm.getEncodedSize()};
+  EXPECT_EQ(static_cast<int>(encode(iterate).size()), sizes[0]);
+  EXPECT_EQ(static_cast<int>(encode(solution).size()), sizes[2]);
+  std::cout << "encoded sizes, " << kSampleStages << " stages and " << kSampleFeet << " feet:\n"
+            << "  admm_iterate_t       " << sizes[0] << " B (nq " << kSampleQ << ", nv " << kSampleV
+            << "), " << sizes[1] << " B (with the arm: nq 25, nv 24)\n"
+            << "  subsystem_solution_t " << sizes[2] << " B (" << kSampleJoints << " joints), "
+            << sizes[3] << " B (18 joints)" << std::endl;
+  ::testing::Test::RecordProperty("admm_iterate_t_bytes", sizes[0]);
+  ::testing::Test::RecordProperty("subsystem_solution_t_bytes", sizes[2]);
+  for (int size : sizes) {
+    EXPECT_LT(size, kLimit);
+  }
+}
+
 TEST(LcmMessages, DecodeHelperRoundTrip) {
   std::mt19937_64 rng(20240603);
   const concord::robot_state_t sent = random_robot_state(rng, 12, 4);
@@ -107,6 +163,25 @@ TEST(LcmMessages, TruncatedBufferFailsToDecode) {
     EXPECT_LT(msg.decode(command.data(), 0, static_cast<int>(n)), 0) << n;
     EXPECT_NE(lcmutil::decode(command.data(), static_cast<int>(n), msg), std::nullopt) << n;
   }
+}
+
+// The same for the new types, whose nested arrays and strings have their own length checks.
+template <class Msg>
+void expect_every_prefix_fails(const Msg& sent) {
+  const std::vector<std::uint8_t> buffer = encode(sent);
+  for (std::size_t n = 0; n < buffer.size(); ++n) {
+    Msg msg;
+    ASSERT_NE(lcmutil::decode(buffer.data(), static_cast<int>(n), msg), std::nullopt) << n;
+  }
+}
+
+TEST(LcmMessages, TruncatedBufferFailsToDecodeEveryType) {
+  std::mt19937_64 rng(20240607);
+  expect_every_prefix_fails(random_admm_iterate(rng));
+  expect_every_prefix_fails(random_subsystem_solution(rng));
+  expect_every_prefix_fails(random_admm_status(rng));
+  expect_every_prefix_fails(random_mpc_timing(rng));
+  expect_every_prefix_fails(random_sim_control(rng));
 }
 
 TEST(LcmMessages, OtherTypeFailsToDecode) {

@@ -1,14 +1,39 @@
 // validate(): every kind of fault is caught, with a message naming the field.
 
+#include <atomic>
+#include <cstdint>
+#include <cstdlib>
 #include <limits>
+#include <new>
 #include <optional>
 #include <random>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
+#include "concord/lcm/decode.hpp"
 #include "concord/lcm/validate.hpp"
 #include "message_samples.hpp"
+
+// Counts the allocations of this test program, to check that validate() allocates nothing when it
+// accepts a message (it runs on every message).
+namespace {
+std::atomic<long> g_allocations{0};
+// Out of line, so that GCC does not pair the inlined std::free with operator new
+// (-Wmismatched-new-delete).
+[[gnu::noinline]] void release(void* p) noexcept { std::free(p); }
+}  // namespace
+
+void* operator new(std::size_t size) {
+  ++g_allocations;
+  if (void* p = std::malloc(size == 0 ? 1 : size)) {
+    return p;
+  }
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { release(p); }
+void operator delete(void* p, std::size_t) noexcept { release(p); }
 
 namespace concord::test {
 namespace {
@@ -149,6 +174,460 @@ TEST_F(ValidateJointCommand, NegativeGain) {
 TEST_F(ValidateJointCommand, UnknownMode) {
   msg_.mode = 7;
   expect_error(validate(msg_, kJoints), {"joint_command_t.mode", "7"});
+}
+
+// Scales the 4 entries at quat by s (to make a quaternion slightly or grossly non-unit).
+void scale_quaternion(double* quat, double s) {
+  for (int i = 0; i < 4; ++i) {
+    quat[i] *= s;
+  }
+}
+
+// --- admm_iterate_t ---
+
+constexpr int kStages = kSampleStages;
+constexpr int kQ = kSampleQ;
+constexpr int kV = kSampleV;
+
+class ValidateAdmmIterate : public ::testing::Test {
+ protected:
+  void reset() { msg_ = random_admm_iterate(rng_); }
+  std::optional<std::string> check() { return validate(msg_, kStages, kQ, kV, kFeet); }
+
+  std::mt19937_64 rng_{9};
+  concord::admm_iterate_t msg_ = random_admm_iterate(rng_);
+};
+
+TEST_F(ValidateAdmmIterate, AcceptsAValidMessage) {
+  EXPECT_EQ(check(), std::nullopt);
+  EXPECT_EQ(validate(msg_), std::nullopt);
+  EXPECT_EQ(validate(msg_, kStages), std::nullopt);
+  EXPECT_EQ(validate(msg_, -1, -1, -1, kFeet), std::nullopt);
+  // All counts zero: an empty but well-formed message.
+  EXPECT_EQ(validate(random_admm_iterate(rng_, 0, 0, 0, 0)), std::nullopt);
+  // Feet without stages, stages without feet.
+  EXPECT_EQ(validate(random_admm_iterate(rng_, 0, kQ, kV, kFeet)), std::nullopt);
+  EXPECT_EQ(validate(random_admm_iterate(rng_, kStages, kQ, kV, 0)), std::nullopt);
+  // The centralized problem: no ADMM terms.
+  msg_.rho = 0.0;
+  msg_.sigma = 0.0;
+  msg_.time_budget = 0.0;
+  EXPECT_EQ(check(), std::nullopt);
+}
+
+TEST_F(ValidateAdmmIterate, WrongCounts) {
+  expect_error(validate(msg_, 21), {"admm_iterate_t.num_stages", "16", "expected 21"});
+  expect_error(validate(msg_, kStages, 25), {"admm_iterate_t.num_q", "19", "expected 25"});
+  expect_error(validate(msg_, kStages, kQ, 24), {"admm_iterate_t.num_v", "18", "expected 24"});
+  expect_error(validate(msg_, kStages, kQ, kV, 2), {"admm_iterate_t.num_feet", "4", "expected 2"});
+  msg_.num_feet = -1;
+  expect_error(validate(msg_), {"admm_iterate_t.num_feet is -1"});
+}
+
+TEST_F(ValidateAdmmIterate, FlatArrayShorterThanItsCount) {
+  msg_.q.pop_back();
+  expect_error(check(), {"admm_iterate_t.q", "18 entries", "num_q is 19"});
+  reset();
+  msg_.nominal_force.resize(3);
+  expect_error(check(), {"admm_iterate_t.nominal_force", "3 entries", "num_stages is 16"});
+}
+
+TEST_F(ValidateAdmmIterate, NestedArrayWithTooFewRows) {
+  msg_.base_position.pop_back();
+  expect_error(check(), {"admm_iterate_t.base_position", "15 entries", "num_stages is 16"});
+  reset();
+  msg_.foot_position.clear();
+  expect_error(check(), {"admm_iterate_t.foot_position", "0 entries", "num_stages is 16"});
+}
+
+TEST_F(ValidateAdmmIterate, NestedRowOfWrongLength) {
+  msg_.base_position[5].pop_back();
+  expect_error(check(), {"admm_iterate_t.base_position[5] has 2 entries, must have 3"});
+  reset();
+  msg_.base_quaternion[15].push_back(0.0);
+  expect_error(check(), {"admm_iterate_t.base_quaternion[15] has 5 entries, must have 4"});
+  reset();
+  msg_.wrench[0].resize(5);
+  expect_error(check(), {"admm_iterate_t.wrench[0] has 5 entries, must have 6"});
+  reset();
+  msg_.z[3].clear();
+  expect_error(check(), {"admm_iterate_t.z[3] has 0 entries, must have 6"});
+  reset();
+  msg_.y[9].resize(7);
+  expect_error(check(), {"admm_iterate_t.y[9] has 7 entries, must have 6"});
+  // Rows whose length is a count.
+  reset();
+  msg_.contact[3].pop_back();
+  expect_error(check(), {"admm_iterate_t.contact[3] has 3 entries but num_feet is 4"});
+  reset();
+  msg_.foot_position[2].pop_back();
+  expect_error(check(), {"admm_iterate_t.foot_position[2] has 3 entries but num_feet is 4"});
+  // And the third level.
+  reset();
+  msg_.foot_position[2][1].pop_back();
+  expect_error(check(), {"admm_iterate_t.foot_position[2][1] has 2 entries, must have 3"});
+}
+
+TEST_F(ValidateAdmmIterate, NanAndInf) {
+  msg_.q[7] = kNan;
+  expect_error(check(), {"admm_iterate_t.q[7] is nan"});
+  reset();
+  msg_.base_position[5][2] = kNan;
+  expect_error(check(), {"admm_iterate_t.base_position[5][2] is nan"});
+  reset();
+  msg_.base_quaternion[1][0] = kNan;
+  expect_error(check(), {"admm_iterate_t.base_quaternion[1][0] is nan"});
+  reset();
+  msg_.foot_position[3][1][2] = -kInf;
+  expect_error(check(), {"admm_iterate_t.foot_position[3][1][2] is -inf"});
+  reset();
+  msg_.twist_weight[4] = kNan;
+  expect_error(check(), {"admm_iterate_t.twist_weight[4] is nan"});
+  reset();
+  msg_.wrench[15][5] = kInf;
+  expect_error(check(), {"admm_iterate_t.wrench[15][5] is inf"});
+  reset();
+  msg_.sim_time = kNan;
+  expect_error(check(), {"admm_iterate_t.sim_time is nan"});
+  reset();
+  msg_.time_budget = kNan;
+  expect_error(check(), {"admm_iterate_t.time_budget is nan"});
+}
+
+TEST_F(ValidateAdmmIterate, NonUnitQuaternions) {
+  scale_quaternion(msg_.base_quaternion[7].data(), 1.0 + 0.5e-6);
+  EXPECT_EQ(check(), std::nullopt);
+  scale_quaternion(msg_.base_quaternion[7].data(), 1.0 + 2e-6);
+  expect_error(check(), {"admm_iterate_t.base_quaternion[7] has norm"});
+  reset();
+  scale_quaternion(msg_.q.data() + 3, 0.0);
+  expect_error(check(), {"admm_iterate_t.q[3..6] has norm 0"});
+  // A q without a floating base part is not checked for one.
+  EXPECT_EQ(validate(random_admm_iterate(rng_, kStages, 6, 6, kFeet)), std::nullopt);
+}
+
+TEST_F(ValidateAdmmIterate, ContactNotBoolean) {
+  msg_.contact[2][1] = 2;
+  expect_error(check(), {"admm_iterate_t.contact[2][1] is 2, must be 0 or 1"});
+  reset();
+  msg_.contact[0][0] = -1;
+  expect_error(check(), {"admm_iterate_t.contact[0][0] is -1"});
+}
+
+TEST_F(ValidateAdmmIterate, NegativeWeightsBudgetsAndIterations) {
+  msg_.rho = -1.0;
+  expect_error(check(), {"admm_iterate_t.rho is -1", "negative"});
+  reset();
+  msg_.sigma = -0.25;
+  expect_error(check(), {"admm_iterate_t.sigma is -0.25"});
+  reset();
+  msg_.twist_weight[0] = -2.0;
+  expect_error(check(), {"admm_iterate_t.twist_weight[0] is -2"});
+  reset();
+  msg_.nominal_force[4] = -1.0;
+  expect_error(check(), {"admm_iterate_t.nominal_force[4] is -1"});
+  reset();
+  msg_.time_budget = -0.001;
+  expect_error(check(), {"admm_iterate_t.time_budget is -0.001"});
+  reset();
+  msg_.iteration = -1;
+  expect_error(check(), {"admm_iterate_t.iteration is -1"});
+  reset();
+  msg_.max_ipopt_iterations = -3;
+  expect_error(check(), {"admm_iterate_t.max_ipopt_iterations is -3"});
+}
+
+TEST_F(ValidateAdmmIterate, StructureIsReportedBeforeValues) {
+  msg_.q[0] = kNan;
+  msg_.wrench[2].pop_back();
+  expect_error(check(), {"admm_iterate_t.wrench[2]"});
+}
+
+// LCM 1.3.1's decode keeps the old rows of contact when num_feet decodes as 0 (see decode.hpp):
+// a message reused for decoding is caught by validate().
+TEST_F(ValidateAdmmIterate, CatchesRowsLeftOverByDecode) {
+  const concord::admm_iterate_t no_feet = random_admm_iterate(rng_, kStages, kQ, kV, 0);
+  std::vector<std::uint8_t> buffer(static_cast<std::size_t>(no_feet.getEncodedSize()));
+  ASSERT_EQ(no_feet.encode(buffer.data(), 0, static_cast<int>(buffer.size())),
+            static_cast<int>(buffer.size()));
+  ASSERT_EQ(lcmutil::decode(buffer.data(), static_cast<int>(buffer.size()), msg_), std::nullopt);
+  expect_error(validate(msg_), {"admm_iterate_t.contact[0] has 4 entries but num_feet is 0"});
+  concord::admm_iterate_t fresh;
+  ASSERT_EQ(lcmutil::decode(buffer.data(), static_cast<int>(buffer.size()), fresh), std::nullopt);
+  EXPECT_EQ(validate(fresh), std::nullopt);
+}
+
+// --- subsystem_solution_t ---
+
+class ValidateSubsystemSolution : public ::testing::Test {
+ protected:
+  void reset() { msg_ = random_subsystem_solution(rng_); }
+  std::optional<std::string> check() { return validate(msg_, kStages, kJoints); }
+
+  std::mt19937_64 rng_{10};
+  concord::subsystem_solution_t msg_ = random_subsystem_solution(rng_);
+};
+
+TEST_F(ValidateSubsystemSolution, AcceptsAValidMessage) {
+  EXPECT_EQ(check(), std::nullopt);
+  EXPECT_EQ(validate(msg_), std::nullopt);
+  EXPECT_EQ(validate(msg_, kStages), std::nullopt);
+  EXPECT_EQ(validate(random_subsystem_solution(rng_, 0, 0)), std::nullopt);
+  msg_.usable = 0;
+  msg_.status = -199;  // any Ipopt status
+  EXPECT_EQ(check(), std::nullopt);
+}
+
+TEST_F(ValidateSubsystemSolution, WrongCounts) {
+  expect_error(validate(msg_, 11), {"subsystem_solution_t.num_stages", "16", "expected 11"});
+  expect_error(validate(msg_, kStages, 6), {"subsystem_solution_t.num_joints", "expected 6"});
+  msg_.num_joints = -12;
+  expect_error(validate(msg_), {"subsystem_solution_t.num_joints is -12"});
+}
+
+TEST_F(ValidateSubsystemSolution, ArraysShorterThanTheirCounts) {
+  msg_.mobility.pop_back();
+  expect_error(check(), {"subsystem_solution_t.mobility", "15 entries", "num_stages is 16"});
+  reset();
+  msg_.joint_index.pop_back();
+  expect_error(check(), {"subsystem_solution_t.joint_index", "11 entries", "num_joints is 12"});
+  reset();
+  msg_.v_next.clear();
+  expect_error(check(), {"subsystem_solution_t.v_next", "0 entries", "num_joints is 12"});
+}
+
+TEST_F(ValidateSubsystemSolution, NestedRowOfWrongLength) {
+  msg_.base_pose[3].pop_back();
+  expect_error(check(), {"subsystem_solution_t.base_pose[3] has 6 entries, must have 7"});
+  reset();
+  msg_.mobility[0].resize(35);
+  expect_error(check(), {"subsystem_solution_t.mobility[0] has 35 entries, must have 36"});
+  reset();
+  msg_.base_twist[15].push_back(1.0);
+  expect_error(check(), {"subsystem_solution_t.base_twist[15] has 7 entries, must have 6"});
+  reset();
+  msg_.free_twist[8].resize(3);
+  expect_error(check(), {"subsystem_solution_t.free_twist[8] has 3 entries, must have 6"});
+}
+
+TEST_F(ValidateSubsystemSolution, NanAndInf) {
+  msg_.cost = kNan;
+  expect_error(check(), {"subsystem_solution_t.cost is nan"});
+  reset();
+  msg_.mobility[4][20] = kNan;
+  expect_error(check(), {"subsystem_solution_t.mobility[4][20] is nan"});
+  reset();
+  msg_.base_pose[2][0] = kInf;
+  expect_error(check(), {"subsystem_solution_t.base_pose[2][0] is inf"});
+  reset();
+  msg_.v_next[11] = kNan;
+  expect_error(check(), {"subsystem_solution_t.v_next[11] is nan"});
+  reset();
+  msg_.eval_time = kNan;
+  expect_error(check(), {"subsystem_solution_t.eval_time is nan"});
+  // Also when the solver says the iterate is unusable: it must send finite numbers.
+  reset();
+  msg_.usable = 0;
+  msg_.tau[0] = kNan;
+  expect_error(check(), {"subsystem_solution_t.tau[0] is nan"});
+}
+
+TEST_F(ValidateSubsystemSolution, NonUnitQuaternionInBasePose) {
+  scale_quaternion(msg_.base_pose[9].data() + 3, 1.0 - 0.5e-6);
+  EXPECT_EQ(check(), std::nullopt);
+  scale_quaternion(msg_.base_pose[9].data() + 3, 1.0 - 2e-6);
+  expect_error(check(), {"subsystem_solution_t.base_pose[9][3..6] has norm"});
+}
+
+TEST_F(ValidateSubsystemSolution, FlagsCountsAndDurations) {
+  msg_.usable = 2;
+  expect_error(check(), {"subsystem_solution_t.usable is 2, must be 0 or 1"});
+  reset();
+  msg_.ipopt_iterations = -1;
+  expect_error(check(), {"subsystem_solution_t.ipopt_iterations is -1"});
+  reset();
+  msg_.iteration = -1;
+  expect_error(check(), {"subsystem_solution_t.iteration is -1"});
+  reset();
+  msg_.solve_time = -1e-3;
+  expect_error(check(), {"subsystem_solution_t.solve_time is -0.001", "negative"});
+  reset();
+  msg_.receive_to_send = -1.0;
+  expect_error(check(), {"subsystem_solution_t.receive_to_send is -1"});
+  reset();
+  msg_.max_dynamics_residual = -1.0;
+  expect_error(check(), {"subsystem_solution_t.max_dynamics_residual is -1"});
+}
+
+TEST_F(ValidateSubsystemSolution, JointIndices) {
+  msg_.joint_index[4] = -1;
+  expect_error(check(), {"subsystem_solution_t.joint_index[4] is -1", "negative"});
+  reset();
+  msg_.joint_index[7] = msg_.joint_index[2];
+  expect_error(check(), {"subsystem_solution_t.joint_index[7]", "as is", "joint_index[2]"});
+}
+
+// --- admm_status_t ---
+
+class ValidateAdmmStatus : public ::testing::Test {
+ protected:
+  void reset() { msg_ = random_admm_status(rng_); }
+
+  std::mt19937_64 rng_{12};
+  concord::admm_status_t msg_ = random_admm_status(rng_);
+};
+
+TEST_F(ValidateAdmmStatus, AcceptsAValidMessage) {
+  EXPECT_EQ(validate(msg_), std::nullopt);
+  EXPECT_EQ(validate(random_admm_status(rng_, 0, 0)), std::nullopt);
+  for (std::int8_t reason = 0; reason <= 4; ++reason) {
+    msg_.stop_reason = reason;
+    EXPECT_EQ(validate(msg_), std::nullopt) << int(reason);
+  }
+}
+
+TEST_F(ValidateAdmmStatus, Sizes) {
+  msg_.dual_residual.pop_back();
+  expect_error(validate(msg_), {"admm_status_t.dual_residual", "4 entries", "num_iterations is 5"});
+  reset();
+  msg_.subsystems.emplace_back("arm");
+  expect_error(validate(msg_), {"admm_status_t.subsystems", "3 entries", "num_subsystems is 2"});
+  reset();
+  msg_.num_iterations = -1;
+  expect_error(validate(msg_), {"admm_status_t.num_iterations is -1"});
+}
+
+TEST_F(ValidateAdmmStatus, Values) {
+  msg_.rho[2] = kNan;
+  expect_error(validate(msg_), {"admm_status_t.rho[2] is nan"});
+  reset();
+  msg_.primal_residual[0] = -1.0;
+  expect_error(validate(msg_), {"admm_status_t.primal_residual[0] is -1"});
+  reset();
+  msg_.converged = 3;
+  expect_error(validate(msg_), {"admm_status_t.converged is 3"});
+  reset();
+  msg_.stop_reason = 5;
+  expect_error(validate(msg_), {"admm_status_t.stop_reason is 5"});
+  msg_.stop_reason = -1;
+  expect_error(validate(msg_), {"admm_status_t.stop_reason is -1"});
+  reset();
+  msg_.missing_answers = -1;
+  expect_error(validate(msg_), {"admm_status_t.missing_answers is -1"});
+  reset();
+  msg_.dropped_messages = -7;
+  expect_error(validate(msg_), {"admm_status_t.dropped_messages is -7"});
+  reset();
+  msg_.iteration = -2;
+  expect_error(validate(msg_), {"admm_status_t.iteration is -2"});
+}
+
+// --- mpc_timing_t ---
+
+class ValidateMpcTiming : public ::testing::Test {
+ protected:
+  void reset() { msg_ = random_mpc_timing(rng_); }
+
+  std::mt19937_64 rng_{13};
+  concord::mpc_timing_t msg_ = random_mpc_timing(rng_);
+};
+
+TEST_F(ValidateMpcTiming, AcceptsAValidMessage) {
+  EXPECT_EQ(validate(msg_), std::nullopt);
+  EXPECT_EQ(validate(random_mpc_timing(rng_, 0, 0)), std::nullopt);
+}
+
+TEST_F(ValidateMpcTiming, Sizes) {
+  msg_.solver_busy_time.pop_back();
+  expect_error(validate(msg_),
+               {"mpc_timing_t.solver_busy_time", "1 entries", "num_subsystems is 2"});
+  reset();
+  msg_.round_trip.resize(9);
+  expect_error(validate(msg_), {"mpc_timing_t.round_trip", "9 entries", "num_iterations is 5"});
+}
+
+TEST_F(ValidateMpcTiming, Durations) {
+  msg_.sim_time = kNan;
+  expect_error(validate(msg_), {"mpc_timing_t.sim_time is nan"});
+  reset();
+  msg_.tick_time = -1e-6;
+  expect_error(validate(msg_), {"mpc_timing_t.tick_time", "negative"});
+  reset();
+  msg_.reference_time = kInf;
+  expect_error(validate(msg_), {"mpc_timing_t.reference_time is inf"});
+  reset();
+  msg_.coordinator_time = -1.0;
+  expect_error(validate(msg_), {"mpc_timing_t.coordinator_time is -1"});
+  reset();
+  msg_.solve_time[1] = -0.5;
+  expect_error(validate(msg_), {"mpc_timing_t.solve_time[1] is -0.5"});
+  reset();
+  msg_.critical_compute[3] = kNan;
+  expect_error(validate(msg_), {"mpc_timing_t.critical_compute[3] is nan"});
+  reset();
+  msg_.round_trip[4] = -1.0;
+  expect_error(validate(msg_), {"mpc_timing_t.round_trip[4] is -1"});
+}
+
+// --- all types ---
+
+TEST(Validate, AcceptingAllocatesNothing) {
+  std::mt19937_64 rng(16);
+  const concord::robot_state_t state = random_robot_state(rng, kJoints, kFeet);
+  const concord::joint_command_t command = random_joint_command(rng, kJoints);
+  const concord::admm_iterate_t iterate = random_admm_iterate(rng);
+  const concord::subsystem_solution_t solution = random_subsystem_solution(rng);
+  const concord::admm_status_t status = random_admm_status(rng);
+  const concord::mpc_timing_t timing = random_mpc_timing(rng);
+  const concord::sim_control_t control = random_sim_control(rng);
+  const long before = g_allocations.load();
+  bool all_valid = true;
+  all_valid = all_valid && !validate(state, kJoints, kFeet);
+  all_valid = all_valid && !validate(command, kJoints);
+  all_valid = all_valid && !validate(iterate, kStages, kQ, kV, kFeet);
+  all_valid = all_valid && !validate(solution, kStages, kJoints);
+  all_valid = all_valid && !validate(status);
+  all_valid = all_valid && !validate(timing);
+  all_valid = all_valid && !validate(control);
+  const long after = g_allocations.load();
+  EXPECT_TRUE(all_valid);
+  EXPECT_EQ(after - before, 0);
+  // The counter works: a rejection builds its message.
+  concord::admm_iterate_t bad = iterate;
+  bad.rho = kNan;
+  const long before_bad = g_allocations.load();
+  EXPECT_TRUE(validate(bad).has_value());
+  EXPECT_GT(g_allocations.load() - before_bad, 0);
+}
+
+// --- sim_control_t ---
+
+TEST(ValidateSimControl, Actions) {
+  std::mt19937_64 rng(14);
+  concord::sim_control_t msg = random_sim_control(rng);
+  msg.action = concord::sim_control_t::ACTION_PUSH;
+  EXPECT_EQ(validate(msg), std::nullopt);
+  msg.action = concord::sim_control_t::ACTION_RESET;
+  EXPECT_EQ(validate(msg), std::nullopt);
+  msg.keyframe.clear();
+  EXPECT_EQ(validate(msg), std::nullopt);
+  msg.action = 2;
+  expect_error(validate(msg), {"sim_control_t.action is 2"});
+}
+
+TEST(ValidateSimControl, PushDurationAndForce) {
+  std::mt19937_64 rng(15);
+  concord::sim_control_t msg = random_sim_control(rng);
+  msg.action = concord::sim_control_t::ACTION_PUSH;
+  msg.duration = -0.1;
+  expect_error(validate(msg), {"sim_control_t.duration is -0.1", "negative"});
+  msg.action = concord::sim_control_t::ACTION_RESET;  // a reset ignores the duration
+  EXPECT_EQ(validate(msg), std::nullopt);
+  msg.duration = kNan;
+  expect_error(validate(msg), {"sim_control_t.duration is nan"});
+  msg.duration = 0.0;
+  msg.force[1] = kNan;
+  expect_error(validate(msg), {"sim_control_t.force[1] is nan"});
 }
 
 }  // namespace

@@ -33,11 +33,11 @@ struct StreamCounts {
 /// Counts and classifies received messages per stream, so that a process can "count and drop"
 /// stale or invalid messages instead of applying them.
 ///
-/// A stream is normally one channel; when several publishers share a channel with their own
-/// sequence numbers (the solvers on SUBSYSTEM_SOLUTION), use one key per publisher, e.g. the
-/// channel and the subsystem name. Only accepted messages move a stream's last seq: an invalid
-/// message, or a stale one, never makes later messages look stale. Not thread-safe; LCM handlers
-/// run on the thread that calls handle().
+/// A stream is normally one channel (each solver has its own: channels::admm_iterate(name) and
+/// channels::subsystem_solution(name)); should several publishers with their own sequence numbers
+/// ever share a channel, use one key per publisher, e.g. the channel and the publisher's name. Only
+/// accepted messages move a stream's last seq: an invalid message, or a stale one, never makes
+/// later messages look stale. Not thread-safe; LCM handlers run on the thread that calls handle().
 class MessageFilter {
  public:
   /// Classifies one decoded message of stream `key` with sequence number seq, given the result of

@@ -1,0 +1,91 @@
+#include "common/config/scenario.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <stdexcept>
+
+namespace concord::config {
+namespace {
+
+double number(const YAML::Node& n, const std::string& file, const std::string& key,
+              double fallback) {
+  if (!n[key]) return fallback;
+  try {
+    return n[key].as<double>();
+  } catch (const YAML::Exception&) {
+    throw std::runtime_error(file + ": " + key + ": expected a number, got '" + n[key].Scalar() +
+                             "'");
+  }
+}
+
+}  // namespace
+
+Scenario load_scenario(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path))
+    throw std::runtime_error(path + ": scenario file not found");
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error(path + ": malformed YAML: " + e.what());
+  }
+  Scenario s;
+  s.source = path;
+  s.name = std::filesystem::path(path).stem().string();
+  if (!root["config"]) throw std::runtime_error(path + ": config: missing (the robot config file)");
+  const std::filesystem::path cfg(root["config"].as<std::string>());
+  s.config_path =
+      cfg.is_absolute()
+          ? cfg.string()
+          : (std::filesystem::path(path).parent_path() / cfg).lexically_normal().string();
+  s.config = load(s.config_path);
+  if (!root["solvers"] || !root["solvers"].IsSequence() || root["solvers"].size() == 0) {
+    throw std::runtime_error(path + ": solvers: expected a non-empty list of subsystem names");
+  }
+  for (const auto& n : root["solvers"]) {
+    s.solvers.push_back(n.as<std::string>());
+    s.config.subsystem(s.solvers.back());  // throws naming the known subsystems
+  }
+  s.stand = number(root, path, "stand", s.stand);
+  s.speed = number(root, path, "speed", s.speed);
+  s.mpc_rate = number(root, path, "mpc_rate", s.mpc_rate);
+  s.solver_timeout = number(root, path, "solver_timeout", s.solver_timeout);
+  s.startup_timeout = number(root, path, "startup_timeout", s.startup_timeout);
+  if (!(s.mpc_rate > 0)) throw std::runtime_error(path + ": mpc_rate must be > 0");
+  if (!(s.solver_timeout > 0)) throw std::runtime_error(path + ": solver_timeout must be > 0");
+  if (const YAML::Node a = root["admm"]) {
+    AdmmConfig& c = s.admm;
+    const std::string f = path + ": admm";
+    c.max_iterations = static_cast<int>(number(a, f, "max_iterations", c.max_iterations));
+    c.first_tick_iterations =
+        static_cast<int>(number(a, f, "first_tick_iterations", c.first_tick_iterations));
+    c.first_tick_ipopt_iterations = static_cast<int>(
+        number(a, f, "first_tick_ipopt_iterations", c.first_tick_ipopt_iterations));
+    c.rho = number(a, f, "rho", c.rho);
+    c.sigma = number(a, f, "sigma", c.sigma);
+    c.eps_abs = number(a, f, "eps_abs", c.eps_abs);
+    c.eps_rel = number(a, f, "eps_rel", c.eps_rel);
+    c.time_budget = number(a, f, "time_budget", c.time_budget);
+    c.wrench_relaxation = number(a, f, "wrench_relaxation", c.wrench_relaxation);
+    if (!(c.wrench_relaxation > 0 && c.wrench_relaxation <= 1))
+      throw std::runtime_error(f + ".wrench_relaxation must lie in (0, 1]");
+    if (a["adaptive_rho"]) c.adaptive_rho = a["adaptive_rho"].as<bool>();
+    if (a["twist_weight"]) {
+      if (!a["twist_weight"].IsSequence() || a["twist_weight"].size() != 6) {
+        throw std::runtime_error(f + ".twist_weight: expected 6 numbers");
+      }
+      for (int i = 0; i < 6; ++i) c.twist_weight[i] = a["twist_weight"][i].as<double>();
+    }
+    if (c.max_iterations < 1 || c.first_tick_iterations < 1 || c.first_tick_ipopt_iterations < 1) {
+      throw std::runtime_error(f + ": iteration counts must be >= 1");
+    }
+    if (c.rho < 0 || c.sigma < 0) throw std::runtime_error(f + ": rho and sigma must be >= 0");
+  }
+  if (s.solvers.size() > 1 && !(s.admm.rho > 0)) {
+    throw std::runtime_error(path + ": admm.rho must be > 0 with more than one solver");
+  }
+  return s;
+}
+
+}  // namespace concord::config

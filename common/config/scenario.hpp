@@ -1,0 +1,44 @@
+#pragma once
+// A scenario (config/scenarios/*.yaml): which robot config, which subsystems get a solver process,
+// the command, and the ADMM settings. The launch script asks the coordinator for these.
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "common/config/config.hpp"
+
+namespace concord::config {
+
+struct AdmmConfig {
+  int max_iterations = 1;                 ///< per tick in steady state
+  int first_tick_iterations = 20;         ///< ADMM iterations on the first tick (cold start)
+  int first_tick_ipopt_iterations = 30;   ///< Ipopt iterations per ADMM iteration on the first tick
+  double rho = 0;                         ///< consensus penalty (0: centralized, no consensus)
+  double sigma = 0;                       ///< proximal weight
+  double eps_abs = 1e-4, eps_rel = 1e-3;  ///< Boyd's stopping test
+  double time_budget = 0;                 ///< s per tick for the ADMM loop, 0 = none
+  bool adaptive_rho = false;              ///< residual balancing (Boyd 3.4.1)
+  double wrench_relaxation = 1.0;         ///< F <- a F_new + (1 - a) F_old, a in (0, 1]
+  std::array<double, 6> twist_weight{1, 1, 1, 1, 1, 1};  ///< diagonal weight of the base twist
+};
+
+struct Scenario {
+  std::string source;       ///< the scenario file
+  std::string name;         ///< file stem
+  std::string config_path;  ///< the robot config it uses (absolute or relative to the cwd)
+  Config config;
+  std::vector<std::string> solvers;  ///< subsystems with a solver process each
+  double stand = 1.0;                ///< s standing before the gait starts
+  double speed = 0.3;                ///< m/s forward command
+  double mpc_rate = 100;             ///< Hz (the simulator's control rate must match)
+  double solver_timeout =
+      2.0;  ///< s to wait for an answer per ADMM iteration, after the first tick
+  double startup_timeout = 60;  ///< s to wait for the first answers (solvers starting)
+  AdmmConfig admm;
+};
+
+/// Reads a scenario and the robot config it names; checks that every solver is a subsystem of it.
+Scenario load_scenario(const std::string& path);
+
+}  // namespace concord::config

@@ -1,0 +1,103 @@
+#include "coordinator/admm.hpp"
+
+#include <Eigen/Cholesky>
+#include <cmath>
+#include <stdexcept>
+
+namespace concord::coordinator {
+
+namespace {
+/// The change of the interface twist over stage k without the wrench: w_k - J_F v_k. Matching the
+/// increments (not the end velocities w_k) keeps each stage's wrench to its own stage: a mismatch
+/// already present at v_k is the consensus's business, and correcting it in every later stage's
+/// wrench as well overshoots by the number of stages (the iteration then diverges).
+Vector6 free_increment(const SubsystemAnswer& a, int k) {
+  return a.free_twist[k] - a.base_twist[k];
+}
+}  // namespace
+
+Admm::Admm(const config::AdmmConfig& config, int num_subsystems,
+           const std::vector<double>& stage_dt)
+    : config_(config), n_(num_subsystems), N_(static_cast<int>(stage_dt.size())), dt_(stage_dt) {
+  for (int d = 0; d < 6; ++d) weight_[d] = config.twist_weight[d];
+  reset();
+}
+
+void Admm::reset() {
+  rho_ = config_.rho;
+  z_.assign(N_ + 1, Vector6::Zero());
+  y_.assign(n_, std::vector<Vector6>(N_ + 1, Vector6::Zero()));
+  wrench_.assign(n_, std::vector<Vector6>(N_ + 1, Vector6::Zero()));
+  primal_ = dual_ = 0;
+  converged_ = false;
+}
+
+void Admm::update(const std::vector<SubsystemAnswer>& answers) {
+  if (static_cast<int>(answers.size()) != n_)
+    throw std::invalid_argument("Admm::update: one answer per subsystem");
+  if (n_ == 1) {  // the centralized problem: nothing to agree on, no interface
+    for (int k = 0; k <= N_; ++k) z_[k] = answers[0].base_twist[k];
+    primal_ = dual_ = 0;
+    converged_ = true;
+    return;
+  }
+  const Vector6 sw = weight_.cwiseSqrt();
+  double r2 = 0, s2 = 0, u2 = 0, z2 = 0, y2 = 0;
+  for (int k = 1; k <= N_; ++k) {
+    const Vector6 z_prev = z_[k];
+    Vector6 sum = Vector6::Zero();
+    for (int i = 0; i < n_; ++i) sum += answers[i].base_twist[k] + y_[i][k];
+    z_[k] = sum / n_;
+    for (int i = 0; i < n_; ++i) {
+      const Vector6 r = answers[i].base_twist[k] - z_[k];
+      y_[i][k] += r;
+      r2 += sw.cwiseProduct(r).squaredNorm();
+      u2 += sw.cwiseProduct(answers[i].base_twist[k]).squaredNorm();
+    }
+    s2 += sw.cwiseProduct(z_[k] - z_prev).squaredNorm();
+    z2 += sw.cwiseProduct(z_[k]).squaredNorm();
+  }
+  for (int i = 0; i < n_; ++i) {
+    for (int k = 1; k <= N_; ++k) y2 += sw.cwiseProduct(rho_ * y_[i][k]).squaredNorm();
+  }
+  primal_ = std::sqrt(r2);
+  dual_ = rho_ * std::sqrt(static_cast<double>(n_) * s2);
+  const double p = 6.0 * N_ * n_;
+  const double eps_pri = std::sqrt(p) * config_.eps_abs +
+                         config_.eps_rel * std::max(std::sqrt(u2), std::sqrt(n_ * z2));
+  const double eps_dual = std::sqrt(p) * config_.eps_abs + config_.eps_rel * std::sqrt(y2);
+  converged_ = primal_ <= eps_pri && dual_ <= eps_dual;
+  if (config_.adaptive_rho) {  // residual balancing; the scaled duals scale with 1/rho
+    double factor = 1.0;
+    if (primal_ > 10.0 * dual_) factor = 2.0;
+    if (dual_ > 10.0 * primal_) factor = 0.5;
+    if (factor != 1.0) {
+      rho_ *= factor;
+      for (auto& yi : y_) {
+        for (auto& yk : yi) yk /= factor;
+      }
+    }
+  }
+  // Interface wrenches: the impulses that make every interface velocity the same V, summing to
+  // zero.
+  for (int k = 0; k < N_; ++k) {
+    Matrix6 sum_inv = Matrix6::Zero();
+    Vector6 sum_w = Vector6::Zero();
+    std::vector<Eigen::LDLT<Matrix6>> inv;
+    inv.reserve(n_);
+    for (int i = 0; i < n_; ++i) {
+      inv.emplace_back(answers[i].mobility[k]);
+      const Matrix6 Ai_inv = inv.back().solve(Matrix6::Identity());
+      sum_inv += Ai_inv;
+      sum_w += Ai_inv * free_increment(answers[i], k);
+    }
+    const Vector6 V = sum_inv.ldlt().solve(sum_w);
+    const double a = config_.wrench_relaxation;
+    for (int i = 0; i < n_; ++i) {
+      wrench_[i][k] =
+          a * inv[i].solve(V - free_increment(answers[i], k)) / dt_[k] + (1 - a) * wrench_[i][k];
+    }
+  }
+}
+
+}  // namespace concord::coordinator

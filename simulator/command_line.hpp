@@ -1,0 +1,26 @@
+#pragma once
+// The command line of concord_simulator, parsed into options (testable without the process).
+
+#include <string>
+
+#include "simulator/simulator_core.hpp"
+
+namespace concord::simulator {
+
+struct CommandLine {
+  std::string config;        ///< --config FILE (required unless --help)
+  SimulatorOptions options;  ///< --clock, --rate, --duration, --deadline, --damping-kd, ...
+  bool viewer = false;       ///< --viewer
+  std::string lcm_url;       ///< --lcm-url URL; empty: LCM_DEFAULT_URL or the default
+  bool help = false;         ///< --help (or -h): print usage() and exit 0
+};
+
+/// Parses argv[1..argc-1]; options take their value as the next argument or after '='
+/// (--rate 200, --rate=200). Throws std::invalid_argument with a message naming the option and
+/// value (without the program name). Ranges are checked by SimulatorCore.
+CommandLine parse_command_line(int argc, const char* const* argv);
+
+/// The --help text.
+std::string usage();
+
+}  // namespace concord::simulator

@@ -1,0 +1,243 @@
+#include "simulator/simulator_core.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+#include <stdexcept>
+
+namespace concord::simulator {
+
+namespace {
+
+std::string format(const char* fmt, ...) __attribute__((format(printf, 1, 2)));
+std::string format(const char* fmt, ...) {
+  char buffer[512];
+  va_list args;
+  va_start(args, fmt);
+  std::vsnprintf(buffer, sizeof(buffer), fmt, args);
+  va_end(args);
+  return buffer;
+}
+
+void check_option(bool ok, const std::string& what) {
+  if (!ok) throw std::invalid_argument(what);
+}
+
+}  // namespace
+
+const char* to_string(Clock clock) { return clock == Clock::kLockstep ? "lockstep" : "realtime"; }
+
+const char* to_string(Mode mode) {
+  switch (mode) {
+    case Mode::kHold:
+      return "hold";
+    case Mode::kCommand:
+      return "command";
+    case Mode::kDamping:
+      return "damping";
+  }
+  return "?";
+}
+
+Eigen::Vector2d roll_pitch(const Eigen::VectorXd& q) {
+  const Eigen::Matrix3d R =
+      Eigen::Quaterniond(q[3], q[4], q[5], q[6]).normalized().toRotationMatrix();
+  return {std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0))};
+}
+
+bool fallen(const Eigen::VectorXd& q) {
+  const Eigen::Vector2d rp = roll_pitch(q);
+  const double limit = 45.0 * M_PI / 180.0;
+  return q[2] < 0.20 || std::abs(rp[0]) > limit || std::abs(rp[1]) > limit;
+}
+
+SimulatorCore::SimulatorCore(MujocoPlant& plant, const SimulatorOptions& options, Output output)
+    : plant_(plant), options_(options), output_(std::move(output)) {
+  check_option(std::isfinite(options_.rate) && options_.rate > 0,
+               format("--rate %g: must be a positive number of Hz", options_.rate));
+  check_option(std::isfinite(options_.duration) && options_.duration >= 0,
+               format("--duration %g: must be >= 0 s (0: until stopped)", options_.duration));
+  check_option(std::isfinite(options_.deadline) && options_.deadline > 0,
+               format("--deadline %g: must be > 0 s", options_.deadline));
+  check_option(std::isfinite(options_.damping_kd) && options_.damping_kd >= 0,
+               format("--damping-kd %g: must be >= 0 N m s/rad", options_.damping_kd));
+  check_option(std::isfinite(options_.hold_kp) && options_.hold_kp >= 0,
+               format("--hold-kp %g: must be >= 0 N m/rad", options_.hold_kp));
+  check_option(std::isfinite(options_.hold_kd) && options_.hold_kd >= 0,
+               format("--hold-kd %g: must be >= 0 N m s/rad", options_.hold_kd));
+  check_option(std::isfinite(options_.republish_period) && options_.republish_period > 0,
+               format("republish period %g: must be > 0 s", options_.republish_period));
+  check_option(std::isfinite(options_.command_timeout) && options_.command_timeout > 0,
+               format("--command-timeout %g: must be > 0 s", options_.command_timeout));
+  check_option(std::isfinite(options_.progress_period) && options_.progress_period > 0,
+               format("progress period %g: must be > 0 s", options_.progress_period));
+  const double dt = plant_.timestep();
+  const double ratio = 1.0 / (options_.rate * dt);
+  substeps_ = static_cast<int>(std::lround(ratio));
+  check_option(substeps_ >= 1 && std::abs(ratio - substeps_) < 1e-6 * ratio,
+               format("--rate %g: the control period must be a whole number of the scene's "
+                      "timesteps (%g s)",
+                      options_.rate, dt));
+  plant_.set_hold_gains(options_.hold_kp, options_.hold_kd);
+  plant_.reset("stand");
+  next_progress_step_ = std::max<std::int64_t>(1, std::llround(options_.progress_period / dt));
+  is_fallen_ = fallen(plant_.state().q);
+}
+
+bool SimulatorCore::finished() const {
+  return options_.duration > 0 && sim_time() >= options_.duration - 0.5 * plant_.timestep();
+}
+
+PlantState SimulatorCore::state() const {
+  PlantState s = plant_.state();
+  s.time = sim_time();
+  return s;
+}
+
+void SimulatorCore::info(const std::string& line) const {
+  if (output_.info) output_.info(line);
+}
+
+void SimulatorCore::event(const std::string& line) const {
+  if (output_.event) output_.event("concord_simulator: " + line);
+}
+
+void SimulatorCore::apply(const JointCommand& command, double wall_time) {
+  plant_.set_command(command);
+  mode_ = command.damping ? Mode::kDamping : Mode::kCommand;
+  if (watchdog_damping_) {
+    watchdog_damping_ = false;
+    event(format("command received again after %.0f ms at t = %.3f s: leaving damping mode",
+                 1e3 * (wall_time - last_command_wall_), sim_time()));
+  }
+  have_command_ = true;
+  last_command_wall_ = wall_time;
+  ++stats_.applied;
+}
+
+void SimulatorCore::drop(Drop reason, const std::string& why) {
+  bool* told = nullptr;
+  const char* kind = "";
+  switch (reason) {
+    case Drop::kInvalid:
+      ++stats_.invalid;
+      told = &told_invalid_;
+      kind = "invalid";
+      break;
+    case Drop::kStale:
+      ++stats_.stale;
+      told = &told_stale_;
+      kind = "stale";
+      break;
+    case Drop::kMismatched:
+      ++stats_.mismatched;
+      told = &told_mismatched_;
+      kind = "mismatched";
+      break;
+  }
+  if (!*told) {
+    *told = true;
+    event(
+        format("dropped %s %s joint command at t = %.3f s (%s); further ones are counted in "
+               "the summary",
+               reason == Drop::kInvalid ? "an" : "a", kind, sim_time(), why.c_str()));
+  }
+}
+
+void SimulatorCore::drop_control(const std::string& why) {
+  ++stats_.controls_dropped;
+  if (!told_control_) {
+    told_control_ = true;
+    event(
+        format("dropped a sim_control_t at t = %.3f s (%s); further ones are counted in the "
+               "summary",
+               sim_time(), why.c_str()));
+  }
+}
+
+void SimulatorCore::check_deadline(double wall_time) {
+  if (!have_command_ || watchdog_damping_) return;
+  const double age = wall_time - last_command_wall_;
+  if (age <= options_.deadline) return;
+  plant_.set_damping(options_.damping_kd);
+  mode_ = Mode::kDamping;
+  watchdog_damping_ = true;
+  ++stats_.watchdog_trips;
+  event(format("no command for %.0f ms at t = %.3f s: damping mode", 1e3 * age, sim_time()));
+}
+
+void SimulatorCore::reset(const std::string& keyframe) {
+  const std::string key = keyframe.empty() ? "stand" : keyframe;
+  plant_.reset(key);  // throws on an unknown keyframe, before changing anything
+  mode_ = Mode::kHold;
+  have_command_ = false;
+  watchdog_damping_ = false;
+  is_fallen_ = fallen(plant_.state().q);
+  ++stats_.resets;
+  ++stats_.controls;
+  event(format("reset to keyframe '%s' at t = %.3f s (tick %lld)", key.c_str(), sim_time(),
+               static_cast<long long>(tick())));
+}
+
+void SimulatorCore::push(const Eigen::Vector3d& force, double duration) {
+  plant_.push(force, duration);
+  ++stats_.pushes;
+  ++stats_.controls;
+  event(format("push (%.1f, %.1f, %.1f) N for %.3f s at t = %.3f s", force[0], force[1], force[2],
+               duration, sim_time()));
+}
+
+bool SimulatorCore::step() {
+  plant_.step(1);
+  ++steps_;
+  if (mode_ == Mode::kDamping) stats_.damping_time += plant_.timestep();
+  if (steps_ % substeps_ != 0) return false;
+  end_of_tick();
+  return true;
+}
+
+void SimulatorCore::advance_tick() {
+  for (int i = 0; i < substeps_; ++i) step();
+}
+
+void SimulatorCore::end_of_tick() {
+  ++stats_.ticks;
+  const PlantState s = plant_.state();
+  const bool now_fallen = fallen(s.q);
+  if (now_fallen && !is_fallen_) {
+    ++stats_.falls;
+    const Eigen::Vector2d rp = roll_pitch(s.q) * 180.0 / M_PI;
+    event(format("the robot fell at t = %.3f s (trunk z %.3f m, roll %.0f deg, pitch %.0f deg)",
+                 sim_time(), s.q[2], rp[0], rp[1]));
+  }
+  is_fallen_ = now_fallen;
+  if (steps_ >= next_progress_step_) {
+    next_progress_step_ +=
+        std::max<std::int64_t>(1, std::llround(options_.progress_period / plant_.timestep()));
+    if (!options_.quiet) info(progress_line());
+  }
+}
+
+std::string SimulatorCore::progress_line() const {
+  const PlantState s = plant_.state();
+  return format("t %.3f s  base %.3f %.3f %.3f  tick %lld  mode %s", sim_time(), s.q[0], s.q[1],
+                s.q[2], static_cast<long long>(tick()), to_string(mode_));
+}
+
+std::string SimulatorCore::summary_line() const {
+  const Statistics& st = stats_;
+  return format(
+      "summary: ticks %lld, simulated %.3f s, commands applied %llu, dropped %llu (invalid %llu, "
+      "stale %llu, mismatched %llu), damping %.3f s, falls %d, resets %llu, pushes %llu, "
+      "sim_control dropped %llu",
+      static_cast<long long>(st.ticks), sim_time(), static_cast<unsigned long long>(st.applied),
+      static_cast<unsigned long long>(st.dropped()), static_cast<unsigned long long>(st.invalid),
+      static_cast<unsigned long long>(st.stale), static_cast<unsigned long long>(st.mismatched),
+      st.damping_time, st.falls, static_cast<unsigned long long>(st.resets),
+      static_cast<unsigned long long>(st.pushes),
+      static_cast<unsigned long long>(st.controls_dropped));
+}
+
+}  // namespace concord::simulator

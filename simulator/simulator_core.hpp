@@ -1,0 +1,168 @@
+#pragma once
+// The simulator process's logic, without LCM: ticks and sim time, the command in force (hold,
+// command or damping), the real-time watchdog, resets and pushes, counters, falls, progress and
+// summary lines. simulator_node.hpp wires it to LCM; the clocks (lockstep, realtime) live there.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "simulator/mujoco_plant.hpp"
+
+namespace concord::simulator {
+
+enum class Clock {
+  kLockstep,  ///< wait for the command of each tick: deterministic
+  kRealtime,  ///< advance with the wall clock; a stale command times out into damping
+};
+
+/// "lockstep" or "realtime".
+const char* to_string(Clock clock);
+
+struct SimulatorOptions {
+  Clock clock = Clock::kLockstep;
+  double rate = 100;       ///< Hz, control rate: states published, commands expected
+  double duration = 0;     ///< s simulated; 0 runs until stopped
+  double deadline = 0.05;  ///< s wall clock, realtime: command staleness before damping
+  double damping_kd = 2;   ///< N m s/rad, the watchdog's damping gain
+  /// Gains of the keyframe posture hold before the first command and after a reset (N m/rad,
+  /// N m s/rad). The plant's own default (kp 20, kd 3) lets the trunk sink to 0.20 m in 0.5 s.
+  double hold_kp = 200, hold_kd = 5;
+  double republish_period = 0.5;  ///< s wall clock, lockstep: re-send the state while waiting
+  double command_timeout = 60;    ///< s wall clock, lockstep: give up (exit 3) without a command
+  double progress_period = 1.0;   ///< s simulated between progress lines
+  bool quiet = false;             ///< no progress lines (events and the summary still printed)
+};
+
+/// What the plant applies.
+enum class Mode {
+  kHold,     ///< the keyframe posture (PD hold), before the first command and after a reset
+  kCommand,  ///< the last valid command, MODE_NORMAL
+  kDamping,  ///< tau = -kd v: a MODE_DAMPING command, or the realtime watchdog
+};
+
+/// "hold", "command" or "damping".
+const char* to_string(Mode mode);
+
+/// Why a received message was dropped.
+enum class Drop {
+  kInvalid,     ///< undecodable, wrong size, NaN, bad mode
+  kStale,       ///< seq not newer than the last accepted one (duplicate or out of order)
+  kMismatched,  ///< lockstep: a command for another tick than the one awaited
+};
+
+struct Statistics {
+  std::int64_t ticks = 0;        ///< control periods simulated
+  std::uint64_t applied = 0;     ///< commands applied
+  std::uint64_t invalid = 0;     ///< joint commands dropped as invalid
+  std::uint64_t stale = 0;       ///< ... as stale or duplicate
+  std::uint64_t mismatched = 0;  ///< ... as for another tick (lockstep)
+  std::uint64_t controls = 0;    ///< sim_control_t messages applied (resets and pushes)
+  std::uint64_t controls_dropped = 0;
+  std::uint64_t resets = 0, pushes = 0;
+  std::uint64_t watchdog_trips = 0;  ///< times the realtime watchdog switched to damping
+  double damping_time = 0;           ///< s simulated with the damping law applied
+  int falls = 0;                     ///< times the robot went from standing to fallen
+  std::uint64_t dropped() const { return invalid + stale + mismatched; }
+};
+
+/// Where the lines go: `info` for progress and the summary (stdout in the process), `event` for
+/// "concord_simulator: ..." notices (stderr). Either may be empty (discarded).
+struct Output {
+  std::function<void(const std::string&)> info, event;
+};
+
+/// Fall as in docs/conventions.md: trunk below 0.20 m, or roll or pitch beyond 45 degrees.
+/// q = [p, quat (w, x, y, z), joints].
+bool fallen(const Eigen::VectorXd& q);
+
+/// Roll and pitch (rad) of the base orientation in q (ZYX Euler angles).
+Eigen::Vector2d roll_pitch(const Eigen::VectorXd& q);
+
+class SimulatorCore {
+ public:
+  /// Takes the plant by reference (it must outlive the core), sets its hold gains and resets it
+  /// to the keyframe "stand". Throws std::invalid_argument when the options are out of range or the
+  /// control period is not a whole number of the scene's timesteps.
+  SimulatorCore(MujocoPlant& plant, const SimulatorOptions& options, Output output = {});
+
+  const SimulatorOptions& options() const { return options_; }
+  const MujocoPlant& plant() const { return plant_; }
+  int num_joints() const { return plant_.num_joints(); }
+  /// Timesteps per control period (10 at 100 Hz with a 1 ms timestep).
+  int substeps() const { return substeps_; }
+  /// s, the scene's timestep.
+  double timestep() const { return plant_.timestep(); }
+  /// The tick of the current state: control periods simulated so far (continues over resets).
+  std::int64_t tick() const { return stats_.ticks; }
+  /// s simulated: timesteps taken times the timestep (continues over resets; MuJoCo's own time
+  /// restarts at 0 on a reset).
+  double sim_time() const { return static_cast<double>(steps_) * plant_.timestep(); }
+  /// Whether --duration is reached (never when it is 0).
+  bool finished() const;
+  /// The plant's state with time = sim_time().
+  PlantState state() const;
+  Mode mode() const { return mode_; }
+  /// Whether the realtime watchdog put the plant in damping mode.
+  bool watchdog_damping() const { return watchdog_damping_; }
+  const Statistics& statistics() const { return stats_; }
+
+  /// Applies a valid command from now on (throws std::invalid_argument on a wrong size or NaN, as
+  /// MujocoPlant::set_command; the node validates first). wall_time: s, any steady origin, for the
+  /// watchdog. Leaves the watchdog's damping mode (with an event line).
+  void apply(const JointCommand& command, double wall_time);
+  /// Counts a dropped joint command; the first drop of each kind prints an event line with `why`.
+  void drop(Drop reason, const std::string& why);
+  /// Counts a dropped sim_control_t; the first one prints an event line with `why`.
+  void drop_control(const std::string& why);
+
+  /// Realtime watchdog, called with the wall time (s): once a command was applied, no command for
+  /// longer than options().deadline switches to damping (tau = -damping_kd v) and prints one line.
+  /// Before the first command (and after a reset) the plant holds the keyframe posture.
+  void check_deadline(double wall_time);
+
+  /// Back to a keyframe ("stand" if empty) holding its posture; tick and sim time continue; the
+  /// watchdog waits for a first command again. Throws std::runtime_error on an unknown keyframe
+  /// (nothing changed).
+  void reset(const std::string& keyframe);
+  /// A force (N, world frame) on the trunk's centre of mass for `duration` s from now.
+  void push(const Eigen::Vector3d& force, double duration);
+
+  /// One timestep. Returns true when it completes a control period (tick() then is one more);
+  /// checks for a fall there and prints the progress line every progress_period.
+  bool step();
+  /// One control period (substeps() timesteps).
+  void advance_tick();
+
+  /// Prints "concord_simulator: <line>" on the event output.
+  void event(const std::string& line) const;
+  /// Prints line on the info output.
+  void info(const std::string& line) const;
+
+  /// "t 1.000 s  base 0.001 -0.000 0.376  tick 100  mode command"
+  std::string progress_line() const;
+  /// "summary: ticks 50, simulated 0.500 s, commands applied 50, dropped 2 (invalid 2, stale 0,
+  /// mismatched 0), damping 0.000 s, falls 0"
+  std::string summary_line() const;
+
+ private:
+  void end_of_tick();
+
+  MujocoPlant& plant_;
+  SimulatorOptions options_;
+  Output output_;
+  int substeps_ = 10;
+  std::int64_t steps_ = 0;
+  Statistics stats_;
+  Mode mode_ = Mode::kHold;
+  bool have_command_ = false;  ///< a command applied since the start or the last reset
+  bool watchdog_damping_ = false;
+  double last_command_wall_ = 0;
+  bool is_fallen_ = false;
+  std::int64_t next_progress_step_ = 0;
+  bool told_invalid_ = false, told_stale_ = false, told_mismatched_ = false;
+  bool told_control_ = false;
+};
+
+}  // namespace concord::simulator

@@ -1,0 +1,173 @@
+// concord_solver: one subsystem's OCP and its Ipopt instance, answering every ADMM iterate
+// addressed to it (channel ADMM_ITERATE_<NAME>) with one call and a subsystem_solution_t.
+#include <lcm/lcm-cpp.hpp>
+
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "common/config/config.hpp"
+#include "concord/lcm/channels.hpp"
+#include "concord/lcm/decode.hpp"
+#include "concord/lcm/lcm_url.hpp"
+#include "concord/lcm/message_filter.hpp"
+#include "solver/iterate_io.hpp"
+
+using namespace concord;
+
+namespace {
+volatile std::sig_atomic_t g_stop = 0;
+void on_signal(int) { g_stop = 1; }
+
+void usage() {
+  std::printf(
+      "usage: concord_solver --config FILE --subsystem NAME [--lcm-url URL] [--threads T] "
+      "[--quiet]\n"
+      "Builds the subsystem's OCP once, then answers each admm_iterate_t on ADMM_ITERATE_<NAME> "
+      "with one\n"
+      "warm-started Ipopt call (as many iterations as the iterate asks) and a subsystem_solution_t "
+      "on\n"
+      "SUBSYSTEM_SOLUTION_<NAME>. Runs until SIGINT/SIGTERM. LCM URL: --lcm-url, else "
+      "$LCM_DEFAULT_URL.\n");
+}
+
+int64_t now_us() {
+  return std::chrono::duration_cast<std::chrono::microseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string config_path, subsystem, url = lcmutil::lcm_url();
+  int threads = 1;
+  bool quiet = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "concord_solver: %s needs a value\n", a.c_str());
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "--help" || a == "-h") {
+      usage();
+      return 0;
+    } else if (a == "--config") {
+      config_path = next();
+    } else if (a == "--subsystem") {
+      subsystem = next();
+    } else if (a == "--lcm-url") {
+      url = next();
+    } else if (a == "--threads") {
+      threads = std::stoi(next());
+    } else if (a == "--quiet") {
+      quiet = true;
+    } else {
+      std::fprintf(stderr, "concord_solver: unknown argument '%s' (see --help)\n", a.c_str());
+      return 2;
+    }
+  }
+  if (config_path.empty() || subsystem.empty()) {
+    std::fprintf(stderr, "concord_solver: --config and --subsystem are required (see --help)\n");
+    return 2;
+  }
+  try {
+    const config::Config cfg = config::load(config_path);
+    solver::OcpProblem problem(cfg, subsystem, threads);
+    solver::SubsystemSolver solver(problem, solver::SolverOptions{});
+    const rbd::Model robot = rbd::build_model(cfg.robot.urdf, {{}, 1.0, cfg.robot.feet});
+    lcm::LCM lcm(url);
+    if (!lcm.good()) throw std::runtime_error("cannot open LCM at " + url);
+    const std::string in_channel = channels::admm_iterate(subsystem);
+    const std::string out_channel = channels::subsystem_solution(subsystem);
+    lcmutil::MessageFilter filter;
+    concord::admm_iterate_t msg;
+    concord::subsystem_solution_t out;
+    int64_t seq = 0, answered = 0, last_tick = -1;
+    double solve_sum = 0;
+    struct Handler {
+      void handle(const lcm::ReceiveBuffer* rbuf, const std::string&) {
+        pending = true;
+        bytes.assign(static_cast<const char*>(rbuf->data),
+                     static_cast<const char*>(rbuf->data) + rbuf->data_size);
+        received = std::chrono::steady_clock::now();
+      }
+      bool pending = false;
+      std::string bytes;
+      std::chrono::steady_clock::time_point received;
+    } handler;
+    lcm.subscribe(in_channel, &Handler::handle, &handler);
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
+    if (!quiet) {
+      std::printf(
+          "concord_solver[%s]: %d stages, %d variables per stage, n = %d, m = %d; listening on "
+          "%s\n",
+          subsystem.c_str(), problem.num_stages(), problem.stage_size(), problem.num_variables(),
+          problem.num_constraints(), in_channel.c_str());
+      std::fflush(stdout);
+    }
+    while (!g_stop) {
+      if (lcm.handleTimeout(100) <= 0 || !handler.pending) continue;
+      handler.pending = false;
+      if (auto err =
+              lcmutil::decode(handler.bytes.data(), static_cast<int>(handler.bytes.size()), msg)) {
+        filter.reject(in_channel, *err);
+        std::fprintf(stderr, "concord_solver[%s]: dropped an undecodable iterate: %s\n",
+                     subsystem.c_str(), err->c_str());
+        continue;
+      }
+      const auto verdict =
+          filter.classify(in_channel, msg.seq,
+                          lcmutil::validate(msg, problem.num_stages() + 1, robot.nq, robot.nv,
+                                            static_cast<int>(cfg.robot.feet.size())));
+      if (verdict != lcmutil::Verdict::kOk) {
+        std::fprintf(stderr, "concord_solver[%s]: dropped a %s iterate (seq %lld): %s\n",
+                     subsystem.c_str(), lcmutil::to_string(verdict),
+                     static_cast<long long>(msg.seq), filter.counts(in_channel).last_error.c_str());
+        continue;
+      }
+      if (msg.subsystem != subsystem) continue;
+      if (msg.tick < last_tick) {
+        // A new coordinator (or a reset) starts its ticks again: start cold.
+        solver.reset();
+      }
+      last_tick = msg.tick;
+      const solver::VectorX x_prev = solver.has_solution() ? solver.x() : solver::VectorX();
+      const solver::CallSettings call = solver::apply_iterate(msg, problem, x_prev);
+      solver.set_max_iterations(call.max_ipopt_iterations);
+      solver.set_time_budget(call.time_budget);
+      const solver::SolveResult r = solver.solve();
+      solver::fill_solution(msg, problem, solver, r, out);
+      out.utime = now_us();
+      out.seq = seq++;
+      out.receive_to_send =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - handler.received)
+              .count();
+      lcm.publish(out_channel, &out);
+      ++answered;
+      solve_sum += r.wall_time;
+      if (!r.usable) {
+        std::fprintf(
+            stderr,
+            "concord_solver[%s]: tick %lld iteration %d: Ipopt returned %s (unusable iterate)\n",
+            subsystem.c_str(), static_cast<long long>(msg.tick), msg.iteration,
+            r.status_text.c_str());
+        solver.reset();
+      }
+    }
+    std::printf(
+        "concord_solver[%s]: answered %lld iterates, mean solve %.2f ms, dropped %llu messages\n",
+        subsystem.c_str(), static_cast<long long>(answered),
+        answered ? 1e3 * solve_sum / answered : 0.0,
+        static_cast<unsigned long long>(filter.total_dropped()));
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "concord_solver: %s\n", e.what());
+    return 2;
+  }
+}

@@ -1,0 +1,78 @@
+# Shared by the integration test scripts (sourced, not run). Sets root, build, probe; provides
+# checks that count failures, JSON lookups in summary.json, and the leftover-process check.
+# The caller sets `url` (its private LCM URL) before calling anything that uses it.
+
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+build=${CONCORD_BUILD_DIR:-$root/build}
+export CONCORD_BUILD_DIR=$build
+probe=$build/test/integration/integration_log_probe
+failures=0
+
+note() { printf '%s: %s\n' "$test_name" "$*"; }
+fail() {
+  printf '%s: FAIL: %s\n' "$test_name" "$*" >&2
+  failures=$((failures + 1))
+}
+pass() { printf '%s: ok: %s\n' "$test_name" "$*"; }
+
+# check DESCRIPTION AWK-CONDITION  (numbers go in through -v: a=..., b=...)
+check() {
+  local what=$1 cond=$2
+  shift 2
+  if [[ $(awk "$@" "BEGIN { print (($cond) ? 1 : 0) }") == 1 ]]; then
+    pass "$what"
+  else
+    fail "$what"
+  fi
+}
+
+# The value of a flat key in a summary.json (numbers, true/false; strings without their quotes).
+json_get() {
+  sed -n -e "s/^ *\"$2\": *\"\(.*\)\",\{0,1\}$/\1/p" \
+    -e "t" -e "s/^ *\"$2\": *\([^\",]*\),\{0,1\}$/\1/p" "$1" | head -n 1
+}
+
+# An ERE matching the URL literally (for pgrep -f).
+url_regex() { printf '%s' "$url" | sed 's:[][\\.*^$?+(){}|]:\\&:g'; }
+
+# Pids of the processes whose command line names the private URL (none may outlive a run).
+run_processes() { pgrep -f -- "$(url_regex)" || true; }
+
+# Fails (and then kills them, by pid) if processes of the run are left.
+check_no_leftovers() {
+  local left
+  left=$(run_processes)
+  if [[ -z $left ]]; then
+    pass "no process of the run remains"
+    return
+  fi
+  fail "processes of the run remain: $(ps -o pid=,args= -p "$(echo "$left" | paste -sd,)" 2>/dev/null)"
+  local p
+  for p in $left; do kill -KILL "$p" 2>/dev/null; done
+}
+
+require_build() {
+  local exe
+  for exe in simulator/concord_simulator solver/concord_solver coordinator/concord_coordinator \
+    tools/concord_log_summary test/integration/integration_log_probe; do
+    if [[ ! -x $build/$exe ]]; then
+      echo "$test_name: $build/$exe is missing (build first)" >&2
+      exit 1
+    fi
+  done
+  if [[ -n $(run_processes) ]]; then
+    echo "$test_name: processes already use $url (another run of this test?):" >&2
+    ps -o pid=,args= -p "$(run_processes | paste -sd,)" >&2
+    exit 1
+  fi
+}
+
+finish() {
+  if ((failures > 0)); then
+    echo "$test_name: $failures check(s) failed; the run is kept in $tmp" >&2
+    exit 1
+  fi
+  rm -rf -- "$tmp"
+  echo "$test_name: all checks passed"
+  exit 0
+}

@@ -1,0 +1,302 @@
+// The log reader and the run summary on a synthetic lcm-logger log with known figures, garbage
+// events, a foreign channel and a truncated end (no processes, no network).
+
+#include <gtest/gtest.h>
+#include <lcm/lcm-cpp.hpp>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "concord/lcm/channels.hpp"
+#include "tools/log_reader.hpp"
+#include "tools/run_summary.hpp"
+
+namespace concord::tools {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kTicks = 301;  // ticks 0..300 at 100 Hz: 3 s of sim time
+constexpr int kJoints = 12;
+constexpr double kSpeed = 0.3;  // m/s along world x after 1 s
+
+class LogWriter {
+ public:
+  explicit LogWriter(const std::string& path) : log_(path, "w") {}
+  bool good() const { return log_.good(); }
+
+  void raw(std::int64_t utime, const std::string& channel, const std::vector<std::uint8_t>& bytes) {
+    lcm::LogEvent event;
+    event.eventnum = 0;
+    event.timestamp = utime;
+    event.channel = channel;
+    event.datalen = static_cast<std::int32_t>(bytes.size());
+    event.data = const_cast<std::uint8_t*>(bytes.data());
+    ASSERT_EQ(log_.writeEvent(&event), 0);
+  }
+  template <class Msg>
+  void message(std::int64_t utime, const std::string& channel, const Msg& msg) {
+    std::vector<std::uint8_t> bytes(static_cast<std::size_t>(msg.getEncodedSize()));
+    ASSERT_EQ(msg.encode(bytes.data(), 0, static_cast<int>(bytes.size())),
+              static_cast<int>(bytes.size()));
+    raw(utime, channel, bytes);
+  }
+
+ private:
+  lcm::LogFile log_;
+};
+
+concord::robot_state_t state_at(int tick) {
+  concord::robot_state_t s{};
+  s.tick = tick;
+  s.seq = tick;
+  s.sim_time = 0.01 * tick;
+  s.base_position[0] = s.sim_time > 1.0 ? kSpeed * (s.sim_time - 1.0) : 0.0;
+  s.base_position[1] = 0.0;
+  s.base_position[2] = 0.35;
+  s.base_quaternion[0] = 1.0;
+  if (tick >= 250 && tick < 260) s.base_position[2] = 0.10;  // fall 1: trunk low
+  if (tick >= 280) {                                         // fall 2: pitched 60 degrees
+    const double half = 0.5 * 60.0 * M_PI / 180.0;
+    s.base_quaternion[0] = std::cos(half);
+    s.base_quaternion[2] = std::sin(half);
+  }
+  s.num_joints = kJoints;
+  s.q.assign(kJoints, 0.5);
+  s.v.assign(kJoints, tick >= 250 ? -0.25 : 1.0);
+  s.tau.assign(kJoints, 0.0);
+  s.num_feet = 4;
+  s.contact.assign(4, 1);
+  return s;
+}
+
+class LogSummaryTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("concord_test_log_summary_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+    path_ = (dir_ / "lcm.log").string();
+    LogWriter w(path_);
+    ASSERT_TRUE(w.good());
+    std::int64_t t = 1'700'000'000'000'000;                   // us
+    for (int tick = 0; tick < kTicks; ++tick, t += 20'000) {  // 50 Hz of wall clock
+      w.message(t, channels::ROBOT_STATE, state_at(tick));
+      concord::admm_iterate_t it{};
+      it.tick = tick;
+      it.seq = tick;
+      it.subsystem = "whole";
+      w.message(t + 100, channels::admm_iterate("whole"), it);
+      concord::subsystem_solution_t sol{};
+      sol.tick = tick;
+      sol.seq = tick;
+      sol.subsystem = "whole";
+      sol.usable = tick != 7;
+      sol.ipopt_iterations = 1;
+      sol.solve_time = 1e-3 * (1 + tick % 10);  // 1..10 ms
+      w.message(t + 200, channels::subsystem_solution("whole"), sol);
+      if (tick != 10 && tick != 20) {
+        concord::joint_command_t c{};
+        c.tick = tick;
+        c.seq = tick;
+        c.num_joints = kJoints;
+        c.tau_ff.assign(kJoints, 0.0);
+        c.q_des.assign(kJoints, 0.0);
+        c.v_des.assign(kJoints, 0.0);
+        c.kp.assign(kJoints, 20.0);
+        c.kd.assign(kJoints, 3.0);
+        c.mode = tick >= 290 ? concord::joint_command_t::MODE_DAMPING
+                             : concord::joint_command_t::MODE_NORMAL;
+        w.message(t + 300, channels::JOINT_COMMAND, c);
+      }
+      if (tick != 30) {
+        concord::admm_status_t st{};
+        st.tick = tick;
+        st.seq = tick;
+        st.iteration = tick % 2 == 0 ? 1 : 3;
+        st.stop_reason = tick == 100 ? concord::admm_status_t::STOP_SOLVER_TIMEOUT
+                                     : concord::admm_status_t::STOP_CONVERGED;
+        st.missing_answers = tick == 100 ? 1 : 0;
+        st.dropped_messages = tick >= 200 ? 4 : 0;
+        w.message(t + 400, channels::ADMM_STATUS, st);
+        if (tick == 40) w.message(t + 450, channels::ADMM_STATUS, st);  // a second one
+      }
+      concord::mpc_timing_t timing{};
+      timing.tick = tick;
+      timing.seq = tick;
+      timing.tick_time = 1e-3 * (tick % 10 == 9 ? 20.0 : 2.0);
+      w.message(t + 500, channels::MPC_TIMING, timing);
+      if (tick == 5) {
+        w.raw(t + 600, channels::ROBOT_STATE, {1, 2, 3, 4, 5});  // garbage on a concord channel
+        w.raw(t + 700, "SOMEONE_ELSES", {9, 9, 9});              // not a concord channel
+        w.raw(t + 800, channels::ADMM_STATUS, {});               // empty payload
+      }
+    }
+  }
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+
+  fs::path dir_;
+  std::string path_;
+};
+
+TEST(Percentile, InterpolatesBetweenOrderStatistics) {
+  EXPECT_DOUBLE_EQ(percentile({}, 50), 0.0);
+  EXPECT_DOUBLE_EQ(percentile({4}, 90), 4.0);
+  EXPECT_DOUBLE_EQ(percentile({1, 2, 3, 4}, 50), 2.5);
+  EXPECT_DOUBLE_EQ(percentile({1, 2, 3, 4, 5, 6, 7, 8, 9, 10}, 90), 9.1);
+  const Stats s = stats_of({3, 1, 2, NAN});
+  EXPECT_EQ(s.count, 3u);
+  EXPECT_DOUBLE_EQ(s.median, 2.0);
+  EXPECT_DOUBLE_EQ(s.max, 3.0);
+  EXPECT_DOUBLE_EQ(s.mean, 2.0);
+}
+
+TEST(ClassifyChannel, KnowsEveryConcordChannel) {
+  EXPECT_EQ(classify_channel("ROBOT_STATE").kind, MessageKind::kRobotState);
+  EXPECT_EQ(classify_channel("ADMM_STATUS").kind, MessageKind::kAdmmStatus);
+  const ChannelInfo it = classify_channel(channels::admm_iterate("front"));
+  EXPECT_EQ(it.kind, MessageKind::kAdmmIterate);
+  EXPECT_EQ(it.subsystem, "FRONT");
+  const ChannelInfo sol = classify_channel(channels::subsystem_solution("hind"));
+  EXPECT_EQ(sol.kind, MessageKind::kSubsystemSolution);
+  EXPECT_EQ(sol.subsystem, "HIND");
+  EXPECT_EQ(classify_channel("ADMM_ITERATE_").kind, MessageKind::kOther);
+  EXPECT_EQ(classify_channel("LCM_SELF_TEST").kind, MessageKind::kOther);
+}
+
+TEST_F(LogSummaryTest, CountsEveryChannelAndTheUndecodableEvents) {
+  const RunLog run = load_run(path_);
+  EXPECT_EQ(run.robot_states.size(), static_cast<std::size_t>(kTicks));
+  EXPECT_EQ(run.joint_commands.size(), static_cast<std::size_t>(kTicks - 2));
+  EXPECT_TRUE(run.iterates.empty());  // not kept by default
+  ASSERT_EQ(run.solves.count("WHOLE"), 1u);
+  EXPECT_EQ(run.solves.at("WHOLE").size(), static_cast<std::size_t>(kTicks));
+  EXPECT_EQ(run.index.undecodable, 2u);
+  EXPECT_EQ(run.index.channels.at("ROBOT_STATE").events, static_cast<std::uint64_t>(kTicks + 1));
+  EXPECT_EQ(run.index.channels.at("ROBOT_STATE").undecodable, 1u);
+  EXPECT_EQ(run.index.channels.at("SOMEONE_ELSES").info.kind, MessageKind::kOther);
+  EXPECT_NEAR(run.index.channels.at("MPC_TIMING").rate(), 50.0, 1e-6);
+  EXPECT_NEAR(run.index.duration(), 6.0005, 1e-9);  // first state .. last tick's MPC_TIMING
+
+  const RunLog full = load_run(path_, {true, true});
+  EXPECT_EQ(full.iterates.at("WHOLE").size(), static_cast<std::size_t>(kTicks));
+  EXPECT_EQ(full.solutions.at("WHOLE").size(), static_cast<std::size_t>(kTicks));
+}
+
+TEST_F(LogSummaryTest, SummarizesTicksWalkingFallsTimingAndAdmm) {
+  const RunSummary s = summarize(load_run(path_));
+  EXPECT_EQ(s.ticks, static_cast<std::uint64_t>(kTicks));
+  EXPECT_EQ(s.ticks_missed, 2u);
+  EXPECT_EQ(s.damping_commands, 11u);  // ticks 290..300
+  EXPECT_NEAR(s.control_rate, 100.0, 1e-6);
+  EXPECT_NEAR(s.sim_time_end, 3.0, 1e-12);
+  EXPECT_NEAR(s.distance, kSpeed * 2.0, 1e-9);
+  EXPECT_NEAR(s.forward_distance, kSpeed * 2.0, 1e-9);
+  EXPECT_NEAR(s.mean_forward_speed, kSpeed * 2.0 / 3.0, 1e-9);
+  EXPECT_EQ(s.falls, 2u);
+  EXPECT_NEAR(s.first_fall_time, 2.5, 1e-12);
+  EXPECT_NEAR(s.min_height, 0.10, 1e-12);
+  EXPECT_NEAR(s.max_abs_pitch, 60.0, 1e-6);
+  EXPECT_NEAR(s.final_joint_speed, 0.25, 1e-12);
+
+  EXPECT_EQ(s.tick_time.count, static_cast<std::size_t>(kTicks));
+  EXPECT_NEAR(s.tick_time.median, 2e-3, 1e-12);
+  EXPECT_NEAR(s.tick_time.max, 20e-3, 1e-12);
+  ASSERT_EQ(s.solvers.size(), 1u);
+  EXPECT_EQ(s.solvers[0].subsystem, "WHOLE");
+  EXPECT_EQ(s.solvers[0].unusable, 1u);
+  EXPECT_NEAR(s.solvers[0].solve_time.max, 10e-3, 1e-12);
+  EXPECT_GT(s.solvers[0].solve_time.p90, s.solvers[0].solve_time.median);
+
+  EXPECT_EQ(s.admm_status, static_cast<std::uint64_t>(kTicks));  // one missing, one doubled
+  EXPECT_EQ(s.ticks_without_status, 1u);
+  EXPECT_EQ(s.ticks_with_several_status, 1u);
+  EXPECT_EQ(s.fallbacks, 1u);
+  EXPECT_EQ(s.missing_answers, 1u);
+  EXPECT_EQ(s.dropped_messages, 4);
+  EXPECT_DOUBLE_EQ(s.admm_iterations.max, 3.0);
+}
+
+TEST_F(LogSummaryTest, JsonIsOneFlatObjectWithOneKeyPerLine) {
+  std::ostringstream out;
+  print_json(out, summarize(load_run(path_)));
+  const std::string json = out.str();
+  EXPECT_NE(json.find("\n  \"falls\": 2,"), std::string::npos) << json;
+  EXPECT_NE(json.find("\n  \"ticks_missed\": 2,"), std::string::npos) << json;
+  EXPECT_NE(json.find("\n  \"count_ROBOT_STATE\": 302,"), std::string::npos) << json;
+  EXPECT_NE(json.find("\n  \"solve_time_WHOLE_max_s\": 0.01,"), std::string::npos) << json;
+  std::istringstream lines(json);
+  std::string line;
+  std::getline(lines, line);
+  EXPECT_EQ(line, "{");
+  int keys = 0;
+  while (std::getline(lines, line) && line != "}") {
+    ++keys;
+    EXPECT_EQ(line.rfind("  \"", 0), 0u) << line;
+    EXPECT_NE(line.find("\": "), std::string::npos) << line;
+    EXPECT_EQ(line.find('{'), std::string::npos) << line;  // flat
+  }
+  EXPECT_EQ(line, "}");
+  EXPECT_GT(keys, 40);
+
+  std::ostringstream text;
+  print_text(text, summarize(load_run(path_)));
+  EXPECT_NE(text.str().find("falls       2 (first at t = 2.500 s)"), std::string::npos)
+      << text.str();
+}
+
+TEST_F(LogSummaryTest, ATruncatedLogEndsAtItsLastWholeEvent) {
+  const auto size = fs::file_size(path_);
+  const std::string cut = (dir_ / "cut.log").string();
+  fs::copy_file(path_, cut);
+  fs::resize_file(cut, size - 7);  // inside the last event (MPC_TIMING of the last tick)
+  const RunLog run = load_run(cut);
+  EXPECT_EQ(run.robot_states.size(), static_cast<std::size_t>(kTicks));
+  EXPECT_EQ(run.mpc_timing.size(), static_cast<std::size_t>(kTicks - 1));
+  EXPECT_GT(run.index.unread_bytes, 0u);
+  EXPECT_EQ(load_run(path_).index.unread_bytes, 0u);
+}
+
+TEST_F(LogSummaryTest, GarbageAfterTheLastEventIsNotFatal) {
+  {
+    std::ofstream f(path_, std::ios::binary | std::ios::app);
+    for (int i = 0; i < 4096; ++i) f.put(static_cast<char>((i * 37 + 11) & 0xff));
+  }
+  const RunLog run = load_run(path_);
+  EXPECT_EQ(run.robot_states.size(), static_cast<std::size_t>(kTicks));
+  EXPECT_GT(run.index.unread_bytes, 0u);
+}
+
+TEST(LoadRun, NamesTheFileItCannotRead) {
+  const std::string missing = "/nonexistent/concord/lcm.log";
+  try {
+    load_run(missing);
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(missing), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(load_run(fs::temp_directory_path().string()), std::runtime_error);
+}
+
+TEST(LoadRun, AnEmptyLogHasNothing) {
+  const fs::path p = fs::temp_directory_path() / "concord_test_log_summary_empty.log";
+  { std::ofstream f(p); }
+  const RunSummary s = summarize(load_run(p.string()));
+  EXPECT_EQ(s.events, 0u);
+  EXPECT_EQ(s.ticks, 0u);
+  EXPECT_EQ(s.falls, 0u);
+  fs::remove(p);
+}
+
+}  // namespace
+}  // namespace concord::tools

@@ -1,0 +1,340 @@
+// The simulator's logic without LCM: command line, ticks and sim time, the hold, the realtime
+// watchdog (driven with made-up wall times), counters, resets, falls, determinism.
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "simulator/command_line.hpp"
+#include "simulator/simulator_core.hpp"
+#include "simulator_fixture.hpp"
+
+namespace concord::test {
+namespace {
+
+using simulator::Clock;
+using simulator::CommandLine;
+using simulator::Drop;
+using simulator::Mode;
+using simulator::SimulatorCore;
+using simulator::SimulatorOptions;
+
+CommandLine parse(std::vector<const char*> args) {
+  args.insert(args.begin(), "concord_simulator");
+  return simulator::parse_command_line(static_cast<int>(args.size()), args.data());
+}
+
+std::string parse_error(std::vector<const char*> args) {
+  try {
+    parse(std::move(args));
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(SimulatorCommandLine, Defaults) {
+  const CommandLine cl = parse({"--config", "robot.yaml"});
+  EXPECT_EQ(cl.config, "robot.yaml");
+  EXPECT_EQ(cl.options.clock, Clock::kLockstep);
+  EXPECT_EQ(cl.options.rate, 100);
+  EXPECT_EQ(cl.options.duration, 0);
+  EXPECT_EQ(cl.options.deadline, 0.05);
+  EXPECT_EQ(cl.options.damping_kd, 2);
+  EXPECT_EQ(cl.options.command_timeout, 60);
+  EXPECT_FALSE(cl.viewer);
+  EXPECT_FALSE(cl.options.quiet);
+  EXPECT_TRUE(cl.lcm_url.empty());
+  EXPECT_FALSE(cl.help);
+}
+
+TEST(SimulatorCommandLine, EveryOption) {
+  const CommandLine cl = parse(
+      {"--config=a.yaml", "--clock", "realtime",          "--rate", "200",       "--duration=2.5",
+       "--deadline",      "0.1",     "--damping-kd",      "4",      "--hold-kp", "150",
+       "--hold-kd",       "6",       "--command-timeout", "5",      "--viewer",  "--lcm-url",
+       "memq://",         "--quiet"});
+  EXPECT_EQ(cl.config, "a.yaml");
+  EXPECT_EQ(cl.options.clock, Clock::kRealtime);
+  EXPECT_EQ(cl.options.rate, 200);
+  EXPECT_EQ(cl.options.duration, 2.5);
+  EXPECT_EQ(cl.options.deadline, 0.1);
+  EXPECT_EQ(cl.options.damping_kd, 4);
+  EXPECT_EQ(cl.options.hold_kp, 150);
+  EXPECT_EQ(cl.options.hold_kd, 6);
+  EXPECT_EQ(cl.options.command_timeout, 5);
+  EXPECT_TRUE(cl.viewer);
+  EXPECT_EQ(cl.lcm_url, "memq://");
+  EXPECT_TRUE(cl.options.quiet);
+  EXPECT_TRUE(parse({"--help"}).help);  // no --config needed
+}
+
+TEST(SimulatorCommandLine, ErrorsNameTheOption) {
+  EXPECT_NE(parse_error({}).find("--config"), std::string::npos);
+  EXPECT_NE(parse_error({"--config", "a", "--rate", "fast"}).find("--rate fast"),
+            std::string::npos);
+  EXPECT_NE(parse_error({"--config", "a", "--rate"}).find("--rate needs a value"),
+            std::string::npos);
+  EXPECT_NE(parse_error({"--config", "a", "--clock", "slow"}).find("--clock slow"),
+            std::string::npos);
+  EXPECT_NE(parse_error({"--config", "a", "--frobnicate"}).find("--frobnicate"), std::string::npos);
+  EXPECT_NE(parse_error({"--config", "a", "--quiet=yes"}).find("--quiet"), std::string::npos);
+  EXPECT_NE(parse_error({"--config", "a", "--duration", "nan"}).find("--duration"),
+            std::string::npos);
+}
+
+class SimulatorCoreTest : public ::testing::Test {
+ protected:
+  SimulatorCoreTest()
+      : plant_(robot().config.robot.mjcf, robot().joints, robot().config.robot.feet) {}
+
+  SimulatorOptions options_;
+  simulator::MujocoPlant plant_;
+  std::vector<std::string> events_, infos_;
+  simulator::Output output() {
+    return {[this](const std::string& l) { infos_.push_back(l); },
+            [this](const std::string& l) { events_.push_back(l); }};
+  }
+  int count_events(const std::string& part) const {
+    int n = 0;
+    for (const auto& e : events_) n += e.find(part) != std::string::npos;
+    return n;
+  }
+};
+
+TEST_F(SimulatorCoreTest, OptionsOutOfRangeAreRejected) {
+  auto rejects = [&](SimulatorOptions o, const std::string& part) {
+    try {
+      SimulatorCore core(plant_, o);
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+      return;
+    }
+    ADD_FAILURE() << "accepted: " << part;
+  };
+  SimulatorOptions o;
+  o.rate = 300;  // 3.33 timesteps
+  rejects(o, "--rate 300");
+  o = {};
+  o.rate = -1;
+  rejects(o, "--rate");
+  o = {};
+  o.duration = -1;
+  rejects(o, "--duration");
+  o = {};
+  o.deadline = 0;
+  rejects(o, "--deadline");
+  o = {};
+  o.damping_kd = -2;
+  rejects(o, "--damping-kd");
+  o = {};
+  o.rate = 200;
+  EXPECT_EQ(SimulatorCore(plant_, o).substeps(), 5);
+}
+
+TEST_F(SimulatorCoreTest, TicksAndSimTime) {
+  options_.duration = 0.5;
+  SimulatorCore core(plant_, options_, output());
+  EXPECT_EQ(core.substeps(), 10);
+  EXPECT_EQ(core.tick(), 0);
+  EXPECT_EQ(core.sim_time(), 0.0);
+  int ticks = 0;
+  while (!core.finished()) {
+    int steps = 1;
+    while (!core.step()) ++steps;
+    EXPECT_EQ(steps, 10);
+    ++ticks;
+    EXPECT_EQ(core.tick(), ticks);
+    EXPECT_NEAR(core.sim_time(), 0.01 * ticks, 1e-12);
+    EXPECT_EQ(core.state().time, core.sim_time());
+  }
+  EXPECT_EQ(ticks, 50);
+  EXPECT_EQ(core.statistics().ticks, 50);
+}
+
+TEST_F(SimulatorCoreTest, HoldKeepsTheRobotStandingBeforeTheFirstCommand) {
+  options_.progress_period = 0.5;
+  SimulatorCore core(plant_, options_, output());
+  EXPECT_NEAR(core.state().q[2], kStandHeight, 1e-9);
+  EXPECT_TRUE(core.state().q.tail(core.num_joints()).isApprox(stand_joints(), 1e-12));
+  for (int k = 0; k < 200; ++k) core.advance_tick();  // 2 s
+  const simulator::PlantState s = core.state();
+  EXPECT_EQ(core.mode(), Mode::kHold);
+  EXPECT_FALSE(simulator::fallen(s.q));
+  EXPECT_GT(s.q[2], 0.34);
+  EXPECT_EQ(core.statistics().falls, 0);
+  for (bool c : s.contact) EXPECT_TRUE(c);
+  // Progress every 0.5 s simulated.
+  ASSERT_EQ(infos_.size(), 4u);
+  EXPECT_NE(infos_[0].find("t 0.500 s"), std::string::npos) << infos_[0];
+  EXPECT_NE(infos_[3].find("tick 200  mode hold"), std::string::npos) << infos_[3];
+}
+
+TEST_F(SimulatorCoreTest, QuietPrintsNoProgress) {
+  options_.quiet = true;
+  SimulatorCore core(plant_, options_, output());
+  for (int k = 0; k < 150; ++k) core.advance_tick();
+  EXPECT_TRUE(infos_.empty());
+}
+
+TEST_F(SimulatorCoreTest, WatchdogDampsAfterTheDeadlineOnlyOnceACommandCame) {
+  options_.clock = Clock::kRealtime;
+  options_.deadline = 0.05;
+  SimulatorCore core(plant_, options_, output());
+  const int n = core.num_joints();
+  core.check_deadline(10.0);  // no command yet: keep holding however long
+  EXPECT_EQ(core.mode(), Mode::kHold);
+
+  core.apply(stand_command(n), 100.0);
+  EXPECT_EQ(core.mode(), Mode::kCommand);
+  core.advance_tick();
+  core.check_deadline(100.04);
+  EXPECT_EQ(core.mode(), Mode::kCommand);
+  core.check_deadline(100.07);
+  EXPECT_EQ(core.mode(), Mode::kDamping);
+  EXPECT_TRUE(core.watchdog_damping());
+  ASSERT_EQ(count_events("damping mode"), 1);
+  EXPECT_EQ(events_.back(), "concord_simulator: no command for 70 ms at t = 0.010 s: damping mode");
+  core.check_deadline(100.5);  // one line, not one per step
+  EXPECT_EQ(count_events("damping mode"), 1);
+
+  // tau = -kd v (v at the start of the step) with the watchdog's kd.
+  const simulator::PlantState before = core.state();
+  core.step();
+  const simulator::PlantState after = core.state();
+  for (int i = 0; i < n; ++i) EXPECT_NEAR(after.tau[i], -2.0 * before.v[6 + i], 1e-12) << i;
+
+  for (int k = 0; k < 10; ++k) core.advance_tick();
+  EXPECT_NEAR(core.statistics().damping_time, 0.101, 1e-9);
+
+  core.apply(stand_command(n), 101.0);
+  EXPECT_EQ(core.mode(), Mode::kCommand);
+  EXPECT_FALSE(core.watchdog_damping());
+  EXPECT_EQ(count_events("leaving damping mode"), 1);
+  EXPECT_EQ(core.statistics().watchdog_trips, 1u);
+  EXPECT_EQ(core.statistics().applied, 2u);
+}
+
+TEST_F(SimulatorCoreTest, CommandedDampingMode) {
+  SimulatorCore core(plant_, options_, output());
+  simulator::JointCommand c = stand_command(core.num_joints(), 0, 7);
+  c.damping = true;
+  core.apply(c, 0);
+  EXPECT_EQ(core.mode(), Mode::kDamping);
+  for (int k = 0; k < 49; ++k) core.step();
+  const simulator::PlantState before = core.state();
+  core.step();
+  const simulator::PlantState after = core.state();
+  EXPECT_GT(before.v.tail(core.num_joints()).norm(), 0.1);  // sagging, so the law is visible
+  for (int i = 0; i < core.num_joints(); ++i)
+    EXPECT_NEAR(after.tau[i], -7.0 * before.v[6 + i], 1e-12) << i;
+  EXPECT_NEAR(core.statistics().damping_time, 0.05, 1e-9);
+}
+
+TEST_F(SimulatorCoreTest, DropsAreCountedAndToldOncePerKind) {
+  SimulatorCore core(plant_, options_, output());
+  core.drop(Drop::kInvalid, "joint_command_t.q_des[0] is nan");
+  core.drop(Drop::kInvalid, "joint_command_t.num_joints is 3");
+  core.drop(Drop::kStale, "seq 4 after seq 4");
+  core.drop(Drop::kMismatched, "tick 3 while awaiting tick 4");
+  core.drop_control("sim_control_t.action is 9");
+  const simulator::Statistics& st = core.statistics();
+  EXPECT_EQ(st.invalid, 2u);
+  EXPECT_EQ(st.stale, 1u);
+  EXPECT_EQ(st.mismatched, 1u);
+  EXPECT_EQ(st.dropped(), 4u);
+  EXPECT_EQ(st.controls_dropped, 1u);
+  ASSERT_EQ(events_.size(), 4u);
+  EXPECT_NE(events_[0].find("invalid joint command"), std::string::npos);
+  EXPECT_NE(events_[0].find("q_des[0] is nan"), std::string::npos);
+  EXPECT_NE(core.summary_line().find("dropped 4 (invalid 2, stale 1, mismatched 1)"),
+            std::string::npos)
+      << core.summary_line();
+}
+
+TEST_F(SimulatorCoreTest, ResetKeepsTicksAndTimeAndRejectsUnknownKeyframes) {
+  SimulatorCore core(plant_, options_, output());
+  core.push({0, 80, 0}, 0.3);
+  for (int k = 0; k < 40; ++k) core.advance_tick();
+  const simulator::PlantState pushed = core.state();
+  EXPECT_GT(std::abs(pushed.q[1]), 0.02);  // moved sideways
+
+  EXPECT_THROW(core.reset("no_such_keyframe"), std::runtime_error);
+  EXPECT_EQ(core.state().q, pushed.q);  // unchanged
+
+  core.reset("");  // "stand"
+  const simulator::PlantState s = core.state();
+  EXPECT_NEAR(s.q[1], 0, 1e-12);
+  EXPECT_NEAR(s.q[2], kStandHeight, 1e-9);
+  EXPECT_EQ(core.tick(), 40);
+  EXPECT_NEAR(core.sim_time(), 0.4, 1e-12);
+  EXPECT_EQ(core.mode(), Mode::kHold);
+  core.advance_tick();
+  EXPECT_EQ(core.tick(), 41);
+  EXPECT_NEAR(core.sim_time(), 0.41, 1e-12);
+  EXPECT_EQ(core.statistics().resets, 1u);
+  EXPECT_EQ(core.statistics().pushes, 1u);
+}
+
+TEST_F(SimulatorCoreTest, FallsAreCountedOnce) {
+  options_.damping_kd = 0;  // limp: the robot collapses
+  options_.clock = Clock::kRealtime;
+  SimulatorCore core(plant_, options_, output());
+  core.apply(stand_command(core.num_joints()), 0);
+  core.check_deadline(1.0);
+  for (int k = 0; k < 150 && core.statistics().falls == 0; ++k) core.advance_tick();
+  EXPECT_EQ(core.statistics().falls, 1);
+  EXPECT_EQ(count_events("the robot fell"), 1);
+  for (int k = 0; k < 30; ++k) core.advance_tick();
+  EXPECT_EQ(core.statistics().falls, 1);  // still down: the same fall
+  core.reset("stand");
+  EXPECT_FALSE(simulator::fallen(core.state().q));
+}
+
+TEST(SimulatorFall, ThresholdsOfTheConventions) {
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(19);
+  q[2] = 0.3;
+  q[3] = 1;
+  EXPECT_FALSE(simulator::fallen(q));
+  q[2] = 0.19;
+  EXPECT_TRUE(simulator::fallen(q));
+  q[2] = 0.3;
+  auto rotate = [&](double angle_deg, const Eigen::Vector3d& axis) {
+    const Eigen::Quaterniond r(Eigen::AngleAxisd(angle_deg * M_PI / 180, axis));
+    q.segment<4>(3) << r.w(), r.x(), r.y(), r.z();
+  };
+  rotate(44, Eigen::Vector3d::UnitX());
+  EXPECT_FALSE(simulator::fallen(q));
+  rotate(46, Eigen::Vector3d::UnitX());
+  EXPECT_TRUE(simulator::fallen(q));
+  rotate(-46, Eigen::Vector3d::UnitY());
+  EXPECT_TRUE(simulator::fallen(q));
+  rotate(170, Eigen::Vector3d::UnitZ());  // yaw alone is no fall
+  EXPECT_FALSE(simulator::fallen(q));
+}
+
+TEST(SimulatorDeterminism, SameCommandsGiveTheSameTrajectory) {
+  auto run = [] {
+    simulator::MujocoPlant plant(robot().config.robot.mjcf, robot().joints,
+                                 robot().config.robot.feet);
+    SimulatorCore core(plant, {});
+    std::vector<Eigen::VectorXd> trajectory;
+    for (int k = 0; k < 60; ++k) {
+      simulator::JointCommand c = stand_command(core.num_joints());
+      c.q_des[1] += 0.2 * std::sin(0.1 * k);
+      core.apply(c, 0);
+      if (k == 20) core.push({30, 0, 0}, 0.1);
+      core.advance_tick();
+      trajectory.push_back(core.state().q);
+    }
+    return trajectory;
+  };
+  const auto a = run(), b = run();
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) EXPECT_EQ(a[k], b[k]) << "tick " << k;
+}
+
+}  // namespace
+}  // namespace concord::test

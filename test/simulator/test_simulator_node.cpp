@@ -1,0 +1,462 @@
+// The simulator's LCM wiring and clocks, driven in one process over memq:// by a fake coordinator
+// that answers each ROBOT_STATE from its handler (which the node's own receive loop runs).
+
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <lcm/lcm-cpp.hpp>
+
+#include <concord/joint_command_t.hpp>
+#include <concord/robot_state_t.hpp>
+#include <concord/sim_control_t.hpp>
+
+#include "concord/lcm/channels.hpp"
+#include "concord/lcm/decode.hpp"
+#include "simulator/messages.hpp"
+#include "simulator/simulator_core.hpp"
+#include "simulator/simulator_node.hpp"
+#include "simulator_fixture.hpp"
+
+namespace concord::test {
+namespace {
+
+using simulator::Clock;
+using simulator::SimulatorCore;
+using simulator::SimulatorNode;
+using simulator::SimulatorOptions;
+
+/// The fake coordinator: records every state; `reply` decides what to send for a state.
+class Peer {
+ public:
+  explicit Peer(lcm::LCM& lcm) : lcm_(lcm) {
+    sub_ = lcm_.subscribe(channels::ROBOT_STATE, &Peer::on_state, this);
+  }
+  ~Peer() { lcm_.unsubscribe(sub_); }
+
+  /// The standing command for a tick (a fresh seq is given by send()).
+  static concord::joint_command_t stand(std::int64_t tick) {
+    const simulator::JointCommand c = stand_command(static_cast<int>(robot().joints.size()));
+    concord::joint_command_t msg{};
+    msg.utime = simulator::wall_utime();
+    msg.tick = tick;
+    msg.num_joints = static_cast<int>(c.q_des.size());
+    auto to_std = [](const Eigen::VectorXd& v) { return std::vector<double>(v.begin(), v.end()); };
+    msg.tau_ff = to_std(c.tau_ff);
+    msg.q_des = to_std(c.q_des);
+    msg.v_des = to_std(c.v_des);
+    msg.kp = to_std(c.kp);
+    msg.kd = to_std(c.kd);
+    msg.mode = concord::joint_command_t::MODE_NORMAL;
+    return msg;
+  }
+
+  void send(concord::joint_command_t msg) {
+    msg.seq = ++seq_;
+    ASSERT_EQ(lcm_.publish(channels::JOINT_COMMAND, &msg), 0);
+  }
+  void send_same_seq(const concord::joint_command_t& msg) {
+    ASSERT_EQ(lcm_.publish(channels::JOINT_COMMAND, &msg), 0);
+  }
+  void control(concord::sim_control_t msg) {
+    msg.utime = simulator::wall_utime();
+    msg.seq = ++control_seq_;
+    ASSERT_EQ(lcm_.publish(channels::SIM_CONTROL, &msg), 0);
+  }
+  /// The last command sent (with its seq).
+  concord::joint_command_t stand_sent(std::int64_t tick) {
+    concord::joint_command_t msg = stand(tick);
+    msg.seq = ++seq_;
+    EXPECT_EQ(lcm_.publish(channels::JOINT_COMMAND, &msg), 0);
+    return msg;
+  }
+
+  std::vector<concord::robot_state_t> states;
+  /// Called once per new tick (not for re-published states of a tick already seen), or for every
+  /// state when every_state is set.
+  std::function<void(const concord::robot_state_t&)> reply;
+  bool every_state = false;
+
+ private:
+  void on_state(const lcm::ReceiveBuffer* rbuf, const std::string&) {
+    concord::robot_state_t msg{};
+    ASSERT_FALSE(lcmutil::decode(rbuf->data, static_cast<int>(rbuf->data_size), msg));
+    states.push_back(msg);
+    if (every_state) {
+      if (reply) reply(msg);
+      return;
+    }
+    if (msg.tick <= last_tick_) return;
+    last_tick_ = msg.tick;
+    if (reply) reply(msg);
+  }
+
+  lcm::LCM& lcm_;
+  lcm::Subscription* sub_ = nullptr;
+  std::int64_t seq_ = 100, control_seq_ = 0;
+  std::int64_t last_tick_ = -1;
+};
+
+class SimulatorNodeTest : public ::testing::Test {
+ protected:
+  SimulatorNodeTest()
+      : lcm_("memq://"),
+        plant_(robot().config.robot.mjcf, robot().joints, robot().config.robot.feet) {}
+
+  /// Runs a node with options_ and the peer's reply; returns run()'s exit code.
+  int run(std::function<void(Peer&, const concord::robot_state_t&)> reply,
+          bool every_state = false) {
+    core_ = std::make_unique<SimulatorCore>(
+        plant_, options_,
+        simulator::Output{[this](const std::string& l) { infos_.push_back(l); },
+                          [this](const std::string& l) { events_.push_back(l); }});
+    peer_ = std::make_unique<Peer>(lcm_);
+    peer_->reply = [this, reply](const concord::robot_state_t& s) { reply(*peer_, s); };
+    peer_->every_state = every_state;
+    int code = 0;
+    {
+      SimulatorNode node(lcm_, *core_);
+      code = node.run();
+      published_ = node.published();
+    }
+    // The last state to the peer (its answer goes nowhere: the node is gone).
+    while (lcm_.handleTimeout(0) > 0) {
+    }
+    return code;
+  }
+
+  /// The first state received for each tick, by tick.
+  std::map<std::int64_t, concord::robot_state_t> by_tick() const {
+    std::map<std::int64_t, concord::robot_state_t> m;
+    for (const auto& s : peer_->states) m.emplace(s.tick, s);
+    return m;
+  }
+
+  int count_events(const std::string& part) const {
+    int n = 0;
+    for (const auto& e : events_) n += e.find(part) != std::string::npos;
+    return n;
+  }
+
+  lcm::LCM lcm_;
+  simulator::MujocoPlant plant_;
+  SimulatorOptions options_;
+  std::unique_ptr<SimulatorCore> core_;
+  std::unique_ptr<Peer> peer_;
+  std::vector<std::string> infos_, events_;
+  std::int64_t published_ = 0;
+};
+
+Eigen::VectorXd base_and_joints(const concord::robot_state_t& s) {
+  Eigen::VectorXd x(7 + s.q.size());
+  for (int k = 0; k < 3; ++k) x[k] = s.base_position[k];
+  for (int k = 0; k < 4; ++k) x[3 + k] = s.base_quaternion[k];
+  for (std::size_t i = 0; i < s.q.size(); ++i) x[7 + static_cast<Eigen::Index>(i)] = s.q[i];
+  return x;
+}
+
+// (a) Lockstep: 50 ticks of standing commands.
+TEST_F(SimulatorNodeTest, LockstepPublishesConsecutiveTicksAndTheRobotStands) {
+  ASSERT_TRUE(lcm_.good());
+  options_.duration = 0.5;
+  ASSERT_EQ(run([](Peer& p, const concord::robot_state_t& s) { p.send(Peer::stand(s.tick)); }), 0);
+  const auto states = by_tick();
+  ASSERT_EQ(states.size(), 51u);  // ticks 0..50
+  std::int64_t expected_tick = 0;
+  for (const auto& [tick, s] : states) {
+    EXPECT_EQ(tick, expected_tick++);
+    EXPECT_NEAR(s.sim_time, 0.01 * static_cast<double>(tick), 1e-12) << tick;
+    EXPECT_EQ(s.num_joints, 12);
+    EXPECT_EQ(s.num_feet, 4);
+    EXPECT_FALSE(simulator::fallen(base_and_joints(s))) << tick;
+    // The keyframe's feet are a few mm above the floor: they land within 20 ms.
+    if (tick >= 2) {
+      for (int f = 0; f < 4; ++f) EXPECT_EQ(s.contact[f], 1) << "tick " << tick << " foot " << f;
+    }
+  }
+  EXPECT_GT(states.rbegin()->second.base_position[2], 0.34);
+  // Every message in order, seq strictly increasing, ticks never going back.
+  for (std::size_t i = 1; i < peer_->states.size(); ++i) {
+    EXPECT_GT(peer_->states[i].seq, peer_->states[i - 1].seq);
+    EXPECT_GE(peer_->states[i].tick, peer_->states[i - 1].tick);
+  }
+  EXPECT_EQ(published_, static_cast<std::int64_t>(peer_->states.size()));
+  const simulator::Statistics& st = core_->statistics();
+  EXPECT_EQ(st.ticks, 50);
+  EXPECT_EQ(st.applied, 50u);
+  EXPECT_EQ(st.dropped(), 0u);
+  EXPECT_EQ(st.falls, 0);
+  EXPECT_NE(core_->summary_line().find("ticks 50, simulated 0.500 s, commands applied 50"),
+            std::string::npos)
+      << core_->summary_line();
+  // tau is the PD law of the command (finite, within the actuator limits).
+  for (double t : states.rbegin()->second.tau) {
+    EXPECT_TRUE(std::isfinite(t));
+    EXPECT_LE(std::abs(t), 44.4);
+  }
+}
+
+// (b) Invalid, stale and mismatched commands are counted and dropped; the trajectory is the one
+// of the clean run, bit for bit (the lockstep clock is deterministic).
+TEST_F(SimulatorNodeTest, BadCommandsAreDroppedAndCountedAndChangeNothing) {
+  options_.duration = 0.3;
+  ASSERT_EQ(run([](Peer& p, const concord::robot_state_t& s) { p.send(Peer::stand(s.tick)); }), 0);
+  const auto clean = by_tick();
+  ASSERT_EQ(clean.size(), 31u);
+
+  plant_.reset("stand");
+  infos_.clear();
+  events_.clear();
+  concord::joint_command_t last{};
+  ASSERT_EQ(run([&last](Peer& p, const concord::robot_state_t& s) {
+              if (s.tick == 10) {
+                concord::joint_command_t nan = Peer::stand(s.tick);
+                nan.q_des[4] = std::numeric_limits<double>::quiet_NaN();
+                p.send(nan);
+                concord::joint_command_t short_one = Peer::stand(s.tick);
+                short_one.num_joints = 11;
+                for (auto* v : {&short_one.tau_ff, &short_one.q_des, &short_one.v_des,
+                                &short_one.kp, &short_one.kd})
+                  v->resize(11);
+                p.send(short_one);
+                p.send_same_seq(last);            // a duplicate: stale
+                p.send(Peer::stand(s.tick - 1));  // for another tick: mismatched
+                concord::joint_command_t wild = Peer::stand(s.tick);
+                wild.kp.assign(12, -5.0);  // negative gains: invalid
+                p.send(wild);
+              }
+              last = p.stand_sent(s.tick);
+            }),
+            0);
+  const auto dirty = by_tick();
+  ASSERT_EQ(dirty.size(), clean.size());
+  for (const auto& [tick, s] : clean) {
+    const concord::robot_state_t& d = dirty.at(tick);
+    EXPECT_EQ(base_and_joints(d), base_and_joints(s)) << "tick " << tick;
+    EXPECT_EQ(d.v, s.v) << "tick " << tick;
+  }
+  const simulator::Statistics& st = core_->statistics();
+  EXPECT_EQ(st.applied, 30u);
+  EXPECT_EQ(st.invalid, 3u);
+  EXPECT_EQ(st.stale, 1u);
+  EXPECT_EQ(st.mismatched, 1u);
+  EXPECT_NE(core_->summary_line().find("dropped 5 (invalid 3, stale 1, mismatched 1)"),
+            std::string::npos)
+      << core_->summary_line();
+  // Told when each kind first occurs, once.
+  EXPECT_EQ(count_events("dropped a invalid joint command"), 0);
+  EXPECT_EQ(count_events("dropped an invalid joint command"), 1);
+  EXPECT_EQ(count_events("is nan"), 1);
+  EXPECT_EQ(count_events("dropped a stale joint command"), 1);
+  EXPECT_EQ(count_events("dropped a mismatched joint command"), 1);
+}
+
+// An undecodable message (another type) on JOINT_COMMAND is invalid too.
+TEST_F(SimulatorNodeTest, UndecodableCommandIsInvalid) {
+  options_.duration = 0.05;
+  ASSERT_EQ(run([this](Peer& p, const concord::robot_state_t& s) {
+              if (s.tick == 2) lcm_.publish(channels::JOINT_COMMAND, &s);
+              p.send(Peer::stand(s.tick));
+            }),
+            0);
+  EXPECT_EQ(core_->statistics().invalid, 1u);
+  EXPECT_EQ(core_->statistics().applied, 5u);
+  EXPECT_EQ(count_events("joint_command_t: "), 1);
+}
+
+// Lockstep without a peer: the state is re-published (same tick, new seq) until the timeout,
+// then run() returns 3.
+TEST_F(SimulatorNodeTest, LockstepRepublishesAndTimesOut) {
+  options_.republish_period = 0.05;
+  options_.command_timeout = 0.3;
+  ASSERT_EQ(run([](Peer&, const concord::robot_state_t&) {}), simulator::EXIT_COMMAND_TIMEOUT);
+  ASSERT_GE(peer_->states.size(), 3u);  // about 6
+  for (std::size_t i = 0; i < peer_->states.size(); ++i) {
+    EXPECT_EQ(peer_->states[i].tick, 0);
+    EXPECT_EQ(peer_->states[i].seq, static_cast<std::int64_t>(i));
+  }
+  EXPECT_EQ(count_events("no joint command for tick 0 in 0.3 s"), 1);
+}
+
+// A command that comes only after the state was re-published (the first one "lost") is applied.
+TEST_F(SimulatorNodeTest, LockstepWaitsForALateCommand) {
+  options_.republish_period = 0.02;
+  options_.duration = 0.05;
+  std::map<std::int64_t, int> seen;
+  ASSERT_EQ(run(
+                [&seen](Peer& p, const concord::robot_state_t& s) {
+                  if (++seen[s.tick] == 2) p.send(Peer::stand(s.tick));
+                },
+                true),
+            0);
+  EXPECT_EQ(core_->statistics().applied, 5u);
+  EXPECT_EQ(core_->statistics().dropped(), 0u);
+  EXPECT_EQ(seen.size(), 6u);
+  for (const auto& [tick, n] : seen) EXPECT_GE(n, tick < 5 ? 2 : 1) << tick;
+}
+
+// (c) Realtime: commands for 0.3 s, then none: one damping line after about the deadline, the
+// damping law, and the joint velocities decaying.
+TEST_F(SimulatorNodeTest, RealtimeStaleCommandMeansDamping) {
+  options_.clock = Clock::kRealtime;
+  options_.duration = 1.8;
+  options_.deadline = 0.05;
+  options_.damping_kd = 2;
+  options_.quiet = true;
+  ASSERT_EQ(run([](Peer& p, const concord::robot_state_t& s) {
+              if (s.tick < 30) p.send(Peer::stand(s.tick));
+            }),
+            0);
+  const auto states = by_tick();
+  EXPECT_EQ(states.size(), 181u);  // every tick published, in order
+  EXPECT_EQ(states.rbegin()->first, 180);
+  // Overload could trip the watchdog early, then commands come back; the last trip is the one.
+  const int trips = count_events("damping mode") - count_events("leaving damping mode");
+  EXPECT_GE(trips, 1);
+  EXPECT_EQ(count_events("damping mode") - 2 * count_events("leaving damping mode"), 1);
+  std::string trip_line;
+  for (const auto& e : events_)
+    if (e.find(": damping mode") != std::string::npos) trip_line = e;
+  double ms = 0, t = 0;
+  ASSERT_EQ(std::sscanf(trip_line.c_str(), "concord_simulator: no command for %lf ms at t = %lf s",
+                        &ms, &t),
+            2)
+      << trip_line;
+  EXPECT_GE(ms, 50);
+  EXPECT_LT(ms, 1000);  // generous: "within about the deadline"
+  EXPECT_GE(t, 0.29);
+  EXPECT_LT(t, 1.2);
+  EXPECT_EQ(core_->mode(), simulator::Mode::kDamping);
+  EXPECT_GT(core_->statistics().damping_time, 0.5);
+
+  // Without holding torques the robot folds (its velocities first grow), then the damping
+  // brings the joints to rest: the last 0.1 s far slower than the peak.
+  double peak = 0, last = 0;
+  int n_last = 0;
+  for (const auto& [tick, s] : states) {
+    if (s.sim_time < t) continue;
+    const double speed = Eigen::Map<const Eigen::VectorXd>(s.v.data(), 12).norm();
+    peak = std::max(peak, speed);
+    if (s.sim_time > 1.7) {
+      last += speed;
+      ++n_last;
+    }
+  }
+  ASSERT_GT(n_last, 0);
+  last /= n_last;
+  EXPECT_GT(peak, 1.0);
+  EXPECT_LT(last, peak / 3) << "peak " << peak << " rad/s, last " << last << " rad/s";
+  // tau = -kd v (v of the step before, so only close).
+  const concord::robot_state_t& end = states.rbegin()->second;
+  for (int i = 0; i < 12; ++i) EXPECT_NEAR(end.tau[i], -2.0 * end.v[i], 0.2) << i;
+}
+
+// Realtime: before the first command the robot holds its posture, however long.
+TEST_F(SimulatorNodeTest, RealtimeHoldsBeforeTheFirstCommand) {
+  options_.clock = Clock::kRealtime;
+  options_.duration = 0.3;
+  options_.quiet = true;
+  ASSERT_EQ(run([](Peer&, const concord::robot_state_t&) {}), 0);
+  EXPECT_EQ(count_events("damping mode"), 0);
+  EXPECT_EQ(core_->mode(), simulator::Mode::kHold);
+  EXPECT_GT(by_tick().rbegin()->second.base_position[2], 0.34);
+}
+
+// (d) A push of 100 N for 0.2 s moves the trunk; a reset brings it back to the keyframe, the
+// ticks and the sim time going on.
+TEST_F(SimulatorNodeTest, PushMovesTheTrunkAndResetBringsItBack) {
+  options_.duration = 1.0;
+  concord::sim_control_t push{};
+  push.action = concord::sim_control_t::ACTION_PUSH;
+  push.force[0] = 100;
+  push.force[1] = push.force[2] = 0;
+  push.duration = 0.2;
+  concord::sim_control_t reset{};
+  reset.action = concord::sim_control_t::ACTION_RESET;
+  reset.force[0] = reset.force[1] = reset.force[2] = 0;
+  reset.duration = 0;
+  concord::sim_control_t bad_reset = reset;
+  bad_reset.keyframe = "no_such_keyframe";
+  concord::sim_control_t bad_push = push;
+  bad_push.duration = -1;
+  ASSERT_EQ(run([&](Peer& p, const concord::robot_state_t& s) {
+              if (s.tick == 20) p.control(push);
+              if (s.tick == 50) {
+                p.control(bad_reset);
+                p.control(bad_push);
+              }
+              if (s.tick == 60) p.control(reset);
+              p.send(Peer::stand(s.tick));
+            }),
+            0);
+  const auto states = by_tick();
+  const double x20 = states.at(20).base_position[0];
+  const double x50 = states.at(50).base_position[0];
+  EXPECT_GT(x50 - x20, 0.01) << "x " << x20 << " -> " << x50;
+
+  // The state of tick 60 published again right after the reset: the keyframe.
+  const concord::robot_state_t* after_reset = nullptr;
+  for (const auto& s : peer_->states)
+    if (s.tick == 60 && std::abs(s.base_position[0]) < 1e-9) after_reset = &s;
+  ASSERT_NE(after_reset, nullptr);
+  EXPECT_NEAR(after_reset->base_position[2], kStandHeight, 1e-9);
+  EXPECT_NEAR(after_reset->sim_time, 0.6, 1e-12);
+  EXPECT_NEAR(states.at(70).base_position[0], 0, 0.01);
+  EXPECT_NEAR(states.at(70).base_position[2], kStandHeight, 0.03);
+  // Ticks and time continue.
+  std::int64_t expected = 0;
+  for (const auto& [tick, s] : states) {
+    EXPECT_EQ(tick, expected++);
+    EXPECT_NEAR(s.sim_time, 0.01 * static_cast<double>(tick), 1e-12);
+  }
+  EXPECT_EQ(states.size(), 101u);
+  const simulator::Statistics& st = core_->statistics();
+  EXPECT_EQ(st.pushes, 1u);
+  EXPECT_EQ(st.resets, 1u);
+  EXPECT_EQ(st.controls_dropped, 2u);
+  EXPECT_EQ(st.applied, 100u);
+  EXPECT_EQ(count_events("push (100.0, 0.0, 0.0) N for 0.200 s"), 1);
+  EXPECT_EQ(count_events("reset to keyframe 'stand'"), 1);
+  EXPECT_EQ(count_events("no_such_keyframe"), 1);
+}
+
+TEST(SimulatorMessages, StateAndCommandTranslation) {
+  simulator::PlantState s;
+  s.time = 1.25;
+  s.q.resize(9);
+  s.q << 1, 2, 3, 0.5, 0.5, 0.5, 0.5, 7, 8;
+  s.v.resize(8);
+  s.v << 11, 12, 13, 14, 15, 16, 17, 18;
+  s.tau.resize(2);
+  s.tau << -1, 1;
+  s.contact = {true, false};
+  const concord::robot_state_t m = simulator::to_message(s, 5, 6, 7);
+  EXPECT_EQ(m.tick, 5);
+  EXPECT_EQ(m.seq, 6);
+  EXPECT_EQ(m.utime, 7);
+  EXPECT_EQ(m.sim_time, 1.25);
+  EXPECT_EQ(m.base_position[2], 3);
+  EXPECT_EQ(m.base_quaternion[0], 0.5);
+  EXPECT_EQ(m.base_linear_velocity[0], 11);
+  EXPECT_EQ(m.base_angular_velocity[2], 16);
+  EXPECT_EQ(m.num_joints, 2);
+  EXPECT_EQ(m.q, (std::vector<double>{7, 8}));
+  EXPECT_EQ(m.v, (std::vector<double>{17, 18}));
+  EXPECT_EQ(m.tau, (std::vector<double>{-1, 1}));
+  EXPECT_EQ(m.num_feet, 2);
+  EXPECT_EQ(m.contact, (std::vector<std::int8_t>{1, 0}));
+
+  concord::joint_command_t c = Peer::stand(3);
+  c.mode = concord::joint_command_t::MODE_DAMPING;
+  const simulator::JointCommand j = simulator::from_message(c);
+  EXPECT_TRUE(j.damping);
+  EXPECT_EQ(j.kd.size(), 12);
+  EXPECT_EQ(j.q_des[1], c.q_des[1]);
+}
+
+}  // namespace
+}  // namespace concord::test

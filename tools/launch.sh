@@ -1,0 +1,394 @@
+#!/usr/bin/env bash
+# Launches one concord run: lcm-logger, the scenario's solvers, the coordinator and the simulator on
+# one LCM URL, each with its own output log in a fresh run directory; stops them all at the end, on
+# Ctrl-C, or when one dies early; prints and saves the log summary. See docs/running.md.
+set -uo pipefail
+
+readonly root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+readonly build=${CONCORD_BUILD_DIR:-$root/build}
+readonly me=concord_launch
+readonly stop_timeout=5     # s between SIGTERM and SIGKILL
+readonly settle=0.5         # s after starting a stage, to catch processes that die at once
+readonly drain=0.5          # s after the simulator's end, so that the last messages are logged
+
+usage() {
+  cat <<EOF
+usage: tools/launch.sh [--scenario NAME|FILE] [--duration S] [--clock lockstep|realtime]
+                       [--lcm-url URL] [--log-dir DIR] [--grace S] [--viewer] [--help]
+
+Runs lcm-logger, the scenario's solvers, the coordinator and the simulator (started in that order,
+all on the same LCM URL) until the simulator has simulated --duration seconds, then stops them and
+prints the log summary (concord_log_summary). Everything goes to a fresh run directory
+DIR/<YYYYmmdd-HHMMSS>_<scenario>/: lcm.log, one output log per process, launch.log, summary.txt and
+summary.json.
+
+  --scenario NAME|FILE  config/scenarios/NAME.yaml, or a scenario file (default: quadruped_trot)
+  --duration S          simulated seconds (default: 10)
+  --clock C             lockstep (wait for every command: deterministic; default) or realtime
+  --lcm-url URL         default: \$LCM_DEFAULT_URL, else udpm://239.255.76.67:7667?ttl=0
+  --log-dir DIR         where run directories are made (default: <repo>/runs)
+  --grace S             realtime: when a controller process dies early, keep the simulator (in
+                        its damping mode) and the logger running S more seconds (default: 3)
+  --viewer              open the simulator's MuJoCo window
+  --help                this text
+
+Executables come from \$CONCORD_BUILD_DIR (default: <repo>/build).
+Exit status: 0 run completed, 1 a process died early or the robot fell, 2 bad usage or missing
+executables, 130 interrupted (Ctrl-C or SIGTERM).
+EOF
+}
+
+die_usage() {
+  echo "$me: $*" >&2
+  echo "(tools/launch.sh --help for usage)" >&2
+  exit 2
+}
+
+is_number() { [[ $1 =~ ^([0-9]+([.][0-9]*)?|[.][0-9]+)$ ]]; }
+
+# ---- command line -------------------------------------------------------------------------------
+scenario=quadruped_trot
+duration=10
+clock=lockstep
+url=${LCM_DEFAULT_URL:-}
+[[ -n $url ]] || url='udpm://239.255.76.67:7667?ttl=0'
+log_dir=$root/runs
+grace=3
+viewer=0
+while (($# > 0)); do
+  opt=$1
+  if [[ $opt == --*=* ]]; then # --opt=value
+    value=${opt#*=}
+    opt=${opt%%=*}
+    shift
+    has_value=1
+  else
+    shift
+    has_value=0
+  fi
+  case $opt in
+    --scenario | --duration | --clock | --lcm-url | --log-dir | --grace)
+      if ((!has_value)); then
+        (($# > 0)) || die_usage "$opt needs a value"
+        value=$1
+        shift
+      fi
+      ;;
+    --help | -h | --viewer)
+      ((has_value)) && die_usage "$opt takes no value"
+      ;;
+    *) die_usage "unknown argument '$opt'" ;;
+  esac
+  case $opt in
+    --help | -h)
+      usage
+      exit 0
+      ;;
+    --scenario) scenario=$value ;;
+    --duration) duration=$value ;;
+    --clock) clock=$value ;;
+    --lcm-url) url=$value ;;
+    --log-dir) log_dir=$value ;;
+    --grace) grace=$value ;;
+    --viewer) viewer=1 ;;
+  esac
+done
+
+is_number "$duration" && [[ $(awk -v d="$duration" 'BEGIN { print (d > 0) }') == 1 ]] ||
+  die_usage "--duration $duration: must be a number of seconds > 0"
+is_number "$grace" || die_usage "--grace $grace: must be a number of seconds >= 0"
+[[ $clock == lockstep || $clock == realtime ]] || die_usage "--clock $clock: must be lockstep or realtime"
+[[ -n $url ]] || die_usage "--lcm-url: empty URL"
+[[ -n $log_dir ]] || die_usage "--log-dir: empty directory name"
+
+if [[ -f $scenario ]]; then
+  scenario_file=$(cd "$(dirname "$scenario")" && pwd)/$(basename "$scenario")
+elif [[ $scenario == */* || $scenario == *.yaml ]]; then
+  die_usage "--scenario $scenario: no such file"
+elif [[ -f $root/config/scenarios/$scenario.yaml ]]; then
+  scenario_file=$root/config/scenarios/$scenario.yaml
+else
+  known=$(cd "$root/config/scenarios" 2>/dev/null && ls -- *.yaml 2>/dev/null | sed 's/[.]yaml$//' | paste -sd ' ')
+  die_usage "--scenario $scenario: no config/scenarios/$scenario.yaml (known: ${known:-none})"
+fi
+scenario_name=$(basename "$scenario_file")
+scenario_name=${scenario_name%.yaml}
+scenario_name=${scenario_name%.yml}
+
+simulator_exe=$build/simulator/concord_simulator
+solver_exe=$build/solver/concord_solver
+coordinator_exe=$build/coordinator/concord_coordinator
+summary_exe=$build/tools/concord_log_summary
+for exe in "$simulator_exe" "$solver_exe" "$coordinator_exe" "$summary_exe"; do
+  [[ -x $exe ]] || {
+    echo "$me: $exe is missing: build first (tools/build.sh, or set CONCORD_BUILD_DIR)" >&2
+    exit 2
+  }
+done
+command -v lcm-logger >/dev/null || {
+  echo "$me: lcm-logger not found (Debian package liblcm-bin; tools/setup.sh installs it)" >&2
+  exit 2
+}
+command -v setsid >/dev/null || {
+  echo "$me: setsid not found (Debian package util-linux)" >&2
+  exit 2
+}
+
+if ! solver_list=$("$coordinator_exe" --scenario "$scenario_file" --list-solvers 2>&1); then
+  echo "$me: cannot read the scenario $scenario_file:" >&2
+  echo "$solver_list" >&2
+  exit 2
+fi
+mapfile -t solvers < <(printf '%s\n' "$solver_list" | sed '/^[[:space:]]*$/d')
+((${#solvers[@]} > 0)) || {
+  echo "$me: the scenario $scenario_file names no solver" >&2
+  exit 2
+}
+if ! config_file=$("$coordinator_exe" --scenario "$scenario_file" --print-config 2>&1); then
+  echo "$me: cannot read the scenario $scenario_file:" >&2
+  echo "$config_file" >&2
+  exit 2
+fi
+
+# ---- run directory ------------------------------------------------------------------------------
+mkdir -p -- "$log_dir" || exit 2
+stamp=$(date +%Y%m%d-%H%M%S)
+run_dir=$log_dir/${stamp}_$scenario_name
+n=1
+until mkdir -- "$run_dir" 2>/dev/null; do # mkdir is atomic: two launches never share a directory
+  n=$((n + 1))
+  run_dir=$log_dir/${stamp}_${scenario_name}_$n
+  ((n < 100)) || {
+    echo "$me: cannot create a run directory in $log_dir" >&2
+    exit 2
+  }
+done
+run_dir=$(cd "$run_dir" && pwd)
+
+say() { printf '%s: %s\n' "$me" "$*" | tee -a "$run_dir/launch.log"; }
+warn() { printf '%s: %s\n' "$me" "$*" | tee -a "$run_dir/launch.log" >&2; }
+
+# ---- processes ----------------------------------------------------------------------------------
+declare -A label=() logfile=() live=() exit_status=()
+order=()            # pids in start order
+controller=()       # solvers and coordinator
+logger_pid=
+coordinator_pid=
+simulator_pid=
+interrupts=0
+trap 'interrupts=$((interrupts + 1))' INT TERM HUP
+
+# Starts one process in its own session and process group (so that Ctrl-C reaches only this
+# script, which then stops everything in order), output to its log file in the run directory.
+start() {
+  local name=$1 log=$2
+  shift 2
+  printf '%s: started %s: %s\n' "$me" "$name" "$*" >>"$run_dir/launch.log"
+  LCM_DEFAULT_URL=$url setsid "$@" </dev/null >"$run_dir/$log" 2>&1 &
+  local pid=$!
+  label[$pid]=$name
+  logfile[$pid]=$log
+  live[$pid]=1
+  order+=("$pid")
+  started_pid=$pid
+}
+
+# Signals the process group of pid (the process itself if it has no group of its own).
+signal_group() {
+  kill -s "$1" -- "-$2" 2>/dev/null || kill -s "$1" "$2" 2>/dev/null
+}
+
+# Waits until one of the given pids exits, the timeout passes (s; 0 = none) or a signal arrives.
+# Sets event_pid (empty on a timeout or signal) and records the exit status of the pid.
+wait_any() {
+  local timeout=$1 timer= finished= rc
+  shift
+  local pids=("$@")
+  event_pid=
+  ((${#pids[@]} > 0)) || return 0
+  if [[ $timeout != 0 ]]; then
+    sleep "$timeout" &
+    timer=$!
+    pids+=("$timer")
+  fi
+  wait -n -p finished "${pids[@]}" 2>/dev/null # (bash reports a killed job itself: not needed)
+  rc=$?
+  if [[ -n $timer ]]; then
+    [[ ${finished:-} == "$timer" ]] || kill "$timer" 2>/dev/null
+    wait "$timer" 2>/dev/null
+  fi
+  if [[ -n ${finished:-} && ${finished:-} != "$timer" ]]; then
+    event_pid=$finished
+    exit_status[$finished]=$rc
+    unset "live[$finished]"
+    signal_group KILL "$finished" # anything the process left behind in its group
+  fi
+}
+
+live_of() { # prints those of the given pids still running
+  local p
+  for p in "$@"; do [[ -n ${live[$p]:-} ]] && printf '%s\n' "$p"; done
+}
+
+describe_status() {
+  local rc=$1
+  if ((rc > 128)); then
+    local sig
+    sig=$(kill -l $((rc - 128)) 2>/dev/null) || sig=$((rc - 128))
+    echo "killed by signal $sig (exit status $rc)"
+  else
+    echo "exited with status $rc"
+  fi
+}
+
+# Stops the given processes: SIGTERM to their groups, SIGKILL after stop_timeout s (at once on a
+# second Ctrl-C).
+stop() {
+  local pids
+  mapfile -t pids < <(live_of "$@")
+  ((${#pids[@]} > 0)) || return 0
+  local p
+  for p in "${pids[@]}"; do signal_group TERM "$p"; done
+  local deadline=$((SECONDS + stop_timeout)) first_interrupts=$interrupts
+  while :; do
+    mapfile -t pids < <(live_of "${pids[@]}")
+    ((${#pids[@]} > 0)) || return 0
+    ((SECONDS < deadline && interrupts == first_interrupts)) || break
+    wait_any 0.2 "${pids[@]}"
+  done
+  for p in "${pids[@]}"; do
+    warn "${label[$p]} (pid $p) did not stop on SIGTERM: SIGKILL"
+    signal_group KILL "$p"
+  done
+  for p in "${pids[@]}"; do
+    wait "$p" 2>/dev/null
+    exit_status[$p]=$?
+    unset "live[$p]"
+    signal_group KILL "$p"
+  done
+}
+
+stop_all() { # the reverse of the start: simulator, coordinator, solvers, the logger last
+  stop ${simulator_pid:+"$simulator_pid"}
+  stop ${coordinator_pid:+"$coordinator_pid"}
+  stop ${controller[@]+"${controller[@]}"}
+  stop ${logger_pid:+"$logger_pid"}
+}
+
+# Never leave a process behind, whatever happens to this script.
+trap 'mapfile -t _left < <(live_of "${order[@]}"); for _p in "${_left[@]}"; do signal_group KILL "$_p"; done' EXIT
+
+report_death() {
+  local p=$1
+  warn "${label[$p]} (pid $p) died early, $(describe_status "${exit_status[$p]}"); last lines of ${logfile[$p]}:"
+  tail -n 5 "$run_dir/${logfile[$p]}" 2>/dev/null | sed 's/^/    /' | tee -a "$run_dir/launch.log" >&2
+}
+
+# Waits the settle time; an exit meanwhile is an early death (event_pid).
+settle_or_death() {
+  wait_any "$settle" "${!live[@]}"
+  [[ -z $event_pid ]]
+}
+
+died=
+url_regex=$(printf '%s' "$url" | sed 's:[][\\.*^$?+(){}|]:\\&:g')
+others=$(pgrep -af -- "$url_regex" 2>/dev/null | grep -cE 'concord_(simulator|solver|coordinator)')
+say "run directory $run_dir"
+say "scenario $scenario_name ($scenario_file), ${#solvers[@]} solver(s): ${solvers[*]}; $clock clock, ${duration} s; LCM $url"
+if ((${others:-0} > 0)); then
+  warn "warning: $others concord process(es) already use $url; the runs will hear each other"
+fi
+
+start lcm-logger lcm-logger.log lcm-logger --lcm-url="$url" "$run_dir/lcm.log"
+logger_pid=$started_pid
+settle_or_death || died=$event_pid
+if [[ -z $died ]] && ((interrupts == 0)); then
+  for s in "${solvers[@]}"; do
+    start "concord_solver[$s]" "solver_$s.log" "$solver_exe" --config "$config_file" --subsystem "$s" --lcm-url "$url"
+    controller+=("$started_pid")
+  done
+  start concord_coordinator coordinator.log "$coordinator_exe" --scenario "$scenario_file" --lcm-url "$url"
+  coordinator_pid=$started_pid
+  controller+=("$started_pid")
+  settle_or_death || died=$event_pid
+fi
+if [[ -z $died ]] && ((interrupts == 0)); then
+  sim_args=(--config "$config_file" --clock "$clock" --duration "$duration" --lcm-url "$url")
+  ((viewer)) && sim_args+=(--viewer)
+  start concord_simulator simulator.log "$simulator_exe" "${sim_args[@]}"
+  simulator_pid=$started_pid
+  say "running: $(for p in "${order[@]}"; do printf '%s (pid %s) ' "${label[$p]}" "$p"; done)"
+  while [[ -z $died ]] && ((interrupts == 0)) && [[ -n ${live[$simulator_pid]:-} ]]; do
+    wait_any 0 "${!live[@]}"
+    [[ -n $event_pid && $event_pid != "$simulator_pid" ]] && died=$event_pid
+  done
+fi
+
+outcome=completed
+if ((interrupts > 0)); then
+  outcome=interrupted
+  say "interrupted: stopping every process"
+  stop_all
+elif [[ -n $died ]]; then
+  outcome=died
+  report_death "$died"
+  if [[ $clock == realtime && -n ${live[$simulator_pid]:-} && $died != "$logger_pid" && -n ${live[$logger_pid]:-} ]]; then
+    # The controller is broken: stop it, and record for a while how the plant takes it (its
+    # watchdog puts it into damping mode when the commands stop).
+    stop "${controller[@]}"
+    say "recording the simulator's reaction for up to $grace s"
+    wait_any "$grace" "$simulator_pid" "$logger_pid"
+  fi
+  stop_all
+else
+  sim_rc=${exit_status[$simulator_pid]}
+  if ((sim_rc != 0)); then
+    outcome=died
+    died=$simulator_pid
+    report_death "$simulator_pid"
+  fi
+  sleep "$drain" & # the last command and status are still on their way to the logger
+  wait $! 2>/dev/null
+  stop_all
+fi
+leftover=$(live_of "${order[@]}")
+[[ -z $leftover ]] || warn "processes still running after the stop: $leftover"
+
+# ---- summary ------------------------------------------------------------------------------------
+rc=0
+[[ $outcome == died ]] && rc=1
+if [[ -s $run_dir/lcm.log ]]; then
+  if "$summary_exe" "$run_dir/lcm.log" >"$run_dir/summary.txt" 2>&1 &&
+    "$summary_exe" "$run_dir/lcm.log" --json >"$run_dir/summary.json" 2>/dev/null; then
+    echo
+    cat "$run_dir/summary.txt"
+    echo
+    json_int() { sed -n "s/^ *\"$1\": *\([0-9-]*\).*/\1/p" "$run_dir/summary.json"; }
+    falls=$(json_int falls)
+    states=$(json_int robot_states)
+    if [[ ${falls:-0} != 0 ]]; then
+      warn "the robot fell ($falls time(s); see summary.txt)"
+      ((rc == 0)) && rc=1
+    fi
+    if [[ $outcome == completed && ${states:-0} == 0 ]]; then
+      warn "lcm-logger recorded no robot state: is LCM multicast working for $url?"
+      rc=1
+    fi
+  else
+    warn "concord_log_summary failed:"
+    sed 's/^/    /' "$run_dir/summary.txt" >&2
+    ((rc == 0)) && rc=1
+  fi
+else
+  warn "no log recorded ($run_dir/lcm.log is missing or empty)"
+  ((rc == 0)) && rc=1
+fi
+((interrupts > 0)) && rc=130
+
+case $outcome in
+  completed) ((rc == 0)) && say "run completed" || say "run completed, but failed (exit status $rc)" ;;
+  died) say "run failed: ${label[$died]} died early" ;;
+  interrupted) say "run interrupted" ;;
+esac
+say "run directory: $run_dir"
+exit "$rc"

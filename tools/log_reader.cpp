@@ -1,0 +1,250 @@
+#include "tools/log_reader.hpp"
+
+#include <lcm/lcm-cpp.hpp>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <stdexcept>
+#include <system_error>
+
+#include "concord/lcm/channels.hpp"
+#include "concord/lcm/decode.hpp"
+
+namespace concord::tools {
+
+namespace {
+
+bool starts_with(const std::string& s, const std::string& prefix) {
+  return s.size() > prefix.size() && s.compare(0, prefix.size(), prefix) == 0;
+}
+
+/// Decodes one payload into a fresh Msg; on success calls f(msg), otherwise counts the failure.
+template <class Msg, class F>
+void decode_and(const lcm::LogEvent& event, ChannelStats& stats, LogIndex& index,
+                LogVisitor& visitor, F&& f) {
+  Msg msg;
+  if (auto error = lcmutil::decode(event.data, event.datalen, msg)) {
+    ++stats.undecodable;
+    ++index.undecodable;
+    stats.last_error = *error;
+    visitor.on_undecodable(event.timestamp, event.channel, *error);
+    return;
+  }
+  f(msg);
+}
+
+}  // namespace
+
+const char* type_name(MessageKind kind) {
+  switch (kind) {
+    case MessageKind::kRobotState:
+      return concord::robot_state_t::getTypeName();
+    case MessageKind::kJointCommand:
+      return concord::joint_command_t::getTypeName();
+    case MessageKind::kAdmmIterate:
+      return concord::admm_iterate_t::getTypeName();
+    case MessageKind::kSubsystemSolution:
+      return concord::subsystem_solution_t::getTypeName();
+    case MessageKind::kSimControl:
+      return concord::sim_control_t::getTypeName();
+    case MessageKind::kAdmmStatus:
+      return concord::admm_status_t::getTypeName();
+    case MessageKind::kMpcTiming:
+      return concord::mpc_timing_t::getTypeName();
+    case MessageKind::kOther:
+      break;
+  }
+  return "";
+}
+
+ChannelInfo classify_channel(const std::string& channel) {
+  ChannelInfo info;
+  const std::string iterate_prefix = std::string(channels::ADMM_ITERATE) + "_";
+  const std::string solution_prefix = std::string(channels::SUBSYSTEM_SOLUTION) + "_";
+  if (channel == channels::ROBOT_STATE) {
+    info.kind = MessageKind::kRobotState;
+  } else if (channel == channels::JOINT_COMMAND) {
+    info.kind = MessageKind::kJointCommand;
+  } else if (channel == channels::SIM_CONTROL) {
+    info.kind = MessageKind::kSimControl;
+  } else if (channel == channels::ADMM_STATUS) {
+    info.kind = MessageKind::kAdmmStatus;
+  } else if (channel == channels::MPC_TIMING) {
+    info.kind = MessageKind::kMpcTiming;
+  } else if (starts_with(channel, iterate_prefix)) {
+    info.kind = MessageKind::kAdmmIterate;
+    info.subsystem = channel.substr(iterate_prefix.size());
+  } else if (starts_with(channel, solution_prefix)) {
+    info.kind = MessageKind::kSubsystemSolution;
+    info.subsystem = channel.substr(solution_prefix.size());
+  }
+  return info;
+}
+
+double ChannelStats::rate() const {
+  if (events < 2 || last_utime <= first_utime) return 0.0;
+  return static_cast<double>(events - 1) / (1e-6 * static_cast<double>(last_utime - first_utime));
+}
+
+double LogIndex::duration() const {
+  return events == 0 ? 0.0 : 1e-6 * static_cast<double>(last_utime - first_utime);
+}
+
+void LogVisitor::on_robot_state(std::int64_t, const concord::robot_state_t&) {}
+void LogVisitor::on_joint_command(std::int64_t, const concord::joint_command_t&) {}
+void LogVisitor::on_admm_iterate(std::int64_t, const std::string&, const concord::admm_iterate_t&) {
+}
+void LogVisitor::on_subsystem_solution(std::int64_t, const std::string&,
+                                       const concord::subsystem_solution_t&) {}
+void LogVisitor::on_sim_control(std::int64_t, const concord::sim_control_t&) {}
+void LogVisitor::on_admm_status(std::int64_t, const concord::admm_status_t&) {}
+void LogVisitor::on_mpc_timing(std::int64_t, const concord::mpc_timing_t&) {}
+void LogVisitor::on_undecodable(std::int64_t, const std::string&, const std::string&) {}
+void LogVisitor::on_other(std::int64_t, const std::string&, int) {}
+
+LogIndex read_log(const std::string& path, LogVisitor& visitor) {
+  // lcm::LogFile "opens" a directory (reading it then finds no event): say what is wrong instead.
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (!std::filesystem::exists(status)) {
+    const bool other = ec && ec != std::errc::no_such_file_or_directory;
+    throw std::runtime_error(path + ": " +
+                             (other ? ec.message() : std::string("no such log file")));
+  }
+  if (std::filesystem::is_directory(status)) {
+    throw std::runtime_error(path + ": is a directory, not an lcm-logger log");
+  }
+  lcm::LogFile log(path, "r");
+  if (!log.good()) {
+    throw std::runtime_error(path + ": cannot open the log (" + std::strerror(errno) + ")");
+  }
+
+  LogIndex index;
+  index.path = path;
+  std::FILE* file = log.getFilePtr();
+  off_t end_of_last_event = 0;  // file offset after the last whole event read
+  while (const lcm::LogEvent* event = log.readNextEvent()) {
+    if (event->datalen < 0) break;  // a corrupt event header: nothing after it can be trusted
+    end_of_last_event = file != nullptr ? ftello(file) : -1;
+    auto [it, inserted] = index.channels.try_emplace(event->channel);
+    ChannelStats& stats = it->second;
+    if (inserted) {
+      stats.info = classify_channel(event->channel);
+      stats.first_utime = event->timestamp;
+    }
+    ++stats.events;
+    stats.bytes += static_cast<std::uint64_t>(event->datalen);
+    stats.last_utime = event->timestamp;
+    if (index.events == 0) index.first_utime = event->timestamp;
+    ++index.events;
+    index.last_utime = event->timestamp;
+
+    const std::int64_t t = event->timestamp;
+    const std::string& sub = stats.info.subsystem;
+    switch (stats.info.kind) {
+      case MessageKind::kRobotState:
+        decode_and<concord::robot_state_t>(*event, stats, index, visitor,
+                                           [&](const auto& m) { visitor.on_robot_state(t, m); });
+        break;
+      case MessageKind::kJointCommand:
+        decode_and<concord::joint_command_t>(
+            *event, stats, index, visitor, [&](const auto& m) { visitor.on_joint_command(t, m); });
+        break;
+      case MessageKind::kAdmmIterate:
+        decode_and<concord::admm_iterate_t>(*event, stats, index, visitor, [&](const auto& m) {
+          visitor.on_admm_iterate(t, sub, m);
+        });
+        break;
+      case MessageKind::kSubsystemSolution:
+        decode_and<concord::subsystem_solution_t>(
+            *event, stats, index, visitor,
+            [&](const auto& m) { visitor.on_subsystem_solution(t, sub, m); });
+        break;
+      case MessageKind::kSimControl:
+        decode_and<concord::sim_control_t>(*event, stats, index, visitor,
+                                           [&](const auto& m) { visitor.on_sim_control(t, m); });
+        break;
+      case MessageKind::kAdmmStatus:
+        decode_and<concord::admm_status_t>(*event, stats, index, visitor,
+                                           [&](const auto& m) { visitor.on_admm_status(t, m); });
+        break;
+      case MessageKind::kMpcTiming:
+        decode_and<concord::mpc_timing_t>(*event, stats, index, visitor,
+                                          [&](const auto& m) { visitor.on_mpc_timing(t, m); });
+        break;
+      case MessageKind::kOther:
+        visitor.on_other(t, event->channel, event->datalen);
+        break;
+    }
+  }
+  const auto size = std::filesystem::file_size(path, ec);
+  if (!ec && end_of_last_event >= 0 && static_cast<std::uintmax_t>(end_of_last_event) < size) {
+    index.unread_bytes = size - static_cast<std::uintmax_t>(end_of_last_event);
+  }
+  return index;
+}
+
+namespace {
+
+class Loader : public LogVisitor {
+ public:
+  Loader(RunLog& run, const LoadOptions& options) : run_(run), options_(options) {}
+
+  void on_robot_state(std::int64_t t, const concord::robot_state_t& m) override {
+    run_.robot_states.push_back({t, m});
+  }
+  void on_joint_command(std::int64_t t, const concord::joint_command_t& m) override {
+    run_.joint_commands.push_back({t, m});
+  }
+  void on_admm_iterate(std::int64_t t, const std::string& sub,
+                       const concord::admm_iterate_t& m) override {
+    if (options_.keep_iterates) run_.iterates[sub].push_back({t, m});
+  }
+  void on_subsystem_solution(std::int64_t t, const std::string& sub,
+                             const concord::subsystem_solution_t& m) override {
+    SolveRecord r;
+    r.log_utime = t;
+    r.tick = m.tick;
+    r.iteration = m.iteration;
+    r.status = m.status;
+    r.ipopt_iterations = m.ipopt_iterations;
+    r.usable = m.usable != 0;
+    r.cost = m.cost;
+    r.max_dynamics_residual = m.max_dynamics_residual;
+    r.solve_time = m.solve_time;
+    r.eval_time = m.eval_time;
+    r.receive_to_send = m.receive_to_send;
+    run_.solves[sub].push_back(r);
+    if (options_.keep_solutions) run_.solutions[sub].push_back({t, m});
+  }
+  void on_sim_control(std::int64_t t, const concord::sim_control_t& m) override {
+    run_.sim_control.push_back({t, m});
+  }
+  void on_admm_status(std::int64_t t, const concord::admm_status_t& m) override {
+    run_.admm_status.push_back({t, m});
+  }
+  void on_mpc_timing(std::int64_t t, const concord::mpc_timing_t& m) override {
+    run_.mpc_timing.push_back({t, m});
+  }
+
+ private:
+  RunLog& run_;
+  const LoadOptions& options_;
+};
+
+}  // namespace
+
+RunLog load_run(const std::string& path, const LoadOptions& options) {
+  RunLog run;
+  Loader loader(run, options);
+  run.index = read_log(path, loader);
+  // Solvers that answered nothing decodable still get their (empty) entry.
+  for (const auto& [channel, stats] : run.index.channels) {
+    if (stats.info.kind == MessageKind::kSubsystemSolution) run.solves[stats.info.subsystem];
+  }
+  return run;
+}
+
+}  // namespace concord::tools

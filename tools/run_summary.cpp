@@ -1,0 +1,397 @@
+#include "tools/run_summary.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <ostream>
+#include <set>
+#include <sstream>
+
+#include "concord/lcm/validate.hpp"
+
+namespace concord::tools {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDeg = 180.0 / kPi;
+constexpr double kFinalWindow = 0.5;  // s of sim time for final_joint_speed
+
+const char* const kStopNames[5] = {"converged", "iteration_cap", "time_budget", "solver_timeout",
+                                   "solver_failed"};
+
+std::string fmt(const char* format, double value) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, value);
+  return buf;
+}
+
+std::string ms(double seconds) { return fmt("%.2f", 1e3 * seconds) + " ms"; }
+
+double yaw_of(const concord::robot_state_t& s) {
+  const double w = s.base_quaternion[0], x = s.base_quaternion[1], y = s.base_quaternion[2],
+               z = s.base_quaternion[3];
+  return std::atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z));
+}
+
+/// JSON writer of one flat object, one key per line.
+class JsonObject {
+ public:
+  explicit JsonObject(std::ostream& out) : out_(out) { out_ << "{"; }
+  ~JsonObject() { out_ << "\n}\n"; }
+  JsonObject(const JsonObject&) = delete;
+  JsonObject& operator=(const JsonObject&) = delete;
+
+  void number(const std::string& key, double value) {
+    if (!std::isfinite(value)) {
+      raw(key, "null");
+      return;
+    }
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.9g", value);
+    raw(key, buf);
+  }
+  void integer(const std::string& key, std::int64_t value) { raw(key, std::to_string(value)); }
+  void boolean(const std::string& key, bool value) { raw(key, value ? "true" : "false"); }
+  void string(const std::string& key, const std::string& value) { raw(key, quote(value)); }
+
+ private:
+  static std::string quote(const std::string& s) {
+    std::string q = "\"";
+    for (const char c : s) {
+      switch (c) {
+        case '"':
+          q += "\\\"";
+          break;
+        case '\\':
+          q += "\\\\";
+          break;
+        case '\n':
+          q += "\\n";
+          break;
+        case '\t':
+          q += "\\t";
+          break;
+        default:
+          // Control characters, and bytes beyond ASCII (channel names of a corrupt log need not
+          // be UTF-8) as \u00XX, so that the output is always valid JSON.
+          if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) {
+            char buf[8];
+            std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned char>(c));
+            q += buf;
+          } else {
+            q += c;
+          }
+      }
+    }
+    return q + "\"";
+  }
+  void raw(const std::string& key, const std::string& value) {
+    out_ << (first_ ? "\n  " : ",\n  ") << quote(key) << ": " << value;
+    first_ = false;
+  }
+
+  std::ostream& out_;
+  bool first_ = true;
+};
+
+void stats_json(JsonObject& json, const std::string& prefix, const Stats& s, const char* unit) {
+  json.integer(prefix + "_count", static_cast<std::int64_t>(s.count));
+  json.number(prefix + "_mean" + unit, s.mean);
+  json.number(prefix + "_median" + unit, s.median);
+  json.number(prefix + "_p90" + unit, s.p90);
+  json.number(prefix + "_max" + unit, s.max);
+}
+
+}  // namespace
+
+double percentile(const std::vector<double>& sorted, double q) {
+  if (sorted.empty()) return 0.0;
+  const double pos = std::clamp(q, 0.0, 100.0) / 100.0 * static_cast<double>(sorted.size() - 1);
+  const auto lo = static_cast<std::size_t>(std::floor(pos));
+  const std::size_t hi = std::min(lo + 1, sorted.size() - 1);
+  const double f = pos - static_cast<double>(lo);
+  return sorted[lo] + f * (sorted[hi] - sorted[lo]);
+}
+
+Stats stats_of(std::vector<double> values) {
+  Stats s;
+  values.erase(
+      std::remove_if(values.begin(), values.end(), [](double v) { return !std::isfinite(v); }),
+      values.end());
+  if (values.empty()) return s;
+  std::sort(values.begin(), values.end());
+  s.count = values.size();
+  double sum = 0;
+  for (const double v : values) sum += v;
+  s.mean = sum / static_cast<double>(values.size());
+  s.median = percentile(values, 50);
+  s.p90 = percentile(values, 90);
+  s.max = values.back();
+  return s;
+}
+
+void roll_pitch(const concord::robot_state_t& state, double& roll, double& pitch) {
+  double w = state.base_quaternion[0], x = state.base_quaternion[1], y = state.base_quaternion[2],
+         z = state.base_quaternion[3];
+  const double n = std::sqrt(w * w + x * x + y * y + z * z);
+  if (n > 0) {
+    w /= n;
+    x /= n;
+    y /= n;
+    z /= n;
+  }
+  // R(2,1), R(2,2), R(2,0) of the rotation matrix (as tools/in_process_loop.cpp's fallen()).
+  roll = std::atan2(2.0 * (y * z + w * x), 1.0 - 2.0 * (x * x + y * y));
+  pitch = std::asin(std::clamp(-2.0 * (x * z - w * y), -1.0, 1.0));
+}
+
+bool is_fall(const concord::robot_state_t& state) {
+  double roll = 0, pitch = 0;
+  roll_pitch(state, roll, pitch);
+  const double limit = FALL_TILT / kDeg;
+  return state.base_position[2] < FALL_HEIGHT || std::abs(roll) > limit || std::abs(pitch) > limit;
+}
+
+RunSummary summarize(const RunLog& run) {
+  RunSummary s;
+  s.path = run.index.path;
+  s.duration = run.index.duration();
+  s.events = run.index.events;
+  s.undecodable = run.index.undecodable;
+  s.unread_bytes = run.index.unread_bytes;
+  for (const auto& entry : run.index.channels) s.channels.emplace_back(entry);
+
+  // Robot states: ticks, walking, falls.
+  std::vector<const concord::robot_state_t*> states;
+  states.reserve(run.robot_states.size());
+  for (const auto& logged : run.robot_states) {
+    if (lcmutil::validate(logged.msg, -1)) {
+      ++s.invalid_robot_states;
+    } else {
+      states.push_back(&logged.msg);
+    }
+  }
+  s.robot_states = run.robot_states.size();
+  std::set<std::int64_t> state_ticks;
+  for (const auto* st : states) state_ticks.insert(st->tick);
+  s.ticks = state_ticks.size();
+
+  std::set<std::int64_t> command_ticks;
+  for (const auto& logged : run.joint_commands) {
+    command_ticks.insert(logged.msg.tick);
+    if (logged.msg.mode == concord::joint_command_t::MODE_DAMPING) ++s.damping_commands;
+  }
+  s.joint_commands = run.joint_commands.size();
+  for (const std::int64_t t : state_ticks) s.ticks_missed += command_ticks.count(t) == 0 ? 1 : 0;
+
+  if (!states.empty()) {
+    const auto& first = *states.front();
+    const auto& last = *states.back();
+    s.sim_time_start = first.sim_time;
+    s.sim_time_end = last.sim_time;
+    const double span = last.sim_time - first.sim_time;
+    if (states.size() >= 2 && span > 0) {
+      s.control_rate = static_cast<double>(states.size() - 1) / span;
+    }
+    s.displacement_x = last.base_position[0] - first.base_position[0];
+    s.displacement_y = last.base_position[1] - first.base_position[1];
+    s.distance = std::hypot(s.displacement_x, s.displacement_y);
+    const double yaw = yaw_of(first);
+    s.forward_distance = s.displacement_x * std::cos(yaw) + s.displacement_y * std::sin(yaw);
+    if (span > 0) s.mean_forward_speed = s.forward_distance / span;
+
+    s.min_height = first.base_position[2];
+    bool fallen = false;
+    double speed_sum = 0;
+    std::size_t speed_count = 0;
+    for (const auto* st : states) {
+      double roll = 0, pitch = 0;
+      roll_pitch(*st, roll, pitch);
+      s.min_height = std::min(s.min_height, st->base_position[2]);
+      s.max_abs_roll = std::max(s.max_abs_roll, std::abs(roll) * kDeg);
+      s.max_abs_pitch = std::max(s.max_abs_pitch, std::abs(pitch) * kDeg);
+      const bool now = is_fall(*st);
+      if (now && !fallen) {
+        ++s.falls;
+        if (s.first_fall_time < 0) s.first_fall_time = st->sim_time;
+      }
+      fallen = now;
+      if (st->sim_time >= last.sim_time - kFinalWindow) {
+        for (const double v : st->v) {
+          speed_sum += std::abs(v);
+          ++speed_count;
+        }
+      }
+    }
+    if (speed_count > 0) s.final_joint_speed = speed_sum / static_cast<double>(speed_count);
+  }
+
+  // Timing.
+  std::vector<double> tick_times;
+  tick_times.reserve(run.mpc_timing.size());
+  for (const auto& logged : run.mpc_timing) tick_times.push_back(logged.msg.tick_time);
+  s.tick_time = stats_of(std::move(tick_times));
+  for (const auto& [subsystem, records] : run.solves) {
+    SolverSummary solver;
+    solver.subsystem = subsystem;
+    std::vector<double> times, iterations;
+    for (const auto& r : records) {
+      times.push_back(r.solve_time);
+      iterations.push_back(r.ipopt_iterations);
+      if (!r.usable) ++solver.unusable;
+    }
+    solver.solve_time = stats_of(std::move(times));
+    solver.ipopt_iterations = stats_of(std::move(iterations));
+    s.solvers.push_back(std::move(solver));
+  }
+
+  // ADMM.
+  s.admm_status = run.admm_status.size();
+  std::map<std::int64_t, int> status_per_tick;
+  std::vector<double> iterations;
+  for (const auto& logged : run.admm_status) {
+    const auto& m = logged.msg;
+    ++status_per_tick[m.tick];
+    iterations.push_back(m.iteration);
+    if (m.stop_reason >= 0 && m.stop_reason < 5) {
+      ++s.stop_reasons[m.stop_reason];
+    } else {
+      ++s.stop_other;
+    }
+    if (m.missing_answers > 0) s.missing_answers += static_cast<std::uint64_t>(m.missing_answers);
+    s.dropped_messages = std::max(s.dropped_messages, m.dropped_messages);
+  }
+  s.admm_iterations = stats_of(std::move(iterations));
+  s.fallbacks = s.stop_reasons[concord::admm_status_t::STOP_SOLVER_TIMEOUT] +
+                s.stop_reasons[concord::admm_status_t::STOP_SOLVER_FAILED];
+  for (const std::int64_t t : state_ticks) {
+    s.ticks_without_status += status_per_tick.count(t) == 0 ? 1 : 0;
+  }
+  for (const auto& [tick, n] : status_per_tick) s.ticks_with_several_status += n > 1 ? 1 : 0;
+  return s;
+}
+
+void print_text(std::ostream& out, const RunSummary& s) {
+  std::ostringstream o;
+  o << "log         " << s.path << "\n";
+  o << "duration    " << fmt("%.2f", s.duration) << " s logged; sim time "
+    << fmt("%.3f", s.sim_time_start) << " .. " << fmt("%.3f", s.sim_time_end) << " s, control rate "
+    << fmt("%.1f", s.control_rate) << " Hz\n";
+  o << "messages    " << s.events << " events, " << s.undecodable << " undecodable";
+  if (s.unread_bytes > 0 && s.events == 0) {
+    o << "; no event in its " << s.unread_bytes << " bytes: not an lcm-logger log?";
+  } else if (s.unread_bytes > 0) {
+    o << "; the log stops " << s.unread_bytes
+      << " bytes before its end (logger killed mid-write, or corrupt)";
+  }
+  o << "\n";
+  for (const auto& [channel, c] : s.channels) {
+    char line[160];
+    std::snprintf(line, sizeof line, "  %-30s %8llu  %8.1f Hz", channel.c_str(),
+                  static_cast<unsigned long long>(c.events), c.rate());
+    o << line;
+    if (c.undecodable > 0) o << "  (" << c.undecodable << " undecodable: " << c.last_error << ")";
+    if (c.info.kind == MessageKind::kOther) o << "  (not a concord channel)";
+    o << "\n";
+  }
+  o << "ticks       " << s.ticks << " (robot states " << s.robot_states;
+  if (s.invalid_robot_states > 0) o << ", " << s.invalid_robot_states << " invalid";
+  o << "), commands " << s.joint_commands;
+  if (s.damping_commands > 0) o << " (" << s.damping_commands << " damping)";
+  o << ", missed " << s.ticks_missed << " (ticks without a command)\n";
+  o << "walked      " << fmt("%.2f", s.distance) << " m (dx " << fmt("%.2f", s.displacement_x)
+    << ", dy " << fmt("%.2f", s.displacement_y) << "), forward " << fmt("%.2f", s.forward_distance)
+    << " m, mean forward speed " << fmt("%.3f", s.mean_forward_speed) << " m/s\n";
+  o << "falls       " << s.falls;
+  if (s.falls > 0) o << " (first at t = " << fmt("%.3f", s.first_fall_time) << " s)";
+  o << "; lowest trunk " << fmt("%.3f", s.min_height) << " m, max |roll| "
+    << fmt("%.1f", s.max_abs_roll) << " deg, max |pitch| " << fmt("%.1f", s.max_abs_pitch)
+    << " deg\n";
+  o << "tick time   ";
+  if (s.tick_time.count == 0) {
+    o << "none logged (no MPC_TIMING)\n";
+  } else {
+    o << "median " << ms(s.tick_time.median) << ", p90 " << ms(s.tick_time.p90) << ", max "
+      << ms(s.tick_time.max) << " (" << s.tick_time.count << " ticks)\n";
+  }
+  if (s.solvers.empty()) o << "solve time  none logged (no SUBSYSTEM_SOLUTION_*)\n";
+  for (const auto& solver : s.solvers) {
+    o << "solve time  " << solver.subsystem << ": median " << ms(solver.solve_time.median)
+      << ", p90 " << ms(solver.solve_time.p90) << ", max " << ms(solver.solve_time.max) << " ("
+      << solver.solve_time.count << " solves, " << solver.unusable << " unusable)\n";
+  }
+  o << "ADMM        " << s.admm_status << " status; iterations per tick mean "
+    << fmt("%.2f", s.admm_iterations.mean) << ", max " << fmt("%.0f", s.admm_iterations.max)
+    << "; fallbacks " << s.fallbacks << ", missing answers " << s.missing_answers << "\n";
+  o << "            stop:";
+  for (int i = 0; i < 5; ++i) o << " " << kStopNames[i] << " " << s.stop_reasons[i];
+  if (s.stop_other > 0) o << " other " << s.stop_other;
+  o << "; ticks without status " << s.ticks_without_status << "\n";
+  o << "dropped     " << s.dropped_messages << " messages (coordinator's count)\n";
+  out << o.str();
+}
+
+void print_json(std::ostream& out, const RunSummary& s) {
+  JsonObject json(out);
+  json.string("log", s.path);
+  json.number("duration_s", s.duration);
+  json.integer("events", static_cast<std::int64_t>(s.events));
+  json.integer("undecodable", static_cast<std::int64_t>(s.undecodable));
+  json.integer("unread_bytes", static_cast<std::int64_t>(s.unread_bytes));
+  std::string channel_list;
+  for (const auto& [channel, c] : s.channels) {
+    channel_list += (channel_list.empty() ? "" : ",") + channel;
+    json.integer("count_" + channel, static_cast<std::int64_t>(c.events));
+    json.number("rate_hz_" + channel, c.rate());
+    json.integer("undecodable_" + channel, static_cast<std::int64_t>(c.undecodable));
+  }
+  json.string("channels", channel_list);
+  json.integer("robot_states", static_cast<std::int64_t>(s.robot_states));
+  json.integer("invalid_robot_states", static_cast<std::int64_t>(s.invalid_robot_states));
+  json.integer("joint_commands", static_cast<std::int64_t>(s.joint_commands));
+  json.integer("damping_commands", static_cast<std::int64_t>(s.damping_commands));
+  json.integer("ticks", static_cast<std::int64_t>(s.ticks));
+  json.integer("ticks_missed", static_cast<std::int64_t>(s.ticks_missed));
+  json.number("sim_time_start_s", s.sim_time_start);
+  json.number("sim_time_end_s", s.sim_time_end);
+  json.number("control_rate_hz", s.control_rate);
+  json.number("displacement_x_m", s.displacement_x);
+  json.number("displacement_y_m", s.displacement_y);
+  json.number("distance_m", s.distance);
+  json.number("forward_distance_m", s.forward_distance);
+  json.number("mean_forward_speed_mps", s.mean_forward_speed);
+  json.integer("falls", static_cast<std::int64_t>(s.falls));
+  json.boolean("fell", s.falls > 0);
+  json.number("first_fall_time_s", s.first_fall_time);
+  json.number("min_trunk_height_m", s.min_height);
+  json.number("max_abs_roll_deg", s.max_abs_roll);
+  json.number("max_abs_pitch_deg", s.max_abs_pitch);
+  json.number("final_joint_speed_radps", s.final_joint_speed);
+  stats_json(json, "tick_time", s.tick_time, "_s");
+  std::string solver_list;
+  for (const auto& solver : s.solvers) {
+    solver_list += (solver_list.empty() ? "" : ",") + solver.subsystem;
+    stats_json(json, "solve_time_" + solver.subsystem, solver.solve_time, "_s");
+    json.number("ipopt_iterations_mean_" + solver.subsystem, solver.ipopt_iterations.mean);
+    json.integer("unusable_" + solver.subsystem, static_cast<std::int64_t>(solver.unusable));
+  }
+  json.string("solvers", solver_list);
+  json.integer("admm_status", static_cast<std::int64_t>(s.admm_status));
+  json.number("admm_iterations_mean", s.admm_iterations.mean);
+  json.number("admm_iterations_max", s.admm_iterations.max);
+  for (int i = 0; i < 5; ++i) {
+    json.integer(std::string("admm_stop_") + kStopNames[i],
+                 static_cast<std::int64_t>(s.stop_reasons[i]));
+  }
+  json.integer("admm_stop_other", static_cast<std::int64_t>(s.stop_other));
+  json.integer("admm_fallbacks", static_cast<std::int64_t>(s.fallbacks));
+  json.integer("admm_missing_answers", static_cast<std::int64_t>(s.missing_answers));
+  json.integer("ticks_without_admm_status", static_cast<std::int64_t>(s.ticks_without_status));
+  json.integer("ticks_with_several_admm_status",
+               static_cast<std::int64_t>(s.ticks_with_several_status));
+  json.integer("dropped_messages", s.dropped_messages);
+}
+
+}  // namespace concord::tools
