@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "common/config/config.hpp"
+#include "coordinator/admm.hpp"
 #include "solver/ipopt_solver.hpp"
 
 namespace {
@@ -48,9 +49,45 @@ void standing(solver::OcpProblem& p) {
 
 std::vector<std::pair<std::string, std::string>> g_extra;
 
+/// The interface wrench of a half at the centralized solution of the same problem (exact: see
+/// test_split_exactness), so that the half's problem has the centralized motion as its solution.
+void set_centralized_wrench(const config::Config& cfg, solver::OcpProblem& p) {
+  solver::OcpProblem whole(cfg, "whole");
+  standing(whole);
+  solver::SolverOptions o;
+  o.max_iterations = 300;
+  solver::SubsystemSolver s(whole, o);
+  s.solve();
+  std::vector<coordinator::SubsystemAnswer> answers;
+  int self = -1;
+  for (const char* half : {"front", "hind"}) {
+    if (p.subsystem().name == half) self = static_cast<int>(answers.size());
+    solver::OcpProblem h(cfg, half);
+    standing(h);
+    const VectorX x = h.restrict_from(whole, s.x());
+    h.evaluate(x.data());
+    coordinator::SubsystemAnswer a;
+    for (int k = 0; k <= h.num_stages(); ++k) a.base_twist.push_back(x.segment<6>(h.idx_v(k)));
+    for (int k = 0; k < h.num_stages(); ++k) {
+      solver::Vector6 w;
+      rbd::Matrix6 A;
+      h.interface_terms(x.data(), k, w, A);
+      a.free_twist.push_back(w);
+      a.mobility.push_back(A);
+    }
+    answers.push_back(a);
+  }
+  config::AdmmConfig ac;
+  ac.rho = 1;
+  coordinator::Admm admm(ac, 2, cfg.ocp.stage_dt);
+  admm.update(answers);
+  for (int k = 0; k < p.num_stages(); ++k) p.admm().wrench[k] = admm.wrench(self, k);
+}
+
 void run(const config::Config& cfg, const std::string& name, int calls, int threads) {
   solver::OcpProblem p(cfg, name, threads);
   standing(p);
+  if (name != "whole") set_centralized_wrench(cfg, p);
   std::printf(
       "\n%s: %d stages, %d variables per stage (x %d + u %d), n = %d, m = %d, nnz(J) = %d, nnz(H) "
       "= %d\n",

@@ -218,6 +218,7 @@ int main(int argc, char** argv) {
             last_send = Clock::now();
           }
         }
+        if (g_stop) break;  // stopping: do not report a fallback for a wait cut short
         if (!coord.all_answered()) {
           std::string who;
           for (const auto& m : coord.missing()) who += " " + m;
@@ -230,6 +231,7 @@ int main(int argc, char** argv) {
         }
         more = coord.end_iteration(since(t_iter));
       }
+      if (g_stop) break;
       coord.finish_tick(since(t_tick), command, status, timing);
       command.utime = now_us();
       command.seq = seq_cmd++;

@@ -18,14 +18,16 @@ void usage() {
       "usage: concord_closed_loop [--config FILE] [--stand S] [--duration S] [--speed V] [--rate "
       "HZ]\n"
       "                           [--iterations N] [--threads T] [--quiet]\n"
-      "       concord_closed_loop --scenario FILE [--duration S] [--quiet]\n"
+      "       concord_closed_loop --scenario FILE [--duration S] [--trace-every N]\n"
+      "                           [--start-from-centralized] [--quiet]\n"
       "Runs the centralized MPC on the MuJoCo plant in one process: stand for --stand seconds, "
       "then\n"
       "the config's gait at --speed m/s until --duration. Prints a trace per second and a "
       "summary;\n"
       "exits 1 if the robot falls. With --scenario, the scenario's coordinator and all its solvers "
       "run\n"
-      "in this process through the LCM message types (ADMM for a distributed scenario).\n");
+      "in this process through the LCM message types (ADMM for a distributed scenario);\n"
+      "--start-from-centralized starts the subsystems from a centralized solve (diagnostic).\n");
 }
 double median(std::vector<double> v) {
   if (v.empty()) return 0;
@@ -40,6 +42,8 @@ int main(int argc, char** argv) {
   coordinator::MpcSettings settings;
   bool quiet = false;
   std::string scenario_path;
+  bool from_centralized = false;
+  int trace_every = 100;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> const char* {
@@ -68,6 +72,10 @@ int main(int argc, char** argv) {
       settings.threads = std::atoi(next());
     } else if (a == "--scenario") {
       scenario_path = next();
+    } else if (a == "--start-from-centralized") {
+      from_centralized = true;
+    } else if (a == "--trace-every") {
+      trace_every = std::max(1, std::atoi(next()));
     } else if (a == "--quiet") {
       quiet = true;
     } else {
@@ -79,17 +87,14 @@ int main(int argc, char** argv) {
     if (!scenario_path.empty()) {
       const config::Scenario sc = config::load_scenario(scenario_path);
       tools::InProcessAdmm controller(sc);
-      controller.start_from_centralized(std::getenv("CONCORD_FROM_CENTRAL") != nullptr);
+      controller.start_from_centralized(from_centralized);
       simulator::MujocoPlant plant(sc.config.robot.mjcf,
                                    controller.coordinator().robot().joint_names(),
                                    sc.config.robot.feet);
       int tick = 0;
       const auto result = tools::run_in_process_admm(
           controller, plant, loop, [&](double t, const simulator::PlantState& s) {
-            if (quiet ||
-                (tick++ % (std::getenv("CONCORD_EVERY") ? std::atoi(std::getenv("CONCORD_EVERY"))
-                                                        : 100)) != 0)
-              return;
+            if (quiet || (tick++ % trace_every) != 0) return;
             const auto& st = controller.status();
             std::printf(
                 "t %5.2f  x %6.3f  y %6.3f  z %5.3f  ADMM %d it, primal %.2e dual %.2e, tick %.2f "

@@ -4,7 +4,8 @@
 # Ctrl-C, or when one dies early; prints and saves the log summary. See docs/running.md.
 set -uo pipefail
 
-readonly root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+readonly root
 readonly build=${CONCORD_BUILD_DIR:-$root/build}
 readonly me=concord_launch
 readonly stop_timeout=5     # s between SIGTERM and SIGKILL
@@ -94,8 +95,9 @@ while (($# > 0)); do
   esac
 done
 
-is_number "$duration" && [[ $(awk -v d="$duration" 'BEGIN { print (d > 0) }') == 1 ]] ||
+if ! is_number "$duration" || [[ $(awk -v d="$duration" 'BEGIN { print (d > 0) }') != 1 ]]; then
   die_usage "--duration $duration: must be a number of seconds > 0"
+fi
 is_number "$grace" || die_usage "--grace $grace: must be a number of seconds >= 0"
 [[ $clock == lockstep || $clock == realtime ]] || die_usage "--clock $clock: must be lockstep or realtime"
 [[ -n $url ]] || die_usage "--lcm-url: empty URL"
@@ -108,8 +110,11 @@ elif [[ $scenario == */* || $scenario == *.yaml ]]; then
 elif [[ -f $root/config/scenarios/$scenario.yaml ]]; then
   scenario_file=$root/config/scenarios/$scenario.yaml
 else
-  known=$(cd "$root/config/scenarios" 2>/dev/null && ls -- *.yaml 2>/dev/null | sed 's/[.]yaml$//' | paste -sd ' ')
-  die_usage "--scenario $scenario: no config/scenarios/$scenario.yaml (known: ${known:-none})"
+  known=
+  for f in "$root"/config/scenarios/*.yaml; do
+    [[ -f $f ]] && known+=" $(basename "$f" .yaml)"
+  done
+  die_usage "--scenario $scenario: no config/scenarios/$scenario.yaml (known:${known:- none})"
 fi
 scenario_name=$(basename "$scenario_file")
 scenario_name=${scenario_name%.yaml}
@@ -193,15 +198,20 @@ start() {
   started_pid=$pid
 }
 
-# Signals the process group of pid (the process itself if it has no group of its own).
+# Signals the process group of a running pid (the process itself if it has no group of its own).
 signal_group() {
   kill -s "$1" -- "-$2" 2>/dev/null || kill -s "$1" "$2" 2>/dev/null
+}
+# After a pid has been reaped: SIGKILL to what is left of its group, never to the pid itself (the
+# number may already belong to another process).
+kill_remains() {
+  kill -s KILL -- "-$1" 2>/dev/null
 }
 
 # Waits until one of the given pids exits, the timeout passes (s; 0 = none) or a signal arrives.
 # Sets event_pid (empty on a timeout or signal) and records the exit status of the pid.
 wait_any() {
-  local timeout=$1 timer= finished= rc
+  local timeout=$1 timer='' finished='' rc
   shift
   local pids=("$@")
   event_pid=
@@ -221,7 +231,7 @@ wait_any() {
     event_pid=$finished
     exit_status[$finished]=$rc
     unset "live[$finished]"
-    signal_group KILL "$finished" # anything the process left behind in its group
+    kill_remains "$finished" # anything the process left behind in its group
   fi
 }
 
@@ -264,7 +274,7 @@ stop() {
     wait "$p" 2>/dev/null
     exit_status[$p]=$?
     unset "live[$p]"
-    signal_group KILL "$p"
+    kill_remains "$p"
   done
 }
 
@@ -276,7 +286,12 @@ stop_all() { # the reverse of the start: simulator, coordinator, solvers, the lo
 }
 
 # Never leave a process behind, whatever happens to this script.
-trap 'mapfile -t _left < <(live_of "${order[@]}"); for _p in "${_left[@]}"; do signal_group KILL "$_p"; done' EXIT
+# shellcheck disable=SC2317 # called by the EXIT trap
+kill_leftovers() {
+  local p
+  for p in $(live_of "${order[@]}"); do signal_group KILL "$p"; done
+}
+trap kill_leftovers EXIT
 
 report_death() {
   local p=$1
@@ -332,7 +347,8 @@ if ((interrupts > 0)); then
 elif [[ -n $died ]]; then
   outcome=died
   report_death "$died"
-  if [[ $clock == realtime && -n ${live[$simulator_pid]:-} && $died != "$logger_pid" && -n ${live[$logger_pid]:-} ]]; then
+  if [[ $clock == realtime && -n $simulator_pid && $died != "$logger_pid" ]] &&
+    [[ -n ${live[$simulator_pid]:-} && -n ${live[$logger_pid]:-} ]]; then
     # The controller is broken: stop it, and record for a while how the plant takes it (its
     # watchdog puts it into damping mode when the commands stop).
     stop "${controller[@]}"
@@ -386,7 +402,13 @@ fi
 ((interrupts > 0)) && rc=130
 
 case $outcome in
-  completed) ((rc == 0)) && say "run completed" || say "run completed, but failed (exit status $rc)" ;;
+  completed)
+    if ((rc == 0)); then
+      say "run completed"
+    else
+      say "run completed, but failed (exit status $rc)"
+    fi
+    ;;
   died) say "run failed: ${label[$died]} died early" ;;
   interrupted) say "run interrupted" ;;
 esac

@@ -2,10 +2,14 @@
 
 #include <lcm/lcm-cpp.hpp>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <new>
+#include <optional>
 #include <stdexcept>
 #include <system_error>
 
@@ -25,7 +29,9 @@ template <class Msg, class F>
 void decode_and(const lcm::LogEvent& event, ChannelStats& stats, LogIndex& index,
                 LogVisitor& visitor, F&& f) {
   Msg msg;
-  if (auto error = lcmutil::decode(event.data, event.datalen, msg)) {
+  std::optional<std::string> error;
+  error = lcmutil::decode(event.data, event.datalen, msg);  // caps allocations itself
+  if (error) {
     ++stats.undecodable;
     ++index.undecodable;
     stats.last_error = *error;

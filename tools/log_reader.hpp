@@ -6,6 +6,11 @@
 /// thrown. Two levels: read_log() streams the decoded events to a LogVisitor (constant memory, for
 /// any log size), load_run() keeps them in a RunLog for analyses that need several passes (summary,
 /// plots, timing reports).
+///
+/// Linking this library replaces the global operator new (log_reader.cpp) with one that behaves as
+/// the default, except that while a payload is decoded a single allocation above a cap throws
+/// std::bad_alloc: lcm-gen 1.3.1's decode code otherwise reads past the payload on some corrupt
+/// array counts (sizeof(T) * count overflows an int in lcm_coretypes.h).
 
 #include <cstdint>
 #include <map>

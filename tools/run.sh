@@ -1,19 +1,14 @@
 #!/usr/bin/env bash
-# The main-job command of the README: installs what is missing, builds, runs the default scenario.
-# The controller does not walk the robot yet (issues 3-5); until then the main job is the model
-# check: both robot models read through the controller's dynamics library, tree, sizes and masses.
+# The main-job command of the README: installs what is missing, builds, and runs the default
+# scenario through tools/launch.sh (all processes, lcm-logger, summary at the end).
+# Usage: tools/run.sh [launch.sh options]   e.g. tools/run.sh --duration 20 --clock realtime
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 if [[ "${1:-}" == "--help" || "${1:-}" == "-h" ]]; then
   sed -n 2,4p "$0" | sed 's/^# \{0,1\}//'
-  exit 0
+  echo
+  exec "$root/tools/launch.sh" --help
 fi
 "$root/tools/setup.sh"
 "$root/tools/build.sh"
-build=${CONCORD_BUILD_DIR:-$root/build}
-echo
-echo "== concord main job: model check (the distributed MPC that walks the robot comes later) =="
-for urdf in aliengo.urdf aliengo_z1.urdf; do
-  echo
-  "$build/tools/concord_model_info" "$root/models/$urdf"
-done
+exec "$root/tools/launch.sh" "$@"

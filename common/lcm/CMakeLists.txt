@@ -1,6 +1,7 @@
 # concord_lcm_util: what every process needs around LCM (channel names, URL, message checks). It knows
 # the message types but not the processes; the processes' logic libraries do not link it.
 add_library(concord_lcm_util
+  src/decode_guard.cpp
   src/lcm_url.cpp
   src/message_filter.cpp
   src/validate.cpp)

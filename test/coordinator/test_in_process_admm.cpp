@@ -29,5 +29,25 @@ TEST(InProcessAdmm, CentralizedScenarioTrotsThroughTheMessages) {
   EXPECT_TRUE(controller.status().converged);
 }
 
+TEST(InProcessAdmm, DistributedScenarioTrotsWithoutFalling) {
+  // The distributed quadruped (front and hind solvers, one ADMM iteration per tick): it must stand
+  // and trot without falling and make forward progress. It is slower than commanded (docs/admm.md);
+  // the speed criterion of the issue is not asserted until it holds.
+  const config::Scenario sc = scenario("quadruped_trot_distributed");
+  tools::InProcessAdmm controller(sc);
+  simulator::MujocoPlant plant(sc.config.robot.mjcf, controller.coordinator().robot().joint_names(),
+                               sc.config.robot.feet);
+  tools::LoopSettings loop;
+  loop.duration = 6.0;
+  loop.window = 5.0;
+  const tools::LoopResult r = tools::run_in_process_admm(controller, plant, loop);
+  ASSERT_FALSE(r.non_finite);
+  ASSERT_FALSE(r.fell) << "fell at t = " << r.fall_time;
+  EXPECT_EQ(r.fallbacks, 0);
+  EXPECT_GT(r.mean_speed, 0.1);
+  EXPECT_NEAR(r.mean_height, sc.config.gait.base_height, 0.03);
+  EXPECT_EQ(controller.status().subsystems.size(), 2u);
+}
+
 }  // namespace
 }  // namespace concord

@@ -1,10 +1,14 @@
+# shellcheck shell=bash
 # Shared by the integration test scripts (sourced, not run). Sets root, build, probe; provides
 # checks that count failures, JSON lookups in summary.json, and the leftover-process check.
-# The caller sets `url` (its private LCM URL) before calling anything that uses it.
+# The caller sets test_name and url (its private LCM URL) before sourcing, and tmp (its temporary
+# directory) before calling finish.
+: "${test_name:?set test_name before sourcing common.sh}" "${url:?set url before sourcing common.sh}"
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 build=${CONCORD_BUILD_DIR:-$root/build}
 export CONCORD_BUILD_DIR=$build
+# shellcheck disable=SC2034 # used by the scripts that source this file
 probe=$build/test/integration/integration_log_probe
 failures=0
 
@@ -38,6 +42,12 @@ url_regex() { printf '%s' "$url" | sed 's:[][\\.*^$?+(){}|]:\\&:g'; }
 # Pids of the processes whose command line names the private URL (none may outlive a run).
 run_processes() { pgrep -f -- "$(url_regex)" || true; }
 
+# Kills (by pid) whatever process of the run is left: the scripts' EXIT trap.
+kill_run_processes() {
+  local p
+  for p in $(run_processes); do kill -KILL "$p" 2>/dev/null; done
+}
+
 # Fails (and then kills them, by pid) if processes of the run are left.
 check_no_leftovers() {
   local left
@@ -69,10 +79,10 @@ require_build() {
 
 finish() {
   if ((failures > 0)); then
-    echo "$test_name: $failures check(s) failed; the run is kept in $tmp" >&2
+    echo "$test_name: $failures check(s) failed; the run is kept in ${tmp:-?}" >&2
     exit 1
   fi
-  rm -rf -- "$tmp"
+  [[ -n ${tmp:-} ]] && rm -rf -- "$tmp"
   echo "$test_name: all checks passed"
   exit 0
 }

@@ -6,13 +6,14 @@
 set -uo pipefail
 test_name=test_launch_lockstep
 url='udpm://239.255.76.67:7711?ttl=0'
+# shellcheck source=test/integration/common.sh
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 require_build
 
 duration=6
 rate=100
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/concord_$test_name.XXXXXX")
-trap 'for p in $(run_processes); do kill -KILL "$p" 2>/dev/null; done' EXIT
+trap kill_run_processes EXIT
 
 note "tools/launch.sh --scenario quadruped_trot_centralized --duration $duration (lockstep) --lcm-url $url"
 start=$SECONDS

@@ -7,13 +7,14 @@
 set -uo pipefail
 test_name=test_launch_realtime_solver_death
 url='udpm://239.255.76.67:7712?ttl=0'
+# shellcheck source=test/integration/common.sh
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 require_build
 
 duration=8
 kill_after=3 # s after the simulator started
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/concord_$test_name.XXXXXX")
-trap 'for p in $(run_processes); do kill -KILL "$p" 2>/dev/null; done' EXIT
+trap kill_run_processes EXIT
 
 note "tools/launch.sh --scenario quadruped_trot_centralized --clock realtime --duration $duration --lcm-url $url"
 start=$SECONDS
@@ -33,12 +34,12 @@ if [[ -z $simulator ]]; then
   fail "the simulator never started"
 else
   sleep "$kill_after"
-  solver=$(pgrep -f -- "concord_solver.*$regex")
-  if [[ -z $solver ]]; then
-    fail "no solver process to kill"
+  mapfile -t solver < <(pgrep -f -- "concord_solver.*$regex")
+  if ((${#solver[@]} != 1)); then
+    fail "expected one solver process to kill, found ${#solver[@]}"
   else
-    note "killing concord_solver (pid $solver) with SIGKILL"
-    kill -KILL $solver
+    note "killing concord_solver (pid ${solver[0]}) with SIGKILL"
+    kill -KILL "${solver[0]}"
   fi
 fi
 wait "$launch"
@@ -48,8 +49,11 @@ elapsed=$((SECONDS - start))
 note "launch.sh exited with $rc after $elapsed s"
 check "launch.sh finished on its own (not by the test's timeout: $rc)" "rc != 124 && rc != 137" -v rc="$rc"
 check "launch.sh exit status non-zero (got $rc)" "rc != 0" -v rc="$rc"
-grep -q 'concord_solver.*died' "$tmp/launch.out" && pass "launch.sh names the dead concord_solver" ||
+if grep -q 'concord_solver.*died' "$tmp/launch.out"; then
+  pass "launch.sh names the dead concord_solver: $(grep -m 1 'concord_solver.*died' "$tmp/launch.out")"
+else
   fail "launch.sh does not say that concord_solver died"
+fi
 check_no_leftovers
 
 run_dir=$(find "$tmp" -mindepth 1 -maxdepth 1 -type d -name '*_quadruped_trot_centralized' | head -n 1)

@@ -277,6 +277,36 @@ TEST_F(LogSummaryTest, GarbageAfterTheLastEventIsNotFatal) {
   EXPECT_GT(run.index.unread_bytes, 0u);
 }
 
+// lcm-gen 1.3.1's decode checks sizeof(T) * count in an int: a corrupt count that overflows it
+// would read past the payload. The reader must count such an event as undecodable, not crash.
+TEST(LoadRun, ACountThatOverflowsTheGeneratedBoundsCheckIsUndecodable) {
+  const fs::path p = fs::temp_directory_path() /
+                     ("concord_test_log_summary_overflow_" + std::to_string(::getpid()) + ".log");
+  concord::subsystem_solution_t sol{};
+  sol.subsystem = "whole";
+  sol.num_joints = 0;  // the last field: patched below
+  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(sol.getEncodedSize()));
+  ASSERT_EQ(sol.encode(bytes.data(), 0, static_cast<int>(bytes.size())),
+            static_cast<int>(bytes.size()));
+  const std::uint32_t count = 0x40000001;  // 4 * count wraps to 4 in an int
+  for (int i = 0; i < 4; ++i) {
+    bytes[bytes.size() - 4 + static_cast<std::size_t>(i)] =
+        static_cast<std::uint8_t>(count >> (24 - 8 * i));
+  }
+  bytes.insert(bytes.end(), 8, 0);
+  {
+    LogWriter w(p.string());
+    ASSERT_TRUE(w.good());
+    w.raw(1, channels::subsystem_solution("whole"), bytes);
+    w.message(2, channels::ROBOT_STATE, state_at(0));
+  }
+  const RunLog run = load_run(p.string());
+  EXPECT_EQ(run.index.undecodable, 1u);
+  EXPECT_EQ(run.robot_states.size(), 1u);
+  EXPECT_TRUE(run.solves.at("WHOLE").empty());
+  fs::remove(p);
+}
+
 TEST(LoadRun, NamesTheFileItCannotRead) {
   const std::string missing = "/nonexistent/concord/lcm.log";
   try {

@@ -233,3 +233,28 @@ TEST(LcmMessages, ConstantsAreUsableAsValues) {
 
 }  // namespace
 }  // namespace concord::test
+
+namespace concord::test {
+namespace {
+
+// One datagram with a corrupt array count must not take a process down: lcm-gen's bounds check
+// overflows for counts of 2^31 / sizeof(T) and more, so decode() caps allocations while decoding.
+TEST(Decode, HugeCorruptCountIsRejectedNotACrash) {
+  concord::subsystem_solution_t msg;
+  msg.subsystem = "whole";
+  msg.num_stages = 0;
+  msg.num_joints = 0;
+  std::vector<uint8_t> buf(msg.getEncodedSize());
+  ASSERT_EQ(msg.encode(buf.data(), 0, static_cast<int>(buf.size())), static_cast<int>(buf.size()));
+  // num_joints is the last int32 before its (empty) arrays: overwrite it with 0x20000000.
+  const std::size_t at = buf.size() - 4;
+  buf[at] = 0x20;
+  buf[at + 1] = buf[at + 2] = buf[at + 3] = 0;
+  concord::subsystem_solution_t out;
+  const auto error = lcmutil::decode(buf.data(), static_cast<int>(buf.size()), out);
+  ASSERT_TRUE(error.has_value());
+  EXPECT_NE(error->find("subsystem_solution_t"), std::string::npos) << *error;
+}
+
+}  // namespace
+}  // namespace concord::test

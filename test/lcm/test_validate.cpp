@@ -16,24 +16,11 @@
 #include "concord/lcm/validate.hpp"
 #include "message_samples.hpp"
 
-// Counts the allocations of this test program, to check that validate() allocates nothing when it
-// accepts a message (it runs on every message).
+// validate() runs on every message: it must allocate nothing when it accepts one. The program's
+// operator new (common/lcm/src/decode_guard.cpp) counts allocations.
 namespace {
-std::atomic<long> g_allocations{0};
-// Out of line, so that GCC does not pair the inlined std::free with operator new
-// (-Wmismatched-new-delete).
-[[gnu::noinline]] void release(void* p) noexcept { std::free(p); }
+long allocations() { return static_cast<long>(concord::lcmutil::allocation_count()); }
 }  // namespace
-
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) {
-    return p;
-  }
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { release(p); }
-void operator delete(void* p, std::size_t) noexcept { release(p); }
 
 namespace concord::test {
 namespace {
@@ -580,7 +567,7 @@ TEST(Validate, AcceptingAllocatesNothing) {
   const concord::admm_status_t status = random_admm_status(rng);
   const concord::mpc_timing_t timing = random_mpc_timing(rng);
   const concord::sim_control_t control = random_sim_control(rng);
-  const long before = g_allocations.load();
+  const long before = allocations();
   bool all_valid = true;
   all_valid = all_valid && !validate(state, kJoints, kFeet);
   all_valid = all_valid && !validate(command, kJoints);
@@ -589,15 +576,15 @@ TEST(Validate, AcceptingAllocatesNothing) {
   all_valid = all_valid && !validate(status);
   all_valid = all_valid && !validate(timing);
   all_valid = all_valid && !validate(control);
-  const long after = g_allocations.load();
+  const long after = allocations();
   EXPECT_TRUE(all_valid);
   EXPECT_EQ(after - before, 0);
   // The counter works: a rejection builds its message.
   concord::admm_iterate_t bad = iterate;
   bad.rho = kNan;
-  const long before_bad = g_allocations.load();
+  const long before_bad = allocations();
   EXPECT_TRUE(validate(bad).has_value());
-  EXPECT_GT(g_allocations.load() - before_bad, 0);
+  EXPECT_GT(allocations() - before_bad, 0);
 }
 
 // --- sim_control_t ---

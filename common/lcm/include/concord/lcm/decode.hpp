@@ -1,10 +1,25 @@
 #pragma once
 
+#include <cstdint>
 #include <exception>
 #include <optional>
 #include <string>
 
 namespace concord::lcmutil {
+
+/// While it lives, single allocations on this thread above 64 MiB plus 64 bytes per message byte
+/// (at most 1 GiB) throw std::bad_alloc: the guard against corrupt array counts that overflow the
+/// generated code's bounds check (src/decode_guard.cpp). decode() sets it up itself.
+class DecodeAllocationCap {
+ public:
+  explicit DecodeAllocationCap(int message_bytes);
+  ~DecodeAllocationCap();
+  DecodeAllocationCap(const DecodeAllocationCap&) = delete;
+  DecodeAllocationCap& operator=(const DecodeAllocationCap&) = delete;
+};
+
+/// Calls of operator new in this program so far (for tests that check a path allocates nothing).
+std::uint64_t allocation_count();
 
 /// Decodes an LCM message of type Msg from the size bytes at data into msg.
 ///
@@ -20,6 +35,7 @@ template <class Msg>
 std::optional<std::string> decode(const void* data, int size, Msg& msg) {
   int decoded = 0;
   try {
+    const DecodeAllocationCap cap(size);
     decoded = msg.decode(data, 0, size);
   } catch (const std::exception& e) {
     return std::string(Msg::getTypeName()) + ": corrupt message (" + e.what() + ")";

@@ -1,0 +1,44 @@
+// The allocation cap behind lcmutil::decode (decode.hpp). The code lcm-gen 1.3.1 generates resizes
+// an array to its decoded count, then reads it with __T_decode_array (lcm_coretypes.h), whose
+// bounds check computes sizeof(T) * count in an int: a corrupt count of 2^31 / sizeof(T) or more
+// overflows it and the decode reads far past the message (a crash on one bad datagram). Such a
+// count always asks the resize for 2 GiB or more first. So while a message is decoded, single
+// allocations above a cap well below that fail with std::bad_alloc, which decode() reports as a
+// corrupt message. Outside decoding this operator new behaves as the default one. It lives in this
+// object file together with DecodeAllocationCap, so every program that decodes links it.
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "concord/lcm/decode.hpp"
+
+namespace {
+thread_local std::size_t t_decode_allocation_cap = 0;  // bytes; 0: no cap
+std::atomic<std::uint64_t> g_allocations{0};
+}  // namespace
+
+void* operator new(std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (t_decode_allocation_cap != 0 && size > t_decode_allocation_cap) throw std::bad_alloc();
+  if (size == 0) size = 1;
+  for (;;) {
+    if (void* p = std::malloc(size)) return p;
+    std::new_handler handler = std::get_new_handler();
+    if (handler == nullptr) throw std::bad_alloc();
+    handler();
+  }
+}
+
+namespace concord::lcmutil {
+
+DecodeAllocationCap::DecodeAllocationCap(int message_bytes) {
+  const std::size_t bytes = message_bytes > 0 ? static_cast<std::size_t>(message_bytes) : 0;
+  t_decode_allocation_cap =
+      std::min<std::size_t>(std::size_t{1} << 30, (std::size_t{64} << 20) + 64 * bytes);
+}
+
+DecodeAllocationCap::~DecodeAllocationCap() { t_decode_allocation_cap = 0; }
+
+std::uint64_t allocation_count() { return g_allocations.load(std::memory_order_relaxed); }
+
+}  // namespace concord::lcmutil

@@ -1,0 +1,124 @@
+// Equivalence: on a fixed problem (same initial state and references), ADMM over the front and hind
+// halves, one warm-started Ipopt iteration per subsystem and ADMM iteration, reaches the
+// centralized optimum at the same barrier parameter (the paper's Fig. 3, left).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "../solver/ocp_fixtures.hpp"
+#include "coordinator/admm.hpp"
+#include "solver/ipopt_solver.hpp"
+
+namespace concord {
+namespace {
+
+using solver::VectorX;
+
+struct AdmmRun {
+  std::vector<double> residual;
+  VectorX tau;  // stitched first-stage torques
+};
+
+AdmmRun run_admm(const config::Config& cfg, const VectorX& q, const VectorX& v,
+                 const std::vector<solver::StageReference>& ref, double rho, double sigma,
+                 int iterations, int nj, const solver::OcpProblem* whole = nullptr,
+                 const VectorX* xc = nullptr) {
+  std::vector<std::unique_ptr<solver::OcpProblem>> probs;
+  std::vector<std::unique_ptr<solver::SubsystemSolver>> solvers;
+  for (const char* name : {"front", "hind"}) {
+    probs.push_back(std::make_unique<solver::OcpProblem>(cfg, name));
+    auto& p = *probs.back();
+    VectorX qs(p.model().nq), vs(p.model().nv);
+    qs.head<7>() = q.head<7>();
+    vs.head<6>() = v.head<6>();
+    for (std::size_t j = 0; j < p.robot_joint_index().size(); ++j) {
+      qs[7 + j] = q[7 + p.robot_joint_index()[j]];
+      vs[6 + j] = v[6 + p.robot_joint_index()[j]];
+    }
+    p.set_initial_state(qs, vs);
+    p.set_reference(ref);
+    solvers.push_back(std::make_unique<solver::SubsystemSolver>(p, solver::SolverOptions{}));
+    if (xc) solvers.back()->warm_start_from(p.restrict_from(*whole, *xc));
+  }
+  config::AdmmConfig ac;
+  ac.rho = rho;
+  ac.sigma = sigma;
+  coordinator::Admm admm(ac, 2, cfg.ocp.stage_dt);
+  AdmmRun run;
+  run.tau.setZero(nj);
+  std::vector<coordinator::SubsystemAnswer> answers(2);
+  for (int it = 0; it < iterations; ++it) {
+    for (int i = 0; i < 2; ++i) {
+      auto& p = *probs[i];
+      auto& a = p.admm();
+      a.rho = admm.rho();
+      a.sigma = sigma;
+      for (int k = 0; k <= p.num_stages(); ++k) {
+        a.z[k] = admm.z(k);
+        a.y[k] = admm.y(i, k);
+        if (k < p.num_stages()) a.wrench[k] = admm.wrench(i, k);
+      }
+      if (solvers[i]->has_solution()) a.x_prev = solvers[i]->x();
+      // Iteration 0 only evaluates the initial guess: the coordinator gets the interface terms
+      // (and so a consistent wrench) before anyone takes a step.
+      solvers[i]->set_max_iterations(it == 0 ? 0 : 1);
+      const auto r = solvers[i]->solve();
+      EXPECT_TRUE(r.usable) << r.status_text;
+      const VectorX& x = solvers[i]->x();
+      auto& ans = answers[i];
+      ans.usable = true;
+      ans.base_twist.clear();
+      ans.free_twist.clear();
+      ans.mobility.clear();
+      for (int k = 0; k <= p.num_stages(); ++k) ans.base_twist.push_back(x.segment<6>(p.idx_v(k)));
+      for (int k = 0; k < p.num_stages(); ++k) {
+        solver::Vector6 w;
+        rbd::Matrix6 A;
+        p.interface_terms(x.data(), k, w, A);
+        ans.free_twist.push_back(w);
+        ans.mobility.push_back(A);
+      }
+      for (std::size_t j = 0; j < p.robot_joint_index().size(); ++j) {
+        run.tau[p.robot_joint_index()[j]] = x[p.idx_tau(0) + j];
+      }
+    }
+    admm.update(answers);
+    run.residual.push_back(admm.primal_residual());
+  }
+  return run;
+}
+
+TEST(AdmmEquivalence, TheCentralizedOptimumIsAnAttractingFixedPoint) {
+  // Local convergence: each half starts from its part of the centralized solution (at the barrier
+  // parameter the one-iteration calls keep), perturbed by its own first Ipopt step; ADMM with one
+  // Ipopt iteration per subsystem and iteration must come back to the centralized optimum.
+  // From a cold start it does not (yet): see docs/admm.md.
+  const auto cfg = solver::testing::aliengo_config();
+  solver::OcpProblem whole(cfg, "whole");
+  VectorX q, v;
+  solver::testing::standing_state(whole, q, v);
+  whole.set_initial_state(q, v);
+  const auto ref = solver::testing::standing_reference(whole);
+  whole.set_reference(ref);
+  solver::SubsystemSolver central(whole, solver::SolverOptions{});
+  central.set_max_iterations(300);
+  ASSERT_TRUE(central.solve().usable);
+  central.set_max_iterations(1);
+  for (int i = 0; i < 50; ++i) central.solve();
+  const int nj = whole.model().num_joints();
+  const VectorX tau_c = central.x().segment(whole.idx_tau(0), nj);
+  const VectorX xc = central.x();
+
+  const AdmmRun run =
+      run_admm(cfg, q, v, ref, /*rho=*/1.0, /*sigma=*/0.0, /*iterations=*/40, nj, &whole, &xc);
+  const double peak = *std::max_element(run.residual.begin(), run.residual.end());
+  const double tau_err = (run.tau - tau_c).norm() / tau_c.norm();
+  std::printf("peak residual %.3e, final %.3e, torque error %.3e\n", peak, run.residual.back(),
+              tau_err);
+  EXPECT_LT(tau_err, 0.01);
+  EXPECT_LT(run.residual.back(), 1e-6);
+  EXPECT_LT(run.residual.back(), 0.01 * peak);
+}
+
+}  // namespace
+}  // namespace concord
