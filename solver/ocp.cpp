@@ -50,6 +50,20 @@ void quat_exp_with_derivative(const Vector3& w, Eigen::Vector4d& e,
   de.bottomRows<3>() = s * rbd::Matrix3::Identity() + c2 * w * w.transpose();
 }
 
+/// r = R^T (p_ee - p_base) and dr/dq (tangent): R^T J_ee - [I 0 ..] on the base's linear part,
+/// + [r]x on its angular part (both base tangent parts are in the base frame).
+void end_effector_in_trunk(const rbd::Model& m, const rbd::Data& d, int frame, rbd::Matrix6X& J6,
+                           Vector3& r, MatrixX& dr) {
+  rbd::Matrix3 Rf;
+  Vector3 pf;
+  rbd::frame_placement(m, d, frame, Rf, pf);
+  const rbd::Matrix3& R = d.R[0];
+  r = R.transpose() * (pf - d.p[0]);
+  rbd::frame_jacobian(m, d, frame, rbd::ReferenceFrame::kLocalWorldAligned, J6);
+  dr = R.transpose() * J6.topRows<3>();
+  dr.block<3, 3>(0, 0) -= rbd::Matrix3::Identity();
+  dr.block<3, 3>(0, 3) += rbd::skew(r);
+}
 }  // namespace
 
 struct OcpProblem::StageCache {
@@ -87,7 +101,10 @@ struct OcpProblem::StageCache {
   VectorX q;  // q_k with its quaternion normalized
   rbd::Matrix6X J6;
   rbd::Matrix3X dvdq, dvdv;
-  MatrixX Hq;  // dense q-block of the cost Hessian
+  MatrixX Hq;                        // dense q-block of the cost Hessian
+  Vector3 ee_rel = Vector3::Zero();  // end effector in the trunk frame
+  MatrixX ee_rel_qc;                 // 3 x nq, its derivative in q's coordinates
+  MatrixX ee_dr;                     // 3 x nv, its derivative in the tangent space
 };
 
 OcpProblem::OcpProblem(const config::Config& config, const std::string& name, int threads)
@@ -152,6 +169,13 @@ OcpProblem::OcpProblem(const config::Config& config, const std::string& name, in
     foot_chain_v_.push_back(chain);
   }
 
+  if (!config.robot.end_effector_frame.empty() &&
+      model_.has_frame(config.robot.end_effector_frame) &&
+      model_.frames[model_.frame_id(config.robot.end_effector_frame)].body != 0) {
+    ee_frame_ = model_.frame_id(config.robot.end_effector_frame);
+    ee_target_ = Vector3(config.robot.end_effector_target[0], config.robot.end_effector_target[1],
+                         config.robot.end_effector_target[2]);
+  }
   for (int k = 0; k <= N_; ++k) {
     cache_.push_back(std::make_unique<StageCache>(model_, nf_));
     cache_.back()->Hq.setZero(nq_, nq_);
@@ -403,6 +427,10 @@ void OcpProblem::evaluate_stage(int k, const double* x) {
     c.dquat_dquat = quat_right(e) * (Eigen::Matrix4d::Identity() - r * r.transpose()) / norm;
     c.dquat_dw = quat_left(r) * de * dt;
   }
+  if (ee_frame_ >= 0) {
+    end_effector_in_trunk(model_, c.data, ee_frame_, c.J6, c.ee_rel, c.ee_dr);
+    c.ee_rel_qc.noalias() = c.ee_dr * c.T;
+  }
   for (int i = 0; i < nf_; ++i) {
     rbd::frame_jacobian(model_, c.data, foot_frame_[i], rbd::ReferenceFrame::kLocalWorldAligned,
                         c.J6);
@@ -484,6 +512,14 @@ void OcpProblem::add_costs(const double* xp) {
         grad_.segment(iq, nq_) += w * r * J.transpose();
         c.Hq.noalias() += w * J.transpose() * J;
       }
+    }
+    // The arm holds its end effector at a target in the trunk frame.
+    if (ee_frame_ >= 0 && W.end_effector > 0) {
+      const double w = W.end_effector * wk;
+      const Vector3 r = c.ee_rel - ee_target_;
+      cost_ += 0.5 * w * r.squaredNorm();
+      grad_.segment(iq, nq_) += w * c.ee_rel_qc.transpose() * r;
+      c.Hq.noalias() += w * c.ee_rel_qc.transpose() * c.ee_rel_qc;
     }
     if (k < N_) {
       for (int j = 0; j < nj_; ++j) diag_term(idx_tau(k) + j, W.torque * wk, x[idx_tau(k) + j]);

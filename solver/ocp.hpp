@@ -132,8 +132,10 @@ class OcpProblem {
   std::vector<double> dt_;
   std::vector<int> foot_frame_, foot_body_, foot_robot_index_, joint_robot_index_;
   std::vector<std::vector<int>> foot_chain_v_;  ///< tangent indices on each foot's chain
-  Eigen::MatrixXi related_;                     ///< tangent index pairs that can couple
-  VectorX posture_;                             ///< joint posture reference
+  int ee_frame_ = -1;                    ///< end-effector frame, -1 when not in this subsystem
+  Vector3 ee_target_ = Vector3::Zero();  ///< m, trunk frame
+  Eigen::MatrixXi related_;              ///< tangent index pairs that can couple
+  VectorX posture_;                      ///< joint posture reference
   VectorX q0_, v0_;
   std::vector<StageReference> ref_;
   AdmmTerms admm_;

@@ -28,3 +28,21 @@ concord_warnings(concord_log_reader)
 add_executable(concord_log_summary log_summary.cpp)
 target_link_libraries(concord_log_summary PRIVATE concord_log_reader)
 concord_warnings(concord_log_summary)
+
+# The timing and tracking report of a run (report.txt and the CSV files tools/plot_run.py draws;
+# issue 6), run by the launch script at the end of every run.
+add_executable(concord_log_report log_report.cpp)
+target_link_libraries(concord_log_report PRIVATE concord_log_reader)
+concord_warnings(concord_log_report)
+
+# Re-solving a recorded run offline (docs/replay.md): the library (tested in test/replay) and
+# concord_resolve.
+add_library(concord_resolve_lib resolve_lib.cpp)
+target_include_directories(concord_resolve_lib PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(concord_resolve_lib PUBLIC concord_coordinator_logic concord_solver_io concord_log_reader)
+concord_warnings(concord_resolve_lib)
+
+add_executable(concord_resolve resolve.cpp)
+target_link_libraries(concord_resolve PRIVATE concord_resolve_lib)
+target_compile_definitions(concord_resolve PRIVATE CONCORD_CONFIG_DIR="${CONCORD_CONFIG_DIR}")
+concord_warnings(concord_resolve)

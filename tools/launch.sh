@@ -399,6 +399,25 @@ else
   warn "no log recorded ($run_dir/lcm.log is missing or empty)"
   ((rc == 0)) && rc=1
 fi
+
+# ---- report and plots (concord_log_report, tools/plot_run.py): warnings only, never the exit status
+if [[ -s $run_dir/lcm.log ]]; then
+  report_exe=$build/tools/concord_log_report
+  if [[ ! -x $report_exe ]]; then
+    warn "warning: $report_exe is missing: no report.txt nor plots (build it)"
+  elif ! "$report_exe" "$run_dir/lcm.log" --out "$run_dir" >"$run_dir/report.log" 2>&1; then
+    warn "warning: concord_log_report failed (see report.log); no report.txt nor plots:"
+    tail -n 5 "$run_dir/report.log" | sed 's/^/    /' >&2
+  else
+    say "report: $run_dir/report.txt (and ticks.csv, residuals.csv, solves.csv)"
+    if "$root/tools/plot_run.py" "$run_dir" --title "$(basename "$run_dir")" >>"$run_dir/report.log" 2>&1; then
+      say "plots: $run_dir/*.png"
+    else
+      warn "warning: tools/plot_run.py failed (needs /usr/bin/python3 with python3-matplotlib; see report.log):"
+      tail -n 5 "$run_dir/report.log" | sed 's/^/    /' >&2
+    fi
+  fi
+fi
 ((interrupts > 0)) && rc=130
 
 case $outcome in

@@ -127,6 +127,13 @@ Config load(const std::string& path) {
   if (robot["mjcf"]) c.robot.mjcf = r.path_relative_to_file(r.text(robot, "robot", "mjcf"));
   c.robot.feet = r.list(robot, "robot", "feet");
   c.robot.foot_radius = r.non_negative(robot, "robot", "foot_radius");
+  if (const YAML::Node ee = robot["end_effector"]) {
+    c.robot.end_effector_frame = r.text(ee, "robot.end_effector", "frame");
+    const YAML::Node t = r.child(ee, "robot.end_effector", "target");
+    if (!t.IsSequence() || t.size() != 3)
+      r.fail("robot.end_effector.target", "expected [x, y, z] in m");
+    for (int i = 0; i < 3; ++i) c.robot.end_effector_target[i] = t[i].as<double>();
+  }
   const YAML::Node nominal = r.child(robot, "robot", "nominal_joints");
   if (!nominal.IsMap()) r.fail("robot.nominal_joints", "expected a map joint: angle");
   for (const auto& kv : nominal) {
@@ -169,6 +176,10 @@ Config load(const std::string& path) {
   c.ocp.friction_mu = r.positive(ocp, "ocp", "friction_mu");
   c.ocp.max_normal_force = r.positive(ocp, "ocp", "max_normal_force");
   c.ocp.weights = read_weights(r, r.child(ocp, "ocp", "weights"));
+  if (!c.robot.end_effector_frame.empty()) {
+    c.ocp.weights.end_effector =
+        r.non_negative(r.child(ocp, "ocp", "weights"), "ocp.weights", "end_effector");
+  }
 
   const YAML::Node gait = r.child(root, "", "gait");
   c.gait.type = r.text(gait, "gait", "type");

@@ -2,6 +2,7 @@
 // The robot, subsystem, OCP and gait configuration read from one YAML file (config/*.yaml).
 // Every error names the file, the field and the value; nothing is solved with a bad config.
 
+#include <array>
 #include <map>
 #include <string>
 #include <vector>
@@ -20,6 +21,7 @@ struct CostWeights {
   double joint_posture = 0, joint_velocity = 0;
   double swing_foot_height = 0, swing_foot_xy = 0;
   double torque = 0, force = 0;
+  double end_effector = 0;  ///< end-effector position in the trunk frame (robots with an arm)
   double terminal_factor = 0;
 };
 
@@ -52,6 +54,8 @@ struct RobotConfig {
   std::vector<std::string> feet;
   double foot_radius = 0.0265;
   std::map<std::string, double> nominal_joints;
+  std::string end_effector_frame;                      ///< empty: no end-effector task
+  std::array<double, 3> end_effector_target{0, 0, 0};  ///< m, in the trunk frame
 };
 
 struct Config {

@@ -2,7 +2,10 @@
 // on the MuJoCo plant: the message translation and the ADMM bookkeeping without processes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "common/config/scenario.hpp"
+#include "common/rbd/algorithms.hpp"
 #include "tools/in_process_admm.hpp"
 
 namespace concord {
@@ -47,6 +50,39 @@ TEST(InProcessAdmm, DistributedScenarioTrotsWithoutFalling) {
   EXPECT_GT(r.mean_speed, 0.1);
   EXPECT_NEAR(r.mean_height, sc.config.gait.base_height, 0.03);
   EXPECT_EQ(controller.status().subsystems.size(), 2u);
+}
+
+TEST(InProcessAdmm, ArmCentralizedTrotsHoldingTheEndEffector) {
+  // The quadruped with the Z1 arm, centralized: trot 5 s at 0.3 m/s, never fall, and the end
+  // effector within 2 cm of its target in the trunk frame (median over the run).
+  const config::Scenario sc = scenario("arm_trot_centralized");
+  tools::InProcessAdmm controller(sc);
+  const rbd::Model& robot = controller.coordinator().robot();
+  simulator::MujocoPlant plant(sc.config.robot.mjcf, robot.joint_names(), sc.config.robot.feet);
+  rbd::Data data(robot);
+  const int ee = robot.frame_id(sc.config.robot.end_effector_frame);
+  const rbd::Vector3 target(sc.config.robot.end_effector_target.data());
+  std::vector<double> ee_error;
+  tools::LoopSettings loop;
+  loop.duration = 6.0;
+  loop.window = 5.0;
+  const tools::LoopResult r = tools::run_in_process_admm(
+      controller, plant, loop, [&](double, const simulator::PlantState& s) {
+        rbd::VectorX q = s.q;
+        q.segment<4>(3).normalize();
+        rbd::forward_kinematics(robot, data, q);
+        rbd::Matrix3 R;
+        rbd::Vector3 p;
+        rbd::frame_placement(robot, data, ee, R, p);
+        ee_error.push_back((data.R[0].transpose() * (p - data.p[0]) - target).norm());
+      });
+  ASSERT_FALSE(r.non_finite);
+  ASSERT_FALSE(r.fell) << "fell at t = " << r.fall_time;
+  EXPECT_NEAR(r.mean_speed, sc.speed, 0.1);
+  std::nth_element(ee_error.begin(), ee_error.begin() + ee_error.size() / 2, ee_error.end());
+  const double median = ee_error[ee_error.size() / 2];
+  std::printf("end-effector error median %.4f m, mean speed %.3f m/s\n", median, r.mean_speed);
+  EXPECT_LT(median, 0.02);
 }
 
 }  // namespace

@@ -34,12 +34,17 @@ VectorX random_point(OcpProblem& p, std::mt19937& rng) {
 struct Case {
   const char* subsystem;
   bool admm;
+  const char* config = "aliengo.yaml";
 };
+
+config::Config load(const Case& c) {
+  return config::load(std::string(CONCORD_CONFIG_DIR) + "/" + c.config);
+}
 
 class OcpDerivatives : public ::testing::TestWithParam<Case> {};
 
 TEST_P(OcpDerivatives, JacobianAndGradientMatchFiniteDifferences) {
-  const auto config = aliengo_config();
+  const auto config = load(GetParam());
   OcpProblem p(config, GetParam().subsystem);
   VectorX q, v;
   standing_state(p, q, v);
@@ -98,7 +103,11 @@ TEST_P(OcpDerivatives, JacobianAndGradientMatchFiniteDifferences) {
 TEST_P(OcpDerivatives, GaussNewtonHessianIsExactWhenResidualsAreLinear) {
   // With every foot in stance all cost residuals are linear in the variables, so the
   // Gauss-Newton Hessian must equal the exact Hessian of the cost.
-  const auto config = aliengo_config();
+  const auto config = load(GetParam());
+  if (!config.robot.end_effector_frame.empty()) {
+    GTEST_SKIP()
+        << "the end-effector residual is nonlinear: Gauss-Newton is not the exact Hessian there";
+  }
   OcpProblem p(config, GetParam().subsystem);
   VectorX q, v;
   standing_state(p, q, v);
@@ -133,9 +142,12 @@ TEST_P(OcpDerivatives, GaussNewtonHessianIsExactWhenResidualsAreLinear) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Subsystems, OcpDerivatives,
-                         ::testing::Values(Case{"whole", false}, Case{"front", true}),
+                         ::testing::Values(Case{"whole", false}, Case{"front", true},
+                                           Case{"whole", false, "aliengo_z1.yaml"},
+                                           Case{"arm", true, "aliengo_z1.yaml"}),
                          [](const ::testing::TestParamInfo<Case>& param) {
-                           return std::string(param.param.subsystem) +
+                           const std::string file = param.param.config;
+                           return file.substr(0, file.find('.')) + "_" + param.param.subsystem +
                                   (param.param.admm ? "_admm" : "");
                          });
 
@@ -144,6 +156,10 @@ TEST(OcpSizes, StageSizesMatchThePaper) {
   EXPECT_EQ(OcpProblem(config, "whole").stage_size(), 61);
   EXPECT_EQ(OcpProblem(config, "front").stage_size(), 37);
   EXPECT_EQ(OcpProblem(config, "hind").stage_size(), 37);
+  const auto arm = config::load(std::string(CONCORD_CONFIG_DIR) + "/aliengo_z1.yaml");
+  EXPECT_EQ(OcpProblem(arm, "whole").stage_size(), 79);
+  EXPECT_EQ(OcpProblem(arm, "arm").stage_size(), 31);
+  EXPECT_EQ(OcpProblem(arm, "front").stage_size(), 37);
 }
 
 }  // namespace

@@ -1,0 +1,78 @@
+# The Aliengo quadruped with a Z1 arm on its trunk: robot, subsystems, optimal control problem and
+# gait (docs/ocp.md explains every term); the quadruped's values, plus the arm and its end-effector task. Paths are relative to this file. Units: SI (m, s, rad, N, N m).
+robot:
+  urdf: ../models/aliengo_z1.urdf
+  mjcf: ../models/aliengo_z1_scene.xml
+  feet: [FL_foot, FR_foot, RL_foot, RR_foot]
+  foot_radius: 0.0265                      # m; foot frames sit at the sphere centres
+  nominal_joints:                          # rad; the standing posture, also the posture reference
+    FL_hip_joint: 0.0
+    FL_thigh_joint: 0.8
+    FL_calf_joint: -1.6
+    FR_hip_joint: 0.0
+    FR_thigh_joint: 0.8
+    FR_calf_joint: -1.6
+    RL_hip_joint: 0.0
+    RL_thigh_joint: 0.8
+    RL_calf_joint: -1.6
+    RR_hip_joint: 0.0
+    RR_thigh_joint: 0.8
+    RR_calf_joint: -1.6
+    arm_joint1: 0.0                        # models/aliengo_z1_nominal.yaml: ee at the target
+    arm_joint2: 1.80024712612
+    arm_joint3: -0.43946578417
+    arm_joint4: -1.36078134195
+    arm_joint5: 0.0
+    arm_joint6: 0.0
+  end_effector:                            # the arm holds this frame at a target in the trunk frame
+    frame: ee
+    target: [0.45, 0.0, 0.30]              # m
+
+# Each subsystem: its floating base (a share of the trunk) plus its own joints and feet.
+subsystems:
+  whole:
+    joints: all
+    feet: all
+    base_share: 1.0
+  front:
+    joints: [FL_hip_joint, FL_thigh_joint, FL_calf_joint, FR_hip_joint, FR_thigh_joint, FR_calf_joint]
+    feet: [FL_foot, FR_foot]
+    base_share: 0.5
+  hind:
+    joints: [RL_hip_joint, RL_thigh_joint, RL_calf_joint, RR_hip_joint, RR_thigh_joint, RR_calf_joint]
+    feet: [RL_foot, RR_foot]
+    base_share: 0.5
+  arm:
+    joints: [arm_joint1, arm_joint2, arm_joint3, arm_joint4, arm_joint5, arm_joint6]
+    feet: []
+    base_share: 0.0                        # no trunk share: the arm's own links make its base block
+                                           # positive definite
+
+ocp:
+  horizon:                                 # stage durations: 3 x 10 ms then 12 x 30 ms (0.39 s)
+    - {count: 3, dt: 0.01}
+    - {count: 12, dt: 0.03}
+  friction_mu: 0.5                         # linear pyramid; the simulator has 0.8 on purpose
+  max_normal_force: 400                    # N per foot
+  weights:                                 # each stage term is multiplied by its stage's dt
+    base_height: 500
+    base_xy: 50
+    base_orientation: 500                  # on the quaternion's vector part (valid near upright)
+    base_linear_velocity: 20
+    base_angular_velocity: 5
+    joint_posture: 5
+    joint_velocity: 0.05
+    swing_foot_height: 2000
+    swing_foot_xy: 0
+    torque: 1.0e-3
+    force: 1.0e-2                          # toward m g / n_stance on each stance foot
+    end_effector: 1000                     # position of the end effector in the trunk frame
+    terminal_factor: 5                     # terminal cost = factor x stage cost (last stage's dt)
+
+gait:
+  type: trot                               # stand | trot | pace | crawl
+  frequency: 1.4                           # Hz
+  duty: 0.65                               # stance fraction of a cycle
+  step_height: 0.08                        # m, peak of the swing bump
+  base_height: 0.375                       # m, trunk reference
+  raibert_gain: 0.03                       # s, foothold correction per m/s of velocity error

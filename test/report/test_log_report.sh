@@ -1,0 +1,189 @@
+#!/usr/bin/env bash
+# Component test of the run report (issue 6): a short real run, quadruped_trot_centralized in
+# lockstep for 2 s, through tools/launch.sh on a private LCM port into a temporary log directory.
+# The launch script's end-of-run step runs concord_log_report and tools/plot_run.py into the run
+# directory. Checks: report.txt, the CSV files and every PNG exist and are not empty (the PNGs are
+# PNG files); report.txt's tick count equals the number of MPC_TIMING messages in the log
+# (concord_log_summary --json), and so do the rows of ticks.csv; solves.csv has a row per
+# SUBSYSTEM_SOLUTION_WHOLE message; the tick-time median and max and the falls of report.txt match
+# the summary's; the comparison mode of plot_run.py writes its histogram; the CLI's usage errors;
+# no process of the run is left.
+#
+#   test_log_report.sh [BUILD_DIR]   (default: $CONCORD_BUILD_DIR, else <repo>/build)
+set -uo pipefail
+test_name=test_log_report
+url='udpm://239.255.76.67:7721?ttl=0'
+duration=2
+scenario=quadruped_trot_centralized
+
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+build=${1:-${CONCORD_BUILD_DIR:-$root/build}}
+build=$(cd "$build" 2>/dev/null && pwd) || {
+  echo "$test_name: no build directory ${1:-${CONCORD_BUILD_DIR:-$root/build}}" >&2
+  exit 1
+}
+export CONCORD_BUILD_DIR=$build
+summary_exe=$build/tools/concord_log_summary
+report_exe=$build/tools/concord_log_report
+plot=$root/tools/plot_run.py
+pngs=(solve_time_hist residual_vs_iteration residual_over_time tracking compute_per_process)
+
+failures=0
+note() { printf '%s: %s\n' "$test_name" "$*"; }
+fail() {
+  printf '%s: FAIL: %s\n' "$test_name" "$*" >&2
+  failures=$((failures + 1))
+}
+pass() { printf '%s: ok: %s\n' "$test_name" "$*"; }
+# check DESCRIPTION AWK-CONDITION [-v name=value ...]
+check() {
+  local what=$1 cond=$2
+  shift 2
+  if [[ $(awk "$@" "BEGIN { print (($cond) ? 1 : 0) }") == 1 ]]; then
+    pass "$what"
+  else
+    fail "$what"
+  fi
+}
+# The value of a flat key of concord_log_summary --json (numbers).
+json_get() { sed -n "s/^ *\"$2\": *\([^\",]*\),\{0,1\}$/\1/p" "$1" | head -n 1; }
+url_regex() { printf '%s' "$url" | sed 's:[][\\.*^$?+(){}|]:\\&:g'; }
+run_processes() { pgrep -f -- "$(url_regex)" || true; }
+kill_run_processes() {
+  local p
+  for p in $(run_processes); do kill -KILL "$p" 2>/dev/null; done
+}
+
+for exe in simulator/concord_simulator solver/concord_solver coordinator/concord_coordinator \
+  tools/concord_log_summary tools/concord_log_report; do
+  if [[ ! -x $build/$exe ]]; then
+    echo "$test_name: $build/$exe is missing (build first)" >&2
+    exit 1
+  fi
+done
+if [[ -n $(run_processes) ]]; then
+  echo "$test_name: processes already use $url (another run of this test?)" >&2
+  exit 1
+fi
+if ! /usr/bin/python3 -c 'import matplotlib, numpy' 2>/dev/null; then
+  echo "$test_name: /usr/bin/python3 lacks matplotlib or numpy (apt-get install python3-matplotlib python3-numpy)" >&2
+  exit 1
+fi
+
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/concord_$test_name.XXXXXX")
+trap kill_run_processes EXIT
+
+# ---- the CLI's usage -----------------------------------------------------------------------------
+"$report_exe" --help >"$tmp/help.out" 2>&1
+rc=$?
+check "concord_log_report --help exits 0 (got $rc) and prints its usage" "rc == 0 && u > 0" \
+  -v rc="$rc" -v u="$(grep -c '^usage: concord_log_report' "$tmp/help.out")"
+"$report_exe" "$tmp/none.log" >/dev/null 2>&1
+rc=$?
+check "concord_log_report without --out exits 2 (got $rc)" "rc == 2" -v rc="$rc"
+"$report_exe" "$tmp/none.log" --out "$tmp/none" >/dev/null 2>&1
+rc=$?
+check "concord_log_report on a missing log exits 1 (got $rc)" "rc == 1" -v rc="$rc"
+
+# ---- the run -------------------------------------------------------------------------------------
+note "tools/launch.sh --scenario $scenario --duration $duration (lockstep) --lcm-url $url"
+start=$SECONDS
+timeout --signal=TERM --kill-after=30 300 "$root/tools/launch.sh" --scenario "$scenario" \
+  --duration "$duration" --clock lockstep --lcm-url "$url" --log-dir "$tmp" >"$tmp/launch.out" 2>&1
+rc=$?
+sed 's/^/  | /' "$tmp/launch.out"
+note "launch.sh exited with $rc after $((SECONDS - start)) s"
+check "launch.sh exit status 0 (got $rc)" "rc == 0" -v rc="$rc"
+left=$(run_processes)
+if [[ -z $left ]]; then
+  pass "no process of the run remains"
+else
+  fail "processes of the run remain: $left"
+  kill_run_processes
+fi
+
+run_dir=$(find "$tmp" -mindepth 1 -maxdepth 1 -type d -name "*_$scenario" | head -n 1)
+if [[ -z $run_dir || ! -s $run_dir/lcm.log ]]; then
+  fail "no run directory with an lcm.log in $tmp"
+  echo "$test_name: the run is kept in $tmp" >&2
+  exit 1
+fi
+grep -q '^concord_launch: report: ' "$tmp/launch.out" || fail "launch.sh did not announce the report"
+grep -q '^concord_launch: plots: ' "$tmp/launch.out" || fail "launch.sh did not announce the plots"
+if grep -q 'warning: .*\(concord_log_report\|plot_run.py\)' "$tmp/launch.out"; then
+  fail "launch.sh warned about the report or the plots (report.log follows)"
+  sed 's/^/  | /' "$run_dir/report.log" 2>/dev/null
+fi
+
+# ---- the files -----------------------------------------------------------------------------------
+for f in report.txt ticks.csv residuals.csv solves.csv; do
+  if [[ -s $run_dir/$f ]]; then pass "$f written ($(wc -c <"$run_dir/$f") bytes)"; else fail "no $f in the run directory"; fi
+done
+for p in "${pngs[@]}"; do
+  f=$run_dir/$p.png
+  if [[ -s $f && $(head -c 8 "$f" | od -An -tx1 | tr -d ' \n') == 89504e470d0a1a0a ]]; then
+    pass "$p.png is a PNG ($(wc -c <"$f") bytes)"
+  else
+    fail "$p.png missing, empty or not a PNG"
+  fi
+done
+[[ -s $run_dir/report.txt ]] && sed 's/^/  | /' "$run_dir/report.txt"
+
+# ---- the numbers against the log -----------------------------------------------------------------
+if ! "$summary_exe" "$run_dir/lcm.log" --json >"$tmp/summary.json" 2>"$tmp/summary.err"; then
+  fail "concord_log_summary --json failed: $(cat "$tmp/summary.err")"
+fi
+timing=$(json_get "$tmp/summary.json" count_MPC_TIMING)
+solutions=$(json_get "$tmp/summary.json" count_SUBSYSTEM_SOLUTION_WHOLE)
+undecodable=$(json_get "$tmp/summary.json" undecodable)
+report_ticks=$(sed -n 's/^ticks  *\([0-9][0-9]*\) (MPC_TIMING messages).*/\1/p' "$run_dir/report.txt")
+check "report.txt's tick count ($report_ticks) equals the MPC_TIMING messages of the log ($timing)" \
+  "t > 0 && r == t" -v r="${report_ticks:--1}" -v t="${timing:-0}"
+check "no undecodable event in the log ($undecodable)" "n == 0" -v n="${undecodable:-1}"
+rows=$(($(wc -l <"$run_dir/ticks.csv") - 1))
+check "ticks.csv: one row per MPC_TIMING message ($rows rows, $timing messages)" "r == t" \
+  -v r="$rows" -v t="${timing:-0}"
+rows=$(($(wc -l <"$run_dir/solves.csv") - 1))
+check "solves.csv: one row per SUBSYSTEM_SOLUTION_WHOLE message ($rows rows, $solutions messages)" \
+  "s > 0 && r == s" -v r="$rows" -v s="${solutions:-0}"
+rows=$(($(wc -l <"$run_dir/residuals.csv") - 1))
+check "residuals.csv has a row per ADMM iteration ($rows rows)" "r > 0" -v r="$rows"
+
+# Tick time: report.txt prints ms to 2 decimals, the summary s.
+line=$(grep '^tick time' "$run_dir/report.txt")
+median_ms=$(sed -n 's/.*median \([0-9.]*\) ms.*/\1/p' <<<"$line")
+max_ms=$(sed -n 's/.*, max \([0-9.]*\) ms.*/\1/p' <<<"$line")
+median_s=$(json_get "$tmp/summary.json" tick_time_median_s)
+max_s=$(json_get "$tmp/summary.json" tick_time_max_s)
+check "tick time median of report.txt ($median_ms ms) is the summary's ($median_s s)" \
+  "m != \"\" && (m - 1e3 * s) < 0.006 && (1e3 * s - m) < 0.006" -v m="${median_ms:-}" -v s="${median_s:-0}"
+check "tick time max of report.txt ($max_ms ms) is the summary's ($max_s s)" \
+  "m != \"\" && (m - 1e3 * s) < 0.006 && (1e3 * s - m) < 0.006" -v m="${max_ms:-}" -v s="${max_s:-0}"
+report_falls=$(sed -n 's/^falls  *\([0-9][0-9]*\).*/\1/p' "$run_dir/report.txt")
+falls=$(json_get "$tmp/summary.json" falls)
+check "falls of report.txt ($report_falls) are the summary's ($falls)" "r != \"\" && r == f" \
+  -v r="${report_falls:-}" -v f="${falls:--1}"
+over=$(sed -n 's/^over budget  *\([0-9][0-9]*\) of \([0-9][0-9]*\) ticks.*/\1 \2/p' "$run_dir/report.txt")
+check "report.txt counts ticks over budget out of every tick ($over)" "o != \"\" && t == n" \
+  -v o="${over%% *}" -v t="${over##* }" -v n="${timing:-0}"
+tracking=$(grep -c '^tracking     forward velocity RMS error [0-9.]* m/s over [1-9]' "$run_dir/report.txt")
+check "report.txt has a forward velocity tracking RMS" "n == 1" -v n="$tracking"
+
+# ---- the comparison mode -------------------------------------------------------------------------
+if "$plot" --compare "$run_dir" "$run_dir" --labels centralized same --out "$tmp/compare" \
+  >"$tmp/compare.out" 2>&1 && [[ -s $tmp/compare/solve_time_compare.png ]]; then
+  pass "plot_run.py --compare wrote solve_time_compare.png"
+else
+  fail "plot_run.py --compare: $(cat "$tmp/compare.out")"
+fi
+"$plot" --compare "$run_dir" >/dev/null 2>&1
+rc=$?
+check "plot_run.py --compare with one directory exits 2 (got $rc)" "rc == 2" -v rc="$rc"
+
+if ((failures > 0)); then
+  echo "$test_name: $failures check(s) failed; the run is kept in $tmp" >&2
+  exit 1
+fi
+rm -rf -- "$tmp"
+echo "$test_name: all checks passed"
+exit 0

@@ -1,0 +1,539 @@
+#include "tools/resolve_lib.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <map>
+#include <ostream>
+#include <set>
+#include <stdexcept>
+#include <tuple>
+
+#include "concord/lcm/channels.hpp"
+#include "concord/lcm/message_filter.hpp"
+#include "concord/lcm/validate.hpp"
+#include "coordinator/coordinator.hpp"
+#include "solver/iterate_io.hpp"
+
+namespace concord::tools {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+std::string upper(const std::string& s) {
+  std::string u;
+  for (char c : s) u += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return u;
+}
+
+/// The encoded bytes of a message (the LCM wire format: exact doubles).
+template <class Msg>
+std::vector<char> bytes_of(const Msg& m) {
+  std::vector<char> b(static_cast<std::size_t>(m.getEncodedSize()));
+  if (m.encode(b.data(), 0, static_cast<int>(b.size())) < 0) b.clear();
+  return b;
+}
+
+/// The iterate without what legitimately differs between a run and a replay.
+std::vector<char> comparable(concord::admm_iterate_t m) {
+  m.utime = 0;
+  m.seq = 0;
+  return bytes_of(m);
+}
+std::vector<char> comparable(concord::subsystem_solution_t m) {
+  m.utime = 0;
+  m.seq = 0;
+  m.solve_time = 0;
+  m.eval_time = 0;
+  m.receive_to_send = 0;
+  return bytes_of(m);
+}
+
+/// Positions of the log's messages by key, in file order, with the logger's times: lookups take
+/// the first one inside a time window (a segment of the run between resets of the tick counter).
+template <class Key>
+class TimedIndex {
+ public:
+  void add(const Key& key, std::int64_t log_utime, std::size_t position) {
+    entries_[key].push_back({log_utime, position});
+  }
+  /// Positions of key logged in [from, to).
+  std::vector<std::size_t> find(const Key& key, std::int64_t from, std::int64_t to) const {
+    std::vector<std::size_t> out;
+    const auto it = entries_.find(key);
+    if (it == entries_.end()) return out;
+    for (const auto& [t, p] : it->second) {
+      if (t >= from && t < to) out.push_back(p);
+    }
+    return out;
+  }
+
+ private:
+  std::map<Key, std::vector<std::pair<std::int64_t, std::size_t>>> entries_;
+};
+
+using CallKey = std::tuple<std::string, std::int64_t, int>;  // SUBSYSTEM, tick, iteration
+
+ConfigFigures figures(const std::string& label, const std::vector<ResolvedTick>& ticks, bool log) {
+  ConfigFigures f;
+  f.label = label;
+  std::vector<double> sum, crit, tick, admm, ipopt;
+  for (std::size_t i = 0; i < ticks.size(); ++i) {
+    const ResolvedTick& t = ticks[i];
+    const bool cold = i == 0 || t.reset_before;
+    if (i == 0) {
+      f.first_tick_solve_sum = log ? t.log_solve_sum : t.replay.solve_sum;
+      f.first_tick_admm_iterations = log ? t.log_admm_iterations : t.replay.admm_iterations;
+    }
+    if (cold) continue;
+    if (log) {
+      if (t.has_timing) {
+        sum.push_back(t.log_solve_sum);
+        tick.push_back(t.log_tick_time);
+      }
+      if (t.has_status) admm.push_back(t.log_admm_iterations);
+      if (t.log_solve_critical > 0 || t.log_ipopt_iterations > 0) {
+        crit.push_back(t.log_solve_critical);
+        ipopt.push_back(t.log_ipopt_iterations);
+      }
+    } else {
+      sum.push_back(t.replay.solve_sum);
+      crit.push_back(t.replay.solve_critical);
+      tick.push_back(t.replay.tick_time);
+      admm.push_back(t.replay.admm_iterations);
+      ipopt.push_back(t.replay.ipopt_iterations);
+    }
+  }
+  f.solve_sum = stats_of(std::move(sum));
+  f.solve_critical = stats_of(std::move(crit));
+  f.tick_time = stats_of(std::move(tick));
+  f.admm_iterations = stats_of(std::move(admm));
+  f.ipopt_iterations = stats_of(std::move(ipopt));
+  return f;
+}
+
+std::string join(const std::vector<std::string>& v, const char* sep = ", ") {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : sep) + x;
+  return s;
+}
+
+const char* stop_name(int reason) {
+  switch (reason) {
+    case concord::admm_status_t::STOP_CONVERGED:
+      return "converged";
+    case concord::admm_status_t::STOP_ITERATION_CAP:
+      return "iteration_cap";
+    case concord::admm_status_t::STOP_TIME_BUDGET:
+      return "time_budget";
+    case concord::admm_status_t::STOP_SOLVER_TIMEOUT:
+      return "solver_timeout";
+    case concord::admm_status_t::STOP_SOLVER_FAILED:
+      return "solver_failed";
+    default:
+      return "unknown";
+  }
+}
+
+}  // namespace
+
+std::vector<RecordedTick> select_ticks(const RunLog& log, int num_joints, int num_feet,
+                                       const SelectOptions& options, SelectCounts* counts) {
+  SelectCounts c;
+  std::set<std::int64_t> answered;
+  for (const auto& cmd : log.joint_commands) answered.insert(cmd.msg.tick);
+  lcmutil::MessageFilter filter;
+  std::vector<RecordedTick> out;
+  std::int64_t last_tick = -1;
+  for (const auto& s : log.robot_states) {
+    ++c.robot_states;
+    // As concord_coordinator's loop: invalid and stale states are dropped, a repeated tick only
+    // re-publishes the command, a tick going back starts cold.
+    const auto verdict = filter.check(channels::ROBOT_STATE, s.msg, num_joints, num_feet);
+    if (verdict == lcmutil::Verdict::kInvalid) {
+      ++c.invalid;
+      continue;
+    }
+    if (verdict == lcmutil::Verdict::kStale) {
+      ++c.stale;
+      continue;
+    }
+    if (s.msg.tick == last_tick) {
+      ++c.repeated;
+      continue;
+    }
+    const bool reset = s.msg.tick < last_tick;
+    last_tick = s.msg.tick;
+    if (reset) ++c.resets;
+    if (options.answered_only && !answered.count(s.msg.tick)) {
+      ++c.unanswered;
+      continue;
+    }
+    if (options.max_ticks >= 0 && static_cast<std::int64_t>(out.size()) >= options.max_ticks)
+      continue;  // keep counting
+    out.push_back({s.msg, s.log_utime, reset});
+  }
+  if (counts) *counts = c;
+  return out;
+}
+
+void torque_difference(const std::vector<double>& a, const std::vector<double>& b, double& max_abs,
+                       double& rms) {
+  if (a.size() != b.size()) {
+    max_abs = rms = std::numeric_limits<double>::quiet_NaN();
+    return;
+  }
+  max_abs = 0;
+  double sq = 0;
+  for (std::size_t j = 0; j < a.size(); ++j) {
+    const double d = a[j] - b[j];
+    max_abs = std::max(max_abs, std::abs(d));
+    sq += d * d;
+  }
+  rms = a.empty() ? 0 : std::sqrt(sq / static_cast<double>(a.size()));
+}
+
+// ---- Resolver
+// ------------------------------------------------------------------------------------
+
+Resolver::Resolver(const config::Scenario& scenario)
+    : coordinator_(std::make_unique<coordinator::Coordinator>(scenario)) {
+  for (const auto& name : scenario.solvers) {
+    // As concord_solver: its own OCP (one thread) and a solver with the default options.
+    problems_.push_back(std::make_unique<solver::OcpProblem>(scenario.config, name, 1));
+    solvers_.push_back(
+        std::make_unique<solver::SubsystemSolver>(*problems_.back(), solver::SolverOptions{}));
+  }
+}
+
+Resolver::~Resolver() = default;
+
+const config::Scenario& Resolver::scenario() const { return coordinator_->scenario(); }
+
+int Resolver::horizon() const { return problems_.empty() ? 0 : problems_.front()->num_stages(); }
+
+void Resolver::reset() {
+  coordinator_->reset();
+  for (auto& s : solvers_) s->reset();
+}
+
+Resolver::Tick Resolver::tick(const concord::robot_state_t& state, const CallObserver& observer) {
+  Tick out;
+  const auto t0 = Clock::now();
+  coordinator::Coordinator& coord = *coordinator_;
+  coord.begin_tick(state);
+  bool more = true;
+  while (more) {
+    const auto t_iteration = Clock::now();
+    double slowest = 0;
+    for (std::size_t i = 0; i < solvers_.size(); ++i) {
+      // As concord_solver's loop on one iterate.
+      const concord::admm_iterate_t& it = coord.iterate(static_cast<int>(i));
+      solver::SubsystemSolver& sv = *solvers_[i];
+      const auto t_received = Clock::now();
+      const solver::VectorX x_prev = sv.has_solution() ? sv.x() : solver::VectorX();
+      const solver::CallSettings call = solver::apply_iterate(it, *problems_[i], x_prev);
+      sv.set_max_iterations(call.max_ipopt_iterations);
+      sv.set_time_budget(call.time_budget);
+      const solver::SolveResult r = sv.solve();
+      solver::fill_solution(it, *problems_[i], sv, r, answer_);
+      answer_.receive_to_send = since(t_received);
+      if (!r.usable) {
+        out.usable = false;
+        sv.reset();
+      }
+      out.solve_sum += r.wall_time;
+      out.ipopt_iterations += r.iterations;
+      slowest = std::max(slowest, r.wall_time);
+      if (observer) observer(static_cast<int>(i), it, answer_);
+      // As concord_coordinator: an answer that fails validation is dropped (it then counts as
+      // missing: the fallback).
+      if (!lcmutil::validate(answer_, -1)) coord.accept(answer_);
+    }
+    out.solve_critical += slowest;
+    more = coord.end_iteration(since(t_iteration));
+  }
+  concord::admm_status_t status;
+  concord::mpc_timing_t timing;
+  coord.finish_tick(since(t0), out.command, status, timing);
+  out.tick = state.tick;
+  out.sim_time = state.sim_time;
+  out.admm_iterations = status.iteration;
+  out.stop_reason = status.stop_reason;
+  out.primal_residual = status.primal_residual.empty() ? 0.0 : status.primal_residual.back();
+  out.tick_time = timing.tick_time;
+  return out;
+}
+
+// ---- the comparison
+// ------------------------------------------------------------------------------
+
+ResolveReport resolve_log(const RunLog& log, const config::Scenario& scenario,
+                          const ResolveOptions& options) {
+  ResolveReport rep;
+  rep.log_path = log.index.path;
+  rep.scenario = scenario.name;
+  rep.solvers = scenario.solvers;
+
+  Resolver resolver(scenario);
+  rep.horizon = resolver.horizon();
+  const int nj = resolver.coordinator().robot().num_joints();
+  const int nf = static_cast<int>(scenario.config.robot.feet.size());
+  const std::vector<RecordedTick> ticks = select_ticks(log, nj, nf, options.select, &rep.counts);
+  if (ticks.empty()) {
+    throw std::runtime_error(log.index.path + ": no robot state to re-solve (" +
+                             std::to_string(rep.counts.robot_states) + " ROBOT_STATE messages, " +
+                             std::to_string(rep.counts.invalid) + " invalid for the scenario's " +
+                             std::to_string(nj) + "-joint robot)");
+  }
+
+  // The log's subsystems: its ADMM_STATUS, else the suffixes of its solution channels.
+  if (!log.admm_status.empty()) {
+    for (const auto& s : log.admm_status.front().msg.subsystems) rep.log_subsystems.push_back(s);
+  } else {
+    for (const auto& [sub, records] : log.solves) rep.log_subsystems.push_back(sub);
+  }
+
+  // Indices of the log by tick (and by subsystem and iteration).
+  TimedIndex<std::int64_t> commands, status, timing;
+  for (std::size_t i = 0; i < log.joint_commands.size(); ++i)
+    commands.add(log.joint_commands[i].msg.tick, log.joint_commands[i].log_utime, i);
+  for (std::size_t i = 0; i < log.admm_status.size(); ++i)
+    status.add(log.admm_status[i].msg.tick, log.admm_status[i].log_utime, i);
+  for (std::size_t i = 0; i < log.mpc_timing.size(); ++i)
+    timing.add(log.mpc_timing[i].msg.tick, log.mpc_timing[i].log_utime, i);
+  TimedIndex<CallKey> iterates, answers, solves;
+  for (const auto& [sub, v] : log.iterates) {
+    for (std::size_t i = 0; i < v.size(); ++i)
+      iterates.add({sub, v[i].msg.tick, v[i].msg.iteration}, v[i].log_utime, i);
+  }
+  for (const auto& [sub, v] : log.solutions) {
+    for (std::size_t i = 0; i < v.size(); ++i)
+      answers.add({sub, v[i].msg.tick, v[i].msg.iteration}, v[i].log_utime, i);
+  }
+  for (const auto& [sub, v] : log.solves) {
+    for (std::size_t i = 0; i < v.size(); ++i)
+      solves.add({sub, v[i].tick, v[i].iteration}, v[i].log_utime, i);
+  }
+
+  // Segments between resets: [start, end) in the logger's time; lookups stay inside.
+  std::vector<std::int64_t> segment_start(ticks.size()), segment_end(ticks.size());
+  {
+    std::int64_t start = std::numeric_limits<std::int64_t>::min();
+    for (std::size_t i = 0; i < ticks.size(); ++i) {
+      if (ticks[i].reset_before) start = ticks[i].log_utime;
+      segment_start[i] = start;
+    }
+    std::int64_t end = std::numeric_limits<std::int64_t>::max();
+    for (std::size_t i = ticks.size(); i-- > 0;) {
+      segment_end[i] = end;
+      if (ticks[i].reset_before) end = ticks[i].log_utime;
+    }
+  }
+
+  double tau_sq = 0;
+  std::uint64_t tau_n = 0;
+  for (std::size_t n = 0; n < ticks.size(); ++n) {
+    const RecordedTick& rec = ticks[n];
+    const std::int64_t from = segment_start[n], to = segment_end[n];
+    if (rec.reset_before) resolver.reset();
+    ResolvedTick rt;
+    rt.reset_before = rec.reset_before;
+
+    auto observer = [&](int, const concord::admm_iterate_t& it,
+                        const concord::subsystem_solution_t& answer) {
+      const CallKey key{upper(it.subsystem), it.tick, it.iteration};
+      const auto li = log.iterates.find(std::get<0>(key));
+      if (li != log.iterates.end()) {
+        const auto pos = iterates.find(key, from, to);
+        ++rt.iterates_compared;
+        if (!pos.empty() && comparable(li->second[pos.front()].msg) == comparable(it))
+          ++rt.iterates_identical;
+      }
+      const auto ls = log.solutions.find(std::get<0>(key));
+      if (ls != log.solutions.end()) {
+        const auto pos = answers.find(key, from, to);
+        ++rt.answers_compared;
+        if (!pos.empty() && comparable(ls->second[pos.front()].msg) == comparable(answer))
+          ++rt.answers_identical;
+      }
+    };
+    rt.replay = resolver.tick(rec.state, observer);
+    if (!rt.replay.usable) ++rep.unusable_ticks;
+    const std::int64_t tick = rec.state.tick;
+
+    if (const auto pos = commands.find(tick, from, to); !pos.empty()) {
+      const concord::joint_command_t& c = log.joint_commands[pos.front()].msg;
+      rt.has_command = true;
+      torque_difference(rt.replay.command.tau_ff, c.tau_ff, rt.tau_max_abs_diff, rt.tau_rms_diff);
+      if (!(rt.tau_max_abs_diff <= rep.tau_max_abs_diff)) {  // NaN too
+        rep.tau_max_abs_diff = rt.tau_max_abs_diff;
+        rep.tau_max_tick = tick;
+      }
+      tau_sq += rt.tau_rms_diff * rt.tau_rms_diff * static_cast<double>(c.tau_ff.size());
+      tau_n += c.tau_ff.size();
+      ++rep.ticks_with_command;
+    }
+    if (const auto pos = status.find(tick, from, to); !pos.empty()) {
+      const concord::admm_status_t& s = log.admm_status[pos.front()].msg;
+      rt.has_status = true;
+      rt.log_admm_iterations = s.iteration;
+      rt.log_stop_reason = s.stop_reason;
+      if (s.stop_reason >= concord::admm_status_t::STOP_SOLVER_TIMEOUT) ++rep.log_fallback_ticks;
+    }
+    if (const auto pos = timing.find(tick, from, to); !pos.empty()) {
+      const concord::mpc_timing_t& t = log.mpc_timing[pos.front()].msg;
+      rt.has_timing = true;
+      for (double s : t.solve_time) rt.log_solve_sum += s;
+      rt.log_tick_time = t.tick_time;
+      rep.log_has_timing = true;
+    }
+    // The logged calls of this tick: the first answer per subsystem and iteration is the one the
+    // coordinator took; more are answers to re-sent iterates.
+    const int log_iterations = rt.has_status ? rt.log_admm_iterations : 1;
+    for (int k = 0; k < std::max(1, log_iterations); ++k) {
+      double slowest = 0;
+      bool any = false;
+      for (const auto& [sub, v] : log.solves) {
+        const auto pos = solves.find({sub, tick, k}, from, to);
+        if (pos.empty()) continue;
+        any = true;
+        slowest = std::max(slowest, v[pos.front()].solve_time);
+        rt.log_ipopt_iterations += v[pos.front()].ipopt_iterations;
+        rt.log_repeated_calls += static_cast<int>(pos.size()) - 1;
+      }
+      if (any) rt.log_solve_critical += slowest;
+    }
+
+    rep.iterates_compared += static_cast<std::uint64_t>(rt.iterates_compared);
+    rep.iterates_identical += static_cast<std::uint64_t>(rt.iterates_identical);
+    rep.answers_compared += static_cast<std::uint64_t>(rt.answers_compared);
+    rep.answers_identical += static_cast<std::uint64_t>(rt.answers_identical);
+    if (rt.iterates_identical < rt.iterates_compared && rep.first_iterate_difference < 0)
+      rep.first_iterate_difference = tick;
+    if (rt.answers_identical < rt.answers_compared && rep.first_answer_difference < 0)
+      rep.first_answer_difference = tick;
+    rep.log_repeated_calls += static_cast<std::uint64_t>(rt.log_repeated_calls);
+    rep.ticks.push_back(std::move(rt));
+    if (options.progress) options.progress(n, rep.ticks.back());
+  }
+  rep.tau_rms_diff = tau_n ? std::sqrt(tau_sq / static_cast<double>(tau_n)) : 0.0;
+  rep.log = figures("log [" + join(rep.log_subsystems, ",") + "]", rep.ticks, true);
+  rep.replay = figures(scenario.name + " [" + join(scenario.solvers, ",") + "]", rep.ticks, false);
+  return rep;
+}
+
+// ---- output
+// --------------------------------------------------------------------------------------
+
+void print_report(std::ostream& out, const ResolveReport& r) {
+  char line[512];
+  const SelectCounts& c = r.counts;
+  out << "log         " << r.log_path << "\n";
+  std::snprintf(
+      line, sizeof line,
+      "states      %llu ROBOT_STATE, %zu ticks re-solved (invalid %llu, stale %llu, "
+      "repeated %llu, unanswered left out %llu, resets %llu)\n",
+      static_cast<unsigned long long>(c.robot_states), r.ticks.size(),
+      static_cast<unsigned long long>(c.invalid), static_cast<unsigned long long>(c.stale),
+      static_cast<unsigned long long>(c.repeated), static_cast<unsigned long long>(c.unanswered),
+      static_cast<unsigned long long>(c.resets));
+  out << line;
+  out << "log's MPC   subsystems " << (r.log_subsystems.empty() ? "?" : join(r.log_subsystems))
+      << "\n";
+  out << "replay      scenario " << r.scenario << ", solvers " << join(r.solvers) << ", horizon "
+      << r.horizon << " stages; solvers run one after another in this process\n";
+  out << "\nper tick (the first tick, a cold start, left out; critical = per ADMM iteration the "
+         "slowest solver)\n";
+  std::snprintf(line, sizeof line, "  %-34s %21s %21s %21s %14s %8s\n", "configuration",
+                "solve sum ms", "solve critical ms", "tick ms", "ADMM it/tick", "Ipopt it");
+  out << line;
+  std::snprintf(line, sizeof line, "  %-34s %10s %10s %10s %10s %10s %10s %7s %6s %8s\n", "",
+                "median", "p90", "median", "p90", "median", "p90", "mean", "max", "mean");
+  out << line;
+  for (const ConfigFigures* f : {&r.log, &r.replay}) {
+    std::snprintf(line, sizeof line,
+                  "  %-34s %10.3f %10.3f %10.3f %10.3f %10.3f %10.3f %7.2f %6.0f %8.2f\n",
+                  f->label.c_str(), 1e3 * f->solve_sum.median, 1e3 * f->solve_sum.p90,
+                  1e3 * f->solve_critical.median, 1e3 * f->solve_critical.p90,
+                  1e3 * f->tick_time.median, 1e3 * f->tick_time.p90, f->admm_iterations.mean,
+                  f->admm_iterations.max, f->ipopt_iterations.mean);
+    out << line;
+  }
+  out << "  (log tick: MPC_TIMING tick_time, with the messaging; replay tick: in-process wall "
+         "time)\n";
+  std::snprintf(line, sizeof line,
+                "first tick  log: solve %.1f ms, %d ADMM iteration(s); replay: solve %.1f ms, %d "
+                "ADMM iteration(s)\n",
+                1e3 * r.log.first_tick_solve_sum, r.log.first_tick_admm_iterations,
+                1e3 * r.replay.first_tick_solve_sum, r.replay.first_tick_admm_iterations);
+  out << "\n" << line;
+  if (r.ticks_with_command > 0) {
+    std::snprintf(line, sizeof line,
+                  "torques     first-stage tau against the log's JOINT_COMMAND tau_ff, %llu ticks: "
+                  "max |diff| %.3e N m (tick %lld), RMS %.3e N m\n",
+                  static_cast<unsigned long long>(r.ticks_with_command), r.tau_max_abs_diff,
+                  static_cast<long long>(r.tau_max_tick), r.tau_rms_diff);
+  } else {
+    std::snprintf(line, sizeof line, "torques     the log has no JOINT_COMMAND for these ticks\n");
+  }
+  out << line;
+  if (r.iterates_compared + r.answers_compared > 0) {
+    std::snprintf(line, sizeof line,
+                  "messages    bit-identical to the log's: iterates %llu of %llu, answers %llu of "
+                  "%llu",
+                  static_cast<unsigned long long>(r.iterates_identical),
+                  static_cast<unsigned long long>(r.iterates_compared),
+                  static_cast<unsigned long long>(r.answers_identical),
+                  static_cast<unsigned long long>(r.answers_compared));
+    out << line;
+    if (r.first_iterate_difference >= 0)
+      out << "; first iterate difference at tick " << r.first_iterate_difference;
+    if (r.first_answer_difference >= 0)
+      out << "; first answer difference at tick " << r.first_answer_difference;
+    out << "\n";
+  } else {
+    out << "messages    not compared (the log has no iterates or answers of the replay's "
+           "subsystems)\n";
+  }
+  std::snprintf(line, sizeof line,
+                "notes       log: %llu tick(s) with a solver fallback, %llu repeated solver "
+                "call(s) (answers to re-sent iterates); replay: %llu tick(s) with an unusable "
+                "answer\n",
+                static_cast<unsigned long long>(r.log_fallback_ticks),
+                static_cast<unsigned long long>(r.log_repeated_calls),
+                static_cast<unsigned long long>(r.unusable_ticks));
+  out << line;
+}
+
+void write_csv(std::ostream& out, const ResolveReport& r) {
+  out << "tick,sim_time_s,reset,admm_iterations,ipopt_iterations,stop_reason,primal_residual,"
+         "solve_sum_s,solve_critical_s,tick_time_s,usable,log_admm_iterations,log_stop_reason,"
+         "log_ipopt_iterations,log_solve_sum_s,log_solve_critical_s,log_tick_time_s,has_command,"
+         "tau_max_abs_diff_Nm,tau_rms_diff_Nm,iterates_identical,iterates_compared,"
+         "answers_identical,answers_compared,log_repeated_calls\n";
+  char line[1024];
+  for (const ResolvedTick& t : r.ticks) {
+    const Resolver::Tick& p = t.replay;
+    std::snprintf(line, sizeof line,
+                  "%lld,%.6f,%d,%d,%d,%s,%.9g,%.9g,%.9g,%.9g,%d,%d,%s,%d,%.9g,%.9g,%.9g,%d,%.9g,%."
+                  "9g,%d,%d,%d,%d,%d\n",
+                  static_cast<long long>(p.tick), p.sim_time, t.reset_before ? 1 : 0,
+                  p.admm_iterations, p.ipopt_iterations, stop_name(p.stop_reason),
+                  p.primal_residual, p.solve_sum, p.solve_critical, p.tick_time, p.usable ? 1 : 0,
+                  t.log_admm_iterations, t.has_status ? stop_name(t.log_stop_reason) : "",
+                  t.log_ipopt_iterations, t.log_solve_sum, t.log_solve_critical, t.log_tick_time,
+                  t.has_command ? 1 : 0, t.tau_max_abs_diff, t.tau_rms_diff, t.iterates_identical,
+                  t.iterates_compared, t.answers_identical, t.answers_compared,
+                  t.log_repeated_calls);
+    out << line;
+  }
+}
+
+}  // namespace concord::tools
