@@ -22,6 +22,7 @@ double percentile(std::vector<double> v, double p) {
 }
 
 void standing(solver::OcpProblem& p) {
+  const double mass = rbd::build_model(p.config().robot.urdf).total_mass();
   VectorX q = p.model().neutral(), v = VectorX::Zero(p.model().nv);
   q[2] = 0.3748;
   const auto names = p.model().joint_names();
@@ -42,7 +43,7 @@ void standing(solver::OcpProblem& p) {
     }
     int n = 0;
     for (bool c : ref[k].contact) n += c;
-    ref[k].nominal_force = 24.937 * 9.81 / n;
+    ref[k].nominal_force = mass * 9.81 / n;
   }
   p.set_reference(ref);
 }
@@ -60,7 +61,9 @@ void set_centralized_wrench(const config::Config& cfg, solver::OcpProblem& p) {
   s.solve();
   std::vector<coordinator::SubsystemAnswer> answers;
   int self = -1;
-  for (const char* half : {"front", "hind"}) {
+  for (const auto& sub : cfg.subsystems) {
+    if (sub.name == "whole") continue;
+    const std::string half = sub.name;
     if (p.subsystem().name == half) self = static_cast<int>(answers.size());
     solver::OcpProblem h(cfg, half);
     standing(h);
@@ -79,7 +82,7 @@ void set_centralized_wrench(const config::Config& cfg, solver::OcpProblem& p) {
   }
   config::AdmmConfig ac;
   ac.rho = 1;
-  coordinator::Admm admm(ac, 2, cfg.ocp.stage_dt);
+  coordinator::Admm admm(ac, static_cast<int>(answers.size()), cfg.ocp.stage_dt);
   admm.update(answers);
   for (int k = 0; k < p.num_stages(); ++k) p.admm().wrench[k] = admm.wrench(self, k);
 }
@@ -144,8 +147,13 @@ int main(int argc, char** argv) {
     }
   }
   const auto cfg = config::load(std::string(CONCORD_CONFIG_DIR) + "/aliengo.yaml");
+  const auto arm = config::load(std::string(CONCORD_CONFIG_DIR) + "/aliengo_z1.yaml");
   std::printf("bench_ocp: %d warm calls per problem, %d evaluation thread(s)\n", calls, threads);
   run(cfg, "whole", calls, threads);
   run(cfg, "front", calls, threads);
+  std::printf("\nthe quadruped with the Z1 arm (config/aliengo_z1.yaml):\n");
+  run(arm, "whole", calls, threads);
+  run(arm, "front", calls, threads);
+  run(arm, "arm", calls, threads);
   return 0;
 }

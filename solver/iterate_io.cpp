@@ -4,15 +4,8 @@ namespace concord::solver {
 
 CallSettings apply_iterate(const concord::admm_iterate_t& msg, OcpProblem& p,
                            const VectorX& x_prev) {
-  const rbd::Model& m = p.model();
-  VectorX q(m.nq), v(m.nv);
-  for (int i = 0; i < 7; ++i) q[i] = msg.q[i];
-  for (int i = 0; i < 6; ++i) v[i] = msg.v[i];
-  const auto& joints = p.robot_joint_index();
-  for (std::size_t j = 0; j < joints.size(); ++j) {
-    q[7 + j] = msg.q[7 + joints[j]];
-    v[6 + j] = msg.v[6 + joints[j]];
-  }
+  VectorX q, v;
+  p.state_from_robot(msg.q.data(), msg.v.data(), q, v);
   p.set_initial_state(q, v);
 
   std::vector<StageReference> ref(msg.num_stages);

@@ -228,6 +228,18 @@ void OcpProblem::set_initial_state(const VectorX& q, const VectorX& v) {
   v0_ = v;
 }
 
+void OcpProblem::state_from_robot(const double* q_robot, const double* v_robot, VectorX& q,
+                                  VectorX& v) const {
+  q.resize(nq_);
+  v.resize(nv_);
+  for (int i = 0; i < 7; ++i) q[i] = q_robot[i];
+  for (int i = 0; i < 6; ++i) v[i] = v_robot[i];
+  for (int j = 0; j < nj_; ++j) {
+    q[7 + j] = q_robot[7 + joint_robot_index_[j]];
+    v[6 + j] = v_robot[6 + joint_robot_index_[j]];
+  }
+}
+
 void OcpProblem::set_reference(const std::vector<StageReference>& reference) {
   if (static_cast<int>(reference.size()) != N_ + 1) {
     throw std::invalid_argument("subsystem '" + sub_.name + "': reference has " +

@@ -80,6 +80,8 @@ class OcpProblem {
   // Inputs that change between calls (nothing is rebuilt).
   /// Measured state of this subsystem: q (nq), v (nv).
   void set_initial_state(const VectorX& q, const VectorX& v);
+  /// This subsystem's part (base and own joints) of the whole robot's q and v.
+  void state_from_robot(const double* q_robot, const double* v_robot, VectorX& q, VectorX& v) const;
   /// One reference per stage, N + 1 of them.
   void set_reference(const std::vector<StageReference>& reference);
   AdmmTerms& admm() { return admm_; }

@@ -72,56 +72,23 @@ const concord::joint_command_t& InProcessAdmm::tick(const simulator::PlantState&
 LoopResult run_in_process_admm(
     InProcessAdmm& controller, simulator::MujocoPlant& plant, const LoopSettings& settings,
     const std::function<void(double, const simulator::PlantState&)>& trace) {
-  LoopResult result;
   const config::Scenario& sc = controller.coordinator().scenario();
-  const int substeps =
-      std::max(1, static_cast<int>(std::lround(1.0 / (sc.mpc_rate * plant.timestep()))));
-  const double t_window = std::max(sc.stand, settings.duration - settings.window);
-  const double height_ref = sc.config.gait.base_height;
-  double x_start = 0, t_start = -1, height_sum = 0;
-  int height_n = 0;
   int64_t tick = 0;
-  while (plant.time() < settings.duration - 1e-9) {
-    const simulator::PlantState s = plant.state();
-    if (!s.q.allFinite() || !s.v.allFinite()) {
-      result.non_finite = true;
-      break;
-    }
-    if (fallen(s.q)) {
-      result.fell = true;
-      result.fall_time = s.time;
-      break;
-    }
-    const concord::joint_command_t& c = controller.tick(s, tick++);
-    const Eigen::Map<const Eigen::VectorXd> tau(c.tau_ff.data(), c.num_joints),
-        qd(c.q_des.data(), c.num_joints), vd(c.v_des.data(), c.num_joints),
-        kp(c.kp.data(), c.num_joints), kd(c.kd.data(), c.num_joints);
-    if (!tau.allFinite() || !qd.allFinite() || !vd.allFinite()) {
-      result.non_finite = true;
-      break;
-    }
-    result.fallbacks +=
-        controller.status().stop_reason >= concord::admm_status_t::STOP_SOLVER_TIMEOUT;
-    if (result.ticks > 0) result.solve_times.push_back(controller.timing().tick_time);
-    ++result.ticks;
-    if (trace) trace(s.time, s);
-    plant.set_command({tau, qd, vd, kp, kd, false});
-    if (s.time >= t_window) {
-      if (t_start < 0) {
-        t_start = s.time;
-        x_start = s.q[0];
-      }
-      height_sum += s.q[2];
-      ++height_n;
-      result.max_height_error = std::max(result.max_height_error, std::abs(s.q[2] - height_ref));
-    }
-    plant.step(substeps);
-  }
-  const simulator::PlantState end = plant.state();
-  if (t_start >= 0 && end.time > t_start)
-    result.mean_speed = (end.q[0] - x_start) / (end.time - t_start);
-  if (height_n) result.mean_height = height_sum / height_n;
-  return result;
+  return run_loop(
+      plant, sc.mpc_rate, sc.stand, sc.config.gait.base_height, settings,
+      [&](const simulator::PlantState& s, simulator::JointCommand& out, double& tick_time) {
+        const concord::joint_command_t& c = controller.tick(s, tick++);
+        const int n = c.num_joints;
+        out.tau_ff = Eigen::Map<const Eigen::VectorXd>(c.tau_ff.data(), n);
+        out.q_des = Eigen::Map<const Eigen::VectorXd>(c.q_des.data(), n);
+        out.v_des = Eigen::Map<const Eigen::VectorXd>(c.v_des.data(), n);
+        out.kp = Eigen::Map<const Eigen::VectorXd>(c.kp.data(), n);
+        out.kd = Eigen::Map<const Eigen::VectorXd>(c.kd.data(), n);
+        out.damping = false;
+        tick_time = controller.timing().tick_time;
+        if (trace) trace(s.time, s);
+        return controller.status().stop_reason < concord::admm_status_t::STOP_SOLVER_TIMEOUT;
+      });
 }
 
 }  // namespace concord::tools

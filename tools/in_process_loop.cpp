@@ -13,18 +13,14 @@ bool fallen(const Eigen::VectorXd& q) {
   return q[2] < 0.20 || std::abs(roll) > limit || std::abs(pitch) > limit;
 }
 
-LoopResult run_in_process_loop(coordinator::MpcController& mpc, simulator::MujocoPlant& plant,
-                               const LoopSettings& settings,
-                               const std::function<void(double, const simulator::PlantState&,
-                                                        const coordinator::TickInfo&)>& trace) {
+LoopResult run_loop(simulator::MujocoPlant& plant, double rate, double stand, double height_ref,
+                    const LoopSettings& settings, const ControllerStep& step) {
   LoopResult result;
-  mpc.references().scheduler().start(settings.stand);
-  const int substeps =
-      std::max(1, static_cast<int>(std::lround(1.0 / (settings.rate * plant.timestep()))));
-  const double t_window = std::max(settings.stand, settings.duration - settings.window);
-  const double height_ref = mpc.problem().config().gait.base_height;
+  const int substeps = std::max(1, static_cast<int>(std::lround(1.0 / (rate * plant.timestep()))));
+  const double t_window = std::max(stand, settings.duration - settings.window);
   double x_start = 0, t_start = -1, height_sum = 0;
   int height_n = 0;
+  simulator::JointCommand command;
   while (plant.time() < settings.duration - 1e-9) {
     const simulator::PlantState s = plant.state();
     if (!s.q.allFinite() || !s.v.allFinite()) {
@@ -36,18 +32,15 @@ LoopResult run_in_process_loop(coordinator::MpcController& mpc, simulator::Mujoc
       result.fall_time = s.time;
       break;
     }
-    mpc.references().set_command({s.time >= settings.stand ? settings.speed : 0.0, 0, 0});
-    coordinator::TickInfo info;
-    const coordinator::Command c = mpc.tick(s.time, s.q, s.v, &info);
-    if (!c.tau_ff.allFinite() || !c.q_des.allFinite() || !c.v_des.allFinite()) {
+    double tick_time = 0;
+    result.fallbacks += step(s, command, tick_time) ? 0 : 1;
+    if (!command.tau_ff.allFinite() || !command.q_des.allFinite() || !command.v_des.allFinite()) {
       result.non_finite = true;
       break;
     }
-    result.fallbacks += info.fallback;
-    if (result.ticks > 0) result.solve_times.push_back(info.solve.wall_time);
+    if (result.ticks > 0) result.solve_times.push_back(tick_time);
     ++result.ticks;
-    if (trace) trace(s.time, s, info);
-    plant.set_command({c.tau_ff, c.q_des, c.v_des, c.kp, c.kd, false});
+    plant.set_command(command);
     if (s.time >= t_window) {
       if (t_start < 0) {
         t_start = s.time;
@@ -64,6 +57,24 @@ LoopResult run_in_process_loop(coordinator::MpcController& mpc, simulator::Mujoc
     result.mean_speed = (end.q[0] - x_start) / (end.time - t_start);
   if (height_n) result.mean_height = height_sum / height_n;
   return result;
+}
+
+LoopResult run_in_process_loop(coordinator::MpcController& mpc, simulator::MujocoPlant& plant,
+                               const LoopSettings& settings,
+                               const std::function<void(double, const simulator::PlantState&,
+                                                        const coordinator::TickInfo&)>& trace) {
+  mpc.references().scheduler().start(settings.stand);
+  return run_loop(
+      plant, settings.rate, settings.stand, mpc.problem().config().gait.base_height, settings,
+      [&](const simulator::PlantState& s, simulator::JointCommand& out, double& tick_time) {
+        mpc.references().set_command({s.time >= settings.stand ? settings.speed : 0.0, 0, 0});
+        coordinator::TickInfo info;
+        const coordinator::Command c = mpc.tick(s.time, s.q, s.v, &info);
+        tick_time = info.solve.wall_time;
+        if (trace) trace(s.time, s, info);
+        out = {c.tau_ff, c.q_des, c.v_des, c.kp, c.kd, false};
+        return !info.fallback;
+      });
 }
 
 }  // namespace concord::tools

@@ -33,6 +33,16 @@ struct LoopResult {
 /// Fall as in docs/conventions.md: trunk below 0.20 m, or roll or pitch beyond 45 degrees.
 bool fallen(const Eigen::VectorXd& q);
 
+/// One controller tick: from the plant's state, the command to apply until the next tick. Returns
+/// false when the controller fell back (its previous command kept); times the tick in `tick_time`.
+using ControllerStep = std::function<bool(const simulator::PlantState& state,
+                                          simulator::JointCommand& command, double& tick_time)>;
+
+/// The loop shared by every in-process harness: fall and NaN checks, the command applied at every
+/// simulation step, speed and height over the final window. rate: Hz of the controller.
+LoopResult run_loop(simulator::MujocoPlant& plant, double rate, double stand, double height_ref,
+                    const LoopSettings& settings, const ControllerStep& step);
+
 /// Runs the loop; `trace` (if set) is called once per tick with the time, state and tick info.
 LoopResult run_in_process_loop(coordinator::MpcController& mpc, simulator::MujocoPlant& plant,
                                const LoopSettings& settings,

@@ -20,8 +20,8 @@ usage: tools/launch.sh [--scenario NAME|FILE] [--duration S] [--clock lockstep|r
 Runs lcm-logger, the scenario's solvers, the coordinator and the simulator (started in that order,
 all on the same LCM URL) until the simulator has simulated --duration seconds, then stops them and
 prints the log summary (concord_log_summary). Everything goes to a fresh run directory
-DIR/<YYYYmmdd-HHMMSS>_<scenario>/: lcm.log, one output log per process, launch.log, summary.txt and
-summary.json.
+DIR/<YYYYmmdd-HHMMSS>_<scenario>/: lcm.log, one output log per process, launch.log, summary.txt,
+summary.json, the timing report (report.txt, CSVs) and its plots (PNGs).
 
   --scenario NAME|FILE  config/scenarios/NAME.yaml, or a scenario file (default: quadruped_trot)
   --duration S          simulated seconds (default: 10)

@@ -86,11 +86,13 @@ std::string fmt(const char* format, double value) {
 std::string ms(double seconds) { return fmt("%.2f", 1e3 * seconds) + " ms"; }
 
 std::string ms_dist(const Dist& d) {
+  if (d.count == 0) return "none logged";
   return "median " + ms(d.median) + ", p90 " + ms(d.p90) + ", p99 " + ms(d.p99) + ", max " +
          ms(d.max);
 }
 
 std::string sci_dist(const Dist& d) {
+  if (d.count == 0) return "none logged";
   return "median " + fmt("%.3g", d.median) + ", p90 " + fmt("%.3g", d.p90) + ", max " +
          fmt("%.3g", d.max);
 }
@@ -279,6 +281,15 @@ void Report::write_text(std::ostream& out) const {
   std::ostringstream o;
   const std::size_t n = rows_.size();
   o << "log          " << run_.index.path << "\n";
+  o << "messages     " << run_.index.events << " events, " << run_.index.undecodable
+    << " undecodable";
+  if (run_.index.unread_bytes > 0 && run_.index.events == 0) {
+    o << "; no event in its " << run_.index.unread_bytes << " bytes: not an lcm-logger log?";
+  } else if (run_.index.unread_bytes > 0) {
+    o << "; the log stops " << run_.index.unread_bytes
+      << " bytes before its end (logger killed mid-write, or corrupt)";
+  }
+  o << "\n";
   o << "ticks        " << n << " (MPC_TIMING messages)";
   if (n > 0) {
     o << "; sim time " << fmt("%.3f", rows_.front().timing->sim_time) << " .. "

@@ -18,7 +18,8 @@ namespace {
 
 const char* const kUsage =
     "usage: concord_resolve LOG --scenario NAME|FILE [--out CSV] [--answered-only]\n"
-    "                       [--max-ticks N] [--tolerance TAU] [--quiet] [--help]\n"
+    "                       [--no-repeat-calls] [--max-ticks N] [--tolerance TAU] [--quiet]\n"
+    "                       [--help]\n"
     "\n"
     "Re-solves the robot states recorded in LOG (an lcm-logger log of a concord run; ROBOT_STATE,\n"
     "each tick once, in the order the coordinator took them) with the scenario's coordinator and\n"
@@ -35,6 +36,8 @@ const char* const kUsage =
     "  --out CSV             also write one line per tick to CSV\n"
     "  --answered-only       only the ticks the log's coordinator answered with a JOINT_COMMAND\n"
     "                        (realtime logs: it skips states that arrive while it is busy)\n"
+    "  --no-repeat-calls     do not repeat the solver calls the log shows repeated (a solver that\n"
+    "                        answered a re-sent iterate twice; by default the replay does too)\n"
     "  --max-ticks N         re-solve the first N ticks only\n"
     "  --tolerance TAU       exit 3 unless every tick has a logged command and the max |diff| of\n"
     "                        the torques is at most TAU N m\n"
@@ -88,6 +91,8 @@ int main(int argc, char** argv) {
       if (!next(csv_path)) return usage_error("--out needs a value");
     } else if (a == "--answered-only") {
       options.select.answered_only = true;
+    } else if (a == "--no-repeat-calls") {
+      options.repeat_logged_calls = false;
     } else if (a == "--quiet") {
       quiet = true;
     } else if (a == "--max-ticks") {

@@ -171,9 +171,9 @@ std::vector<RecordedTick> select_ticks(const RunLog& log, int num_joints, int nu
     const bool reset = s.msg.tick < last_tick;
     last_tick = s.msg.tick;
     if (reset) ++c.resets;
-    if (options.answered_only && !answered.count(s.msg.tick)) {
+    if (!answered.count(s.msg.tick)) {
       ++c.unanswered;
-      continue;
+      if (options.answered_only) continue;
     }
     if (options.max_ticks >= 0 && static_cast<std::int64_t>(out.size()) >= options.max_ticks)
       continue;  // keep counting
@@ -199,8 +199,7 @@ void torque_difference(const std::vector<double>& a, const std::vector<double>& 
   rms = a.empty() ? 0 : std::sqrt(sq / static_cast<double>(a.size()));
 }
 
-// ---- Resolver
-// ------------------------------------------------------------------------------------
+// ---- Resolver ----------------------------------------------------------------------------
 
 Resolver::Resolver(const config::Scenario& scenario)
     : coordinator_(std::make_unique<coordinator::Coordinator>(scenario)) {
@@ -223,7 +222,8 @@ void Resolver::reset() {
   for (auto& s : solvers_) s->reset();
 }
 
-Resolver::Tick Resolver::tick(const concord::robot_state_t& state, const CallObserver& observer) {
+Resolver::Tick Resolver::tick(const concord::robot_state_t& state, const CallObserver& observer,
+                              const CallCount& calls) {
   Tick out;
   const auto t0 = Clock::now();
   coordinator::Coordinator& coord = *coordinator_;
@@ -236,25 +236,27 @@ Resolver::Tick Resolver::tick(const concord::robot_state_t& state, const CallObs
       // As concord_solver's loop on one iterate.
       const concord::admm_iterate_t& it = coord.iterate(static_cast<int>(i));
       solver::SubsystemSolver& sv = *solvers_[i];
-      const auto t_received = Clock::now();
-      const solver::VectorX x_prev = sv.has_solution() ? sv.x() : solver::VectorX();
-      const solver::CallSettings call = solver::apply_iterate(it, *problems_[i], x_prev);
-      sv.set_max_iterations(call.max_ipopt_iterations);
-      sv.set_time_budget(call.time_budget);
-      const solver::SolveResult r = sv.solve();
-      solver::fill_solution(it, *problems_[i], sv, r, answer_);
-      answer_.receive_to_send = since(t_received);
-      if (!r.usable) {
-        out.usable = false;
-        sv.reset();
+      const int n_calls = calls ? std::max(1, calls(static_cast<int>(i), it)) : 1;
+      for (int call_index = 0; call_index < n_calls; ++call_index) {
+        const auto t_received = Clock::now();
+        const solver::VectorX x_prev = sv.has_solution() ? sv.x() : solver::VectorX();
+        const solver::CallSettings call = solver::apply_iterate(it, *problems_[i], x_prev);
+        sv.set_max_iterations(call.max_ipopt_iterations);
+        sv.set_time_budget(call.time_budget);
+        const solver::SolveResult r = sv.solve();
+        solver::fill_solution(it, *problems_[i], sv, r, answer_);
+        answer_.receive_to_send = since(t_received);
+        if (!r.usable) sv.reset();
+        if (observer) observer(static_cast<int>(i), it, answer_);
+        if (call_index > 0) continue;  // the coordinator took the first answer
+        out.usable = out.usable && r.usable;
+        out.solve_sum += r.wall_time;
+        out.ipopt_iterations += r.iterations;
+        slowest = std::max(slowest, r.wall_time);
+        // As concord_coordinator: an answer that fails validation is dropped (it then counts as
+        // missing: the fallback).
+        if (!lcmutil::validate(answer_, -1)) coord.accept(answer_);
       }
-      out.solve_sum += r.wall_time;
-      out.ipopt_iterations += r.iterations;
-      slowest = std::max(slowest, r.wall_time);
-      if (observer) observer(static_cast<int>(i), it, answer_);
-      // As concord_coordinator: an answer that fails validation is dropped (it then counts as
-      // missing: the fallback).
-      if (!lcmutil::validate(answer_, -1)) coord.accept(answer_);
     }
     out.solve_critical += slowest;
     more = coord.end_iteration(since(t_iteration));
@@ -271,8 +273,7 @@ Resolver::Tick Resolver::tick(const concord::robot_state_t& state, const CallObs
   return out;
 }
 
-// ---- the comparison
-// ------------------------------------------------------------------------------
+// ---- the comparison ----------------------------------------------------------------------
 
 ResolveReport resolve_log(const RunLog& log, const config::Scenario& scenario,
                           const ResolveOptions& options) {
@@ -280,6 +281,7 @@ ResolveReport resolve_log(const RunLog& log, const config::Scenario& scenario,
   rep.log_path = log.index.path;
   rep.scenario = scenario.name;
   rep.solvers = scenario.solvers;
+  rep.answered_only = options.select.answered_only;
 
   Resolver resolver(scenario);
   rep.horizon = resolver.horizon();
@@ -339,32 +341,45 @@ ResolveReport resolve_log(const RunLog& log, const config::Scenario& scenario,
 
   double tau_sq = 0;
   std::uint64_t tau_n = 0;
-  for (std::size_t n = 0; n < ticks.size(); ++n) {
-    const RecordedTick& rec = ticks[n];
-    const std::int64_t from = segment_start[n], to = segment_end[n];
+  for (std::size_t index = 0; index < ticks.size(); ++index) {
+    const RecordedTick& rec = ticks[index];
+    const std::int64_t from = segment_start[index], to = segment_end[index];
     if (rec.reset_before) resolver.reset();
     ResolvedTick rt;
     rt.reset_before = rec.reset_before;
 
+    // Calls of the current iterate so far (the observer sees repeated calls too).
+    CallKey current;
+    int call_index = 0;
     auto observer = [&](int, const concord::admm_iterate_t& it,
                         const concord::subsystem_solution_t& answer) {
       const CallKey key{upper(it.subsystem), it.tick, it.iteration};
+      call_index = key == current ? call_index + 1 : 0;
+      current = key;
       const auto li = log.iterates.find(std::get<0>(key));
-      if (li != log.iterates.end()) {
-        const auto pos = iterates.find(key, from, to);
-        ++rt.iterates_compared;
-        if (!pos.empty() && comparable(li->second[pos.front()].msg) == comparable(it))
-          ++rt.iterates_identical;
+      if (li != log.iterates.end() && call_index == 0) {
+        if (const auto pos = iterates.find(key, from, to); !pos.empty()) {
+          ++rt.iterates_compared;
+          if (comparable(li->second[pos.front()].msg) == comparable(it)) ++rt.iterates_identical;
+        }
       }
       const auto ls = log.solutions.find(std::get<0>(key));
       if (ls != log.solutions.end()) {
         const auto pos = answers.find(key, from, to);
-        ++rt.answers_compared;
-        if (!pos.empty() && comparable(ls->second[pos.front()].msg) == comparable(answer))
-          ++rt.answers_identical;
+        const auto n = static_cast<std::size_t>(call_index);
+        if (n < pos.size()) {
+          ++rt.answers_compared;
+          if (comparable(ls->second[pos[n]].msg) == comparable(answer)) ++rt.answers_identical;
+        }
       }
     };
-    rt.replay = resolver.tick(rec.state, observer);
+    auto calls = [&](int, const concord::admm_iterate_t& it) {
+      if (!options.repeat_logged_calls) return 1;
+      const auto n = answers.find({upper(it.subsystem), it.tick, it.iteration}, from, to).size();
+      if (n > 1) rt.repeated_calls += static_cast<int>(n) - 1;
+      return std::max<int>(1, static_cast<int>(n));
+    };
+    rt.replay = resolver.tick(rec.state, observer, calls);
     if (!rt.replay.usable) ++rep.unusable_ticks;
     const std::int64_t tick = rec.state.tick;
 
@@ -420,8 +435,9 @@ ResolveReport resolve_log(const RunLog& log, const config::Scenario& scenario,
     if (rt.answers_identical < rt.answers_compared && rep.first_answer_difference < 0)
       rep.first_answer_difference = tick;
     rep.log_repeated_calls += static_cast<std::uint64_t>(rt.log_repeated_calls);
+    rep.repeated_calls += static_cast<std::uint64_t>(rt.repeated_calls);
     rep.ticks.push_back(std::move(rt));
-    if (options.progress) options.progress(n, rep.ticks.back());
+    if (options.progress) options.progress(index, rep.ticks.back());
   }
   rep.tau_rms_diff = tau_n ? std::sqrt(tau_sq / static_cast<double>(tau_n)) : 0.0;
   rep.log = figures("log [" + join(rep.log_subsystems, ",") + "]", rep.ticks, true);
@@ -429,8 +445,7 @@ ResolveReport resolve_log(const RunLog& log, const config::Scenario& scenario,
   return rep;
 }
 
-// ---- output
-// --------------------------------------------------------------------------------------
+// ---- output ------------------------------------------------------------------------------
 
 void print_report(std::ostream& out, const ResolveReport& r) {
   char line[512];
@@ -439,27 +454,32 @@ void print_report(std::ostream& out, const ResolveReport& r) {
   std::snprintf(
       line, sizeof line,
       "states      %llu ROBOT_STATE, %zu ticks re-solved (invalid %llu, stale %llu, "
-      "repeated %llu, unanswered left out %llu, resets %llu)\n",
+      "repeated %llu, without a logged command %llu, resets %llu)\n",
       static_cast<unsigned long long>(c.robot_states), r.ticks.size(),
       static_cast<unsigned long long>(c.invalid), static_cast<unsigned long long>(c.stale),
       static_cast<unsigned long long>(c.repeated), static_cast<unsigned long long>(c.unanswered),
       static_cast<unsigned long long>(c.resets));
   out << line;
+  if (c.unanswered > 0 && !r.answered_only) {
+    out << "            (the log's coordinator did not answer every tick, e.g. a realtime run "
+           "skips states that\n            arrive while it is busy: --answered-only re-solves "
+           "only the ticks the run solved)\n";
+  }
   out << "log's MPC   subsystems " << (r.log_subsystems.empty() ? "?" : join(r.log_subsystems))
       << "\n";
   out << "replay      scenario " << r.scenario << ", solvers " << join(r.solvers) << ", horizon "
       << r.horizon << " stages; solvers run one after another in this process\n";
   out << "\nper tick (the first tick, a cold start, left out; critical = per ADMM iteration the "
          "slowest solver)\n";
-  std::snprintf(line, sizeof line, "  %-34s %21s %21s %21s %14s %8s\n", "configuration",
+  std::snprintf(line, sizeof line, "  %-40s %21s %21s %21s %14s %8s\n", "configuration",
                 "solve sum ms", "solve critical ms", "tick ms", "ADMM it/tick", "Ipopt it");
   out << line;
-  std::snprintf(line, sizeof line, "  %-34s %10s %10s %10s %10s %10s %10s %7s %6s %8s\n", "",
+  std::snprintf(line, sizeof line, "  %-40s %10s %10s %10s %10s %10s %10s %7s %6s %8s\n", "",
                 "median", "p90", "median", "p90", "median", "p90", "mean", "max", "mean");
   out << line;
   for (const ConfigFigures* f : {&r.log, &r.replay}) {
     std::snprintf(line, sizeof line,
-                  "  %-34s %10.3f %10.3f %10.3f %10.3f %10.3f %10.3f %7.2f %6.0f %8.2f\n",
+                  "  %-40s %10.3f %10.3f %10.3f %10.3f %10.3f %10.3f %7.2f %6.0f %8.2f\n",
                   f->label.c_str(), 1e3 * f->solve_sum.median, 1e3 * f->solve_sum.p90,
                   1e3 * f->solve_critical.median, 1e3 * f->solve_critical.p90,
                   1e3 * f->tick_time.median, 1e3 * f->tick_time.p90, f->admm_iterations.mean,
@@ -475,11 +495,13 @@ void print_report(std::ostream& out, const ResolveReport& r) {
                 1e3 * r.replay.first_tick_solve_sum, r.replay.first_tick_admm_iterations);
   out << "\n" << line;
   if (r.ticks_with_command > 0) {
+    const std::string at =
+        r.tau_max_abs_diff == 0 ? "" : " (tick " + std::to_string(r.tau_max_tick) + ")";
     std::snprintf(line, sizeof line,
                   "torques     first-stage tau against the log's JOINT_COMMAND tau_ff, %llu ticks: "
-                  "max |diff| %.3e N m (tick %lld), RMS %.3e N m\n",
+                  "max |diff| %.3e N m%s, RMS %.3e N m\n",
                   static_cast<unsigned long long>(r.ticks_with_command), r.tau_max_abs_diff,
-                  static_cast<long long>(r.tau_max_tick), r.tau_rms_diff);
+                  at.c_str(), r.tau_rms_diff);
   } else {
     std::snprintf(line, sizeof line, "torques     the log has no JOINT_COMMAND for these ticks\n");
   }
@@ -504,10 +526,11 @@ void print_report(std::ostream& out, const ResolveReport& r) {
   }
   std::snprintf(line, sizeof line,
                 "notes       log: %llu tick(s) with a solver fallback, %llu repeated solver "
-                "call(s) (answers to re-sent iterates); replay: %llu tick(s) with an unusable "
-                "answer\n",
+                "call(s) (answers to re-sent iterates; %llu repeated in the replay); replay: %llu "
+                "tick(s) with an unusable answer\n",
                 static_cast<unsigned long long>(r.log_fallback_ticks),
                 static_cast<unsigned long long>(r.log_repeated_calls),
+                static_cast<unsigned long long>(r.repeated_calls),
                 static_cast<unsigned long long>(r.unusable_ticks));
   out << line;
 }
@@ -517,13 +540,13 @@ void write_csv(std::ostream& out, const ResolveReport& r) {
          "solve_sum_s,solve_critical_s,tick_time_s,usable,log_admm_iterations,log_stop_reason,"
          "log_ipopt_iterations,log_solve_sum_s,log_solve_critical_s,log_tick_time_s,has_command,"
          "tau_max_abs_diff_Nm,tau_rms_diff_Nm,iterates_identical,iterates_compared,"
-         "answers_identical,answers_compared,log_repeated_calls\n";
+         "answers_identical,answers_compared,log_repeated_calls,repeated_calls\n";
   char line[1024];
   for (const ResolvedTick& t : r.ticks) {
     const Resolver::Tick& p = t.replay;
     std::snprintf(line, sizeof line,
                   "%lld,%.6f,%d,%d,%d,%s,%.9g,%.9g,%.9g,%.9g,%d,%d,%s,%d,%.9g,%.9g,%.9g,%d,%.9g,%."
-                  "9g,%d,%d,%d,%d,%d\n",
+                  "9g,%d,%d,%d,%d,%d,%d\n",
                   static_cast<long long>(p.tick), p.sim_time, t.reset_before ? 1 : 0,
                   p.admm_iterations, p.ipopt_iterations, stop_name(p.stop_reason),
                   p.primal_residual, p.solve_sum, p.solve_critical, p.tick_time, p.usable ? 1 : 0,
@@ -531,7 +554,7 @@ void write_csv(std::ostream& out, const ResolveReport& r) {
                   t.log_ipopt_iterations, t.log_solve_sum, t.log_solve_critical, t.log_tick_time,
                   t.has_command ? 1 : 0, t.tau_max_abs_diff, t.tau_rms_diff, t.iterates_identical,
                   t.iterates_compared, t.answers_identical, t.answers_compared,
-                  t.log_repeated_calls);
+                  t.log_repeated_calls, t.repeated_calls);
     out << line;
   }
 }

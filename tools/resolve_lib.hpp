@@ -56,7 +56,7 @@ struct SelectCounts {
   std::uint64_t invalid = 0;       ///< failed lcmutil::validate for the scenario's robot
   std::uint64_t stale = 0;         ///< seq not newer than the last accepted one (MessageFilter)
   std::uint64_t repeated = 0;      ///< the same tick again (the simulator re-publishes a state)
-  std::uint64_t unanswered = 0;    ///< left out by answered_only
+  std::uint64_t unanswered = 0;    ///< distinct ticks without a JOINT_COMMAND in the log
   std::uint64_t resets = 0;        ///< ticks going back
 };
 
@@ -104,8 +104,15 @@ class Resolver {
   using CallObserver = std::function<void(int, const concord::admm_iterate_t&,
                                           const concord::subsystem_solution_t&)>;
 
-  /// One MPC tick from a recorded state.
-  Tick tick(const concord::robot_state_t& state, const CallObserver& observer = {});
+  /// How many times solver i is called on an iterate (default once). More than once is what a
+  /// solver process does when the coordinator re-sends an iterate (its first tick, while the
+  /// solvers start) and the re-sent copy reaches the solver after it answered the first: it solves
+  /// again, warm-started from its first answer; the coordinator takes the first answer only.
+  using CallCount = std::function<int(int, const concord::admm_iterate_t&)>;
+
+  /// One MPC tick from a recorded state. The observer sees every call, the repeated ones too.
+  Tick tick(const concord::robot_state_t& state, const CallObserver& observer = {},
+            const CallCount& calls = {});
   /// Forget every warm start, as the processes do when the robot state's tick goes back.
   void reset();
 
@@ -136,11 +143,12 @@ struct ResolvedTick {
   double log_tick_time = 0;       ///< s, MPC_TIMING tick_time
   double log_solve_critical = 0;  ///< s, from the SUBSYSTEM_SOLUTION records (first per iteration)
   int log_ipopt_iterations = 0;   ///< from the same records
-  // Bit-identity with the logged messages (only for subsystems the log has; utime, seq and the
-  // measured times left out).
+  // Bit-identity with the logged messages, counted where the log has the counterpart (utime, seq
+  // and the measured times left out).
   int iterates_compared = 0, iterates_identical = 0;
   int answers_compared = 0, answers_identical = 0;
   int log_repeated_calls = 0;  ///< logged answers beyond one per (solver, iteration): re-sends
+  int repeated_calls = 0;  ///< extra calls the replay made (ResolveOptions::repeat_logged_calls)
 };
 
 /// Figures of one configuration over the ticks (the first tick, a cold start with many Ipopt
@@ -160,6 +168,7 @@ struct ResolveReport {
   std::vector<std::string> log_subsystems;  ///< from the log's ADMM_STATUS (or its channels)
   int horizon = 0;                          ///< the replay's OCP stages N
   SelectCounts counts;
+  bool answered_only = false;  ///< SelectOptions::answered_only
   std::vector<ResolvedTick> ticks;
   ConfigFigures log, replay;
   bool log_has_timing = false;
@@ -174,12 +183,17 @@ struct ResolveReport {
   std::int64_t first_iterate_difference = -1;  ///< tick, -1 if none
   std::int64_t first_answer_difference = -1;
   std::uint64_t log_repeated_calls = 0;
+  std::uint64_t repeated_calls = 0;      ///< of those, repeated in the replay (repeat_logged_calls)
   std::uint64_t log_fallback_ticks = 0;  ///< logged ticks that stopped on a timeout or failure
   std::uint64_t unusable_ticks = 0;      ///< replay ticks with an unusable answer
 };
 
 struct ResolveOptions {
   SelectOptions select;
+  /// Where the log shows a solver answering the same iterate more than once (a re-sent iterate),
+  /// call the replay's solver of that subsystem as many times (Resolver::CallCount), so that its
+  /// warm starts follow the run's.
+  bool repeat_logged_calls = true;
   /// Called after every tick (e.g. progress): its index and the tick.
   std::function<void(std::size_t, const ResolvedTick&)> progress;
 };

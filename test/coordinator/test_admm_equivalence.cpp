@@ -28,13 +28,8 @@ AdmmRun run_admm(const config::Config& cfg, const VectorX& q, const VectorX& v,
   for (const char* name : {"front", "hind"}) {
     probs.push_back(std::make_unique<solver::OcpProblem>(cfg, name));
     auto& p = *probs.back();
-    VectorX qs(p.model().nq), vs(p.model().nv);
-    qs.head<7>() = q.head<7>();
-    vs.head<6>() = v.head<6>();
-    for (std::size_t j = 0; j < p.robot_joint_index().size(); ++j) {
-      qs[7 + j] = q[7 + p.robot_joint_index()[j]];
-      vs[6 + j] = v[6 + p.robot_joint_index()[j]];
-    }
+    VectorX qs, vs;
+    p.state_from_robot(q.data(), v.data(), qs, vs);
     p.set_initial_state(qs, vs);
     p.set_reference(ref);
     solvers.push_back(std::make_unique<solver::SubsystemSolver>(p, solver::SolverOptions{}));

@@ -86,6 +86,8 @@ TEST(SelectTicks, TakesTheStatesTheCoordinatorWouldTake) {
   only.answered_only = true;
   EXPECT_EQ(tools::select_ticks(log, nj, nf, only, &counts).size(), 2u);
   EXPECT_EQ(counts.unanswered, 3u);
+  EXPECT_EQ(tools::select_ticks(log, nj, nf, {}, &counts).size(), 5u);
+  EXPECT_EQ(counts.unanswered, 3u);  // counted, not left out
   tools::SelectOptions capped;
   capped.max_ticks = 2;
   EXPECT_EQ(tools::select_ticks(log, nj, nf, capped).size(), 2u);
@@ -106,33 +108,40 @@ TEST(TorqueDifference, MaxAndRms) {
   EXPECT_TRUE(std::isnan(mx));
 }
 
-TEST(ResolveLog, IdenticalToAnEarlierPassAndFindsDifferences) {
-  // A "log" made by one Resolver pass over standing states (its commands, iterates and answers),
-  // re-solved by a fresh Resolver: in one process everything must be bit-identical.
-  const config::Scenario sc = scenario("quadruped_trot_centralized");
+/// A "log" made by one Resolver pass over standing states: its commands, iterates and answers;
+/// calls_on_first: how many times the solver answers the first tick's iterate (a re-send).
+tools::RunLog make_log(const config::Scenario& sc, int ticks, int calls_on_first = 1) {
   tools::RunLog log;
   log.index.path = "synthetic";
-  {
-    tools::Resolver first(sc);
-    int64_t utime = 1;
-    for (int64_t k = 0; k < 4; ++k) {
-      const robot_state_t s = standing(sc, first.coordinator().robot(), k, k);
-      log.robot_states.push_back({utime++, s});
-      const auto t =
-          first.tick(s, [&](int, const admm_iterate_t& it, const subsystem_solution_t& a) {
-            log.iterates["WHOLE"].push_back({utime++, it});
-            log.solutions["WHOLE"].push_back({utime++, a});
-            tools::SolveRecord r;
-            r.log_utime = utime - 1;
-            r.tick = a.tick;
-            r.iteration = a.iteration;
-            r.ipopt_iterations = a.ipopt_iterations;
-            r.solve_time = a.solve_time;
-            log.solves["WHOLE"].push_back(r);
-          });
-      log.joint_commands.push_back({utime++, t.command});
-    }
+  tools::Resolver first(sc);
+  int64_t utime = 1;
+  for (int64_t k = 0; k < ticks; ++k) {
+    const robot_state_t s = standing(sc, first.coordinator().robot(), k, k);
+    log.robot_states.push_back({utime++, s});
+    const auto t = first.tick(
+        s,
+        [&](int, const admm_iterate_t& it, const subsystem_solution_t& a) {
+          log.iterates["WHOLE"].push_back({utime++, it});
+          log.solutions["WHOLE"].push_back({utime++, a});
+          tools::SolveRecord r;
+          r.log_utime = utime - 1;
+          r.tick = a.tick;
+          r.iteration = a.iteration;
+          r.ipopt_iterations = a.ipopt_iterations;
+          r.solve_time = a.solve_time;
+          log.solves["WHOLE"].push_back(r);
+        },
+        [&](int, const admm_iterate_t& it) { return it.tick == 0 ? calls_on_first : 1; });
+    log.joint_commands.push_back({utime++, t.command});
   }
+  return log;
+}
+
+TEST(ResolveLog, IdenticalToAnEarlierPassAndFindsDifferences) {
+  // A fresh Resolver on the states of an earlier pass: in one process everything must be
+  // bit-identical.
+  const config::Scenario sc = scenario("quadruped_trot_centralized");
+  tools::RunLog log = make_log(sc, 4);
   const tools::ResolveReport same = tools::resolve_log(log, sc);
   ASSERT_EQ(same.ticks.size(), 4u);
   EXPECT_EQ(same.ticks_with_command, 4u);
@@ -166,6 +175,27 @@ TEST(ResolveLog, IdenticalToAnEarlierPassAndFindsDifferences) {
   int lines = 0;
   for (char ch : csv.str()) lines += ch == '\n';
   EXPECT_EQ(lines, 5);  // header and 4 ticks
+}
+
+TEST(ResolveLog, RepeatsTheCallsTheLogRepeated) {
+  // The run's solver answered the first tick's iterate twice (the coordinator re-sent it): its warm
+  // start for the next ticks is the second answer. The replay repeats the call by default.
+  const config::Scenario sc = scenario("quadruped_trot_centralized");
+  const tools::RunLog log = make_log(sc, 3, 2);
+  ASSERT_EQ(log.solutions.at("WHOLE").size(), 4u);
+  const tools::ResolveReport with = tools::resolve_log(log, sc);
+  EXPECT_EQ(with.log_repeated_calls, 1u);
+  EXPECT_EQ(with.repeated_calls, 1u);
+  EXPECT_EQ(with.tau_max_abs_diff, 0.0);
+  EXPECT_EQ(with.answers_compared, 4u);
+  EXPECT_EQ(with.answers_identical, 4u);
+  tools::ResolveOptions no_repeat;
+  no_repeat.repeat_logged_calls = false;
+  const tools::ResolveReport without = tools::resolve_log(log, sc, no_repeat);
+  EXPECT_EQ(without.repeated_calls, 0u);
+  EXPECT_EQ(without.answers_compared, 3u);
+  EXPECT_GT(without.tau_max_abs_diff, 0.0);  // the warm start of ticks 1 and 2 differs
+  EXPECT_EQ(without.first_answer_difference, 1);
 }
 
 }  // namespace

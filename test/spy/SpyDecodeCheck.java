@@ -3,11 +3,12 @@
 // exactly as lcm-spy does at start-up, and the message is decoded through the type's DataInput
 // constructor. Run as a single-file source program (Java 11+), with lcm-spy's classpath:
 //
-//   java -cp lcm.jar:concord_lcmtypes.jar test/spy/SpyDecodeCheck.java LOG
+//   java -cp lcm.jar:jchart2d.jar:concord_lcmtypes.jar test/spy/SpyDecodeCheck.java LOG
 //
 // Prints, per channel, the type lcm-spy shows in its Type column, the message count and the count it
 // shows under Undecodable. Exit status 0 when every channel has a type and every message decodes,
-// 1 otherwise, 2 on bad usage or an unreadable log.
+// 1 otherwise, 2 on bad usage or an unreadable log. LCM_SELF_TEST (LCM's own start-up message, of no
+// LCM type; lcm-spy shows it as "??" and undecodable too) is listed but not held against the log.
 import java.io.DataInput;
 import java.io.EOFException;
 import java.io.IOException;
@@ -18,6 +19,8 @@ import lcm.logging.Log;
 import lcm.spy.LCMTypeDatabase;
 
 public class SpyDecodeCheck {
+  static final String LCM_SELF_TEST = "LCM_SELF_TEST";
+
   static final class Channel {
     String type = null; // null: no type with this fingerprint on the classpath
     long count = 0;
@@ -26,7 +29,7 @@ public class SpyDecodeCheck {
 
   public static void main(String[] args) {
     if (args.length != 1) {
-      System.err.println("usage: java -cp lcm.jar:TYPES.jar SpyDecodeCheck.java LOG");
+      System.err.println("usage: java -cp lcm.jar:jchart2d.jar:TYPES.jar SpyDecodeCheck.java LOG");
       System.exit(2);
     }
     LCMTypeDatabase types = new LCMTypeDatabase();
@@ -70,7 +73,7 @@ public class SpyDecodeCheck {
       Channel c = e.getValue();
       System.out.printf("%-28s %-32s %8d messages, %d undecodable%n", e.getKey(),
           c.type == null ? "(no type: not decoded)" : c.type, c.count, c.undecodable);
-      if (c.type == null || c.undecodable > 0) ok = false;
+      if ((c.type == null || c.undecodable > 0) && !e.getKey().equals(LCM_SELF_TEST)) ok = false;
     }
     System.out.printf("%d events on %d channels: %s%n", events, channels.size(),
         ok ? "every channel decodes" : "NOT every channel decodes");

@@ -4,7 +4,8 @@
 usage: xwd_to_png.py IN.xwd OUT.png [--max-bytes N] [--text-rows]
 
 Prints "WIDTHxHEIGHT BYTES" of the PNG written; with --text-rows also the number of rows of text
-in lcm-spy's channel table (bands of dark pixels between the table header and the Clear button). Only what Xvfb produces is read: a ZPixmap,
+in lcm-spy's channel table (bands of dark pixels between the table header and the Clear button) and
+their y coordinates, comma-separated ("800x600 9624 7 27,43,59,75,91,107,123"). Only what Xvfb produces is read: a ZPixmap,
 TrueColor or DirectColor, 24 or 32 bits per pixel, 8 bits per channel. Uses Pillow (Debian's
 python3-pil, which python3-matplotlib depends on); no ImageMagick or netpbm needed. With
 --max-bytes the PNG is re-encoded with fewer colours (an adaptive palette) when it is larger.
@@ -86,24 +87,30 @@ def main(argv):
         image.quantize(colors=colours).save(dst, optimize=True)
     line = f"{image.width}x{image.height} {_size(dst)}"
     if text_rows:
-        line += f" {count_table_rows(image.convert('RGB'))}"
+        rows = table_rows(image.convert("RGB"))
+        line += f" {len(rows)} " + ",".join(str(y) for y in rows)
     print(line)
     return 0
 
 
-def count_table_rows(image, dark=100):
-    """Rows of text in the table of a window at the top left of the image: bands of scanlines
-    with dark (text) pixels, less the first (the column headers) and the last (the Clear button)."""
+def table_rows(image, dark=100, min_dark=8, max_gap=2):
+    """The rows of text in the table of a window at the top left of the image, as the middle
+    scanline of each: bands of scanlines with more than min_dark dark (text) pixels (the grid lines
+    are lighter), bands at most max_gap scanlines apart joined (a descender, an underscore), less
+    the first (the column headers) and the last (the Clear button)."""
     grey = image.convert("L")
     width, height = grey.size
     pixels = grey.load()
-    bands, inside = 0, False
-    for y in range(height):
-        has_text = any(pixels[x, y] < dark for x in range(3, width - 3))
-        if has_text and not inside:
-            bands += 1
-        inside = has_text
-    return max(bands - 2, 0)
+    text = [sum(1 for x in range(width) if pixels[x, y] < dark) > min_dark for y in range(height)]
+    bands = []  # [first, last] scanline
+    for y, t in enumerate(text):
+        if not t:
+            continue
+        if bands and y - bands[-1][1] - 1 <= max_gap:
+            bands[-1][1] = y
+        else:
+            bands.append([y, y])
+    return [(a + b) // 2 for a, b in bands[1:-1]]
 
 
 def _size(path):

@@ -1,0 +1,77 @@
+#!/usr/bin/env bash
+# Centralized against distributed, quadruped and quadruped with arm, on the same scenario and
+# duration, one after the other in one run (lockstep, each on its own private LCM port). Prints per
+# configuration: tick time (median, p90), the critical path (per ADMM iteration the slowest
+# subsystem's compute, plus the coordinator and the messaging: what a tick takes with one core per
+# subsystem), ADMM iterations per tick, tracking errors, falls, and the ratios centralized/distributed;
+# writes the solve-time histograms into the output directory.
+# Usage: benchmark/bench_distributed.sh [--duration S] [--out DIR]   (docs/benchmarks.md)
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+duration=6
+out=$root/runs/bench_distributed_$(date +%Y%m%d-%H%M%S)
+while [[ $# -gt 0 ]]; do
+  case $1 in
+    --duration) duration=$2; shift 2 ;;
+    --out) out=$2; shift 2 ;;
+    --help|-h) sed -n 2,8p "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) echo "bench_distributed: unknown argument $1 (see --help)" >&2; exit 2 ;;
+  esac
+done
+mkdir -p "$out"
+port=7801
+for scenario in quadruped_trot_centralized quadruped_trot_distributed arm_trot_centralized arm_trot_distributed; do
+  echo "bench_distributed: $scenario, $duration s ..."
+  "$root/tools/launch.sh" --scenario "$scenario" --duration "$duration" --clock lockstep \
+    --lcm-url "udpm://239.255.76.67:$port?ttl=0" --log-dir "$out/$scenario" > "$out/$scenario.out" 2>&1 || \
+    echo "bench_distributed: $scenario ended with status $? (see $out/$scenario.out)"
+  port=$((port + 1))
+done
+/usr/bin/python3 - "$out" <<'PY'
+import csv, glob, math, os, statistics, sys
+out = sys.argv[1]
+def run_dir(s):
+    d = sorted(glob.glob(os.path.join(out, s, "*")))
+    return d[-1] if d else None
+def load(s):
+    d = run_dir(s)
+    if not d or not os.path.exists(os.path.join(d, "ticks.csv")):
+        return None
+    rows = list(csv.DictReader(open(os.path.join(d, "ticks.csv"))))[1:]  # the cold first tick apart
+    f = lambda k: [float(r[k]) for r in rows if r.get(k) not in (None, "", "nan")]
+    tick, crit, coord = f("tick_time"), f("critical_compute"), f("coordinator_time")
+    rt = f("round_trip")
+    # Critical path: slowest compute + coordinator + messaging (the round trip minus the slowest busy time).
+    msg = [max(0.0, r - c) for c, r in zip(crit, rt)]
+    path = [c + co + m for c, co, m in zip(crit, coord, msg)]
+    v, vr, z, zr = f("forward_velocity"), f("ref_forward_velocity"), f("base_z"), f("ref_height")
+    moving = [(a - b) for a, b in zip(v, vr) if b > 0]
+    summ = open(os.path.join(d, "summary.txt")).read()
+    fell = "falls       0" not in summ
+    q = lambda xs, p: sorted(xs)[min(len(xs) - 1, int(p * (len(xs) - 1) + 0.5))] if xs else float("nan")
+    return dict(ticks=len(rows), tick50=q(tick, .5), tick90=q(tick, .9), path50=q(path, .5), path90=q(path, .9),
+                iters=statistics.mean(f("admm_iterations")) if rows else float("nan"),
+                vrms=math.sqrt(statistics.mean([e * e for e in moving])) if moving else float("nan"),
+                zrms=math.sqrt(statistics.mean([(a - b) ** 2 for a, b in zip(z, zr)])) if z else float("nan"),
+                fell=fell, dir=d)
+res = {s: load(s) for s in ["quadruped_trot_centralized", "quadruped_trot_distributed", "arm_trot_centralized", "arm_trot_distributed"]}
+print()
+print("%-28s %6s %9s %9s %10s %10s %7s %9s %8s %s" % ("configuration", "ticks", "tick p50", "tick p90", "crit p50", "crit p90", "ADMM it", "v rms", "z rms", "falls"))
+for s, r in res.items():
+    if r is None:
+        print("%-28s (no log)" % s); continue
+    print("%-28s %6d %7.2fms %7.2fms %8.2fms %8.2fms %7.2f %7.3fm/s %6.3fm %s" % (s, r["ticks"], 1e3*r["tick50"], 1e3*r["tick90"],
+          1e3*r["path50"], 1e3*r["path90"], r["iters"], r["vrms"], r["zrms"], "FELL" if r["fell"] else "none"))
+for robot in ["quadruped", "arm"]:
+    c, d = res.get(robot + "_trot_centralized"), res.get(robot + "_trot_distributed")
+    if c and d:
+        print("%-9s centralized/distributed: tick %.2fx, critical path %.2fx (paper: %s)" % (robot, c["tick50"] / d["tick50"],
+              c["path50"] / d["path50"], "2x" if robot == "quadruped" else "4x"))
+PY
+for robot in quadruped arm; do
+  a=$(ls -d "$out/${robot}_trot_centralized"/*/ 2>/dev/null | tail -1); b=$(ls -d "$out/${robot}_trot_distributed"/*/ 2>/dev/null | tail -1)
+  if [[ -n "$a" && -n "$b" ]]; then
+    "$root/tools/plot_run.py" --compare "$a" "$b" --labels centralized distributed --out "$out/$robot" > /dev/null 2>&1 || true
+  fi
+done
+echo "bench_distributed: runs and histograms in $out"
