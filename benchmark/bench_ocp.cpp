@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "common/config/config.hpp"
-#include "coordinator/admm.hpp"
+#include "coordinator/subsystem_answer.hpp"
 #include "solver/ipopt_solver.hpp"
 
 namespace {
@@ -68,17 +68,7 @@ void set_centralized_wrench(const config::Config& cfg, solver::OcpProblem& p) {
     solver::OcpProblem h(cfg, half);
     standing(h);
     const VectorX x = h.restrict_from(whole, s.x());
-    h.evaluate(x.data());
-    coordinator::SubsystemAnswer a;
-    for (int k = 0; k <= h.num_stages(); ++k) a.base_twist.push_back(x.segment<6>(h.idx_v(k)));
-    for (int k = 0; k < h.num_stages(); ++k) {
-      solver::Vector6 w;
-      rbd::Matrix6 A;
-      h.interface_terms(x.data(), k, w, A);
-      a.free_twist.push_back(w);
-      a.mobility.push_back(A);
-    }
-    answers.push_back(a);
+    answers.push_back(coordinator::answer_from(h, x));
   }
   config::AdmmConfig ac;
   ac.rho = 1;

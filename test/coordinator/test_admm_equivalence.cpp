@@ -6,7 +6,7 @@
 #include <algorithm>
 
 #include "../solver/ocp_fixtures.hpp"
-#include "coordinator/admm.hpp"
+#include "coordinator/subsystem_answer.hpp"
 #include "solver/ipopt_solver.hpp"
 
 namespace concord {
@@ -60,19 +60,7 @@ AdmmRun run_admm(const config::Config& cfg, const VectorX& q, const VectorX& v,
       const auto r = solvers[i]->solve();
       EXPECT_TRUE(r.usable) << r.status_text;
       const VectorX& x = solvers[i]->x();
-      auto& ans = answers[i];
-      ans.usable = true;
-      ans.base_twist.clear();
-      ans.free_twist.clear();
-      ans.mobility.clear();
-      for (int k = 0; k <= p.num_stages(); ++k) ans.base_twist.push_back(x.segment<6>(p.idx_v(k)));
-      for (int k = 0; k < p.num_stages(); ++k) {
-        solver::Vector6 w;
-        rbd::Matrix6 A;
-        p.interface_terms(x.data(), k, w, A);
-        ans.free_twist.push_back(w);
-        ans.mobility.push_back(A);
-      }
+      answers[i] = coordinator::answer_from(p, x);
       for (std::size_t j = 0; j < p.robot_joint_index().size(); ++j) {
         run.tau[p.robot_joint_index()[j]] = x[p.idx_tau(0) + j];
       }

@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "../solver/ocp_fixtures.hpp"
-#include "coordinator/admm.hpp"
+#include "coordinator/subsystem_answer.hpp"
 #include "solver/ipopt_solver.hpp"
 
 namespace concord {
@@ -41,19 +41,7 @@ TEST(SplitExactness, SubsystemDynamicsVanishAtTheCentralizedOptimum) {
     p.set_initial_state(qs, vs);
     p.set_reference(ref);
     xs.push_back(p.restrict_from(whole, xc));
-    p.evaluate(xs.back().data());
-    coordinator::SubsystemAnswer a;
-    a.usable = true;
-    for (int k = 0; k <= p.num_stages(); ++k)
-      a.base_twist.push_back(xs.back().segment<6>(p.idx_v(k)));
-    for (int k = 0; k < p.num_stages(); ++k) {
-      solver::Vector6 w;
-      rbd::Matrix6 A;
-      p.interface_terms(xs.back().data(), k, w, A);
-      a.free_twist.push_back(w);
-      a.mobility.push_back(A);
-    }
-    answers.push_back(a);
+    answers.push_back(coordinator::answer_from(p, xs.back()));
   }
   config::AdmmConfig ac;
   ac.rho = 1.0;

@@ -69,13 +69,21 @@ TEST(MessageFilter, StreamsAreIndependent) {
   EXPECT_FALSE(unknown.last_seq.has_value());
 }
 
-TEST(MessageFilter, ResetSeqHearsARestartedPublisher) {
+TEST(MessageFilter, ARestartedPublisherIsHeardAgain) {
   MessageFilter filter;
   EXPECT_EQ(filter.classify(channels::ROBOT_STATE, 50, std::nullopt), Verdict::kOk);
-  EXPECT_EQ(filter.classify(channels::ROBOT_STATE, 0, std::nullopt), Verdict::kStale);
-  filter.reset_seq(channels::ROBOT_STATE);
+  // Every concord publisher counts from 0: seq 0 after a later seq is a restart, not a duplicate.
   EXPECT_EQ(filter.classify(channels::ROBOT_STATE, 0, std::nullopt), Verdict::kOk);
-  EXPECT_EQ(filter.counts(channels::ROBOT_STATE).ok, 2u);  // counters are kept
+  EXPECT_EQ(filter.classify(channels::ROBOT_STATE, 0, std::nullopt),
+            Verdict::kStale);  // a duplicate
+  EXPECT_EQ(filter.classify(channels::ROBOT_STATE, 1, std::nullopt), Verdict::kOk);
+  EXPECT_EQ(filter.counts(channels::ROBOT_STATE).restarts, 1u);
+  // Another backward jump stays stale until reset_seq() says the publisher restarted.
+  EXPECT_EQ(filter.classify(channels::ROBOT_STATE, 30, std::nullopt), Verdict::kOk);
+  EXPECT_EQ(filter.classify(channels::ROBOT_STATE, 3, std::nullopt), Verdict::kStale);
+  filter.reset_seq(channels::ROBOT_STATE);
+  EXPECT_EQ(filter.classify(channels::ROBOT_STATE, 3, std::nullopt), Verdict::kOk);
+  EXPECT_EQ(filter.counts(channels::ROBOT_STATE).ok, 5u);  // counters are kept
 }
 
 TEST(MessageFilter, CheckValidatesAndClassifies) {

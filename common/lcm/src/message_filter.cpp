@@ -33,6 +33,14 @@ Verdict MessageFilter::classify(std::string_view key, std::int64_t seq,
     return Verdict::kInvalid;
   }
   if (s.last_seq && seq <= *s.last_seq) {
+    // seq 0 after a later one: the publisher restarted (every concord publisher counts from 0);
+    // hear it again instead of dropping it forever.
+    if (seq == 0 && *s.last_seq > 0) {
+      ++s.restarts;
+      ++s.ok;
+      s.last_seq = seq;
+      return Verdict::kOk;
+    }
     ++s.stale;
     return Verdict::kStale;
   }

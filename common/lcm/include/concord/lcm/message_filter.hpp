@@ -26,6 +26,7 @@ struct StreamCounts {
   std::uint64_t ok = 0;
   std::uint64_t stale = 0;
   std::uint64_t invalid = 0;
+  std::uint64_t restarts = 0;  ///< seq 0 after a later seq: the publisher restarted (accepted)
   std::optional<std::int64_t> last_seq;  ///< seq of the last accepted message, if any
   std::string last_error;                ///< why the last invalid message was dropped
 };
@@ -41,7 +42,8 @@ struct StreamCounts {
 class MessageFilter {
  public:
   /// Classifies one decoded message of stream `key` with sequence number seq, given the result of
-  /// validating it (std::nullopt: valid), and counts it. Invalid takes precedence over stale.
+  /// validating it (std::nullopt: valid), and counts it. Invalid takes precedence over stale. A seq
+  /// of 0 after a later one is a restarted publisher: accepted and counted in `restarts`.
   Verdict classify(std::string_view key, std::int64_t seq,
                    const std::optional<std::string>& validation_error);
 
