@@ -99,6 +99,7 @@ struct OcpProblem::StageCache {
   std::vector<MatrixX> foot_pos_qc;  // 3 x nq
   std::vector<rbd::PointForce> forces;
   VectorX q;  // q_k with its quaternion normalized
+  VectorX a;  // (v_{k+1} - v_k) / dt
   rbd::Matrix6X J6;
   rbd::Matrix3X dvdq, dvdv;
   MatrixX Hq;                        // dense q-block of the cost Hessian
@@ -406,7 +407,7 @@ void OcpProblem::evaluate_stage(int k, const double* x) {
   const Eigen::Map<const VectorX> q(x + idx_q(k), nq_);
   c.q = q;
   c.q.segment<4>(3).normalize();
-  c.T = rbd::tangent_from_coordinates(model_, q);
+  rbd::tangent_from_coordinates(model_, q, c.T);
   const bool terminal = k == N_;
   if (terminal) {
     rbd::forward_kinematics(model_, c.data, c.q);
@@ -415,7 +416,8 @@ void OcpProblem::evaluate_stage(int k, const double* x) {
     const Eigen::Map<const VectorX> v(x + idx_v(k), nv_), vn(x + idx_v(k + 1), nv_);
     const Eigen::Map<const VectorX> tau(x + idx_tau(k), nj_), lambda(x + idx_lambda(k), 3 * nf_);
     for (int i = 0; i < nf_; ++i) c.forces[i] = {foot_frame_[i], lambda.segment<3>(3 * i)};
-    rbd::rnea_derivatives(model_, c.data, c.q, v, (vn - v) / dt, c.forces);
+    c.a = (vn - v) / dt;
+    rbd::rnea_derivatives(model_, c.data, c.q, v, c.a, c.forces);
     c.dyn = dt * c.data.tau;
     c.dyn.tail(nj_) -= dt * tau;
     c.dyn.head<6>() -= dt * admm_.wrench[k];

@@ -85,7 +85,13 @@ VectorX difference(const Model& model, const VectorX& q0, const VectorX& q1) {
 }
 
 MatrixX tangent_from_coordinates(const Model& model, const VectorX& q) {
-  MatrixX T = MatrixX::Zero(model.nv, model.nq);
+  MatrixX T;
+  tangent_from_coordinates(model, q, T);
+  return T;
+}
+
+void tangent_from_coordinates(const Model& model, const VectorX& q, MatrixX& T) {
+  T.setZero(model.nv, model.nq);
   const Eigen::Vector4d c = q.segment<4>(3);  // w, x, y, z (possibly not unit)
   const double n = c.norm();
   const Eigen::Quaterniond r(c[0] / n, c[1] / n, c[2] / n, c[3] / n);
@@ -99,7 +105,6 @@ MatrixX tangent_from_coordinates(const Model& model, const VectorX& q) {
       -z, y, -x, w;
   T.block<3, 4>(3, 3) = 2.0 / n * L;
   T.bottomRightCorner(model.nv - 6, model.nq - 7).setIdentity();
-  return T;
 }
 
 }  // namespace concord::rbd

@@ -31,6 +31,8 @@ VectorX difference(const Model& model, const VectorX& q0, const VectorX& q1);
 /// chain rule from tangent-space derivatives to derivatives in q's coordinates (the quaternion
 /// block treats a function of q as a function of the normalized quaternion).
 MatrixX tangent_from_coordinates(const Model& model, const VectorX& q);
+/// The same into a preallocated T (nv x nq): no allocation once T has its size.
+void tangent_from_coordinates(const Model& model, const VectorX& q, MatrixX& T);
 
 /// Throws std::invalid_argument naming the value when q's quaternion is not unit to tol.
 void check_quaternion(const VectorX& q, double tol = 1e-6);

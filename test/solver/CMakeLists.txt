@@ -1,2 +1,3 @@
 concord_add_test(test_ocp_derivatives SOURCES test_ocp_derivatives.cpp LIBS concord_solver)
 concord_add_test(test_ocp_standing SOURCES test_ocp_standing.cpp LIBS concord_solver)
+concord_add_test(test_ocp_allocation SOURCES test_ocp_allocation.cpp LIBS concord_solver)
