@@ -2,3 +2,4 @@ concord_add_test(test_in_process_admm SOURCES test_in_process_admm.cpp LIBS conc
                  LABELS component TIMEOUT 900)
 concord_add_test(test_split_exactness SOURCES test_split_exactness.cpp LIBS concord_coordinator)
 concord_add_test(test_admm_equivalence SOURCES test_admm_equivalence.cpp LIBS concord_coordinator)
+concord_add_test(test_admm_update SOURCES test_admm_update.cpp LIBS concord_coordinator)

@@ -1,0 +1,111 @@
+// The coordinator's ADMM step on synthetic answers: consensus is the mean of twist plus dual, the
+// duals accumulate the disagreement, residuals follow Boyd's definitions, adaptive rho rescales the
+// scaled duals, and the interface wrenches equalize the free increments and cancel.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "coordinator/admm.hpp"
+
+namespace concord::coordinator {
+namespace {
+
+SubsystemAnswer random_answer(std::mt19937& rng, int N, double mobility_scale) {
+  std::uniform_real_distribution<double> u(-1, 1);
+  SubsystemAnswer a;
+  a.usable = true;
+  for (int k = 0; k <= N; ++k) a.base_twist.push_back(Vector6::NullaryExpr([&] { return u(rng); }));
+  for (int k = 0; k < N; ++k) {
+    a.free_twist.push_back(a.base_twist[k] + Vector6::NullaryExpr([&] { return 0.1 * u(rng); }));
+    const Matrix6 B = Matrix6::NullaryExpr([&] { return u(rng); });
+    a.mobility.push_back(mobility_scale * (B * B.transpose() + Matrix6::Identity()));
+  }
+  return a;
+}
+
+TEST(AdmmUpdate, ConsensusDualsAndResiduals) {
+  std::mt19937 rng(3);
+  const std::vector<double> dt = {0.01, 0.01, 0.03};
+  config::AdmmConfig c;
+  c.rho = 2.0;
+  Admm admm(c, 3, dt);
+  std::vector<SubsystemAnswer> answers = {random_answer(rng, 3, 1.0), random_answer(rng, 3, 0.5),
+                                          random_answer(rng, 3, 2.0)};
+  admm.update(answers);
+  double r2 = 0;
+  for (int k = 1; k <= 3; ++k) {
+    const Vector6 mean =
+        (answers[0].base_twist[k] + answers[1].base_twist[k] + answers[2].base_twist[k]) / 3;
+    EXPECT_LT((admm.z(k) - mean).norm(), 1e-12);  // the duals start at zero
+    Vector6 y_sum = Vector6::Zero();
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_LT((admm.y(i, k) - (answers[i].base_twist[k] - mean)).norm(), 1e-12);
+      y_sum += admm.y(i, k);
+      r2 += (answers[i].base_twist[k] - mean).squaredNorm();
+    }
+    EXPECT_LT(y_sum.norm(), 1e-12);  // scaled duals of a consensus sum to zero
+  }
+  EXPECT_NEAR(admm.primal_residual(), std::sqrt(r2), 1e-12);
+  // The dual residual is rho sqrt(n) ||z - z_prev||; z_prev was zero.
+  double z2 = 0;
+  for (int k = 1; k <= 3; ++k) z2 += admm.z(k).squaredNorm();
+  EXPECT_NEAR(admm.dual_residual(), 2.0 * std::sqrt(3.0 * z2), 1e-12);
+  EXPECT_FALSE(admm.converged());
+  // When every subsystem agrees, the next update leaves z unchanged and the primal residual is
+  // zero.
+  for (auto& a : answers) a.base_twist = answers[0].base_twist;
+  Admm agree(c, 3, dt);
+  agree.update(answers);
+  EXPECT_NEAR(agree.primal_residual(), 0.0, 1e-12);
+  agree.update(answers);
+  EXPECT_NEAR(agree.dual_residual(), 0.0, 1e-12);
+  EXPECT_TRUE(agree.converged());
+}
+
+TEST(AdmmUpdate, WrenchesEqualizeTheFreeIncrementsAndCancel) {
+  std::mt19937 rng(5);
+  const std::vector<double> dt = {0.01, 0.03};
+  config::AdmmConfig c;
+  c.rho = 1.0;
+  Admm admm(c, 3, dt);
+  const std::vector<SubsystemAnswer> answers = {
+      random_answer(rng, 2, 1.0), random_answer(rng, 2, 0.3), random_answer(rng, 2, 3.0)};
+  admm.update(answers);
+  for (int k = 0; k < 2; ++k) {
+    Vector6 sum = Vector6::Zero();
+    Vector6 increment0;
+    for (int i = 0; i < 3; ++i) {
+      sum += admm.wrench(i, k);
+      // With its wrench, each subsystem's velocity increment over the stage is the same.
+      const Vector6 increment = answers[i].free_twist[k] - answers[i].base_twist[k] +
+                                answers[i].mobility[k] * admm.wrench(i, k) * dt[k];
+      if (i == 0) increment0 = increment;
+      EXPECT_LT((increment - increment0).norm(), 1e-9) << "stage " << k << " subsystem " << i;
+    }
+    EXPECT_LT(sum.norm(), 1e-9) << "Newton's third law at stage " << k;
+  }
+}
+
+TEST(AdmmUpdate, AdaptiveRhoRescalesTheScaledDuals) {
+  std::mt19937 rng(9);
+  const std::vector<double> dt = {0.01};
+  config::AdmmConfig c;
+  c.rho = 1.0;
+  Admm fixed(c, 2, dt);
+  c.adaptive_rho = true;
+  Admm adaptive(c, 2, dt);
+  // Opposite twists: z stays 0 (dual residual 0) while the primal residual is large.
+  std::vector<SubsystemAnswer> answers = {random_answer(rng, 1, 1.0), random_answer(rng, 1, 1.0)};
+  answers[1].base_twist[1] = -answers[0].base_twist[1];
+  fixed.update(answers);
+  adaptive.update(answers);
+  EXPECT_GT(adaptive.primal_residual(), 10 * adaptive.dual_residual());
+  EXPECT_DOUBLE_EQ(fixed.rho(), 1.0);
+  EXPECT_DOUBLE_EQ(adaptive.rho(), 2.0);  // residual balancing doubles rho ...
+  for (int i = 0; i < 2; ++i) {           // ... and halves the scaled duals: rho y is unchanged
+    EXPECT_LT((adaptive.rho() * adaptive.y(i, 1) - fixed.rho() * fixed.y(i, 1)).norm(), 1e-12);
+  }
+}
+
+}  // namespace
+}  // namespace concord::coordinator
