@@ -61,3 +61,7 @@ gait:
   step_height: 0.08                        # m, peak of the swing bump
   base_height: 0.375                       # m, trunk reference
   raibert_gain: 0.03                       # s, foothold correction per m/s of velocity error
+
+control:                                   # joint PD on top of the feed-forward torque:
+  kp: 20                                   # N m/rad   tau = tau_ff + kp (q_des - q) + kd (v_des - v)
+  kd: 3                                    # N m s/rad

@@ -243,8 +243,8 @@ void Coordinator::finish_tick(double tick_time_s, concord::joint_command_t& c,
   c.tau_ff.assign(tau_.data(), tau_.data() + nj);
   c.q_des.assign(q_des_.data(), q_des_.data() + nj);
   c.v_des.assign(v_des_.data(), v_des_.data() + nj);
-  c.kp.assign(nj, 20.0);
-  c.kd.assign(nj, 3.0);
+  c.kp.assign(nj, scenario_.config.control.kp);
+  c.kd.assign(nj, scenario_.config.control.kd);
   c.mode = concord::joint_command_t::MODE_NORMAL;
 
   const int n = static_cast<int>(scenario_.solvers.size());

@@ -17,8 +17,8 @@ MpcController::MpcController(const config::Config& config, const MpcSettings& se
   last_.tau_ff.setZero(nj);
   last_.q_des.setZero(nj);
   last_.v_des.setZero(nj);
-  last_.kp.setConstant(nj, settings.kp);
-  last_.kd.setConstant(nj, settings.kd);
+  last_.kp.setConstant(nj, config.control.kp);
+  last_.kd.setConstant(nj, config.control.kd);
 }
 
 Command MpcController::tick(double t, const VectorX& q, const VectorX& v, TickInfo* info) {

@@ -15,7 +15,6 @@ struct MpcSettings {
   std::string subsystem = "whole";
   solver::SolverOptions solver;    ///< per tick (one iteration by default)
   int first_tick_iterations = 50;  ///< the first tick starts cold and converges
-  double kp = 20, kd = 3;          ///< PD on top of the feed-forward torque (N m/rad, N m s/rad)
   int threads = 1;                 ///< OpenMP threads evaluating the stages
 };
 

@@ -193,6 +193,10 @@ Config load(const std::string& path) {
   c.gait.step_height = r.non_negative(gait, "gait", "step_height");
   c.gait.base_height = r.positive(gait, "gait", "base_height");
   c.gait.raibert_gain = r.non_negative(gait, "gait", "raibert_gain");
+  if (const YAML::Node control = root["control"]) {
+    c.control.kp = r.non_negative(control, "control", "kp");
+    c.control.kd = r.non_negative(control, "control", "kd");
+  }
   return c;
 }
 

@@ -58,12 +58,19 @@ struct RobotConfig {
   std::array<double, 3> end_effector_target{0, 0, 0};  ///< m, in the trunk frame
 };
 
+/// The joint PD law the robot applies on top of the feed-forward torque.
+struct ControlConfig {
+  double kp = 20;  ///< N m/rad
+  double kd = 3;   ///< N m s/rad
+};
+
 struct Config {
   std::string source;  ///< the file read
   RobotConfig robot;
   std::vector<SubsystemConfig> subsystems;
   OcpConfig ocp;
   GaitConfig gait;
+  ControlConfig control;  ///< optional section `control:`; defaults of DESIGN.md section 7
 
   /// The subsystem of this name; throws std::runtime_error listing the known ones.
   const SubsystemConfig& subsystem(const std::string& name) const;
