@@ -84,6 +84,22 @@ struct OcpProblem::StageCache {
         foot_pos_qc(nf),
         q(m.nq) {
     forces.resize(nf);
+    // Sized and zeroed here: the sparsity pass (emit_jacobian / emit_hessian in the problem's
+    // constructor) walks these before the first evaluation.
+    T.setZero();
+    dyn_q.setZero();
+    dyn_v.setZero();
+    dpos_dquat.setZero();
+    dquat_dquat.setZero();
+    dquat_dw.setZero();
+    R.setZero();
+    Rdt.setZero();
+    for (int f = 0; f < nf; ++f) {
+      Jc[f].setZero(3, m.nv);
+      slip_qc[f].setZero(3, m.nq);
+      foot_pos_qc[f].setZero(3, m.nq);
+    }
+    Hq.setZero(m.nq, m.nq);
   }
   rbd::Data data;
   MatrixX T;  // tangent_from_coordinates at q_k
@@ -179,8 +195,8 @@ OcpProblem::OcpProblem(const config::Config& config, const std::string& name, in
   }
   for (int k = 0; k <= N_; ++k) {
     cache_.push_back(std::make_unique<StageCache>(model_, nf_));
-    cache_.back()->Hq.setZero(nq_, nq_);
   }
+  hess_diag_.setZero(n_);
   int count = 0;
   emit_jacobian([&](int, int, double) { ++count; });
   nnz_jac_ = count;
@@ -372,15 +388,18 @@ void OcpProblem::emit_jacobian(Emit&& emit) const {
 
 template <typename Emit>
 void OcpProblem::emit_hessian(Emit&& emit) const {
-  // Lower triangle. hess_diag is folded in through the per-stage dense q block and diagonals.
+  // Lower triangle, one order for the structure and the values: per stage the v diagonal, the
+  // dense q block (with its diagonal terms), then the u diagonal.
   for (int k = 0; k <= N_; ++k) {
     const StageCache& c = *cache_[k];
-    for (int i = 0; i < nv_; ++i) emit(idx_v(k) + i, idx_v(k) + i, 0.0);
+    for (int i = 0; i < nv_; ++i) emit(idx_v(k) + i, idx_v(k) + i, hess_diag_[idx_v(k) + i]);
     for (int i = 0; i < nq_; ++i) {
-      for (int j = 0; j <= i; ++j) emit(idx_q(k) + i, idx_q(k) + j, c.Hq(i, j));
+      for (int j = 0; j <= i; ++j) {
+        emit(idx_q(k) + i, idx_q(k) + j, c.Hq(i, j) + (i == j ? hess_diag_[idx_q(k) + i] : 0.0));
+      }
     }
     if (k == N_) break;
-    for (int i = 0; i < nu_; ++i) emit(idx_tau(k) + i, idx_tau(k) + i, 0.0);
+    for (int i = 0; i < nu_; ++i) emit(idx_tau(k) + i, idx_tau(k) + i, hess_diag_[idx_tau(k) + i]);
   }
 }
 
@@ -580,18 +599,8 @@ void OcpProblem::evaluate(const double* x) {
   }
   int n = 0;
   emit_jacobian([&](int, int, double v) { jac_[n++] = v; });
-  // Hessian values: the q blocks carry their diagonal terms too.
   n = 0;
-  for (int k = 0; k <= N_; ++k) {
-    const StageCache& c = *cache_[k];
-    for (int i = 0; i < nv_; ++i) hess_[n++] = hess_diag_[idx_v(k) + i];
-    for (int i = 0; i < nq_; ++i) {
-      for (int j = 0; j <= i; ++j)
-        hess_[n++] = c.Hq(i, j) + (i == j ? hess_diag_[idx_q(k) + i] : 0.0);
-    }
-    if (k == N_) break;
-    for (int i = 0; i < nu_; ++i) hess_[n++] = hess_diag_[idx_tau(k) + i];
-  }
+  emit_hessian([&](int, int, double v) { hess_[n++] = v; });
 }
 
 void OcpProblem::interface_terms(const double* x, int k, Vector6& free_twist,

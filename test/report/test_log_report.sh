@@ -16,43 +16,17 @@ url='udpm://239.255.76.67:7721?ttl=0'
 duration=2
 scenario=quadruped_trot_centralized
 
-root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
-build=${1:-${CONCORD_BUILD_DIR:-$root/build}}
+[[ $# -ge 1 ]] && export CONCORD_BUILD_DIR=$1
+# shellcheck source=test/integration/common.sh
+source "$(dirname "${BASH_SOURCE[0]}")/../integration/common.sh"
 build=$(cd "$build" 2>/dev/null && pwd) || {
-  echo "$test_name: no build directory ${1:-${CONCORD_BUILD_DIR:-$root/build}}" >&2
+  echo "$test_name: no build directory $CONCORD_BUILD_DIR" >&2
   exit 1
 }
-export CONCORD_BUILD_DIR=$build
 summary_exe=$build/tools/concord_log_summary
 report_exe=$build/tools/concord_log_report
 plot=$root/tools/plot_run.py
 pngs=(solve_time_hist residual_vs_iteration residual_over_time tracking compute_per_process)
-
-failures=0
-note() { printf '%s: %s\n' "$test_name" "$*"; }
-fail() {
-  printf '%s: FAIL: %s\n' "$test_name" "$*" >&2
-  failures=$((failures + 1))
-}
-pass() { printf '%s: ok: %s\n' "$test_name" "$*"; }
-# check DESCRIPTION AWK-CONDITION [-v name=value ...]
-check() {
-  local what=$1 cond=$2
-  shift 2
-  if [[ $(awk "$@" "BEGIN { print (($cond) ? 1 : 0) }") == 1 ]]; then
-    pass "$what"
-  else
-    fail "$what"
-  fi
-}
-# The value of a flat key of concord_log_summary --json (numbers).
-json_get() { sed -n "s/^ *\"$2\": *\([^\",]*\),\{0,1\}$/\1/p" "$1" | head -n 1; }
-url_regex() { printf '%s' "$url" | sed 's:[][\\.*^$?+(){}|]:\\&:g'; }
-run_processes() { pgrep -f -- "$(url_regex)" || true; }
-kill_run_processes() {
-  local p
-  for p in $(run_processes); do kill -KILL "$p" 2>/dev/null; done
-}
 
 for exe in simulator/concord_simulator solver/concord_solver coordinator/concord_coordinator \
   tools/concord_log_summary tools/concord_log_report; do
@@ -94,13 +68,7 @@ rc=$?
 sed 's/^/  | /' "$tmp/launch.out"
 note "launch.sh exited with $rc after $((SECONDS - start)) s"
 check "launch.sh exit status 0 (got $rc)" "rc == 0" -v rc="$rc"
-left=$(run_processes)
-if [[ -z $left ]]; then
-  pass "no process of the run remains"
-else
-  fail "processes of the run remain: $left"
-  kill_run_processes
-fi
+check_no_leftovers
 
 run_dir=$(find "$tmp" -mindepth 1 -maxdepth 1 -type d -name "*_$scenario" | head -n 1)
 if [[ -z $run_dir || ! -s $run_dir/lcm.log ]]; then
@@ -180,10 +148,4 @@ fi
 rc=$?
 check "plot_run.py --compare with one directory exits 2 (got $rc)" "rc == 2" -v rc="$rc"
 
-if ((failures > 0)); then
-  echo "$test_name: $failures check(s) failed; the run is kept in $tmp" >&2
-  exit 1
-fi
-rm -rf -- "$tmp"
-echo "$test_name: all checks passed"
-exit 0
+finish
