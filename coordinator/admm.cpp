@@ -28,7 +28,9 @@ void Admm::reset() {
   z_.assign(N_ + 1, Vector6::Zero());
   y_.assign(n_, std::vector<Vector6>(N_ + 1, Vector6::Zero()));
   wrench_.assign(n_, std::vector<Vector6>(N_ + 1, Vector6::Zero()));
-  primal_ = dual_ = 0;
+  u_.assign(N_ + 1, Vector6::Zero());
+  have_wrenches_ = false;
+  primal_ = dual_ = wrench_residual_ = 0;
   converged_ = false;
 }
 
@@ -60,7 +62,21 @@ void Admm::update(const std::vector<SubsystemAnswer>& answers) {
   for (int i = 0; i < n_; ++i) {
     for (int k = 1; k <= N_; ++k) y2 += sw.cwiseProduct(rho_ * y_[i][k]).squaredNorm();
   }
-  primal_ = std::sqrt(r2);
+  // Sharing: the constraint sum_i F_ik = 0 and its scaled dual.
+  double f2 = 0;
+  const bool sharing = config_.coupling == config::AdmmConfig::Coupling::kSharing;
+  if (sharing && have_wrenches_) {
+    for (int k = 0; k < N_; ++k) {
+      Vector6 mean = Vector6::Zero();
+      for (int i = 0; i < n_; ++i) mean += answers[i].wrench[k];
+      mean /= n_;
+      u_[k] += mean;
+      for (int i = 0; i < n_; ++i) wrench_[i][k] = answers[i].wrench[k] - mean - u_[k];
+      f2 += n_ * (mean * dt_[k]).squaredNorm();
+    }
+  }
+  wrench_residual_ = std::sqrt(f2);
+  primal_ = std::sqrt(r2 + f2);
   dual_ = rho_ * std::sqrt(static_cast<double>(n_) * s2);
   const double p = 6.0 * N_ * n_;
   const double eps_pri = std::sqrt(p) * config_.eps_abs +
@@ -78,6 +94,8 @@ void Admm::update(const std::vector<SubsystemAnswer>& answers) {
       }
     }
   }
+  if (sharing && have_wrenches_) return;
+  have_wrenches_ = true;  // from now on the answers carry F as iterates
   // Interface wrenches: the impulses that make every interface velocity the same V, summing to
   // zero.
   for (int k = 0; k < N_; ++k) {

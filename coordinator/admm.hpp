@@ -1,8 +1,10 @@
 #pragma once
 // Consensus ADMM over the subsystems' base twists (DESIGN.md section 2, Boyd et al. 2011 in scaled
 // form): the consensus variable z_k, the scaled duals y_ik, residuals and the stopping test,
-// adaptive rho, and the interface wrenches F_ik from the subsystems' free twists and mobilities.
-// Stages: consensus on k = 1..N (stage 0 is the measured state), wrenches on k = 0..N-1.
+// adaptive rho, and the targets of the interface wrenches F_ik: either the formula (from the free
+// twists and mobilities) or, with sharing coupling, F_ik - mean_i F_ik - u_k with the scaled dual
+// u_k of the constraint sum_i F_ik = 0 (Boyd et al. 2011, 7.3). Stages: consensus on k = 1..N
+// (stage 0 is the measured state), wrenches on k = 0..N-1.
 
 #include <vector>
 
@@ -20,6 +22,7 @@ struct SubsystemAnswer {
   std::vector<Vector6> base_twist;  ///< N + 1, base frame
   std::vector<Vector6> free_twist;  ///< N, the stage k+1 twist without the wrench
   std::vector<Matrix6> mobility;    ///< N, J_F M^-1 J_F^T
+  std::vector<Vector6> wrench;      ///< N, the subsystem's interface wrench F_ik in its iterate
 };
 
 class Admm {
@@ -36,7 +39,11 @@ class Admm {
   double rho() const { return rho_; }
   const Vector6& z(int k) const { return z_[k]; }
   const Vector6& y(int i, int k) const { return y_[i][k]; }
+  /// The target of subsystem i's interface wrench at stage k, and the weight that pulls F_ik to it.
   const Vector6& wrench(int i, int k) const { return wrench_[i][k]; }
+  double wrench_weight() const { return config_.wrench_weight; }
+  /// The impulse imbalance sqrt(n) ||mean_i F_ik dt_k|| over the stages (N s; sharing only).
+  double wrench_residual() const { return wrench_residual_; }
   int num_subsystems() const { return n_; }
   int num_stages() const { return N_; }
 
@@ -48,7 +55,9 @@ class Admm {
   double rho_;
   std::vector<Vector6> z_;
   std::vector<std::vector<Vector6>> y_, wrench_;
-  double primal_ = 0, dual_ = 0;
+  std::vector<Vector6> u_;      ///< scaled dual of sum_i F_ik = 0 (sharing)
+  bool have_wrenches_ = false;  ///< the subsystems' wrenches are iterates (not cold zeros)
+  double primal_ = 0, dual_ = 0, wrench_residual_ = 0;
   bool converged_ = false;
 };
 

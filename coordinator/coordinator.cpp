@@ -125,6 +125,7 @@ void Coordinator::fill_iterates() {
     m.iteration = iteration_;
     m.rho = admm_.rho();
     m.max_ipopt_iterations = first_ ? scenario_.admm.first_tick_ipopt_iterations : 1;
+    m.wrench_weight = admm_.wrench_weight();
     for (int k = 0; k < m.num_stages; ++k) {
       for (int d = 0; d < 6; ++d) {
         m.z[k][d] = admm_.z(k)[d];
@@ -188,10 +189,12 @@ bool Coordinator::end_iteration(double round_trip_s) {
     p.base_twist.resize(S);
     p.free_twist.resize(S - 1);
     p.mobility.resize(S - 1);
+    p.wrench.resize(S - 1);
     for (int k = 0; k < S; ++k) {
       p.base_twist[k] = Eigen::Map<const Vector6>(a.base_twist[k].data());
       if (k == S - 1) break;
       p.free_twist[k] = Eigen::Map<const Vector6>(a.free_twist[k].data());
+      p.wrench[k] = Eigen::Map<const Vector6>(a.wrench[k].data());
       p.mobility[k] =
           Eigen::Map<const Eigen::Matrix<double, 6, 6, Eigen::RowMajor>>(a.mobility[k].data());
     }

@@ -7,8 +7,8 @@
 
 namespace concord::coordinator {
 
-/// The answer of subsystem problem p at its point x: base twists, free twists and mobilities.
-/// Evaluates p at x first.
+/// The answer of subsystem problem p at its point x: base twists, free twists, mobilities,
+/// wrenches. Evaluates p at x first.
 inline SubsystemAnswer answer_from(solver::OcpProblem& p, const solver::VectorX& x) {
   p.evaluate(x.data());
   SubsystemAnswer a;
@@ -20,6 +20,8 @@ inline SubsystemAnswer answer_from(solver::OcpProblem& p, const solver::VectorX&
     p.interface_terms(x.data(), k, w, A);
     a.free_twist.push_back(w);
     a.mobility.push_back(A);
+    a.wrench.push_back(p.has_interface() ? Vector6(x.segment<6>(p.idx_wrench(k)))
+                                         : Vector6::Zero());
   }
   return a;
 }

@@ -148,6 +148,11 @@ SubsystemSolver::SubsystemSolver(OcpProblem& problem, const SolverOptions& optio
   // problems and buy nothing at this conditioning (benchmark/bench_ocp --ipopt ... to compare).
   o->SetIntegerValue("mumps_permuting_scaling", 0);
   o->SetIntegerValue("mumps_scaling", 0);
+  // Ipopt's default of one forced iterative-refinement step costs a second MUMPS back-solve (about
+  // 10 % of a one-iteration call). Refinement still runs whenever the KKT residual ratio exceeds
+  // residual_ratio_max; after 40 warm one-iteration calls with a rolling trot the iterate moved by
+  // at most 1e-11 (whole) / 2e-7 (front half), same costs (bench_ocp --ipopt ... to compare).
+  o->SetIntegerValue("min_refinement_steps", 0);
   o->SetStringValue("hessian_approximation", "exact");  // our eval_h is the Gauss-Newton matrix
   o->SetStringValue("nlp_scaling_method", "none");
   o->SetStringValue("mu_strategy", options.mu_strategy);

@@ -42,6 +42,7 @@ CallSettings apply_iterate(const concord::admm_iterate_t& msg, OcpProblem& p,
       if (k < p.num_stages()) a.wrench[k][d] = msg.wrench[k][d];
     }
   }
+  a.wrench_weight = msg.wrench_weight;
   if (x_prev.size() == a.x_prev.size()) a.x_prev = x_prev;
   return {std::max(1, static_cast<int>(msg.max_ipopt_iterations)), msg.time_budget};
 }
@@ -66,6 +67,7 @@ void fill_solution(const concord::admm_iterate_t& msg, const OcpProblem& p,
   out.base_pose.assign(N + 1, std::vector<double>(7, 0.0));
   out.free_twist.assign(N + 1, std::vector<double>(6, 0.0));
   out.mobility.assign(N + 1, std::vector<double>(36, 0.0));
+  out.wrench.assign(N + 1, std::vector<double>(6, 0.0));
   for (int k = 0; k <= N; ++k) {
     for (int d = 0; d < 6; ++d) out.base_twist[k][d] = x[p.idx_v(k) + d];
     for (int d = 0; d < 7; ++d) out.base_pose[k][d] = x[p.idx_q(k) + d];
@@ -77,6 +79,9 @@ void fill_solution(const concord::admm_iterate_t& msg, const OcpProblem& p,
     for (int d = 0; d < 6; ++d) out.free_twist[k][d] = w[d];
     for (int i = 0; i < 6; ++i) {
       for (int j = 0; j < 6; ++j) out.mobility[k][6 * i + j] = A(i, j);
+    }
+    if (p.has_interface()) {
+      for (int d = 0; d < 6; ++d) out.wrench[k][d] = x[p.idx_wrench(k) + d];
     }
   }
   const int nj = p.model().num_joints();

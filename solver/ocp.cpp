@@ -142,8 +142,11 @@ OcpProblem::OcpProblem(const config::Config& config, const std::string& name, in
   nq_ = model_.nq;
   nj_ = model_.num_joints();
   nf_ = static_cast<int>(sub_.feet.size());
+  // The whole robot has no interface; every other subsystem gets its interface wrench as a
+  // variable.
+  nw_ = (sub_.joints.size() == 1 && sub_.joints[0] == "all") ? 0 : 6;
   nx_ = nv_ + nq_;
-  nu_ = nj_ + 3 * nf_;
+  nu_ = nj_ + 3 * nf_ + nw_;
   n_ = N_ * (nx_ + nu_) + nx_;
   rows_per_stage_ = nv_ + nq_ + 7 * nf_;
   m_ = N_ * rows_per_stage_;
@@ -342,6 +345,7 @@ void OcpProblem::emit_jacobian(Emit&& emit) const {
         if (!foot_chain_v_[i][r]) continue;
         for (int d = 0; d < 3; ++d) emit(off + r, idx_lambda(k) + 3 * i + d, -dt * c.Jc[i](d, r));
       }
+      if (r < nw_) emit(off + r, idx_wrench(k) + r, -dt);
     }
     // Integration: q_{k+1} - (q_k (+) v_{k+1} dt), in coordinates.
     const int oi = off + nv_;
@@ -439,7 +443,7 @@ void OcpProblem::evaluate_stage(int k, const double* x) {
     rbd::rnea_derivatives(model_, c.data, c.q, v, c.a, c.forces);
     c.dyn = dt * c.data.tau;
     c.dyn.tail(nj_) -= dt * tau;
-    c.dyn.head<6>() -= dt * admm_.wrench[k];
+    if (nw_ > 0) c.dyn.head<6>() -= dt * Eigen::Map<const Vector6>(x + idx_wrench(k));
     c.dyn_q.noalias() = dt * c.data.dtau_dq * c.T;
     c.dyn_v = dt * c.data.dtau_dv - c.data.M;
 
@@ -563,6 +567,10 @@ void OcpProblem::add_costs(const double* xp) {
           diag_term(idx_lambda(k) + 3 * i + d, W.force * wk, x[idx_lambda(k) + 3 * i + d] - target);
         }
       }
+      for (int d = 0; d < nw_; ++d) {
+        diag_term(idx_wrench(k) + d, admm_.wrench_weight,
+                  x[idx_wrench(k) + d] - admm_.wrench[k][d]);
+      }
     }
     // ADMM consensus on the base twist of stages 1..N.
     if (k >= 1 && admm_.rho > 0) {
@@ -607,7 +615,7 @@ void OcpProblem::interface_terms(const double* x, int k, Vector6& free_twist,
                                  rbd::Matrix6& mobility) const {
   const StageCache& c = *cache_[k];
   VectorX r0 = c.dyn;
-  r0.head<6>() += dt_[k] * admm_.wrench[k];
+  if (nw_ > 0) r0.head<6>() += dt_[k] * Eigen::Map<const Vector6>(x + idx_wrench(k));
   const Eigen::LLT<MatrixX> llt(c.data.M);
   const VectorX dv = llt.solve(r0);
   const Eigen::Map<const VectorX> vn(x + idx_v(k + 1), nv_);
@@ -641,6 +649,7 @@ VectorX OcpProblem::restrict_from(const OcpProblem& whole, const VectorX& xc) co
       x.segment<3>(idx_lambda(k) + 3 * f) =
           xc.segment<3>(whole.idx_lambda(k) + 3 * foot_robot_index_[f]);
     }
+    if (nw_ > 0) x.segment<6>(idx_wrench(k)) = admm_.wrench[k];
   }
   return x;
 }
@@ -655,6 +664,7 @@ VectorX OcpProblem::initial_guess() const {
       if (ref_[k].contact[foot_robot_index_[i]])
         x[idx_lambda(k) + 3 * i + 2] = ref_[k].nominal_force;
     }
+    if (nw_ > 0) x.segment<6>(idx_wrench(k)) = admm_.wrench[k];
   }
   return x;
 }

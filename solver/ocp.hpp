@@ -2,10 +2,11 @@
 // The optimal control problem of one subsystem (docs/ocp.md): a floating base plus its own joints
 // and feet over a horizon of N stages, transcribed for Ipopt. The whole robot with no interface is
 // the centralized case; the same code solves both. Decision variables, per stage k = 0..N-1:
-// [v_k (nv), q_k (nq, quaternion coordinates), tau_k (joints), lambda_k (3 per foot)], then the
-// terminal [v_N, q_N]. Constraints per stage: implicit dynamics (nv rows), integration (nq rows),
-// friction pyramid (4 per foot), no-slip (3 per foot). The contact schedule acts through bounds
-// only, so the structure never changes. The cost Hessian is Gauss-Newton (docs/ocp.md says why).
+// [v_k (nv), q_k (nq, quaternion coordinates), tau_k (joints), lambda_k (3 per foot), and for a
+// subsystem with an interface F_k (6, the interface wrench)], then the terminal [v_N, q_N].
+// Constraints per stage: implicit dynamics (nv rows), integration (nq rows), friction pyramid (4
+// per foot), no-slip (3 per foot). The contact schedule acts through bounds only, so the structure
+// never changes. The cost Hessian is Gauss-Newton (docs/ocp.md says why).
 
 #include <memory>
 #include <string>
@@ -37,10 +38,14 @@ struct AdmmTerms {
   double rho = 0;                          ///< consensus penalty
   double sigma = 0;                        ///< proximal weight
   Vector6 twist_weight = Vector6::Ones();  ///< diagonal weight of the base twist in the norms
-  std::vector<Vector6> z;       ///< consensus target per stage (index 1..N used), base twist
-  std::vector<Vector6> y;       ///< scaled dual per stage
-  std::vector<Vector6> wrench;  ///< interface wrench F_k (base frame, [force; torque]), k < N
-  VectorX x_prev;               ///< proximal target (the last iterate), all variables
+  std::vector<Vector6> z;  ///< consensus target per stage (index 1..N used), base twist
+  std::vector<Vector6> y;  ///< scaled dual per stage
+  /// Target of the interface wrench F_k (base frame, [force; torque]), k < N. F_k is a decision
+  /// variable with the cost wrench_weight/2 ||F_k - wrench_k||^2: a large weight pins it to the
+  /// coordinator's formula, a small one lets the subsystem move it (sharing ADMM, docs/admm.md).
+  std::vector<Vector6> wrench;
+  double wrench_weight = 1e6;
+  VectorX x_prev;  ///< proximal target (the last iterate), all variables
 };
 
 class OcpProblem {
@@ -63,6 +68,8 @@ class OcpProblem {
   int idx_q(int k) const { return idx_v(k) + nv_; }
   int idx_tau(int k) const { return idx_q(k) + nq_; }
   int idx_lambda(int k) const { return idx_tau(k) + nj_; }
+  int idx_wrench(int k) const { return idx_lambda(k) + 3 * nf_; }  ///< when has_interface()
+  bool has_interface() const { return nw_ > 0; }
   int constraint_offset(int k) const { return k * rows_per_stage_; }
   int num_dynamics_rows() const { return nv_; }
   int num_integration_rows() const { return nq_; }
@@ -101,6 +108,7 @@ class OcpProblem {
   /// The coupling terms of stage k < N at the last evaluated point x (DESIGN.md section 2): the
   /// base twist at stage k+1 without the interface wrench, free_twist = J_F (v_{k+1} - M^-1 r0)
   /// with r0 the dynamics residual without F, and the interface mobility A = J_F M^-1 J_F^T.
+  /// The wrench itself is the variable F_k of x (zero without an interface).
   void interface_terms(const double* x, int k, Vector6& free_twist, rbd::Matrix6& mobility) const;
   /// Largest absolute dynamics (and integration) residual at the last evaluated point.
   double max_dynamics_residual() const;
@@ -129,7 +137,7 @@ class OcpProblem {
   config::SubsystemConfig sub_;
   rbd::Model model_;
   int threads_;
-  int N_, nv_, nq_, nj_, nf_, nx_, nu_, n_, m_, rows_per_stage_;
+  int N_, nv_, nq_, nj_, nf_, nw_, nx_, nu_, n_, m_, rows_per_stage_;
   int nnz_jac_ = 0, nnz_hess_ = 0;
   std::vector<double> dt_;
   std::vector<int> foot_frame_, foot_body_, foot_robot_index_, joint_robot_index_;

@@ -32,7 +32,7 @@ concord_warnings(concord_log_summary)
 # The timing and tracking report of a run (report.txt and the CSV files tools/plot_run.py draws;
 # issue 6), run by the launch script at the end of every run.
 add_executable(concord_log_report log_report.cpp)
-target_link_libraries(concord_log_report PRIVATE concord_log_reader)
+target_link_libraries(concord_log_report PRIVATE concord_log_reader concord_rbd concord_config)
 concord_warnings(concord_log_report)
 
 # Re-solving a recorded run offline (docs/replay.md): the library (tested in test/replay) and

@@ -5,9 +5,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 #include "common/config/config.hpp"
 #include "common/config/scenario.hpp"
+#include "common/rbd/algorithms.hpp"
 #include "tools/in_process_admm.hpp"
 
 using namespace concord;
@@ -91,9 +93,22 @@ int main(int argc, char** argv) {
       simulator::MujocoPlant plant(sc.config.robot.mjcf,
                                    controller.coordinator().robot().joint_names(),
                                    sc.config.robot.feet);
+      // End-effector error in the trunk frame, when the robot has one (after the stand phase).
+      const rbd::Model& robot = controller.coordinator().robot();
+      rbd::Data data(robot);
+      const std::string& ee_name = sc.config.robot.end_effector_frame;
+      const int ee = !ee_name.empty() && robot.has_frame(ee_name) ? robot.frame_id(ee_name) : -1;
+      std::vector<double> ee_error;
       int tick = 0;
       const auto result = tools::run_in_process_admm(
           controller, plant, loop, [&](double t, const simulator::PlantState& s) {
+            if (ee >= 0 && t >= sc.stand) {
+              rbd::VectorX q = s.q;
+              q.segment<4>(3).normalize();
+              rbd::forward_kinematics(robot, data, q);
+              const rbd::Vector3 target(sc.config.robot.end_effector_target.data());
+              ee_error.push_back((rbd::frame_position_in_base(robot, data, ee) - target).norm());
+            }
             if (quiet || (tick++ % trace_every) != 0) return;
             const auto& st = controller.status();
             std::printf(
@@ -109,6 +124,12 @@ int main(int argc, char** argv) {
           "mean height %.3f m, fallbacks %d\n",
           result.fell ? "FELL" : (result.non_finite ? "NaN" : "no fall"), result.ticks,
           result.mean_speed, loop.window, sc.speed, result.mean_height, result.fallbacks);
+      if (!ee_error.empty()) {
+        std::sort(ee_error.begin(), ee_error.end());
+        std::printf(
+            "end effector: error median %.4f m, p90 %.4f m (trunk frame, after the stand)\n",
+            ee_error[ee_error.size() / 2], ee_error[ee_error.size() * 9 / 10]);
+      }
       if (result.fell) std::printf("fell at t = %.2f s\n", result.fall_time);
       return result.fell || result.non_finite ? 1 : 0;
     }

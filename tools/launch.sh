@@ -23,7 +23,7 @@ prints the log summary (concord_log_summary). Everything goes to a fresh run dir
 DIR/<YYYYmmdd-HHMMSS>_<scenario>/: lcm.log, one output log per process, launch.log, summary.txt,
 summary.json, the timing report (report.txt, CSVs) and its plots (PNGs).
 
-  --scenario NAME|FILE  config/scenarios/NAME.yaml, or a scenario file (default: quadruped_trot)
+  --scenario NAME|FILE  config/scenarios/NAME.yaml, or a scenario file (default: quadruped_trot_distributed)
   --duration S          simulated seconds (default: 10)
   --clock C             lockstep (wait for every command: deterministic; default) or realtime
   --lcm-url URL         default: \$LCM_DEFAULT_URL, else udpm://239.255.76.67:7667?ttl=0
@@ -48,7 +48,7 @@ die_usage() {
 is_number() { [[ $1 =~ ^([0-9]+([.][0-9]*)?|[.][0-9]+)$ ]]; }
 
 # ---- command line -------------------------------------------------------------------------------
-scenario=quadruped_trot
+scenario=quadruped_trot_distributed
 duration=10
 clock=lockstep
 url=${LCM_DEFAULT_URL:-}
@@ -405,7 +405,7 @@ if [[ -s $run_dir/lcm.log ]]; then
   report_exe=$build/tools/concord_log_report
   if [[ ! -x $report_exe ]]; then
     warn "warning: $report_exe is missing: no report.txt nor plots (build it)"
-  elif ! "$report_exe" "$run_dir/lcm.log" --out "$run_dir" >"$run_dir/report.log" 2>&1; then
+  elif ! "$report_exe" "$run_dir/lcm.log" --out "$run_dir" --config "$config_file" >"$run_dir/report.log" 2>&1; then
     warn "warning: concord_log_report failed (see report.log); no report.txt nor plots:"
     tail -n 5 "$run_dir/report.log" | sed 's/^/    /' >&2
   else

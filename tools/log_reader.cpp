@@ -222,6 +222,11 @@ class Loader : public LogVisitor {
     r.solve_time = m.solve_time;
     r.eval_time = m.eval_time;
     r.receive_to_send = m.receive_to_send;
+    if (m.num_stages >= 1 && m.base_pose.size() >= static_cast<std::size_t>(m.num_stages) &&
+        m.base_pose[static_cast<std::size_t>(m.num_stages) - 1].size() >= 3) {
+      const auto& last = m.base_pose[static_cast<std::size_t>(m.num_stages) - 1];
+      for (int i = 0; i < 3; ++i) r.end_position[i] = last[static_cast<std::size_t>(i)];
+    }
     run_.solves[sub].push_back(r);
     if (options_.keep_solutions) run_.solutions[sub].push_back({t, m});
   }

@@ -13,6 +13,7 @@
 /// array counts (sizeof(T) * count overflows an int in lcm_coretypes.h).
 
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -132,6 +133,11 @@ struct SolveRecord {
   double solve_time = 0;       ///< s
   double eval_time = 0;        ///< s
   double receive_to_send = 0;  ///< s
+  /// m, world: the subsystem's base position at its last stage (base_pose[num_stages-1][0..2]),
+  /// the end of its horizon integrated from its own base twists; NaN when the answer has no stage.
+  double end_position[3] = {std::numeric_limits<double>::quiet_NaN(),
+                            std::numeric_limits<double>::quiet_NaN(),
+                            std::numeric_limits<double>::quiet_NaN()};
 };
 
 /// What load_run() keeps. The big per-iteration messages (iterates, full solutions) only on

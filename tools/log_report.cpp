@@ -11,6 +11,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -18,6 +19,9 @@
 #include <sys/stat.h>
 #include <vector>
 
+#include "common/config/config.hpp"
+#include "common/rbd/algorithms.hpp"
+#include "common/rbd/model.hpp"
 #include "concord/lcm/validate.hpp"
 #include "tools/log_reader.hpp"
 #include "tools/run_summary.hpp"
@@ -27,7 +31,7 @@ namespace {
 using concord::tools::RunLog;
 
 const char* const kUsage =
-    "usage: concord_log_report LOG --out DIR [--mpc-rate HZ] [--help]\n"
+    "usage: concord_log_report LOG --out DIR [--mpc-rate HZ] [--config FILE] [--help]\n"
     "\n"
     "Reads an lcm-logger log of a concord run (e.g. runs/<run>/lcm.log) and writes into DIR (made\n"
     "if missing):\n"
@@ -35,9 +39,12 @@ const char* const kUsage =
     "                 per tick and per Ipopt call (SUBSYSTEM_SOLUTION_*.solve_time); the critical\n"
     "                 path; ADMM iterations per tick; primal and dual residuals; ticks over the\n"
     "                 budget (tick_time > 1 / mpc rate); forward velocity and height tracking RMS\n"
-    "                 against the stage-0 references of the ADMM iterates; falls\n"
+    "                 against the stage-0 references of the ADMM iterates; the end-of-horizon\n"
+    "                 base position disagreement of the subsystems (2 or more); the end-effector\n"
+    "                 error to its target (with --config, for a robot with an end effector); "
+    "falls\n"
     "  ticks.csv      one row per MPC_TIMING message: timings, ADMM, base position and velocity,\n"
-    "                 references\n"
+    "                 references, horizon disagreement (m), end-effector error (m)\n"
     "  residuals.csv  one row per ADMM iteration (ADMM_STATUS): tick, iteration, primal, dual, "
     "rho\n"
     "  solves.csv     one row per solver answer (SUBSYSTEM_SOLUTION_*)\n"
@@ -47,6 +54,10 @@ const char* const kUsage =
     "  --mpc-rate HZ  the MPC rate whose period is the tick budget (default: from the log, the\n"
     "                 median sim-time step between MPC ticks; 100 Hz if the log has under 2 "
     "ticks)\n"
+    "  --config FILE  the run's robot config (e.g. config/aliengo_z1.yaml): with an end-effector\n"
+    "                 frame, the distance of that frame (in the trunk frame) to its target per\n"
+    "                 robot state, reported after the stand phase (from the first tick whose\n"
+    "                 forward velocity reference is not zero; every state if none is)\n"
     "  --help         this text\n"
     "\n"
     "Exit status: 0 report written, 1 the log cannot be read or DIR cannot be written, 2 bad "
@@ -143,15 +154,85 @@ struct TickRow {
   const concord::admm_status_t* status = nullptr;
   const concord::robot_state_t* state = nullptr;
   Reference ref;
-  double forward = kNan;  ///< m/s, measured, heading frame
+  double forward = kNan;   ///< m/s, measured, heading frame
+  double horizon = kNan;   ///< m, end-of-horizon base position disagreement of the tick
+  double ee_error = kNan;  ///< m, end-effector distance to its target at the tick's robot state
+};
+
+/// The end-effector task of a robot config, evaluated on logged robot states.
+class EndEffector {
+ public:
+  /// Without a config (path empty) or an end-effector frame, enabled() is false.
+  explicit EndEffector(const std::string& config_path) {
+    if (config_path.empty()) {
+      note_ = "n/a (no --config)";
+      return;
+    }
+    const concord::config::Config cfg = concord::config::load(config_path);
+    if (cfg.robot.end_effector_frame.empty()) {
+      note_ = "n/a (" + config_path + " has no end effector)";
+      return;
+    }
+    concord::rbd::ModelOptions options;
+    options.required_frames = cfg.robot.feet;
+    options.required_frames.push_back(cfg.robot.end_effector_frame);
+    model_ = concord::rbd::build_model(cfg.robot.urdf, options);
+    frame_ = model_.frame_id(cfg.robot.end_effector_frame);
+    frame_name_ = cfg.robot.end_effector_frame;
+    for (int i = 0; i < 3; ++i)
+      target_[i] = cfg.robot.end_effector_target[static_cast<std::size_t>(i)];
+    data_ = std::make_unique<concord::rbd::Data>(model_);
+    enabled_ = true;
+  }
+
+  bool enabled() const { return enabled_; }
+  const std::string& note() const { return note_; }
+  const std::string& frame() const { return frame_name_; }
+  const concord::rbd::Vector3& target() const { return target_; }
+  std::uint64_t mismatched() const { return mismatched_; }
+
+  /// m: |R_base^T (p_ee - p_base) - target| at the state (solver/ocp.cpp's end_effector_in_trunk);
+  /// NaN (and counted) when the state's joints are not the model's.
+  double error(const concord::robot_state_t& s) {
+    if (s.num_joints != model_.num_joints() ||
+        s.q.size() != static_cast<std::size_t>(s.num_joints)) {
+      ++mismatched_;
+      return kNan;
+    }
+    concord::rbd::VectorX q(model_.nq);
+    for (int i = 0; i < 3; ++i) q[i] = s.base_position[i];
+    double n = 0;
+    for (int i = 0; i < 4; ++i) n += s.base_quaternion[i] * s.base_quaternion[i];
+    n = std::sqrt(n);
+    if (!(n > 0) || !std::isfinite(n)) return kNan;
+    for (int i = 0; i < 4; ++i) q[3 + i] = s.base_quaternion[i] / n;
+    for (int i = 0; i < s.num_joints; ++i) q[7 + i] = s.q[static_cast<std::size_t>(i)];
+    if (!q.allFinite()) return kNan;
+    concord::rbd::forward_kinematics(model_, *data_, q);
+    concord::rbd::Matrix3 Rf;
+    concord::rbd::Vector3 pf;
+    concord::rbd::frame_placement(model_, *data_, frame_, Rf, pf);
+    const concord::rbd::Vector3 r = data_->R[0].transpose() * (pf - data_->p[0]);
+    return (r - target_).norm();
+  }
+
+ private:
+  bool enabled_ = false;
+  std::string note_;
+  concord::rbd::Model model_;
+  std::unique_ptr<concord::rbd::Data> data_;
+  int frame_ = -1;
+  std::string frame_name_;
+  concord::rbd::Vector3 target_ = concord::rbd::Vector3::Zero();
+  std::uint64_t mismatched_ = 0;
 };
 
 /// Everything the report prints, computed once.
 class Report {
  public:
-  Report(const RunLog& run, double mpc_rate_option) : run_(run) {
+  Report(const RunLog& run, double mpc_rate_option, EndEffector& ee) : run_(run) {
     collect_subsystems();
-    index_ticks();
+    index_ticks(ee);
     budget_from(mpc_rate_option);
   }
 
@@ -162,7 +243,7 @@ class Report {
 
  private:
   void collect_subsystems();
-  void index_ticks();
+  void index_ticks(EndEffector& ee);
   void budget_from(double mpc_rate_option);
   /// Index of subsystem name (upper case) in one MPC_TIMING message, -1 if absent.
   static int find_subsystem(const concord::mpc_timing_t& m, const std::string& name);
@@ -174,6 +255,14 @@ class Report {
   std::uint64_t timing_without_status_ = 0, timing_without_state_ = 0, timing_without_ref_ = 0;
   double mpc_rate_ = 100;
   std::string mpc_rate_source_;
+  // End effector: per robot state (the first valid one of each tick) after the stand phase.
+  std::string ee_note_;  ///< "n/a (...)" when there is nothing to report
+  std::string ee_frame_;
+  concord::rbd::Vector3 ee_target_ = concord::rbd::Vector3::Zero();
+  std::vector<double> ee_errors_;    ///< m, the states from ee_from_ on
+  std::size_t ee_states_ = 0;        ///< states evaluated (all phases)
+  std::uint64_t ee_mismatched_ = 0;  ///< states whose joints are not the model's
+  double ee_from_ = kNan;            ///< s, sim time where the stand phase ends; NaN: all
 };
 
 void Report::collect_subsystems() {
@@ -195,7 +284,7 @@ int Report::find_subsystem(const concord::mpc_timing_t& m, const std::string& na
   return -1;
 }
 
-void Report::index_ticks() {
+void Report::index_ticks(EndEffector& ee) {
   // The first valid robot state of each tick (the simulator re-publishes a state it waits on).
   std::map<std::int64_t, const concord::robot_state_t*> states;
   for (const auto& logged : run_.robot_states) {
@@ -227,6 +316,39 @@ void Report::index_ticks() {
     }
   }
 
+  // The end of the stand phase: the first tick whose forward velocity reference moves.
+  std::int64_t first_moving = -1;
+  for (const auto& [tick, entry] : iterates) {
+    const auto& m = *entry.second;
+    const double v =
+        forward_velocity(m.base_quaternion[0].data(), m.base_linear_velocity[0].data());
+    if (std::isfinite(v) && std::abs(v) > 1e-9) {
+      first_moving = tick;
+      break;
+    }
+  }
+  // End-of-horizon disagreement per tick (the same figures as the summary's).
+  std::map<std::int64_t, double> horizon;
+  for (const auto& d : concord::tools::horizon_disagreement(run_)) horizon[d.tick] = d.value;
+  // End-effector error per robot state.
+  std::map<std::int64_t, double> ee_error;
+  if (ee.enabled()) {
+    ee_frame_ = ee.frame();
+    ee_target_ = ee.target();
+    if (first_moving >= 0) {
+      if (auto it = states.find(first_moving); it != states.end()) ee_from_ = it->second->sim_time;
+    }
+    for (const auto& [tick, state] : states) {
+      const double e = ee.error(*state);
+      ee_error[tick] = e;
+      ++ee_states_;
+      if (!(state->sim_time < ee_from_)) ee_errors_.push_back(e);  // all states if ee_from_ is NaN
+    }
+    ee_mismatched_ = ee.mismatched();
+  } else {
+    ee_note_ = ee.note();
+  }
+
   rows_.reserve(run_.mpc_timing.size());
   for (const auto& logged : run_.mpc_timing) {
     TickRow row;
@@ -251,6 +373,8 @@ void Report::index_ticks() {
     } else {
       ++timing_without_ref_;
     }
+    if (auto it = horizon.find(tick); it != horizon.end()) row.horizon = it->second;
+    if (auto it = ee_error.find(tick); it != ee_error.end()) row.ee_error = it->second;
     rows_.push_back(row);
   }
 }
@@ -442,6 +566,50 @@ void Report::write_text(std::ostream& out) const {
   o << "\n";
   o << "             height RMS error " << fmt("%.4f", rms(sh, nh)) << " m over " << nh
     << " ticks (against the stage-0 reference)\n";
+  // Consensus and end effector.
+  o << "horizon      end-of-horizon base position disagreement (largest pairwise distance of the\n"
+       "             subsystems' last-stage base positions, last ADMM iteration of each tick, the\n"
+       "             first tick left out): ";
+  if (summary.subsystems < 2) {
+    o << (summary.subsystems == 1 ? "n/a (one subsystem)" : "n/a (no solver answer logged)")
+      << "\n";
+  } else if (summary.horizon_disagreement.count == 0) {
+    o << "none (no tick after the first with 2 usable answers)\n";
+  } else {
+    const auto& h = summary.horizon_disagreement;
+    o << "median " << fmt("%.3f", 1e3 * h.median) << " mm, p90 " << fmt("%.3f", 1e3 * h.p90)
+      << " mm, max " << fmt("%.3f", 1e3 * h.max) << " mm (" << h.count << " ticks, "
+      << summary.subsystems << " subsystems";
+    if (summary.horizon_ticks_incomplete > 0) {
+      o << "; " << summary.horizon_ticks_incomplete << " ticks with fewer than 2 usable answers";
+    }
+    o << ")\n";
+  }
+  o << "end effector ";
+  if (!ee_note_.empty()) {
+    o << "error to its target: " << ee_note_ << "\n";
+  } else {
+    const Dist e = dist_of(ee_errors_);
+    o << ee_frame_ << " to its target (" << fmt("%.3f", ee_target_[0]) << ", "
+      << fmt("%.3f", ee_target_[1]) << ", " << fmt("%.3f", ee_target_[2])
+      << ") m in the trunk frame: ";
+    if (e.count == 0) {
+      o << "none (no robot state";
+    } else {
+      o << "median " << fmt("%.4f", e.median) << " m, p90 " << fmt("%.4f", e.p90) << " m, max "
+        << fmt("%.4f", e.max) << " m (" << e.count << " robot states";
+    }
+    if (std::isfinite(ee_from_)) {
+      o << " from sim time " << fmt("%.3f", ee_from_) << " s, after the stand phase";
+    } else {
+      o << ", every phase: no stand phase seen";
+    }
+    if (ee_mismatched_ > 0) {
+      o << "; " << ee_mismatched_ << " of " << ee_states_
+        << " states have another joint count than the model";
+    }
+    o << ")\n";
+  }
   o << "walked       forward " << fmt("%.2f", summary.forward_distance) << " m, mean speed "
     << fmt("%.3f", summary.mean_forward_speed) << " m/s over sim time "
     << fmt("%.3f", summary.sim_time_start) << " .. " << fmt("%.3f", summary.sim_time_end) << " s\n";
@@ -458,7 +626,8 @@ void Report::write_ticks_csv(std::ostream& out) const {
   for (const auto& s : subsystems_) out << ",solve_time_" << s;
   for (const auto& s : subsystems_) out << ",busy_time_" << s;
   out << ",critical_compute,round_trip,admm_iterations,stop_reason,primal_last,dual_last"
-         ",base_x,base_y,base_z,forward_velocity,ref_forward_velocity,ref_height\n";
+         ",base_x,base_y,base_z,forward_velocity,ref_forward_velocity,ref_height"
+         ",horizon_disagreement,ee_error\n";
   for (const auto& r : rows_) {
     const auto& t = *r.timing;
     out << t.tick << "," << num(t.sim_time) << "," << num(t.tick_time) << ","
@@ -495,7 +664,7 @@ void Report::write_ticks_csv(std::ostream& out) const {
       out << ",nan,nan,nan";
     }
     out << "," << num(r.forward) << "," << num(r.ref.forward_velocity) << "," << num(r.ref.height)
-        << "\n";
+        << "," << num(r.horizon) << "," << num(r.ee_error) << "\n";
   }
 }
 
@@ -552,7 +721,7 @@ void write_file(const std::string& path, Write write) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string path, out_dir;
+  std::string path, out_dir, config_path;
   double mpc_rate = 0;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -560,7 +729,7 @@ int main(int argc, char** argv) {
       std::cout << kUsage;
       return 0;
     }
-    if (arg == "--out" || arg == "--mpc-rate") {
+    if (arg == "--out" || arg == "--mpc-rate" || arg == "--config") {
       if (i + 1 >= argc) {
         std::cerr << "concord_log_report: " << arg << " needs a value\n" << kUsage;
         return 2;
@@ -568,6 +737,8 @@ int main(int argc, char** argv) {
       const std::string value = argv[++i];
       if (arg == "--out") {
         out_dir = value;
+      } else if (arg == "--config") {
+        config_path = value;
       } else {
         char* end = nullptr;
         mpc_rate = std::strtod(value.c_str(), &end);
@@ -596,8 +767,9 @@ int main(int argc, char** argv) {
   try {
     concord::tools::LoadOptions options;
     options.keep_iterates = true;  // the stage-0 references
+    EndEffector ee(config_path);   // before the log: a bad config fails fast
     const RunLog run = concord::tools::load_run(path, options);
-    const Report report(run, mpc_rate);
+    const Report report(run, mpc_rate, ee);
     make_dirs(out_dir);
     write_file(out_dir + "/report.txt", [&](std::ostream& o) { report.write_text(o); });
     write_file(out_dir + "/ticks.csv", [&](std::ostream& o) { report.write_ticks_csv(o); });

@@ -7,9 +7,11 @@
                                    (the paper's Fig. 2)
         residual_vs_iteration.png  primal residual against ADMM iteration, for the ticks with
                                    several iterations (the paper's Fig. 3 left)
-        residual_over_time.png     last primal (and dual) residual of each tick over time
-                                   (the paper's Fig. 3 right)
-        tracking.png               forward velocity and height against their references
+        residual_over_time.png     last primal (and dual) residual of each tick over time, and
+                                   the end-of-horizon base position disagreement of the
+                                   subsystems (the paper's Fig. 3 right)
+        tracking.png               forward velocity and height against their references, and
+                                   the end-effector error (robots with an arm, report --config)
         compute_per_process.png    per-process compute time per tick over time
 
     tools/plot_run.py --compare DIR_A DIR_B [...] --labels A B [...] --out OUTDIR [--title T]
@@ -231,7 +233,7 @@ def gaps(y):
 
 def plot_residual_over_time(run, out, title):
     t = run["ticks"]
-    fig, ax = plt.subplots(figsize=(10, 4))
+    fig, (ax, hx) = plt.subplots(2, 1, figsize=(10, 6.5), sharex=True)
     drawn = 0
     if t.rows:
         for column, width, label in (("primal_last", 0.9, "primal"), ("dual_last", 0.7, "dual")):
@@ -245,9 +247,23 @@ def plot_residual_over_time(run, out, title):
                 " to agree on)")
     else:
         ax.legend(fontsize=8)
-    ax.set_xlabel("sim time [s]")
     ax.set_ylabel("residual (weighted)")
     ax.grid(alpha=0.3, which="both")
+    # End-of-horizon base position disagreement (older ticks.csv files have no such column).
+    h = t["horizon_disagreement"] if t.rows and "horizon_disagreement" in t else None
+    if h is not None and np.isfinite(h[1:]).any():
+        s = t["sim_time"]
+        hx.plot(s[1:], 1e3 * h[1:], linewidth=0.9, label="largest pairwise distance")
+        med = float(np.nanmedian(h[1:]))
+        hx.axhline(5.0, color="red", linestyle="--", linewidth=1, label="5 mm")
+        hx.set_title(f"end-of-horizon base position disagreement of the subsystems, last ADMM "
+                     f"iteration (median {1e3 * med:.2f} mm, first tick left out)", fontsize=9)
+        hx.legend(fontsize=8)
+    else:
+        no_data(hx, "no end-of-horizon disagreement (one subsystem)")
+    hx.set_xlabel("sim time [s]")
+    hx.set_ylabel("disagreement [mm]")
+    hx.grid(alpha=0.3)
     fig.suptitle(f"{title}: residual over time")
     save(fig, os.path.join(out, "residual_over_time.png"))
 
@@ -260,7 +276,18 @@ def rms(a, b):
 
 def plot_tracking(run, out, title):
     t = run["ticks"]
-    fig, (a, b) = plt.subplots(2, 1, figsize=(10, 6), sharex=True)
+    ee = t["ee_error"] if t.rows and "ee_error" in t else None
+    with_ee = ee is not None and np.isfinite(ee).any()
+    if with_ee:
+        fig, (a, b, c) = plt.subplots(3, 1, figsize=(10, 8.5), sharex=True)
+        c.plot(t["sim_time"], 1e3 * ee, linewidth=0.9)
+        c.set_title(f"end-effector distance to its target, trunk frame (median "
+                    f"{1e3 * float(np.nanmedian(ee)):.1f} mm over every tick)", fontsize=9)
+        c.set_ylabel("end-effector error [mm]")
+        c.grid(alpha=0.3)
+    else:
+        fig, (a, b) = plt.subplots(2, 1, figsize=(10, 6), sharex=True)
+        c = b
     if t.rows:
         s = t["sim_time"]
         a.plot(s, t["forward_velocity"], linewidth=0.9, label="measured")
@@ -281,7 +308,7 @@ def plot_tracking(run, out, title):
         no_data(b, "no tick logged")
     a.set_ylabel("forward velocity [m/s]")
     b.set_ylabel("height [m]")
-    b.set_xlabel("sim time [s]")
+    c.set_xlabel("sim time [s]")
     a.grid(alpha=0.3)
     b.grid(alpha=0.3)
     fig.suptitle(f"{title}: tracking")

@@ -154,6 +154,63 @@ bool is_fall(const concord::robot_state_t& state) {
   return state.base_position[2] < FALL_HEIGHT || std::abs(roll) > limit || std::abs(pitch) > limit;
 }
 
+std::vector<HorizonDisagreement> horizon_disagreement(const RunLog& run) {
+  std::vector<HorizonDisagreement> out;
+  if (run.solves.size() < 2) return out;
+  // The last ADMM iteration of each tick: from its (last) ADMM_STATUS, else the highest answered.
+  std::map<std::int64_t, std::int32_t> last_iteration;
+  for (const auto& logged : run.admm_status) {
+    if (logged.msg.iteration >= 1) last_iteration[logged.msg.tick] = logged.msg.iteration - 1;
+  }
+  std::map<std::int64_t, std::int32_t> highest;
+  for (const auto& [subsystem, records] : run.solves) {
+    for (const auto& r : records) {
+      auto it = highest.find(r.tick);
+      if (it == highest.end() || r.iteration > it->second) highest[r.tick] = r.iteration;
+    }
+  }
+  // Per tick, per subsystem: the last logged answer to the tick's last iteration.
+  std::map<std::int64_t, std::map<std::string, const SolveRecord*>> answers;
+  for (const auto& [tick, top] : highest) {
+    const auto it = last_iteration.find(tick);
+    out.push_back({tick, it != last_iteration.end() ? it->second : top, 0, 0.0});
+    answers[tick];
+  }
+  std::map<std::int64_t, std::size_t> row;
+  for (std::size_t i = 0; i < out.size(); ++i) row[out[i].tick] = i;
+  for (const auto& [subsystem, records] : run.solves) {
+    for (const auto& r : records) {
+      if (r.iteration == out[row[r.tick]].iteration) answers[r.tick][subsystem] = &r;
+    }
+  }
+  for (auto& d : out) {
+    std::vector<const SolveRecord*> good;
+    for (const auto& [subsystem, r] : answers[d.tick]) {
+      if (r->usable && std::isfinite(r->end_position[0]) && std::isfinite(r->end_position[1]) &&
+          std::isfinite(r->end_position[2])) {
+        good.push_back(r);
+      }
+    }
+    d.answers = static_cast<int>(good.size());
+    if (good.size() < 2) {
+      d.value = std::nan("");
+      continue;
+    }
+    double worst = 0;
+    for (std::size_t i = 0; i < good.size(); ++i) {
+      for (std::size_t j = i + 1; j < good.size(); ++j) {
+        const double* a = good[i]->end_position;
+        const double* b = good[j]->end_position;
+        worst = std::max(worst,
+                         std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+                                   (a[2] - b[2]) * (a[2] - b[2])));
+      }
+    }
+    d.value = worst;
+  }
+  return out;
+}
+
 RunSummary summarize(const RunLog& run) {
   RunSummary s;
   s.path = run.index.path;
@@ -270,6 +327,19 @@ RunSummary summarize(const RunLog& run) {
     s.ticks_without_status += status_per_tick.count(t) == 0 ? 1 : 0;
   }
   for (const auto& [tick, n] : status_per_tick) s.ticks_with_several_status += n > 1 ? 1 : 0;
+
+  // Consensus: the first tick (the cold start) left out.
+  s.subsystems = run.solves.size();
+  const std::vector<HorizonDisagreement> horizon = horizon_disagreement(run);
+  std::vector<double> values;
+  for (std::size_t i = 1; i < horizon.size(); ++i) {
+    if (std::isfinite(horizon[i].value)) {
+      values.push_back(horizon[i].value);
+    } else {
+      ++s.horizon_ticks_incomplete;
+    }
+  }
+  s.horizon_disagreement = stats_of(std::move(values));
   return s;
 }
 
@@ -330,6 +400,21 @@ void print_text(std::ostream& out, const RunSummary& s) {
   if (s.stop_other > 0) o << " other " << s.stop_other;
   o << "; ticks without status " << s.ticks_without_status << "\n";
   o << "dropped     " << s.dropped_messages << " messages (coordinator's count)\n";
+  o << "horizon     end-of-horizon base position disagreement ";
+  if (s.subsystems < 2) {
+    o << (s.subsystems == 1 ? "n/a (one subsystem)\n" : "n/a (no solver answer logged)\n");
+  } else if (s.horizon_disagreement.count == 0) {
+    o << "none (no tick after the first with 2 usable answers)\n";
+  } else {
+    o << "median " << fmt("%.2f", 1e3 * s.horizon_disagreement.median) << " mm, p90 "
+      << fmt("%.2f", 1e3 * s.horizon_disagreement.p90) << " mm, max "
+      << fmt("%.2f", 1e3 * s.horizon_disagreement.max) << " mm (" << s.horizon_disagreement.count
+      << " ticks after the first";
+    if (s.horizon_ticks_incomplete > 0) {
+      o << "; " << s.horizon_ticks_incomplete << " with fewer than 2 usable answers";
+    }
+    o << ")\n";
+  }
   out << o.str();
 }
 
@@ -392,6 +477,20 @@ void print_json(std::ostream& out, const RunSummary& s) {
   json.integer("ticks_with_several_admm_status",
                static_cast<std::int64_t>(s.ticks_with_several_status));
   json.integer("dropped_messages", s.dropped_messages);
+  json.integer("subsystems", static_cast<std::int64_t>(s.subsystems));
+  if (s.subsystems < 2) {
+    json.string("horizon_disagreement",
+                s.subsystems == 1 ? "n/a (one subsystem)" : "n/a (no solver answer logged)");
+  }
+  const bool none = s.subsystems < 2 || s.horizon_disagreement.count == 0;
+  const double nan = std::nan("");
+  json.integer("horizon_disagreement_count",
+               static_cast<std::int64_t>(s.horizon_disagreement.count));
+  json.number("horizon_disagreement_median_m", none ? nan : s.horizon_disagreement.median);
+  json.number("horizon_disagreement_p90_m", none ? nan : s.horizon_disagreement.p90);
+  json.number("horizon_disagreement_max_m", none ? nan : s.horizon_disagreement.max);
+  json.integer("horizon_disagreement_ticks_incomplete",
+               static_cast<std::int64_t>(s.horizon_ticks_incomplete));
 }
 
 }  // namespace concord::tools

@@ -45,6 +45,22 @@ struct SolverSummary {
   std::uint64_t unusable = 0;  ///< answers flagged not usable
 };
 
+/// The end-of-horizon base position disagreement of one MPC tick (the paper's Fig. 3 right): the
+/// largest pairwise distance between the subsystems' last-stage base positions
+/// (SolveRecord::end_position) in their answers to the last ADMM iteration of the tick.
+struct HorizonDisagreement {
+  std::int64_t tick = 0;
+  std::int32_t iteration = 0;  ///< the tick's last ADMM iteration (0-based)
+  int answers = 0;             ///< usable answers to it with a finite end position
+  double value = 0;            ///< m; NaN with fewer than 2 such answers
+};
+
+/// Per tick with a solver answer, ascending. The last ADMM iteration of a tick is
+/// ADMM_STATUS.iteration - 1 (its last status of the tick), or without a status the highest
+/// iteration answered; each subsystem counts with its last logged answer to that iteration, if
+/// usable. Empty with fewer than 2 solver channels.
+std::vector<HorizonDisagreement> horizon_disagreement(const RunLog& run);
+
 /// Everything concord_log_summary reports. Sim times come from the robot states; wall times from
 /// the logger's timestamps.
 struct RunSummary {
@@ -93,6 +109,12 @@ struct RunSummary {
   std::uint64_t ticks_without_status = 0;           ///< robot-state ticks with no ADMM_STATUS
   std::uint64_t ticks_with_several_status = 0;      ///< ticks with more than one ADMM_STATUS
   std::int64_t dropped_messages = 0;                ///< the coordinator's count (last ADMM_STATUS)
+
+  // Consensus (horizon_disagreement()), over the ticks after the first one (the cold start, tick
+  // 0 of a launched run); only with 2 or more solver channels.
+  std::size_t subsystems = 0;  ///< solver channels (SUBSYSTEM_SOLUTION_*) in the log
+  Stats horizon_disagreement;  ///< m, per tick with 2 or more usable answers
+  std::uint64_t horizon_ticks_incomplete = 0;  ///< ticks after the first with fewer than 2
 };
 
 /// Computes the summary of a loaded log.

@@ -70,6 +70,18 @@ Scenario load_scenario(const std::string& path) {
     c.wrench_relaxation = number(a, f, "wrench_relaxation", c.wrench_relaxation);
     if (!(c.wrench_relaxation > 0 && c.wrench_relaxation <= 1))
       throw std::runtime_error(f + ".wrench_relaxation must lie in (0, 1]");
+    c.wrench_weight = number(a, f, "wrench_weight", c.wrench_weight);
+    if (!(c.wrench_weight > 0)) throw std::runtime_error(f + ".wrench_weight must be > 0");
+    if (const YAML::Node m = a["coupling"]) {
+      const std::string v = m.as<std::string>();
+      if (v == "formula") {
+        c.coupling = AdmmConfig::Coupling::kFormula;
+      } else if (v == "sharing") {
+        c.coupling = AdmmConfig::Coupling::kSharing;
+      } else {
+        throw std::runtime_error(f + ".coupling is '" + v + "', expected formula or sharing");
+      }
+    }
     if (a["adaptive_rho"]) c.adaptive_rho = a["adaptive_rho"].as<bool>();
     if (a["twist_weight"]) {
       if (!a["twist_weight"].IsSequence() || a["twist_weight"].size() != 6) {

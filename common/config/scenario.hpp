@@ -20,6 +20,12 @@ struct AdmmConfig {
   double time_budget = 0;                 ///< s per tick for the ADMM loop, 0 = none
   bool adaptive_rho = false;              ///< residual balancing (Boyd 3.4.1)
   double wrench_relaxation = 1.0;         ///< F <- a F_new + (1 - a) F_old, a in (0, 1]
+  /// How the interface wrenches are coupled (docs/admm.md): kFormula pins each F_i to the
+  /// coordinator's formula; kSharing lets each subsystem move its F_i and enforces sum_i F_i = 0
+  /// by ADMM (Boyd et al. 7.3) next to the twist consensus.
+  enum class Coupling { kFormula, kSharing };
+  Coupling coupling = Coupling::kFormula;
+  double wrench_weight = 1e6;  ///< weight of ||F_i - target||^2 in each subsystem (rho_F)
   std::array<double, 6> twist_weight{1, 1, 1, 1, 1, 1};  ///< diagonal weight of the base twist
 };
 

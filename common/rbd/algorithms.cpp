@@ -138,6 +138,13 @@ void frame_placement(const Model& model, const Data& data, int frame, Matrix3& R
   p = data.R[fr.body] * fr.p + data.p[fr.body];
 }
 
+Vector3 frame_position_in_base(const Model& model, const Data& data, int frame) {
+  Matrix3 R;
+  Vector3 p;
+  frame_placement(model, data, frame, R, p);
+  return data.R[0].transpose() * (p - data.p[0]);
+}
+
 void frame_jacobian(const Model& model, const Data& data, int frame, ReferenceFrame rf,
                     Matrix6X& J) {
   J.setZero(6, model.nv);

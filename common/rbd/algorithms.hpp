@@ -50,6 +50,10 @@ void forward_kinematics(const Model& model, Data& data, const VectorX& q);
 /// World pose of a frame, after forward_kinematics.
 void frame_placement(const Model& model, const Data& data, int frame, Matrix3& R, Vector3& p);
 
+/// Position of a frame's origin in the base (trunk) frame, R_base^T (p_frame - p_base), after
+/// forward_kinematics: e.g. where the end effector is relative to the trunk.
+Vector3 frame_position_in_base(const Model& model, const Data& data, int frame);
+
 enum class ReferenceFrame {
   kLocalWorldAligned,  ///< twist of the frame origin, world axes: [v_origin; w]
   kLocal,              ///< the same twist expressed in the frame's own axes

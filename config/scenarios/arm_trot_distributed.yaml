@@ -1,5 +1,6 @@
-# The distributed MPC of the quadruped with the Z1 arm: front, hind and arm solvers (docs/admm.md:
-# work in progress, the same weak-consensus settings as quadruped_trot_distributed).
+# The distributed MPC of the quadruped with the Z1 arm: front, hind and arm solvers, one process
+# each, coupled by consensus ADMM on the base twist and sharing ADMM on the interface wrenches
+# (docs/admm.md). The arm holds its end effector at robot.end_effector_target (trunk frame).
 config: ../aliengo_z1.yaml
 solvers: [front, hind, arm]
 stand: 1.0
@@ -8,10 +9,12 @@ mpc_rate: 100
 solver_timeout: 2.0
 startup_timeout: 60
 admm:
+  coupling: sharing               # each subsystem's interface wrench is its variable; sum F = 0 by ADMM
+  wrench_weight: 1.0e-3           # rho_F: pull of F_i toward F_i - mean F - u (docs/admm.md)
   max_iterations: 1
   first_tick_iterations: 20
   first_tick_ipopt_iterations: 5
-  rho: 0.001
+  rho: 5                          # consensus penalty on the base twists (10 swings the arm more)
   sigma: 0.0
   eps_abs: 1.0e-5
   eps_rel: 1.0e-4

@@ -1,8 +1,7 @@
-# The distributed MPC of the quadruped: front and hind halves, one solver process each, coupled by
-# the interface wrench and consensus ADMM on the base twist. Stand for `stand` seconds, then trot at
-# `speed` m/s. Work in progress (docs/admm.md): one ADMM iteration per tick is only stable with a
-# weak consensus, so the coupling is carried mostly by the wrench; it trots without falling but
-# slower than commanded (0.19 m/s for 0.3 in concord_closed_loop --scenario, 10 s).
+# The distributed MPC of the quadruped (the main job's scenario): front and hind halves, one solver
+# process each, coupled by consensus ADMM on the base twist and sharing ADMM on the interface
+# wrenches (docs/admm.md), one Ipopt iteration per ADMM iteration and one ADMM iteration per tick.
+# Stand for `stand` seconds, then trot at `speed` m/s.
 config: ../aliengo.yaml
 solvers: [front, hind]
 stand: 1.0
@@ -11,10 +10,12 @@ mpc_rate: 100
 solver_timeout: 2.0
 startup_timeout: 60
 admm:
+  coupling: sharing               # each subsystem's interface wrench is its variable; sum F = 0 by ADMM
+  wrench_weight: 1.0e-3           # rho_F: pull of F_i toward F_i - mean F - u (docs/admm.md)
   max_iterations: 1               # steady state: one ADMM iteration (one Ipopt iteration) per tick
   first_tick_iterations: 20
   first_tick_ipopt_iterations: 5
-  rho: 0.001                      # larger values (0.05 and up) make the one-iteration loop unstable
+  rho: 10                         # consensus penalty on the base twists
   sigma: 0.0
   eps_abs: 1.0e-5
   eps_rel: 1.0e-4

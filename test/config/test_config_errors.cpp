@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "common/config/config.hpp"
+#include "common/config/scenario.hpp"
 #include "solver/ocp.hpp"
 
 namespace concord {
@@ -94,6 +95,32 @@ TEST(ConfigErrors, UnknownGaitAndMalformedFile) {
   std::filesystem::remove(q);
   expect_error([&] { config::load("/nonexistent/concord.yaml"); },
                {"/nonexistent/concord.yaml", "not found"});
+}
+
+/// A scenario that is config/scenarios/quadruped_trot_distributed.yaml with its admm block's
+/// `key: ...` line replaced by `line`, its robot config path made absolute.
+std::string scenario_variant(const std::string& name, const std::string& key,
+                             const std::string& line) {
+  std::ifstream in(std::string(CONCORD_CONFIG_DIR) + "/scenarios/quadruped_trot_distributed.yaml");
+  std::stringstream s;
+  s << in.rdbuf();
+  std::string text =
+      std::regex_replace(s.str(), std::regex("config: \\.\\./aliengo.yaml"),
+                         "config: " + std::string(CONCORD_CONFIG_DIR) + "/aliengo.yaml");
+  text = std::regex_replace(text, std::regex("\n  " + key + ":[^\n]*"), "\n  " + line);
+  const std::string path = ::testing::TempDir() + "concord_scenario_" + name + ".yaml";
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(ScenarioErrors, UnknownCouplingAndBadWrenchWeight) {
+  const auto good = scenario_variant("good", "coupling", "coupling: sharing");
+  EXPECT_EQ(config::load_scenario(good).admm.coupling, config::AdmmConfig::Coupling::kSharing);
+  const auto p = scenario_variant("coupling", "coupling", "coupling: magic");
+  expect_error([&] { config::load_scenario(p); }, {p, "admm.coupling", "magic", "sharing"});
+  const auto w = scenario_variant("weight", "wrench_weight", "wrench_weight: -1");
+  expect_error([&] { config::load_scenario(w); }, {w, "admm.wrench_weight"});
+  for (const auto& f : {good, p, w}) std::filesystem::remove(f);
 }
 
 }  // namespace

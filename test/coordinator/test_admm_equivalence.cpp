@@ -1,6 +1,7 @@
 // Equivalence: on a fixed problem (same initial state and references), ADMM over the front and hind
 // halves, one warm-started Ipopt iteration per subsystem and ADMM iteration, reaches the
-// centralized optimum at the same barrier parameter (the paper's Fig. 3, left).
+// centralized optimum at the same barrier parameter (the paper's Fig. 3, left): first-stage torques
+// within 1 %, consensus residual below 1e-6 and 100 times below its first value.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -20,7 +21,7 @@ struct AdmmRun {
 };
 
 AdmmRun run_admm(const config::Config& cfg, const VectorX& q, const VectorX& v,
-                 const std::vector<solver::StageReference>& ref, double rho, double sigma,
+                 const std::vector<solver::StageReference>& ref, const config::AdmmConfig& ac,
                  int iterations, int nj, const solver::OcpProblem* whole = nullptr,
                  const VectorX* xc = nullptr) {
   std::vector<std::unique_ptr<solver::OcpProblem>> probs;
@@ -35,9 +36,6 @@ AdmmRun run_admm(const config::Config& cfg, const VectorX& q, const VectorX& v,
     solvers.push_back(std::make_unique<solver::SubsystemSolver>(p, solver::SolverOptions{}));
     if (xc) solvers.back()->warm_start_from(p.restrict_from(*whole, *xc));
   }
-  config::AdmmConfig ac;
-  ac.rho = rho;
-  ac.sigma = sigma;
   coordinator::Admm admm(ac, 2, cfg.ocp.stage_dt);
   AdmmRun run;
   run.tau.setZero(nj);
@@ -47,7 +45,8 @@ AdmmRun run_admm(const config::Config& cfg, const VectorX& q, const VectorX& v,
       auto& p = *probs[i];
       auto& a = p.admm();
       a.rho = admm.rho();
-      a.sigma = sigma;
+      a.sigma = ac.sigma;
+      a.wrench_weight = admm.wrench_weight();
       for (int k = 0; k <= p.num_stages(); ++k) {
         a.z[k] = admm.z(k);
         a.y[k] = admm.y(i, k);
@@ -75,7 +74,7 @@ TEST(AdmmEquivalence, TheCentralizedOptimumIsAnAttractingFixedPoint) {
   // Local convergence: each half starts from its part of the centralized solution (at the barrier
   // parameter the one-iteration calls keep), perturbed by its own first Ipopt step; ADMM with one
   // Ipopt iteration per subsystem and iteration must come back to the centralized optimum.
-  // From a cold start it does not (yet): see docs/admm.md.
+  // (Formula coupling: the wrench pinned to the coordinator's formula.)
   const auto cfg = solver::testing::aliengo_config();
   solver::OcpProblem whole(cfg, "whole");
   VectorX q, v;
@@ -92,8 +91,9 @@ TEST(AdmmEquivalence, TheCentralizedOptimumIsAnAttractingFixedPoint) {
   const VectorX tau_c = central.x().segment(whole.idx_tau(0), nj);
   const VectorX xc = central.x();
 
-  const AdmmRun run =
-      run_admm(cfg, q, v, ref, /*rho=*/1.0, /*sigma=*/0.0, /*iterations=*/40, nj, &whole, &xc);
+  config::AdmmConfig ac;
+  ac.rho = 1.0;
+  const AdmmRun run = run_admm(cfg, q, v, ref, ac, /*iterations=*/40, nj, &whole, &xc);
   const double peak = *std::max_element(run.residual.begin(), run.residual.end());
   const double tau_err = (run.tau - tau_c).norm() / tau_c.norm();
   std::printf("peak residual %.3e, final %.3e, torque error %.3e\n", peak, run.residual.back(),
@@ -101,6 +101,43 @@ TEST(AdmmEquivalence, TheCentralizedOptimumIsAnAttractingFixedPoint) {
   EXPECT_LT(tau_err, 0.01);
   EXPECT_LT(run.residual.back(), 1e-6);
   EXPECT_LT(run.residual.back(), 0.01 * peak);
+}
+
+// From a cold start (every stage at the measured state, no duals): with the wrench shared by ADMM
+// (F_i variables, sum_i F_i = 0 as a constraint with its own dual) the halves reach the
+// centralized optimum. The formula coupling does not (docs/admm.md).
+TEST(AdmmEquivalence, SharingFromColdReachesTheCentralizedOptimum) {
+  const auto cfg = solver::testing::aliengo_config();
+  solver::OcpProblem whole(cfg, "whole");
+  VectorX q, v;
+  solver::testing::standing_state(whole, q, v);
+  whole.set_initial_state(q, v);
+  const auto ref = solver::testing::standing_reference(whole);
+  whole.set_reference(ref);
+  solver::SubsystemSolver central(whole, solver::SolverOptions{});
+  central.set_max_iterations(300);
+  ASSERT_TRUE(central.solve().usable);
+  central.set_max_iterations(1);
+  for (int i = 0; i < 50; ++i) central.solve();
+  const int nj = whole.model().num_joints();
+  const VectorX tau_c = central.x().segment(whole.idx_tau(0), nj);
+
+  // The settings of config/scenarios/quadruped_trot_distributed.yaml.
+  config::AdmmConfig ac;
+  ac.coupling = config::AdmmConfig::Coupling::kSharing;
+  ac.rho = 10.0;
+  ac.wrench_weight = 1e-3;
+  const AdmmRun run = run_admm(cfg, q, v, ref, ac, /*iterations=*/300, nj);
+  // Iteration 0 only evaluates the cold start (both halves at rest: no residual yet).
+  const double first = run.residual[1];
+  const double tau_err = (run.tau - tau_c).norm() / tau_c.norm();
+  for (std::size_t i = 1; i < run.residual.size(); i += 30)
+    std::printf("iteration %3zu residual %.3e\n", i, run.residual[i]);
+  std::printf("first residual %.3e, final %.3e, torque error %.3e\n", first, run.residual.back(),
+              tau_err);
+  EXPECT_LT(tau_err, 0.01);
+  EXPECT_LT(run.residual.back(), 1e-6);
+  EXPECT_LT(run.residual.back(), 0.01 * first);
 }
 
 }  // namespace

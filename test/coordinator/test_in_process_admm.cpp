@@ -32,10 +32,9 @@ TEST(InProcessAdmm, CentralizedScenarioTrotsThroughTheMessages) {
   EXPECT_TRUE(controller.status().converged);
 }
 
-TEST(InProcessAdmm, DistributedScenarioTrotsWithoutFalling) {
-  // The distributed quadruped (front and hind solvers, one ADMM iteration per tick): it must stand
-  // and trot without falling and make forward progress. It is slower than commanded (docs/admm.md);
-  // the speed criterion of the issue is not asserted until it holds.
+TEST(InProcessAdmm, DistributedScenarioTrots) {
+  // The distributed quadruped (front and hind solvers, one ADMM iteration per tick): stand 1 s,
+  // trot 5 s at 0.3 m/s without falling, at the commanded speed and height.
   const config::Scenario sc = scenario("quadruped_trot_distributed");
   tools::InProcessAdmm controller(sc);
   simulator::MujocoPlant plant(sc.config.robot.mjcf, controller.coordinator().robot().joint_names(),
@@ -47,15 +46,19 @@ TEST(InProcessAdmm, DistributedScenarioTrotsWithoutFalling) {
   ASSERT_FALSE(r.non_finite);
   ASSERT_FALSE(r.fell) << "fell at t = " << r.fall_time;
   EXPECT_EQ(r.fallbacks, 0);
-  EXPECT_GT(r.mean_speed, 0.1);
+  std::printf("mean speed %.3f m/s, mean height %.3f m\n", r.mean_speed, r.mean_height);
+  EXPECT_NEAR(r.mean_speed, sc.speed, 0.1);
   EXPECT_NEAR(r.mean_height, sc.config.gait.base_height, 0.03);
   EXPECT_EQ(controller.status().subsystems.size(), 2u);
 }
 
-TEST(InProcessAdmm, ArmCentralizedTrotsHoldingTheEndEffector) {
-  // The quadruped with the Z1 arm, centralized: trot 5 s at 0.3 m/s, never fall, and the end
-  // effector within 2 cm of its target in the trunk frame (median over the run).
-  const config::Scenario sc = scenario("arm_trot_centralized");
+class ArmScenario : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ArmScenario, TrotsHoldingTheEndEffector) {
+  // The quadruped with the Z1 arm, centralized (one solver) and distributed (front, hind, arm):
+  // trot 5 s at 0.3 m/s, never fall, and the end effector within 2 cm of its target in the trunk
+  // frame (median over the run).
+  const config::Scenario sc = scenario(GetParam());
   tools::InProcessAdmm controller(sc);
   const rbd::Model& robot = controller.coordinator().robot();
   simulator::MujocoPlant plant(sc.config.robot.mjcf, robot.joint_names(), sc.config.robot.feet);
@@ -71,10 +74,7 @@ TEST(InProcessAdmm, ArmCentralizedTrotsHoldingTheEndEffector) {
         rbd::VectorX q = s.q;
         q.segment<4>(3).normalize();
         rbd::forward_kinematics(robot, data, q);
-        rbd::Matrix3 R;
-        rbd::Vector3 p;
-        rbd::frame_placement(robot, data, ee, R, p);
-        ee_error.push_back((data.R[0].transpose() * (p - data.p[0]) - target).norm());
+        ee_error.push_back((rbd::frame_position_in_base(robot, data, ee) - target).norm());
       });
   ASSERT_FALSE(r.non_finite);
   ASSERT_FALSE(r.fell) << "fell at t = " << r.fall_time;
@@ -83,7 +83,11 @@ TEST(InProcessAdmm, ArmCentralizedTrotsHoldingTheEndEffector) {
   const double median = ee_error[ee_error.size() / 2];
   std::printf("end-effector error median %.4f m, mean speed %.3f m/s\n", median, r.mean_speed);
   EXPECT_LT(median, 0.02);
+  EXPECT_EQ(r.fallbacks, 0);
 }
+
+INSTANTIATE_TEST_SUITE_P(InProcessAdmm, ArmScenario,
+                         ::testing::Values("arm_trot_centralized", "arm_trot_distributed"));
 
 }  // namespace
 }  // namespace concord

@@ -49,7 +49,7 @@ TEST(SplitExactness, SubsystemDynamicsVanishAtTheCentralizedOptimum) {
   admm.update(answers);
   for (int i = 0; i < 2; ++i) {
     auto& p = *subs[i];
-    for (int k = 0; k < p.num_stages(); ++k) p.admm().wrench[k] = admm.wrench(i, k);
+    for (int k = 0; k < p.num_stages(); ++k) xs[i].segment<6>(p.idx_wrench(k)) = admm.wrench(i, k);
     p.evaluate(xs[i].data());
     EXPECT_LT(p.max_dynamics_residual(), 1e-8) << p.subsystem().name;
   }

@@ -4,15 +4,33 @@
 //                                                 T0 <= sim_time <= T1 (all joints), and their
 //                                                 count
 //   integration_log_probe LOG sim-time            first and last sim time of the robot states
+//   integration_log_probe LOG forward-speed T0 T1 mean forward speed (m/s) between the first and
+//                                                 the last robot state with T0 <= sim_time <= T1:
+//                                                 their base displacement along the first one's
+//                                                 heading over their sim-time difference; and
+//                                                 the count of states in the window
+//   integration_log_probe LOG horizon-disagreement
+//                                                 end-of-horizon base position disagreement,
+//                                                 computed here from the raw messages (not the
+//                                                 tools' library): per tick after the first, the
+//                                                 largest pairwise distance of the subsystems'
+//                                                 base_pose[num_stages-1][0..2] in their usable
+//                                                 answers to the tick's last ADMM iteration
+//                                                 (ADMM_STATUS.iteration - 1); prints
+//                                                 "<median m> <p90 m> <ticks>"
 //
 // Prints "<value> <count>" on one line; exit 1 when no state falls in the window or the log cannot
 // be read, 2 on bad usage.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <map>
 #include <string>
+#include <tuple>
+#include <vector>
 
 #include "tools/log_reader.hpp"
 
@@ -47,10 +65,65 @@ class SimTime : public concord::tools::LogVisitor {
   long states = 0;
 };
 
+class ForwardSpeed : public concord::tools::LogVisitor {
+ public:
+  ForwardSpeed(double t0, double t1) : t0_(t0), t1_(t1) {}
+  void on_robot_state(std::int64_t, const concord::robot_state_t& m) override {
+    if (!(m.sim_time >= t0_ && m.sim_time <= t1_)) return;
+    if (states == 0) first = m;
+    last = m;
+    ++states;
+  }
+  double speed() const {
+    const double w = first.base_quaternion[0], x = first.base_quaternion[1],
+                 y = first.base_quaternion[2], z = first.base_quaternion[3];
+    const double yaw = std::atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z));
+    const double dx = last.base_position[0] - first.base_position[0];
+    const double dy = last.base_position[1] - first.base_position[1];
+    const double dt = last.sim_time - first.sim_time;
+    return dt > 0 ? (dx * std::cos(yaw) + dy * std::sin(yaw)) / dt : NAN;
+  }
+  concord::robot_state_t first{}, last{};
+  long states = 0;
+
+ private:
+  double t0_, t1_;
+};
+
+class Disagreement : public concord::tools::LogVisitor {
+ public:
+  void on_subsystem_solution(std::int64_t, const std::string& subsystem,
+                             const concord::subsystem_solution_t& m) override {
+    std::vector<double> p;
+    if (m.usable && m.num_stages >= 1 && static_cast<int>(m.base_pose.size()) >= m.num_stages) {
+      const auto& pose = m.base_pose[static_cast<std::size_t>(m.num_stages - 1)];
+      if (pose.size() >= 3) p.assign(pose.begin(), pose.begin() + 3);
+    }
+    answers[{m.tick, m.iteration}][subsystem] = p;  // the last answer counts; empty: not usable
+    ++subsystems[subsystem];
+  }
+  void on_admm_status(std::int64_t, const concord::admm_status_t& m) override {
+    last_iteration[m.tick] = m.iteration - 1;
+  }
+  std::map<std::tuple<long, int>, std::map<std::string, std::vector<double>>> answers;
+  std::map<std::string, long> subsystems;
+  std::map<long, int> last_iteration;
+};
+
+/// numpy's default percentile of sorted values.
+double percentile(const std::vector<double>& v, double q) {
+  const double pos = q / 100.0 * static_cast<double>(v.size() - 1);
+  const auto lo = static_cast<std::size_t>(pos);
+  const std::size_t hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
+}
+
 int usage() {
   std::fprintf(stderr,
                "usage: integration_log_probe LOG joint-speed T0 T1\n"
-               "       integration_log_probe LOG sim-time\n");
+               "       integration_log_probe LOG sim-time\n"
+               "       integration_log_probe LOG forward-speed T0 T1\n"
+               "       integration_log_probe LOG horizon-disagreement\n");
   return 2;
 }
 
@@ -77,6 +150,58 @@ int main(int argc, char** argv) {
         return 1;
       }
       std::printf("%.6f %ld\n", probe.sum / static_cast<double>(probe.values), probe.states);
+      return 0;
+    }
+    if (what == "forward-speed" && argc == 5) {
+      double t0 = 0, t1 = 0;
+      if (!number(argv[3], t0) || !number(argv[4], t1)) return usage();
+      ForwardSpeed probe(t0, t1);
+      concord::tools::read_log(log, probe);
+      if (probe.states < 2) {
+        std::fprintf(stderr,
+                     "integration_log_probe: under 2 robot states with %g <= t <= %g s in %s\n", t0,
+                     t1, log.c_str());
+        return 1;
+      }
+      std::printf("%.6f %ld\n", probe.speed(), probe.states);
+      return 0;
+    }
+    if (what == "horizon-disagreement" && argc == 3) {
+      Disagreement probe;
+      concord::tools::read_log(log, probe);
+      // The ticks in order; the first one (the cold start) left out.
+      std::map<long, int> highest;
+      for (const auto& [key, per_subsystem] : probe.answers) {
+        const long tick = std::get<0>(key);
+        const int it = std::get<1>(key);
+        if (!highest.count(tick) || it > highest[tick]) highest[tick] = it;
+      }
+      std::vector<double> values;
+      bool first = true;
+      for (const auto& [tick, top] : highest) {
+        if (first) {
+          first = false;
+          continue;
+        }
+        const int last = probe.last_iteration.count(tick) ? probe.last_iteration[tick] : top;
+        const auto found = probe.answers.find({tick, last});
+        if (found == probe.answers.end()) continue;
+        double worst = -1;
+        for (const auto& [a, pa] : found->second) {
+          for (const auto& [b, pb] : found->second) {
+            if (a >= b || pa.empty() || pb.empty()) continue;
+            worst = std::max(worst, std::hypot(pa[0] - pb[0], pa[1] - pb[1], pa[2] - pb[2]));
+          }
+        }
+        if (worst >= 0 && std::isfinite(worst)) values.push_back(worst);
+      }
+      if (probe.subsystems.size() < 2 || values.empty()) {
+        std::fprintf(stderr, "integration_log_probe: no tick with 2 usable answers in %s\n",
+                     log.c_str());
+        return 1;
+      }
+      std::sort(values.begin(), values.end());
+      std::printf("%.9g %.9g %zu\n", percentile(values, 50), percentile(values, 90), values.size());
       return 0;
     }
     if (what == "sim-time" && argc == 3) {

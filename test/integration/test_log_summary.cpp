@@ -255,6 +255,98 @@ TEST_F(LogSummaryTest, JsonIsOneFlatObjectWithOneKeyPerLine) {
       << text.str();
 }
 
+TEST_F(LogSummaryTest, OneSubsystemHasNoHorizonDisagreement) {
+  const RunLog run = load_run(path_);
+  EXPECT_TRUE(horizon_disagreement(run).empty());
+  ASSERT_FALSE(run.solves.at("WHOLE").empty());
+  EXPECT_TRUE(std::isnan(run.solves.at("WHOLE").front().end_position[0]));  // no stage logged
+  const RunSummary s = summarize(run);
+  EXPECT_EQ(s.subsystems, 1u);
+  EXPECT_EQ(s.horizon_disagreement.count, 0u);
+  std::ostringstream json, text;
+  print_json(json, s);
+  print_text(text, s);
+  EXPECT_NE(json.str().find("\n  \"horizon_disagreement\": \"n/a (one subsystem)\","),
+            std::string::npos)
+      << json.str();
+  EXPECT_NE(json.str().find("\n  \"horizon_disagreement_median_m\": null,"), std::string::npos);
+  EXPECT_NE(text.str().find("base position disagreement n/a (one subsystem)"), std::string::npos)
+      << text.str();
+}
+
+TEST(HorizonDisagreement, LastIterationOfEachTickLargestPairwiseDistance) {
+  const fs::path dir = fs::temp_directory_path() /
+                       ("concord_test_horizon_disagreement_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string path = (dir / "lcm.log").string();
+  {
+    LogWriter w(path);
+    ASSERT_TRUE(w.good());
+    std::int64_t t = 1'700'000'000'000'000;
+    // answer(tick, iteration, subsystem, end x, end y, usable)
+    auto answer = [&](int tick, int iteration, const std::string& sub, double x, double y,
+                      bool usable) {
+      concord::subsystem_solution_t m{};
+      m.tick = tick;
+      m.iteration = iteration;
+      m.subsystem = sub;
+      m.usable = usable;
+      m.num_stages = 2;
+      m.base_twist.assign(2, std::vector<double>(6, 0.0));
+      m.base_pose = {{9, 9, 9, 1, 0, 0, 0}, {x, y, 0.4, 1, 0, 0, 0}};
+      m.free_twist.assign(2, std::vector<double>(6, 0.0));
+      m.mobility.assign(2, std::vector<double>(36, 0.0));
+      m.wrench.assign(2, std::vector<double>(6, 0.0));
+      w.message(t += 10, channels::subsystem_solution(sub), m);
+    };
+    auto status = [&](int tick, int iterations) {
+      concord::admm_status_t st{};
+      st.tick = tick;
+      st.iteration = iterations;
+      w.message(t += 10, channels::ADMM_STATUS, st);
+    };
+    answer(0, 0, "front", 0, 0, true);  // tick 0: the cold start, left out of the statistics
+    answer(0, 0, "hind", 1, 0, true);
+    status(0, 1);
+    answer(1, 0, "front", 0, 0, true);  // iteration 0 of 2: does not count
+    answer(1, 0, "hind", 5, 0, true);
+    answer(1, 1, "front", 0, 0, true);
+    answer(1, 1, "hind", 0.003, 0.004, true);  // 5 mm
+    status(1, 2);
+    answer(2, 0, "front", 0, 0, true);
+    answer(2, 0, "hind", 0.001, 0, true);  // 1 mm, no status: the highest iteration counts
+    answer(3, 0, "front", 0, 0, true);
+    answer(3, 0, "hind", 0.002, 0, false);  // unusable: fewer than 2 answers
+    status(3, 1);
+    answer(4, 0, "front", 0, 0.5, true);  // re-answered: the last one counts
+    answer(4, 0, "front", 0, 0.002, true);
+    answer(4, 0, "hind", 0, 0, true);  // 2 mm
+    status(4, 1);
+  }
+  const RunLog run = load_run(path);
+  ASSERT_EQ(run.solves.at("HIND").size(), 6u);
+  EXPECT_DOUBLE_EQ(run.solves.at("HIND")[2].end_position[0], 0.003);
+  EXPECT_DOUBLE_EQ(run.solves.at("HIND")[2].end_position[2], 0.4);
+  const auto h = horizon_disagreement(run);
+  ASSERT_EQ(h.size(), 5u);
+  EXPECT_NEAR(h[0].value, 1.0, 1e-12);
+  EXPECT_EQ(h[1].iteration, 1);
+  EXPECT_NEAR(h[1].value, 0.005, 1e-12);
+  EXPECT_NEAR(h[2].value, 0.001, 1e-12);
+  EXPECT_TRUE(std::isnan(h[3].value));
+  EXPECT_EQ(h[3].answers, 1);
+  EXPECT_NEAR(h[4].value, 0.002, 1e-12);
+  const RunSummary s = summarize(run);
+  EXPECT_EQ(s.subsystems, 2u);
+  EXPECT_EQ(s.horizon_disagreement.count, 3u);  // ticks 1, 2, 4
+  EXPECT_EQ(s.horizon_ticks_incomplete, 1u);    // tick 3
+  EXPECT_NEAR(s.horizon_disagreement.median, 0.002, 1e-12);
+  EXPECT_NEAR(s.horizon_disagreement.p90, 0.0044, 1e-12);  // 0.002 + 0.8 * 0.003
+  EXPECT_NEAR(s.horizon_disagreement.max, 0.005, 1e-12);
+  std::error_code ec;
+  fs::remove_all(dir, ec);
+}
+
 TEST_F(LogSummaryTest, ATruncatedLogEndsAtItsLastWholeEvent) {
   const auto size = fs::file_size(path_);
   const std::string cut = (dir_ / "cut.log").string();

@@ -176,6 +176,7 @@ inline concord::admm_iterate_t random_admm_iterate(std::mt19937_64& rng,
   msg.z = random_rows(rng, num_stages, 6, -5.0, 5.0);
   msg.y = random_rows(rng, num_stages, 6, -5.0, 5.0);
   msg.wrench = random_rows(rng, num_stages, 6, -200.0, 200.0);
+  msg.wrench_weight = uniform(rng, 0.0, 1e6);
   msg.max_ipopt_iterations = static_cast<std::int32_t>(1 + rng() % 10);
   msg.time_budget = uniform(rng, 0.0, 0.01);
   return msg;
@@ -207,6 +208,7 @@ inline concord::subsystem_solution_t random_subsystem_solution(std::mt19937_64& 
   }
   msg.free_twist = random_rows(rng, num_stages, 6, -5.0, 5.0);
   msg.mobility = random_rows(rng, num_stages, 36, -1.0, 1.0);
+  msg.wrench = random_rows(rng, num_stages, 6, -200.0, 200.0);
   msg.num_joints = num_joints;
   const std::int32_t first = static_cast<std::int32_t>(rng() % 6);
   msg.joint_index.resize(static_cast<std::size_t>(num_joints));

@@ -308,6 +308,9 @@ TEST_F(ValidateAdmmIterate, NegativeWeightsBudgetsAndIterations) {
   msg_.sigma = -0.25;
   expect_error(check(), {"admm_iterate_t.sigma is -0.25"});
   reset();
+  msg_.wrench_weight = -3.0;
+  expect_error(check(), {"admm_iterate_t.wrench_weight is -3"});
+  reset();
   msg_.twist_weight[0] = -2.0;
   expect_error(check(), {"admm_iterate_t.twist_weight[0] is -2"});
   reset();
@@ -395,6 +398,9 @@ TEST_F(ValidateSubsystemSolution, NestedRowOfWrongLength) {
   reset();
   msg_.free_twist[8].resize(3);
   expect_error(check(), {"subsystem_solution_t.free_twist[8] has 3 entries, must have 6"});
+  reset();
+  msg_.wrench[3].resize(7);
+  expect_error(check(), {"subsystem_solution_t.wrench[3] has 7 entries, must have 6"});
 }
 
 TEST_F(ValidateSubsystemSolution, NanAndInf) {
@@ -403,6 +409,9 @@ TEST_F(ValidateSubsystemSolution, NanAndInf) {
   reset();
   msg_.mobility[4][20] = kNan;
   expect_error(check(), {"subsystem_solution_t.mobility[4][20] is nan"});
+  reset();
+  msg_.wrench[1][2] = kInf;
+  expect_error(check(), {"subsystem_solution_t.wrench[1][2] is inf"});
   reset();
   msg_.base_pose[2][0] = kInf;
   expect_error(check(), {"subsystem_solution_t.base_pose[2][0] is inf"});

@@ -6,8 +6,10 @@
 # PNG files); report.txt's tick count equals the number of MPC_TIMING messages in the log
 # (concord_log_summary --json), and so do the rows of ticks.csv; solves.csv has a row per
 # SUBSYSTEM_SOLUTION_WHOLE message; the tick-time median and max and the falls of report.txt match
-# the summary's; the comparison mode of plot_run.py writes its histogram; the CLI's usage errors;
-# no process of the run is left.
+# the summary's; the end-of-horizon disagreement is n/a (one subsystem) and the end-effector error
+# n/a (no end effector in config/aliengo.yaml, which launch.sh passes with --config), with nan
+# columns in ticks.csv; the comparison mode of plot_run.py writes its histogram; the CLI's usage
+# errors; no process of the run is left.
 #
 #   test_log_report.sh [BUILD_DIR]   (default: $CONCORD_BUILD_DIR, else <repo>/build)
 set -uo pipefail
@@ -136,6 +138,20 @@ check "report.txt counts ticks over budget out of every tick ($over)" "o != \"\"
   -v o="${over%% *}" -v t="${over##* }" -v n="${timing:-0}"
 tracking=$(grep -c '^tracking     forward velocity RMS error [0-9.]* m/s over [1-9]' "$run_dir/report.txt")
 check "report.txt has a forward velocity tracking RMS" "n == 1" -v n="$tracking"
+
+# The consensus and end-effector figures of a centralized run (test_log_report_figures.sh checks
+# their values): one subsystem, and launch.sh's --config names a robot without an end effector.
+n=$(grep -c 'first tick left out): n/a (one subsystem)$' "$run_dir/report.txt")
+check "report.txt: end-of-horizon disagreement n/a (one subsystem)" "n == 1" -v n="$n"
+h=$(json_get "$tmp/summary.json" horizon_disagreement)
+check "summary.json: horizon_disagreement \"$h\"" "h == \"n/a (one subsystem)\"" -v h="$h"
+n=$(grep -c '^end effector error to its target: n/a (.*/config/aliengo.yaml has no end effector)$' "$run_dir/report.txt")
+check "report.txt: end-effector error n/a (launch.sh passed the robot config without an end effector)" \
+  "n == 1" -v n="$n"
+n=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) { if ($i == "horizon_disagreement") h = i; if ($i == "ee_error") e = i }; next }
+  h && e && $h == "nan" && $e == "nan" { k++ } END { print (h && e) ? k + 0 : -1 }' "$run_dir/ticks.csv")
+check "ticks.csv: horizon_disagreement and ee_error columns, nan on every row ($n rows)" \
+  "n == t" -v n="$n" -v t="${timing:-0}"
 
 # ---- the comparison mode -------------------------------------------------------------------------
 if "$plot" --compare "$run_dir" "$run_dir" --labels centralized same --out "$tmp/compare" \

@@ -59,6 +59,7 @@ TEST_P(OcpDerivatives, JacobianAndGradientMatchFiniteDifferences) {
     for (auto& z : a.z) z = Vector6::NullaryExpr([&] { return u(rng); });
     for (auto& y : a.y) y = Vector6::NullaryExpr([&] { return 0.1 * u(rng); });
     for (auto& f : a.wrench) f = Vector6::NullaryExpr([&] { return 20 * u(rng); });
+    a.wrench_weight = 0.7;  // a value the finite differences can see
     a.x_prev = random_point(p, rng);
   }
   const int n = p.num_variables(), m = p.num_constraints();
@@ -151,15 +152,17 @@ INSTANTIATE_TEST_SUITE_P(Subsystems, OcpDerivatives,
                                   (param.param.admm ? "_admm" : "");
                          });
 
+// The paper's counts (x plus u); a subsystem with an interface has its wrench F (6) on top.
 TEST(OcpSizes, StageSizesMatchThePaper) {
   const auto config = aliengo_config();
   EXPECT_EQ(OcpProblem(config, "whole").stage_size(), 61);
-  EXPECT_EQ(OcpProblem(config, "front").stage_size(), 37);
-  EXPECT_EQ(OcpProblem(config, "hind").stage_size(), 37);
+  EXPECT_FALSE(OcpProblem(config, "whole").has_interface());
+  EXPECT_EQ(OcpProblem(config, "front").stage_size(), 37 + 6);
+  EXPECT_EQ(OcpProblem(config, "hind").stage_size(), 37 + 6);
   const auto arm = config::load(std::string(CONCORD_CONFIG_DIR) + "/aliengo_z1.yaml");
   EXPECT_EQ(OcpProblem(arm, "whole").stage_size(), 79);
-  EXPECT_EQ(OcpProblem(arm, "arm").stage_size(), 31);
-  EXPECT_EQ(OcpProblem(arm, "front").stage_size(), 37);
+  EXPECT_EQ(OcpProblem(arm, "arm").stage_size(), 31 + 6);
+  EXPECT_EQ(OcpProblem(arm, "front").stage_size(), 37 + 6);
 }
 
 }  // namespace

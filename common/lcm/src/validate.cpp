@@ -353,6 +353,8 @@ std::optional<std::string> validate(const concord::admm_iterate_t& msg, int expe
   CONCORD_RETURN_IF_ERROR(check_values(type, "y", msg.y));
   CONCORD_RETURN_IF_ERROR(check_values(type, "wrench", msg.wrench));
   CONCORD_RETURN_IF_ERROR(
+      check_scalar(type, "wrench_weight", msg.wrench_weight, Sign::kNotNegative));
+  CONCORD_RETURN_IF_ERROR(
       check_not_negative(type, "max_ipopt_iterations", msg.max_ipopt_iterations));
   CONCORD_RETURN_IF_ERROR(check_scalar(type, "time_budget", msg.time_budget, Sign::kNotNegative));
   return std::nullopt;
@@ -372,6 +374,7 @@ std::optional<std::string> validate(const concord::subsystem_solution_t& msg, in
   CONCORD_RETURN_IF_ERROR(
       check_rows(type, "free_twist", msg.free_twist, "num_stages", n, nullptr, 6));
   CONCORD_RETURN_IF_ERROR(check_rows(type, "mobility", msg.mobility, "num_stages", n, nullptr, 36));
+  CONCORD_RETURN_IF_ERROR(check_rows(type, "wrench", msg.wrench, "num_stages", n, nullptr, 6));
   CONCORD_RETURN_IF_ERROR(check_count(type, "num_joints", nj, expected_joints));
   CONCORD_RETURN_IF_ERROR(check_size(type, "joint_index", msg.joint_index, "num_joints", nj));
   CONCORD_RETURN_IF_ERROR(check_size(type, "tau", msg.tau, "num_joints", nj));
@@ -394,6 +397,7 @@ std::optional<std::string> validate(const concord::subsystem_solution_t& msg, in
   CONCORD_RETURN_IF_ERROR(check_unit_quaternions(type, "base_pose", msg.base_pose, 3, "[3..6]"));
   CONCORD_RETURN_IF_ERROR(check_values(type, "free_twist", msg.free_twist));
   CONCORD_RETURN_IF_ERROR(check_values(type, "mobility", msg.mobility));
+  CONCORD_RETURN_IF_ERROR(check_values(type, "wrench", msg.wrench));
   for (std::size_t i = 0; i < msg.joint_index.size(); ++i) {
     const std::int32_t index = msg.joint_index[i];
     if (index < 0) {
