@@ -2,8 +2,9 @@
 # Centralized against distributed, quadruped and quadruped with arm, on the same scenario and
 # duration, one after the other in one run (lockstep, each on its own private LCM port). Prints per
 # configuration: tick time (median, p90), the critical path (per ADMM iteration the slowest
-# subsystem's compute, plus the coordinator and the messaging: what a tick takes with one core per
-# subsystem), ADMM iterations per tick, tracking errors, falls, and the ratios centralized/distributed;
+# subsystem's CPU time, plus the coordinator and the messaging: what a tick takes with one core per
+# subsystem), ADMM iterations per tick, tracking errors (forward velocity and height RMS, end effector
+# median), falls, and the ratios centralized/distributed;
 # writes the solve-time histograms into the output directory.
 # Usage: benchmark/bench_distributed.sh [--duration S] [--out DIR]   (docs/benchmarks.md)
 set -euo pipefail
@@ -40,10 +41,12 @@ def load(s):
     rows = list(csv.DictReader(open(os.path.join(d, "ticks.csv"))))[1:]  # the cold first tick apart
     f = lambda k: [float(r[k]) for r in rows if r.get(k) not in (None, "", "nan")]
     tick, crit, coord = f("tick_time"), f("critical_compute"), f("coordinator_time")
-    rt = f("round_trip")
-    # Critical path: slowest compute + coordinator + messaging (the round trip minus the slowest busy time).
+    cpu, rt = f("critical_cpu"), f("round_trip")
+    # Critical path (one core per subsystem): the slowest subsystem's CPU time + coordinator +
+    # messaging (the round trip minus the slowest solver's wall-clock busy time).
     msg = [max(0.0, r - c) for c, r in zip(crit, rt)]
-    path = [c + co + m for c, co, m in zip(crit, coord, msg)]
+    path = [c + co + m for c, co, m in zip(cpu, coord, msg)]
+    ee = f("ee_error")
     v, vr, z, zr = f("forward_velocity"), f("ref_forward_velocity"), f("base_z"), f("ref_height")
     moving = [(a - b) for a, b in zip(v, vr) if b > 0]
     summ = open(os.path.join(d, "summary.txt")).read()
@@ -53,15 +56,16 @@ def load(s):
                 iters=statistics.mean(f("admm_iterations")) if rows else float("nan"),
                 vrms=math.sqrt(statistics.mean([e * e for e in moving])) if moving else float("nan"),
                 zrms=math.sqrt(statistics.mean([(a - b) ** 2 for a, b in zip(z, zr)])) if z else float("nan"),
-                fell=fell, dir=d)
+                ee50=q(ee, .5), fell=fell, dir=d)
 res = {s: load(s) for s in ["quadruped_trot_centralized", "quadruped_trot_distributed", "arm_trot_centralized", "arm_trot_distributed"]}
 print()
-print("%-28s %6s %9s %9s %10s %10s %7s %9s %8s %s" % ("configuration", "ticks", "tick p50", "tick p90", "crit p50", "crit p90", "ADMM it", "v rms", "z rms", "falls"))
+print("%-28s %6s %9s %9s %10s %10s %7s %9s %8s %8s %s" % ("configuration", "ticks", "tick p50", "tick p90", "path p50", "path p90", "ADMM it", "v rms", "z rms", "ee p50", "falls"))
 for s, r in res.items():
     if r is None:
         print("%-28s (no log)" % s); continue
-    print("%-28s %6d %7.2fms %7.2fms %8.2fms %8.2fms %7.2f %7.3fm/s %6.3fm %s" % (s, r["ticks"], 1e3*r["tick50"], 1e3*r["tick90"],
-          1e3*r["path50"], 1e3*r["path90"], r["iters"], r["vrms"], r["zrms"], "FELL" if r["fell"] else "none"))
+    ee = "%6.1fmm" % (1e3 * r["ee50"]) if r["ee50"] == r["ee50"] else "%8s" % "-"
+    print("%-28s %6d %7.2fms %7.2fms %8.2fms %8.2fms %7.2f %7.3fm/s %6.3fm %s %s" % (s, r["ticks"], 1e3*r["tick50"], 1e3*r["tick90"],
+          1e3*r["path50"], 1e3*r["path90"], r["iters"], r["vrms"], r["zrms"], ee, "FELL" if r["fell"] else "none"))
 for robot in ["quadruped", "arm"]:
     c, d = res.get(robot + "_trot_centralized"), res.get(robot + "_trot_distributed")
     if c and d:

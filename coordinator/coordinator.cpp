@@ -49,6 +49,7 @@ int Coordinator::begin_tick(const concord::robot_state_t& s) {
   dual_.clear();
   rho_.clear();
   critical_.clear();
+  critical_cpu_.clear();
   round_trip_.clear();
   std::fill(solve_sum_.begin(), solve_sum_.end(), 0.0);
   std::fill(busy_sum_.begin(), busy_sum_.end(), 0.0);
@@ -166,7 +167,7 @@ std::vector<std::string> Coordinator::missing() const {
 bool Coordinator::end_iteration(double round_trip_s) {
   const auto t0 = Clock::now();
   round_trip_.push_back(round_trip_s);
-  double critical = 0;
+  double critical = 0, critical_cpu = 0;
   bool ok = true;
   for (std::size_t i = 0; i < answers_.size(); ++i) {
     if (!answers_[i]) {
@@ -179,6 +180,7 @@ bool Coordinator::end_iteration(double round_trip_s) {
     solve_sum_[i] += a.solve_time;
     busy_sum_[i] += a.receive_to_send;
     critical = std::max(critical, a.receive_to_send);
+    critical_cpu = std::max(critical_cpu, a.receive_to_send_cpu);
     if (!a.usable) {
       stop_reason_ = concord::admm_status_t::STOP_SOLVER_FAILED;
       ok = false;
@@ -208,6 +210,7 @@ bool Coordinator::end_iteration(double round_trip_s) {
     }
   }
   critical_.push_back(critical);
+  critical_cpu_.push_back(critical_cpu);
   if (!ok) {
     // A missing or failed subsystem: keep its joints' previous command and end the tick; the next
     // tick starts ADMM cold, so one bad iterate does not poison the duals.
@@ -275,6 +278,7 @@ void Coordinator::finish_tick(double tick_time_s, concord::joint_command_t& c,
   tm.solver_busy_time = busy_sum_;
   tm.num_iterations = static_cast<int>(round_trip_.size());
   tm.critical_compute = critical_;
+  tm.critical_cpu = critical_cpu_;
   tm.round_trip = round_trip_;
 }
 

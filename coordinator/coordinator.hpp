@@ -66,7 +66,7 @@ class Coordinator {
   int8_t stop_reason_ = concord::admm_status_t::STOP_CONVERGED;
   bool converged_ = false;
   int missing_answers_ = 0;
-  std::vector<double> primal_, dual_, rho_, critical_, round_trip_;
+  std::vector<double> primal_, dual_, rho_, critical_, critical_cpu_, round_trip_;
   std::vector<double> solve_sum_, busy_sum_;
   double reference_time_ = 0, coordinator_time_ = 0;
   Eigen::VectorXd tau_, q_des_, v_des_;  // the last command, kept for joints whose solver failed

@@ -115,7 +115,10 @@ class IpoptTnlp : public Ipopt::TNLP {
     eval_time_ = 0;
     iterations_ = 0;
     finite_ = false;
+    evaluated_ = false;  // the problem's inputs may have changed since the last call
   }
+  /// The problem's caches hold the evaluation at x (the last point Ipopt asked for).
+  bool evaluated_at(const VectorX& x) const { return evaluated_ && x == last_x_; }
 
   OcpProblem& p_;
   VectorX x_, z_l_, z_u_, lambda_;
@@ -129,10 +132,12 @@ class IpoptTnlp : public Ipopt::TNLP {
     if (!new_x && evaluated_) return;
     const auto t0 = Clock::now();
     p_.evaluate(x);
+    last_x_ = Eigen::Map<const VectorX>(x, p_.num_variables());
     evaluated_ = true;
     eval_time_ += seconds_since(t0);
   }
   bool evaluated_ = false;
+  VectorX last_x_;
 };
 
 SubsystemSolver::SubsystemSolver(OcpProblem& problem, const SolverOptions& options)
@@ -234,7 +239,9 @@ SolveResult SubsystemSolver::solve() {
       status == Ipopt::Maximum_Iterations_Exceeded || status == Ipopt::User_Requested_Stop ||
       status == Ipopt::Maximum_CpuTime_Exceeded;
   r.usable = expected && t.finite_;
-  problem_.evaluate(t.x_.data());
+  // The returned iterate is usually Ipopt's last trial point, already evaluated: the caches (and
+  // so interface_terms) are at it. Evaluate only when it is not.
+  if (!t.evaluated_at(t.x_)) problem_.evaluate(t.x_.data());
   r.max_dynamics_residual = problem_.max_dynamics_residual();
   return r;
 }

@@ -6,6 +6,7 @@
 #include <csignal>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <string>
 
 #include "common/config/config.hpp"
@@ -18,6 +19,14 @@
 using namespace concord;
 
 namespace {
+
+/// CPU time of this process (all its threads), s: what the solver computed, without the time it
+/// waited for a core (several solvers on fewer cores).
+double process_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 volatile std::sig_atomic_t g_stop = 0;
 void on_signal(int) { g_stop = 1; }
 
@@ -95,10 +104,12 @@ int main(int argc, char** argv) {
         bytes.assign(static_cast<const char*>(rbuf->data),
                      static_cast<const char*>(rbuf->data) + rbuf->data_size);
         received = std::chrono::steady_clock::now();
+        received_cpu = process_cpu_seconds();
       }
       bool pending = false;
       std::string bytes;
       std::chrono::steady_clock::time_point received;
+      double received_cpu = 0;
     } handler;
     lcm.subscribe(in_channel, &Handler::handle, &handler);
     std::signal(SIGINT, on_signal);
@@ -148,6 +159,7 @@ int main(int argc, char** argv) {
       out.receive_to_send =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - handler.received)
               .count();
+      out.receive_to_send_cpu = std::max(0.0, process_cpu_seconds() - handler.received_cpu);
       lcm.publish(out_channel, &out);
       ++answered;
       solve_sum += r.wall_time;

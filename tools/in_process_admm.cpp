@@ -58,6 +58,7 @@ const concord::joint_command_t& InProcessAdmm::tick(const simulator::PlantState&
       solver::fill_solution(it, *problems_[i], sv, r, answers_[i]);
       answers_[i].receive_to_send =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t_solve).count();
+      answers_[i].receive_to_send_cpu = answers_[i].receive_to_send;  // one thread, one at a time
       coordinator_.accept(answers_[i]);
     }
     more = coordinator_.end_iteration(

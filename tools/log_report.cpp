@@ -431,7 +431,7 @@ void Report::write_text(std::ostream& out) const {
     << " Hz; rate from " << mpc_rate_source_ << ")\n";
 
   // Timing.
-  std::vector<double> tick_times, critical, coordinator, round_trip;
+  std::vector<double> tick_times, critical, critical_cpu, coordinator, round_trip, path;
   std::size_t over = 0;
   double worst_over = 0;
   for (const auto& r : rows_) {
@@ -441,12 +441,17 @@ void Report::write_text(std::ostream& out) const {
       ++over;
       worst_over = std::max(worst_over, t.tick_time);
     }
-    double c = 0, rt = 0;
+    double c = 0, cc = 0, rt = 0, messaging = 0;
     for (const double x : t.critical_compute) c += x;
+    for (const double x : t.critical_cpu) cc += x;
     for (const double x : t.round_trip) rt += x;
+    for (std::size_t i = 0; i < t.round_trip.size() && i < t.critical_compute.size(); ++i)
+      messaging += std::max(0.0, t.round_trip[i] - t.critical_compute[i]);
     critical.push_back(c);
+    critical_cpu.push_back(cc);
     round_trip.push_back(rt);
     coordinator.push_back(t.reference_time + t.coordinator_time);
+    path.push_back(cc + t.reference_time + t.coordinator_time + messaging);
   }
   const Dist tick = dist_of(tick_times);
   o << "tick time    ";
@@ -493,6 +498,11 @@ void Report::write_text(std::ostream& out) const {
   const Dist crit = dist_of(critical), coord = dist_of(coordinator), rt = dist_of(round_trip);
   o << "critical     slowest subsystem's compute, summed over the ADMM iterations of a tick: "
     << ms_dist(crit) << "\n";
+  o << "             the same in CPU time (without waiting for a core): "
+    << ms_dist(dist_of(critical_cpu)) << "\n";
+  o << "path         one core per subsystem: CPU critical + coordinator + messaging (round trip - "
+       "wall critical), per tick: "
+    << ms_dist(dist_of(path)) << "\n";
   o << "coordinator  references + ADMM updates per tick: " << ms_dist(coord) << "\n";
   o << "round trip   publish the iterates .. last answer, summed per tick: " << ms_dist(rt) << "\n";
 
@@ -625,7 +635,8 @@ void Report::write_ticks_csv(std::ostream& out) const {
   out << "tick,sim_time,tick_time,reference_time,coordinator_time";
   for (const auto& s : subsystems_) out << ",solve_time_" << s;
   for (const auto& s : subsystems_) out << ",busy_time_" << s;
-  out << ",critical_compute,round_trip,admm_iterations,stop_reason,primal_last,dual_last"
+  out << ",critical_compute,critical_cpu,round_trip,admm_iterations,stop_reason,primal_last,dual_"
+         "last"
          ",base_x,base_y,base_z,forward_velocity,ref_forward_velocity,ref_height"
          ",horizon_disagreement,ee_error\n";
   for (const auto& r : rows_) {
@@ -645,10 +656,11 @@ void Report::write_ticks_csv(std::ostream& out) const {
                      ? t.solver_busy_time[i]
                      : kNan);
     }
-    double c = 0, rt = 0;
+    double c = 0, cc = 0, rt = 0;
     for (const double x : t.critical_compute) c += x;
+    for (const double x : t.critical_cpu) cc += x;
     for (const double x : t.round_trip) rt += x;
-    out << "," << num(c) << "," << num(rt);
+    out << "," << num(c) << "," << num(cc) << "," << num(rt);
     if (r.status) {
       const auto& st = *r.status;
       out << "," << st.iteration << "," << static_cast<int>(st.stop_reason) << ","

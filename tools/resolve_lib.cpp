@@ -52,6 +52,7 @@ std::vector<char> comparable(concord::subsystem_solution_t m) {
   m.solve_time = 0;
   m.eval_time = 0;
   m.receive_to_send = 0;
+  m.receive_to_send_cpu = 0;
   return bytes_of(m);
 }
 
@@ -246,6 +247,7 @@ Resolver::Tick Resolver::tick(const concord::robot_state_t& state, const CallObs
         const solver::SolveResult r = sv.solve();
         solver::fill_solution(it, *problems_[i], sv, r, answer_);
         answer_.receive_to_send = since(t_received);
+        answer_.receive_to_send_cpu = answer_.receive_to_send;  // one thread, one at a time
         if (!r.usable) sv.reset();
         if (observer) observer(static_cast<int>(i), it, answer_);
         if (call_index > 0) continue;  // the coordinator took the first answer

@@ -97,6 +97,7 @@ inline void expect_same(const concord::subsystem_solution_t& a,
   EXPECT_EQ(a.solve_time, b.solve_time);
   EXPECT_EQ(a.eval_time, b.eval_time);
   EXPECT_EQ(a.receive_to_send, b.receive_to_send);
+  EXPECT_EQ(a.receive_to_send_cpu, b.receive_to_send_cpu);
   EXPECT_EQ(a.num_stages, b.num_stages);
   EXPECT_EQ(a.base_twist, b.base_twist);
   EXPECT_EQ(a.base_pose, b.base_pose);
@@ -142,6 +143,7 @@ inline void expect_same(const concord::mpc_timing_t& a, const concord::mpc_timin
   EXPECT_EQ(a.solver_busy_time, b.solver_busy_time);
   EXPECT_EQ(a.num_iterations, b.num_iterations);
   EXPECT_EQ(a.critical_compute, b.critical_compute);
+  EXPECT_EQ(a.critical_cpu, b.critical_cpu);
   EXPECT_EQ(a.round_trip, b.round_trip);
 }
 

@@ -200,6 +200,7 @@ inline concord::subsystem_solution_t random_subsystem_solution(std::mt19937_64& 
   msg.solve_time = uniform(rng, 0.0, 0.01);
   msg.eval_time = uniform(rng, 0.0, msg.solve_time);
   msg.receive_to_send = msg.solve_time + uniform(rng, 0.0, 0.001);
+  msg.receive_to_send_cpu = uniform(rng, 0.0, msg.receive_to_send);
   msg.num_stages = num_stages;
   msg.base_twist = random_rows(rng, num_stages, 6, -5.0, 5.0);
   msg.base_pose = random_rows(rng, num_stages, 7, -10.0, 10.0);
@@ -266,6 +267,7 @@ inline concord::mpc_timing_t random_mpc_timing(std::mt19937_64& rng, int num_sub
   msg.solver_busy_time = random_vector(rng, num_subsystems, 0.0, 0.01);
   msg.num_iterations = num_iterations;
   msg.critical_compute = random_vector(rng, num_iterations, 0.0, 0.005);
+  msg.critical_cpu = random_vector(rng, num_iterations, 0.0, 0.005);
   msg.round_trip = random_vector(rng, num_iterations, 0.0, 0.005);
   return msg;
 }

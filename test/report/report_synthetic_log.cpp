@@ -232,6 +232,7 @@ int main(int argc, char** argv) {
     tm.solver_busy_time.assign(3, 1e-3);
     tm.num_iterations = iterations;
     tm.critical_compute.assign(static_cast<std::size_t>(iterations), 1e-3);
+    tm.critical_cpu.assign(static_cast<std::size_t>(iterations), 1e-3);
     tm.round_trip.assign(static_cast<std::size_t>(iterations), 1e-3);
     ok = ok && w.write(t + 400, concord::channels::MPC_TIMING, tm);
   }

@@ -392,6 +392,8 @@ std::optional<std::string> validate(const concord::subsystem_solution_t& msg, in
   CONCORD_RETURN_IF_ERROR(check_scalar(type, "eval_time", msg.eval_time, Sign::kNotNegative));
   CONCORD_RETURN_IF_ERROR(
       check_scalar(type, "receive_to_send", msg.receive_to_send, Sign::kNotNegative));
+  CONCORD_RETURN_IF_ERROR(
+      check_scalar(type, "receive_to_send_cpu", msg.receive_to_send_cpu, Sign::kNotNegative));
   CONCORD_RETURN_IF_ERROR(check_values(type, "base_twist", msg.base_twist));
   CONCORD_RETURN_IF_ERROR(check_values(type, "base_pose", msg.base_pose));
   CONCORD_RETURN_IF_ERROR(check_unit_quaternions(type, "base_pose", msg.base_pose, 3, "[3..6]"));
@@ -459,6 +461,7 @@ std::optional<std::string> validate(const concord::mpc_timing_t& msg) {
   CONCORD_RETURN_IF_ERROR(check_count(type, "num_iterations", ni, -1));
   CONCORD_RETURN_IF_ERROR(
       check_size(type, "critical_compute", msg.critical_compute, "num_iterations", ni));
+  CONCORD_RETURN_IF_ERROR(check_size(type, "critical_cpu", msg.critical_cpu, "num_iterations", ni));
   CONCORD_RETURN_IF_ERROR(check_size(type, "round_trip", msg.round_trip, "num_iterations", ni));
 
   CONCORD_RETURN_IF_ERROR(check_not_negative(type, "iteration", msg.iteration));
@@ -473,6 +476,7 @@ std::optional<std::string> validate(const concord::mpc_timing_t& msg) {
       check_values(type, "solver_busy_time", msg.solver_busy_time, Sign::kNotNegative));
   CONCORD_RETURN_IF_ERROR(
       check_values(type, "critical_compute", msg.critical_compute, Sign::kNotNegative));
+  CONCORD_RETURN_IF_ERROR(check_values(type, "critical_cpu", msg.critical_cpu, Sign::kNotNegative));
   CONCORD_RETURN_IF_ERROR(check_values(type, "round_trip", msg.round_trip, Sign::kNotNegative));
   return std::nullopt;
 }
