@@ -39,9 +39,8 @@ class Admm {
   double rho() const { return rho_; }
   const Vector6& z(int k) const { return z_[k]; }
   const Vector6& y(int i, int k) const { return y_[i][k]; }
-  /// The target of subsystem i's interface wrench at stage k, and the weight that pulls F_ik to it.
+  /// The target of subsystem i's interface wrench at stage k (its weight: AdmmConfig).
   const Vector6& wrench(int i, int k) const { return wrench_[i][k]; }
-  double wrench_weight() const { return config_.wrench_weight; }
   /// The impulse imbalance sqrt(n) ||mean_i F_ik dt_k|| over the stages (N s; sharing only).
   double wrench_residual() const { return wrench_residual_; }
   int num_subsystems() const { return n_; }

@@ -126,7 +126,7 @@ void Coordinator::fill_iterates() {
     m.iteration = iteration_;
     m.rho = admm_.rho();
     m.max_ipopt_iterations = first_ ? scenario_.admm.first_tick_ipopt_iterations : 1;
-    m.wrench_weight = admm_.wrench_weight();
+    m.wrench_weight = scenario_.admm.wrench_weight_of(m.subsystem);
     for (int k = 0; k < m.num_stages; ++k) {
       for (int d = 0; d < 6; ++d) {
         m.z[k][d] = admm_.z(k)[d];

@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <stdexcept>
 
@@ -20,6 +21,11 @@ double number(const YAML::Node& n, const std::string& file, const std::string& k
 }
 
 }  // namespace
+
+double AdmmConfig::wrench_weight_of(const std::string& subsystem) const {
+  const auto it = subsystem_wrench_weight.find(subsystem);
+  return it == subsystem_wrench_weight.end() ? wrench_weight : it->second;
+}
 
 Scenario load_scenario(const std::string& path) {
   if (!std::filesystem::is_regular_file(path))
@@ -72,6 +78,18 @@ Scenario load_scenario(const std::string& path) {
       throw std::runtime_error(f + ".wrench_relaxation must lie in (0, 1]");
     c.wrench_weight = number(a, f, "wrench_weight", c.wrench_weight);
     if (!(c.wrench_weight > 0)) throw std::runtime_error(f + ".wrench_weight must be > 0");
+    if (const YAML::Node m = a["subsystem_wrench_weight"]) {
+      if (!m.IsMap()) {
+        throw std::runtime_error(f + ".subsystem_wrench_weight: expected a map subsystem: weight");
+      }
+      for (const auto& kv : m) {
+        const std::string name = kv.first.as<std::string>();
+        const std::string key = f + ".subsystem_wrench_weight." + name;
+        const double w = number(m, f + ".subsystem_wrench_weight", name, 0.0);
+        if (!(w > 0)) throw std::runtime_error(key + " must be > 0");
+        c.subsystem_wrench_weight[name] = w;
+      }
+    }
     if (const YAML::Node m = a["coupling"]) {
       const std::string v = m.as<std::string>();
       if (v == "formula") {
@@ -93,6 +111,12 @@ Scenario load_scenario(const std::string& path) {
       throw std::runtime_error(f + ": iteration counts must be >= 1");
     }
     if (c.rho < 0 || c.sigma < 0) throw std::runtime_error(f + ": rho and sigma must be >= 0");
+  }
+  for (const auto& kv : s.admm.subsystem_wrench_weight) {
+    if (std::find(s.solvers.begin(), s.solvers.end(), kv.first) == s.solvers.end()) {
+      throw std::runtime_error(path + ": admm.subsystem_wrench_weight." + kv.first +
+                               ": not one of the scenario's solvers");
+    }
   }
   if (s.solvers.size() > 1 && !(s.admm.rho > 0)) {
     throw std::runtime_error(path + ": admm.rho must be > 0 with more than one solver");

@@ -3,6 +3,7 @@
 // the command, and the ADMM settings. The launch script asks the coordinator for these.
 
 #include <array>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,10 @@ struct AdmmConfig {
   enum class Coupling { kFormula, kSharing };
   Coupling coupling = Coupling::kFormula;
   double wrench_weight = 1e6;  ///< weight of ||F_i - target||^2 in each subsystem (rho_F)
+  /// Per-subsystem rho_F overriding wrench_weight (scenario key subsystem_wrench_weight: a map
+  /// from subsystem name to weight), e.g. a light arm whose base should follow the trunk freely.
+  std::map<std::string, double> subsystem_wrench_weight;
+  double wrench_weight_of(const std::string& subsystem) const;
   std::array<double, 6> twist_weight{1, 1, 1, 1, 1, 1};  ///< diagonal weight of the base twist
 };
 

@@ -11,6 +11,8 @@ startup_timeout: 60
 admm:
   coupling: sharing               # each subsystem's interface wrench is its variable; sum F = 0 by ADMM
   wrench_weight: 1.0e-3           # rho_F: pull of F_i toward F_i - mean F - u (docs/admm.md)
+  subsystem_wrench_weight:        # the light arm's base follows the trunk almost freely: with
+    arm: 1.0e-5                   #   1e-3 its end effector is off by 15-18 mm, with 1e-5 by 1.3 mm
   max_iterations: 1
   first_tick_iterations: 20
   first_tick_ipopt_iterations: 5

@@ -120,7 +120,10 @@ TEST(ScenarioErrors, UnknownCouplingAndBadWrenchWeight) {
   expect_error([&] { config::load_scenario(p); }, {p, "admm.coupling", "magic", "sharing"});
   const auto w = scenario_variant("weight", "wrench_weight", "wrench_weight: -1");
   expect_error([&] { config::load_scenario(w); }, {w, "admm.wrench_weight"});
-  for (const auto& f : {good, p, w}) std::filesystem::remove(f);
+  const auto u = scenario_variant("unknown", "wrench_weight",
+                                  "wrench_weight: 1.0e-3\n  subsystem_wrench_weight: {tail: 1.0}");
+  expect_error([&] { config::load_scenario(u); }, {u, "subsystem_wrench_weight.tail", "solvers"});
+  for (const auto& f : {good, p, w, u}) std::filesystem::remove(f);
 }
 
 }  // namespace

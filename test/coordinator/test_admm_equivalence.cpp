@@ -46,7 +46,7 @@ AdmmRun run_admm(const config::Config& cfg, const VectorX& q, const VectorX& v,
       auto& a = p.admm();
       a.rho = admm.rho();
       a.sigma = ac.sigma;
-      a.wrench_weight = admm.wrench_weight();
+      a.wrench_weight = ac.wrench_weight_of(p.subsystem().name);
       for (int k = 0; k <= p.num_stages(); ++k) {
         a.z[k] = admm.z(k);
         a.y[k] = admm.y(i, k);
