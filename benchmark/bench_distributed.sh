@@ -49,23 +49,28 @@ def load(s):
     ee = f("ee_error")
     v, vr, z, zr = f("forward_velocity"), f("ref_forward_velocity"), f("base_z"), f("ref_height")
     moving = [(a - b) for a, b in zip(v, vr) if b > 0]
+    # Steady trotting: from 3 s after the reference started moving (the acceleration left out).
+    t = f("sim_time")
+    start = next((tt for tt, b in zip(t, vr) if b > 0), float("inf")) + 3.0
+    steady = [(a - b) for a, b, tt in zip(v, vr, t) if tt >= start]
     summ = open(os.path.join(d, "summary.txt")).read()
     fell = "falls       0" not in summ
     q = lambda xs, p: sorted(xs)[min(len(xs) - 1, int(p * (len(xs) - 1) + 0.5))] if xs else float("nan")
     return dict(ticks=len(rows), tick50=q(tick, .5), tick90=q(tick, .9), path50=q(path, .5), path90=q(path, .9),
                 iters=statistics.mean(f("admm_iterations")) if rows else float("nan"),
                 vrms=math.sqrt(statistics.mean([e * e for e in moving])) if moving else float("nan"),
+                vsteady=math.sqrt(statistics.mean([e * e for e in steady])) if steady else float("nan"),
                 zrms=math.sqrt(statistics.mean([(a - b) ** 2 for a, b in zip(z, zr)])) if z else float("nan"),
                 ee50=q(ee, .5), fell=fell, dir=d)
 res = {s: load(s) for s in ["quadruped_trot_centralized", "quadruped_trot_distributed", "arm_trot_centralized", "arm_trot_distributed"]}
 print()
-print("%-28s %6s %9s %9s %10s %10s %7s %9s %8s %8s %s" % ("configuration", "ticks", "tick p50", "tick p90", "path p50", "path p90", "ADMM it", "v rms", "z rms", "ee p50", "falls"))
+print("%-28s %6s %9s %9s %10s %10s %7s %9s %9s %8s %8s %s" % ("configuration", "ticks", "tick p50", "tick p90", "path p50", "path p90", "ADMM it", "v rms", "v steady", "z rms", "ee p50", "falls"))
 for s, r in res.items():
     if r is None:
         print("%-28s (no log)" % s); continue
     ee = "%6.1fmm" % (1e3 * r["ee50"]) if r["ee50"] == r["ee50"] else "%8s" % "-"
-    print("%-28s %6d %7.2fms %7.2fms %8.2fms %8.2fms %7.2f %7.3fm/s %6.3fm %s %s" % (s, r["ticks"], 1e3*r["tick50"], 1e3*r["tick90"],
-          1e3*r["path50"], 1e3*r["path90"], r["iters"], r["vrms"], r["zrms"], ee, "FELL" if r["fell"] else "none"))
+    print("%-28s %6d %7.2fms %7.2fms %8.2fms %8.2fms %7.2f %7.3fm/s %7.3fm/s %6.3fm %s %s" % (s, r["ticks"], 1e3*r["tick50"], 1e3*r["tick90"],
+          1e3*r["path50"], 1e3*r["path90"], r["iters"], r["vrms"], r["vsteady"], r["zrms"], ee, "FELL" if r["fell"] else "none"))
 for robot in ["quadruped", "arm"]:
     c, d = res.get(robot + "_trot_centralized"), res.get(robot + "_trot_distributed")
     if c and d:

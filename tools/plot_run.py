@@ -379,15 +379,18 @@ def plot_compare(directories, labels, out, title):
     overlay_hist(a, [1e3 * r["ticks"]["tick_time"] for r in runs], labels,
                  "tick time per MPC tick [ms]", budget_ms)
     a.set_title("tick time (MPC_TIMING.tick_time)")
-    overlay_hist(b, [1e3 * r["ticks"]["critical_compute"] for r in runs], labels,
+    # CPU time when logged: with more solvers than cores, wall time includes waiting for a core.
+    crit = "critical_cpu" if all("critical_cpu" in r["ticks"] for r in runs) else "critical_compute"
+    overlay_hist(b, [1e3 * r["ticks"][crit] for r in runs], labels,
                  "critical-path compute per tick [ms]", budget_ms)
-    b.set_title("slowest subsystem's compute, summed over ADMM iterations")
+    b.set_title("slowest subsystem's " + ("CPU time" if crit == "critical_cpu" else "compute") +
+                ", summed over ADMM iterations")
     fig.suptitle(f"{title}: solve time" if title else "solve time")
     path = os.path.join(out, "solve_time_compare.png")
     save(fig, path)
     for r, label in zip(runs, labels):
         tt = finite(1e3 * r["ticks"]["tick_time"])
-        cc = finite(1e3 * r["ticks"]["critical_compute"])
+        cc = finite(1e3 * r["ticks"][crit])
         if tt.size:
             print(f"{label}: tick time median {np.median(tt):.2f} ms, p90 "
                   f"{np.percentile(tt, 90):.2f} ms; critical path median {np.median(cc):.2f} ms "
