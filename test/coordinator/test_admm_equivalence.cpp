@@ -70,25 +70,35 @@ AdmmRun run_admm(const config::Config& cfg, const VectorX& q, const VectorX& v,
   return run;
 }
 
-TEST(AdmmEquivalence, TheCentralizedOptimumIsAnAttractingFixedPoint) {
+/// The standing problem and its centralized solution at the barrier parameter that one-iteration
+/// calls keep (solved to tolerance, then 50 one-iteration calls).
+class AdmmEquivalence : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    solver::testing::standing_state(whole, q, v);
+    whole.set_initial_state(q, v);
+    ref = solver::testing::standing_reference(whole);
+    whole.set_reference(ref);
+    central.set_max_iterations(300);
+    ASSERT_TRUE(central.solve().usable);
+    central.set_max_iterations(1);
+    for (int i = 0; i < 50; ++i) central.solve();
+    nj = whole.model().num_joints();
+    tau_c = central.x().segment(whole.idx_tau(0), nj);
+  }
+  const config::Config cfg = solver::testing::aliengo_config();
+  solver::OcpProblem whole{cfg, "whole"};
+  solver::SubsystemSolver central{whole, solver::SolverOptions{}};
+  VectorX q, v, tau_c;
+  std::vector<solver::StageReference> ref;
+  int nj = 0;
+};
+
+TEST_F(AdmmEquivalence, TheCentralizedOptimumIsAnAttractingFixedPoint) {
   // Local convergence: each half starts from its part of the centralized solution (at the barrier
   // parameter the one-iteration calls keep), perturbed by its own first Ipopt step; ADMM with one
   // Ipopt iteration per subsystem and iteration must come back to the centralized optimum.
   // (Formula coupling: the wrench pinned to the coordinator's formula.)
-  const auto cfg = solver::testing::aliengo_config();
-  solver::OcpProblem whole(cfg, "whole");
-  VectorX q, v;
-  solver::testing::standing_state(whole, q, v);
-  whole.set_initial_state(q, v);
-  const auto ref = solver::testing::standing_reference(whole);
-  whole.set_reference(ref);
-  solver::SubsystemSolver central(whole, solver::SolverOptions{});
-  central.set_max_iterations(300);
-  ASSERT_TRUE(central.solve().usable);
-  central.set_max_iterations(1);
-  for (int i = 0; i < 50; ++i) central.solve();
-  const int nj = whole.model().num_joints();
-  const VectorX tau_c = central.x().segment(whole.idx_tau(0), nj);
   const VectorX xc = central.x();
 
   config::AdmmConfig ac;
@@ -106,22 +116,7 @@ TEST(AdmmEquivalence, TheCentralizedOptimumIsAnAttractingFixedPoint) {
 // From a cold start (every stage at the measured state, no duals): with the wrench shared by ADMM
 // (F_i variables, sum_i F_i = 0 as a constraint with its own dual) the halves reach the
 // centralized optimum. The formula coupling does not (docs/admm.md).
-TEST(AdmmEquivalence, SharingFromColdReachesTheCentralizedOptimum) {
-  const auto cfg = solver::testing::aliengo_config();
-  solver::OcpProblem whole(cfg, "whole");
-  VectorX q, v;
-  solver::testing::standing_state(whole, q, v);
-  whole.set_initial_state(q, v);
-  const auto ref = solver::testing::standing_reference(whole);
-  whole.set_reference(ref);
-  solver::SubsystemSolver central(whole, solver::SolverOptions{});
-  central.set_max_iterations(300);
-  ASSERT_TRUE(central.solve().usable);
-  central.set_max_iterations(1);
-  for (int i = 0; i < 50; ++i) central.solve();
-  const int nj = whole.model().num_joints();
-  const VectorX tau_c = central.x().segment(whole.idx_tau(0), nj);
-
+TEST_F(AdmmEquivalence, SharingFromColdReachesTheCentralizedOptimum) {
   // The settings of config/scenarios/quadruped_trot_distributed.yaml.
   config::AdmmConfig ac;
   ac.coupling = config::AdmmConfig::Coupling::kSharing;

@@ -77,6 +77,25 @@ require_build() {
   fi
 }
 
+# launch_lockstep SCENARIO DURATION TIMEOUT: one run of tools/launch.sh in lockstep on the test's
+# URL into $tmp (made by the caller); checks its exit status and that no process is left, prints its
+# output, and sets run_dir to the run's directory (empty if none). The launch script stops
+# everything on SIGTERM (SIGINT is ignored by background jobs of non-interactive shells); timeout's
+# SIGKILL is the last resort.
+launch_lockstep() {
+  local scenario=$1 duration=$2 limit=$3 start=$SECONDS rc
+  note "tools/launch.sh --scenario $scenario --duration $duration (lockstep) --lcm-url $url"
+  timeout --signal=TERM --kill-after=30 "$limit" "$root/tools/launch.sh" --scenario "$scenario" \
+    --duration "$duration" --clock lockstep --lcm-url "$url" --log-dir "$tmp" >"$tmp/launch.out" 2>&1
+  rc=$?
+  sed 's/^/  | /' "$tmp/launch.out"
+  note "launch.sh exited with $rc after $((SECONDS - start)) s"
+  check "launch.sh exit status 0 (got $rc)" "rc == 0" -v rc="$rc"
+  check_no_leftovers
+  # shellcheck disable=SC2034 # run_dir: for the caller
+  run_dir=$(find "$tmp" -mindepth 1 -maxdepth 1 -type d -name "*_$scenario" | head -n 1)
+}
+
 finish() {
   if ((failures > 0)); then
     echo "$test_name: $failures check(s) failed; the run is kept in ${tmp:-?}" >&2

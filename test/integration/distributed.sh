@@ -34,17 +34,7 @@ csv_median() {
 run_distributed() {
   tmp=$(mktemp -d "${TMPDIR:-/tmp}/concord_$test_name.XXXXXX")
   trap kill_run_processes EXIT
-  note "tools/launch.sh --scenario $scenario --duration $duration (lockstep) --lcm-url $url"
-  local start=$SECONDS rc
-  timeout --signal=TERM --kill-after=30 480 "$root/tools/launch.sh" --scenario "$scenario" \
-    --duration "$duration" --clock lockstep --lcm-url "$url" --log-dir "$tmp" >"$tmp/launch.out" 2>&1
-  rc=$?
-  sed 's/^/  | /' "$tmp/launch.out"
-  note "launch.sh exited with $rc after $((SECONDS - start)) s"
-  check "launch.sh exit status 0 (got $rc)" "rc == 0" -v rc="$rc"
-  check_no_leftovers
-
-  run_dir=$(find "$tmp" -mindepth 1 -maxdepth 1 -type d -name "*_$scenario" | head -n 1)
+  launch_lockstep "$scenario" "$duration" 480
   local json=$run_dir/summary.json
   if [[ -z $run_dir || ! -s $json || ! -s $run_dir/lcm.log ]]; then
     fail "no run directory with an lcm.log and a summary.json in $tmp"

@@ -15,19 +15,7 @@ rate=100
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/concord_$test_name.XXXXXX")
 trap kill_run_processes EXIT
 
-note "tools/launch.sh --scenario quadruped_trot_centralized --duration $duration (lockstep) --lcm-url $url"
-start=$SECONDS
-# The launch script stops everything on SIGTERM (SIGINT is ignored by background jobs of
-# non-interactive shells); timeout's SIGKILL is the last resort.
-timeout --signal=TERM --kill-after=30 240 "$root/tools/launch.sh" --scenario quadruped_trot_centralized \
-  --duration "$duration" --clock lockstep --lcm-url "$url" --log-dir "$tmp" >"$tmp/launch.out" 2>&1
-rc=$?
-sed 's/^/  | /' "$tmp/launch.out"
-note "launch.sh exited with $rc after $((SECONDS - start)) s"
-check "launch.sh exit status 0 (got $rc)" "rc == 0" -v rc="$rc"
-check_no_leftovers
-
-run_dir=$(find "$tmp" -mindepth 1 -maxdepth 1 -type d -name '*_quadruped_trot_centralized' | head -n 1)
+launch_lockstep quadruped_trot_centralized "$duration" 240
 json=$run_dir/summary.json
 if [[ -z $run_dir || ! -s $json ]]; then
   fail "no run directory with a summary.json in $tmp"

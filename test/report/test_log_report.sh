@@ -62,17 +62,8 @@ rc=$?
 check "concord_log_report on a missing log exits 1 (got $rc)" "rc == 1" -v rc="$rc"
 
 # ---- the run -------------------------------------------------------------------------------------
-note "tools/launch.sh --scenario $scenario --duration $duration (lockstep) --lcm-url $url"
-start=$SECONDS
-timeout --signal=TERM --kill-after=30 300 "$root/tools/launch.sh" --scenario "$scenario" \
-  --duration "$duration" --clock lockstep --lcm-url "$url" --log-dir "$tmp" >"$tmp/launch.out" 2>&1
-rc=$?
-sed 's/^/  | /' "$tmp/launch.out"
-note "launch.sh exited with $rc after $((SECONDS - start)) s"
-check "launch.sh exit status 0 (got $rc)" "rc == 0" -v rc="$rc"
-check_no_leftovers
+launch_lockstep "$scenario" "$duration" 300
 
-run_dir=$(find "$tmp" -mindepth 1 -maxdepth 1 -type d -name "*_$scenario" | head -n 1)
 if [[ -z $run_dir || ! -s $run_dir/lcm.log ]]; then
   fail "no run directory with an lcm.log in $tmp"
   echo "$test_name: the run is kept in $tmp" >&2
