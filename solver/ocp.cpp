@@ -54,11 +54,8 @@ void quat_exp_with_derivative(const Vector3& w, Eigen::Vector4d& e,
 /// + [r]x on its angular part (both base tangent parts are in the base frame).
 void end_effector_in_trunk(const rbd::Model& m, const rbd::Data& d, int frame, rbd::Matrix6X& J6,
                            Vector3& r, MatrixX& dr) {
-  rbd::Matrix3 Rf;
-  Vector3 pf;
-  rbd::frame_placement(m, d, frame, Rf, pf);
   const rbd::Matrix3& R = d.R[0];
-  r = R.transpose() * (pf - d.p[0]);
+  r = rbd::frame_position_in_base(m, d, frame);
   rbd::frame_jacobian(m, d, frame, rbd::ReferenceFrame::kLocalWorldAligned, J6);
   dr = R.transpose() * J6.topRows<3>();
   dr.block<3, 3>(0, 0) -= rbd::Matrix3::Identity();

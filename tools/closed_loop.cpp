@@ -98,6 +98,7 @@ int main(int argc, char** argv) {
       rbd::Data data(robot);
       const std::string& ee_name = sc.config.robot.end_effector_frame;
       const int ee = !ee_name.empty() && robot.has_frame(ee_name) ? robot.frame_id(ee_name) : -1;
+      const rbd::Vector3 ee_target(sc.config.robot.end_effector_target.data());
       std::vector<double> ee_error;
       int tick = 0;
       const auto result = tools::run_in_process_admm(
@@ -106,8 +107,7 @@ int main(int argc, char** argv) {
               rbd::VectorX q = s.q;
               q.segment<4>(3).normalize();
               rbd::forward_kinematics(robot, data, q);
-              const rbd::Vector3 target(sc.config.robot.end_effector_target.data());
-              ee_error.push_back((rbd::frame_position_in_base(robot, data, ee) - target).norm());
+              ee_error.push_back((rbd::frame_position_in_base(robot, data, ee) - ee_target).norm());
             }
             if (quiet || (tick++ % trace_every) != 0) return;
             const auto& st = controller.status();

@@ -209,11 +209,7 @@ class EndEffector {
     for (int i = 0; i < s.num_joints; ++i) q[7 + i] = s.q[static_cast<std::size_t>(i)];
     if (!q.allFinite()) return kNan;
     concord::rbd::forward_kinematics(model_, *data_, q);
-    concord::rbd::Matrix3 Rf;
-    concord::rbd::Vector3 pf;
-    concord::rbd::frame_placement(model_, *data_, frame_, Rf, pf);
-    const concord::rbd::Vector3 r = data_->R[0].transpose() * (pf - data_->p[0]);
-    return (r - target_).norm();
+    return (concord::rbd::frame_position_in_base(model_, *data_, frame_) - target_).norm();
   }
 
  private:

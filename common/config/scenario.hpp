@@ -20,7 +20,7 @@ struct AdmmConfig {
   double eps_abs = 1e-4, eps_rel = 1e-3;  ///< Boyd's stopping test
   double time_budget = 0;                 ///< s per tick for the ADMM loop, 0 = none
   bool adaptive_rho = false;              ///< residual balancing (Boyd 3.4.1)
-  double wrench_relaxation = 1.0;         ///< F <- a F_new + (1 - a) F_old, a in (0, 1]
+  double wrench_relaxation = 1.0;  ///< F <- a F_new + (1 - a) F_old, a in (0, 1] (formula only)
   /// How the interface wrenches are coupled (docs/admm.md): kFormula pins each F_i to the
   /// coordinator's formula; kSharing lets each subsystem move its F_i and enforces sum_i F_i = 0
   /// by ADMM (Boyd et al. 7.3) next to the twist consensus.
