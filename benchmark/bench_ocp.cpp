@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstring>
 #include <string>
+#include <memory>
 #include <vector>
 
 #include "common/config/config.hpp"
@@ -102,22 +103,36 @@ void run(const config::Config& cfg, const std::string& name, int calls, int thre
     std::printf("  full solve from cold: median %.2f ms, %d iterations\n", 1e3 * percentile(t, 0.5),
                 iters);
   }
-  solver::SolverOptions rti;
-  rti.extra = g_extra;
-  solver::SubsystemSolver s(p, rti);
-  std::vector<double> wall, eval;
-  for (int i = 0; i < calls + 10; ++i) {
-    const auto r = s.solve();
-    if (i < 10) continue;  // the first calls converge from cold
-    wall.push_back(r.wall_time);
-    eval.push_back(r.eval_time);
+  // The warm one-iteration call with the KKT analysis cached (the default) and with Ipopt's own
+  // MUMPS interface (analysis on every call), interleaved so that both see the same machine load.
+  const std::vector<std::string> solvers = {"mumps-cached", "mumps"};
+  std::vector<std::unique_ptr<solver::SubsystemSolver>> s;
+  for (const auto& ls : solvers) {
+    solver::SolverOptions rti;
+    rti.extra = g_extra;
+    rti.linear_solver = ls;
+    s.push_back(std::make_unique<solver::SubsystemSolver>(p, rti));
   }
-  const double w50 = percentile(wall, 0.5), e50 = percentile(eval, 0.5);
-  std::printf("  one-iteration warm call: median %.3f ms, p90 %.3f ms\n", 1e3 * w50,
-              1e3 * percentile(wall, 0.9));
-  std::printf("    evaluation (model, derivatives, assembly): median %.3f ms (%.0f %%)\n",
-              1e3 * e50, 100 * e50 / w50);
-  std::printf("    Ipopt and MUMPS (the rest): median %.3f ms\n", 1e3 * (w50 - e50));
+  std::vector<std::vector<double>> wall(solvers.size()), eval(solvers.size());
+  for (int i = 0; i < calls + 10; ++i) {
+    for (std::size_t j = 0; j < solvers.size(); ++j) {
+      const auto r = s[j]->solve();
+      if (i < 10) continue;  // the first calls converge from cold
+      wall[j].push_back(r.wall_time);
+      eval[j].push_back(r.eval_time);
+    }
+  }
+  for (std::size_t j = 0; j < solvers.size(); ++j) {
+    const double w50 = percentile(wall[j], 0.5), e50 = percentile(eval[j], 0.5);
+    std::printf("  one-iteration warm call, linear solver %s: median %.3f ms, p90 %.3f ms\n",
+                solvers[j].c_str(), 1e3 * w50, 1e3 * percentile(wall[j], 0.9));
+    std::printf("    evaluation (model, derivatives, assembly): median %.3f ms (%.0f %%)\n",
+                1e3 * e50, 100 * e50 / w50);
+    std::printf("    Ipopt and MUMPS (the rest): median %.3f ms\n", 1e3 * (w50 - e50));
+  }
+  const auto& st = s[0]->kkt_cache_stats();
+  std::printf("    KKT patterns analysed %ld, reused %ld times, %ld factorizations\n", st.analyses,
+              st.reuses, st.factorizations);
 }
 
 }  // namespace

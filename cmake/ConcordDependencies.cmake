@@ -24,6 +24,13 @@ if(_ipopt_inc)
   set_target_properties(PkgConfig::IPOPT PROPERTIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES "${_ipopt_inc}")
 endif()
 
+# MUMPS 5.5, sequential (the one Ipopt links): called directly by solver/kkt_factor_cache.cpp.
+find_path(MUMPS_INCLUDE_DIR dmumps_c.h REQUIRED)
+find_library(DMUMPS_SEQ_LIBRARY dmumps_seq REQUIRED)
+add_library(concord::mumps INTERFACE IMPORTED)
+target_include_directories(concord::mumps SYSTEM INTERFACE ${MUMPS_INCLUDE_DIR})
+target_link_libraries(concord::mumps INTERFACE ${DMUMPS_SEQ_LIBRARY})
+
 # urdfdom: its config has no version file, so no version here.
 find_package(urdfdom REQUIRED)
 add_library(concord::urdfdom INTERFACE IMPORTED)

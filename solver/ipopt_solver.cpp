@@ -148,7 +148,20 @@ SubsystemSolver::SubsystemSolver(OcpProblem& problem, const SolverOptions& optio
   auto o = app_->Options();
   o->SetStringValue("sb", "yes");  // no banner
   o->SetIntegerValue("print_level", options.print_level);
-  o->SetStringValue("linear_solver", "mumps");
+  if (options.linear_solver == "mumps-cached") {
+    // MUMPS through Ipopt's MA27 slot, analysis reused per pattern (kkt_factor_cache.hpp). The
+    // pivot tolerances are those of Ipopt's MUMPS interface (mumps_pivtol, mumps_pivtolmax).
+    KktFactorCache::register_with_ipopt();
+    o->SetStringValue("linear_solver", "ma27");
+    o->SetStringValue("linear_system_scaling", "none");
+    o->SetNumericValue("ma27_pivtol", 1e-6);
+    o->SetNumericValue("ma27_pivtolmax", 0.1);
+  } else if (options.linear_solver == "mumps") {
+    o->SetStringValue("linear_solver", "mumps");
+  } else {
+    throw std::runtime_error("unknown linear_solver '" + options.linear_solver +
+                             "' (mumps-cached or mumps)");
+  }
   // MC64 permutation and scaling of the KKT matrix cost about 40 % of a one-iteration call on these
   // problems and buy nothing at this conditioning (benchmark/bench_ocp --ipopt ... to compare).
   o->SetIntegerValue("mumps_permuting_scaling", 0);
@@ -222,6 +235,7 @@ SolveResult SubsystemSolver::solve() {
   app_->Options()->SetStringValue("warm_start_init_point", cold ? "no" : "yes");
   t.begin_call(options_.time_budget);
   const auto t0 = Clock::now();
+  const KktFactorCache::Activation active_cache(kkt_cache_);
   const Ipopt::ApplicationReturnStatus status =
       first_call_ ? app_->OptimizeTNLP(tnlp_) : app_->ReOptimizeTNLP(tnlp_);
   first_call_ = false;

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "solver/kkt_factor_cache.hpp"
 #include "solver/ocp.hpp"
 
 namespace concord::solver {
@@ -20,6 +21,9 @@ struct SolverOptions {
   double warm_start_push = 1e-9;  ///< all four warm_start_*_push options
   double time_budget = 0;         ///< s per call, 0 = none (checked in intermediate_callback)
   int print_level = 0;
+  /// "mumps-cached": MUMPS with its analysis kept per KKT pattern (kkt_factor_cache.hpp);
+  /// "mumps": Ipopt's own MUMPS interface (analysis on every call), for comparison.
+  std::string linear_solver = "mumps-cached";
   /// Any further Ipopt options, name -> value (parsed as integer, number or string, in that order).
   std::vector<std::pair<std::string, std::string>> extra;
 };
@@ -60,12 +64,15 @@ class SubsystemSolver {
   const VectorX& constraint_multipliers() const;
   bool has_solution() const;
   const SolverOptions& options() const { return options_; }
+  /// The KKT pattern cache's counters (all zero with linear_solver "mumps").
+  const KktFactorCacheStats& kkt_cache_stats() const { return kkt_cache_.stats(); }
 
  private:
   OcpProblem& problem_;
   SolverOptions options_;
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app_;
   Ipopt::SmartPtr<IpoptTnlp> tnlp_;
+  KktFactorCache kkt_cache_;
   bool first_call_ = true;
 };
 

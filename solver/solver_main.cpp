@@ -177,6 +177,9 @@ int main(int argc, char** argv) {
         subsystem.c_str(), static_cast<long long>(answered),
         answered ? 1e3 * solve_sum / answered : 0.0,
         static_cast<unsigned long long>(filter.total_dropped()));
+    const auto& kkt = solver.kkt_cache_stats();
+    std::printf("concord_solver[%s]: KKT patterns %ld analysed, %ld reused, %ld evicted\n",
+                subsystem.c_str(), kkt.analyses, kkt.reuses, kkt.evictions);
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "concord_solver: %s\n", e.what());

@@ -157,6 +157,9 @@ int main(int argc, char** argv) {
         result.fell ? "FELL" : (result.non_finite ? "NaN" : "no fall"), result.ticks,
         result.mean_speed, loop.window, loop.speed, result.mean_height, cfg.gait.base_height,
         1e3 * median(result.solve_times), result.fallbacks);
+    const auto& kkt = mpc.solver().kkt_cache_stats();
+    std::printf("KKT patterns: %ld analysed, %ld calls reused an analysis, %ld evicted\n",
+                kkt.analyses, kkt.reuses, kkt.evictions);
     if (result.fell) std::printf("fell at t = %.2f s\n", result.fall_time);
     return result.fell || result.non_finite ? 1 : 0;
   } catch (const std::exception& e) {

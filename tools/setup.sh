@@ -9,7 +9,7 @@ packages=(
   libeigen3-dev
   liblcm-dev liblcm-bin liblcm-java libglib2.0-dev default-jdk-headless libjchart2d-java
   default-jre
-  coinor-libipopt-dev libopenblas0-serial
+  coinor-libipopt-dev libmumps-seq-dev libmumps-headers-dev libopenblas0-serial
   liburdfdom-dev
   libmujoco-dev libqhull-dev libgl-dev libglfw3-dev libmujoco-samples
   libsuitesparse-dev

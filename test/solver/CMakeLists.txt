@@ -1,3 +1,4 @@
 concord_add_test(test_ocp_derivatives SOURCES test_ocp_derivatives.cpp LIBS concord_solver)
 concord_add_test(test_ocp_standing SOURCES test_ocp_standing.cpp LIBS concord_solver)
 concord_add_test(test_ocp_allocation SOURCES test_ocp_allocation.cpp LIBS concord_solver)
+concord_add_test(test_kkt_factor_cache SOURCES test_kkt_factor_cache.cpp LIBS concord_solver)

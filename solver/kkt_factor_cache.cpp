@@ -1,0 +1,247 @@
+#include "solver/kkt_factor_cache.hpp"
+
+#include <HSLLoader.h>
+#include <dmumps_c.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <limits>
+#include <mutex>
+
+namespace concord::solver {
+
+namespace {
+
+thread_local KktFactorCache* g_active = nullptr;
+
+constexpr int kUseCommWorld = -987654;  // MUMPS's "sequential / MPI_COMM_WORLD" communicator
+// Workspace over MUMPS's estimate, in percent; doubled on MUMPS's "not enough memory" (-8, -9).
+// Ipopt's own default (1000) would multiply the memory of every cached pattern by ten.
+constexpr int kMemoryPercent = 100;
+constexpr int kMaxMemoryRetries = 8;
+
+std::uint64_t pattern_hash(int n, int nz, const int* irn, const int* jcn) {
+  std::uint64_t h = 1469598103934665603ULL;  // FNV-1a
+  auto mix = [&h](std::uint64_t v) {
+    h ^= v;
+    h *= 1099511628211ULL;
+  };
+  mix(static_cast<std::uint64_t>(n));
+  mix(static_cast<std::uint64_t>(nz));
+  for (int i = 0; i < nz; ++i) {
+    mix((static_cast<std::uint64_t>(static_cast<std::uint32_t>(irn[i])) << 32) |
+        static_cast<std::uint32_t>(jcn[i]));
+  }
+  return h;
+}
+
+}  // namespace
+
+struct KktFactorCache::Pattern {
+  int handle = 0;
+  std::uint64_t hash = 0;
+  std::vector<int> irn, jcn;  // our copies: MUMPS reads them again at each factorization
+  DMUMPS_STRUC_C mumps{};
+  bool initialized = false;
+
+  Pattern(int n, int nz, const int* row, const int* col) : irn(row, row + nz), jcn(col, col + nz) {
+    mumps.job = -1;
+    mumps.par = 1;
+    mumps.sym = 2;  // general symmetric (indefinite): LDL^T with 1x1 and 2x2 pivots
+    mumps.comm_fortran = kUseCommWorld;
+    dmumps_c(&mumps);
+    initialized = mumps.info[0] >= 0;
+    mumps.n = n;
+    mumps.nz = nz;
+    mumps.nnz = nz;
+    mumps.irn = irn.data();
+    mumps.jcn = jcn.data();
+    // The options of Ipopt's MUMPS interface as concord sets them (ipopt_solver.cpp): quiet, no
+    // MC64 permutation or scaling, automatic ordering, no iterative refinement inside MUMPS.
+    mumps.icntl[0] = mumps.icntl[1] = mumps.icntl[2] = mumps.icntl[3] = 0;
+    mumps.icntl[5] = 0;   // ICNTL(6): no column permutation
+    mumps.icntl[6] = 7;   // ICNTL(7): ordering chosen by MUMPS (AMF here)
+    mumps.icntl[7] = 0;   // ICNTL(8): no scaling
+    mumps.icntl[9] = 0;   // ICNTL(10): no iterative refinement
+    mumps.icntl[12] = 1;  // ICNTL(13): no ScaLAPACK root, so the inertia is exact
+    mumps.icntl[13] = kMemoryPercent;
+  }
+  ~Pattern() {
+    if (!initialized) return;
+    mumps.job = -2;
+    dmumps_c(&mumps);
+  }
+  Pattern(const Pattern&) = delete;
+  Pattern& operator=(const Pattern&) = delete;
+
+  bool matches(std::uint64_t h, int n, int nz, const int* row, const int* col) const {
+    return h == hash && n == mumps.n && nz == static_cast<int>(irn.size()) &&
+           std::equal(row, row + nz, irn.begin()) && std::equal(col, col + nz, jcn.begin());
+  }
+};
+
+KktFactorCache::KktFactorCache(int capacity) : capacity_(std::max(1, capacity)) {}
+KktFactorCache::~KktFactorCache() = default;
+
+KktFactorCache::Activation::Activation(KktFactorCache& cache) : previous_(g_active) {
+  g_active = &cache;
+}
+KktFactorCache::Activation::~Activation() { g_active = previous_; }
+
+KktFactorCache* KktFactorCache::active() { return g_active; }
+
+KktFactorCache::Pattern* KktFactorCache::find(int handle) {
+  for (auto& p : entries_) {
+    if (p->handle == handle) return p.get();
+  }
+  return nullptr;
+}
+
+int KktFactorCache::analyse(int n, int nz, const int* irn, const int* jcn, int* error) {
+  const std::uint64_t h = pattern_hash(n, nz, irn, jcn);
+  for (auto it = entries_.begin(); it != entries_.end(); ++it) {
+    if ((*it)->matches(h, n, nz, irn, jcn)) {
+      entries_.splice(entries_.begin(), entries_, it);  // most recently used
+      ++stats_.reuses;
+      return entries_.front()->handle;
+    }
+  }
+  auto p = std::make_unique<Pattern>(n, nz, irn, jcn);
+  p->hash = h;
+  p->handle = next_handle_++;
+  if (!p->initialized) {
+    std::fprintf(stderr, "concord: MUMPS initialization failed, INFO(1) = %d\n", p->mumps.info[0]);
+    *error = -1;
+    return -1;
+  }
+  p->mumps.job = 1;
+  dmumps_c(&p->mumps);
+  if (p->mumps.info[0] < 0) {
+    std::fprintf(stderr, "concord: MUMPS analysis failed, INFO(1) = %d, INFO(2) = %d\n",
+                 p->mumps.info[0], p->mumps.info[1]);
+    *error = -1;
+    return -1;
+  }
+  ++stats_.analyses;
+  entries_.push_front(std::move(p));
+  if (static_cast<int>(entries_.size()) > capacity_) {
+    entries_.pop_back();
+    ++stats_.evictions;
+  }
+  return entries_.front()->handle;
+}
+
+int KktFactorCache::factorize(int handle, const double* values, double pivot_tolerance,
+                              int* negative_pivots) {
+  Pattern* p = find(handle);
+  if (p == nullptr) {
+    std::fprintf(stderr, "concord: KKT factorization for an unknown pattern %d\n", handle);
+    return -1;
+  }
+  ++stats_.factorizations;
+  DMUMPS_STRUC_C& m = p->mumps;
+  m.a = const_cast<double*>(values);  // read during the factorization only (no refinement)
+  m.cntl[0] = pivot_tolerance;        // CNTL(1): relative threshold for pivoting
+  m.job = 2;
+  dmumps_c(&m);
+  for (int retry = 0; retry < kMaxMemoryRetries && (m.info[0] == -8 || m.info[0] == -9); ++retry) {
+    m.icntl[13] *= 2;
+    dmumps_c(&m);
+  }
+  m.a = nullptr;
+  *negative_pivots = m.infog[11];  // INFOG(12)
+  if (m.info[0] == -10) return 3;  // numerically singular: Ipopt regularizes and retries
+  if (m.info[0] < 0) {
+    std::fprintf(stderr, "concord: MUMPS factorization failed, INFO(1) = %d, INFO(2) = %d\n",
+                 m.info[0], m.info[1]);
+    return -1;
+  }
+  return 0;
+}
+
+bool KktFactorCache::solve(int handle, double* rhs) {
+  Pattern* p = find(handle);
+  if (p == nullptr) return false;
+  DMUMPS_STRUC_C& m = p->mumps;
+  m.rhs = rhs;
+  m.nrhs = 1;
+  m.lrhs = m.n;
+  m.job = 3;
+  dmumps_c(&m);
+  m.rhs = nullptr;
+  if (m.info[0] < 0) {
+    std::fprintf(stderr, "concord: MUMPS solve failed, INFO(1) = %d\n", m.info[0]);
+    return false;
+  }
+  return true;
+}
+
+// ---- the MA27 entry points Ipopt's Ma27TSolverInterface calls ----------------------------------
+// Ipopt keeps IKEEP from MA27AD to MA27BD and IW from MA27BD to MA27CD: the pattern's handle
+// travels in IKEEP[0] and IW[0]. INFO(5), INFO(6) (the workspace Ipopt allocates) are minimal:
+// the factors live in the MUMPS instance, not in Ipopt's A and IW arrays.
+namespace {
+
+void ma27id(ipfint* icntl, double* cntl) {
+  std::fill(icntl, icntl + 30, 0);
+  std::fill(cntl, cntl + 5, 0.0);
+  cntl[0] = 1e-6;
+}
+
+void ma27ad(ipfint* n, ipfint* nz, const ipfint* irn, const ipfint* icn, ipfint* /*iw*/,
+            ipfint* /*liw*/, ipfint* ikeep, ipfint* /*iw1*/, ipfint* nsteps, ipfint* /*iflag*/,
+            ipfint* /*icntl*/, double* /*cntl*/, ipfint* info, double* ops) {
+  std::fill(info, info + 20, 0);
+  *nsteps = 1;
+  *ops = 0;
+  KktFactorCache* cache = KktFactorCache::active();
+  if (cache == nullptr) {
+    std::fprintf(stderr, "concord: Ipopt called MA27 outside a SubsystemSolver call\n");
+    info[0] = -1;
+    return;
+  }
+  int error = 0;
+  const int handle = cache->analyse(*n, *nz, irn, icn, &error);
+  if (handle < 0) {
+    info[0] = error;
+    return;
+  }
+  ikeep[0] = handle;
+  info[4] = 1;  // INFO(5): real workspace wanted beyond the values (Ipopt keeps max(nz, this))
+  info[5] = 1;  // INFO(6): integer workspace wanted (Ipopt allocates a multiple)
+}
+
+void ma27bd(ipfint* /*n*/, ipfint* /*nz*/, const ipfint* /*irn*/, const ipfint* /*icn*/, double* a,
+            ipfint* /*la*/, ipfint* iw, ipfint* liw, ipfint* ikeep, ipfint* /*nsteps*/,
+            ipfint* maxfrt, ipfint* /*iw1*/, ipfint* /*icntl*/, double* cntl, ipfint* info) {
+  std::fill(info, info + 20, 0);
+  *maxfrt = 1;
+  KktFactorCache* cache = KktFactorCache::active();
+  if (cache == nullptr || *liw < 1) {
+    info[0] = -1;
+    return;
+  }
+  int negative = 0;
+  info[0] = cache->factorize(ikeep[0], a, cntl[0], &negative);
+  info[14] = negative;  // INFO(15): negative eigenvalues, Ipopt's inertia check
+  iw[0] = ikeep[0];
+}
+
+void ma27cd(ipfint* n, double* /*a*/, ipfint* /*la*/, ipfint* iw, ipfint* /*liw*/, double* /*w*/,
+            ipfint* /*maxfrt*/, double* rhs, ipfint* /*iw1*/, ipfint* /*nsteps*/, ipfint* /*icntl*/,
+            double* /*cntl*/) {
+  KktFactorCache* cache = KktFactorCache::active();
+  if (cache == nullptr || !cache->solve(iw[0], rhs)) {
+    // MA27CD has no error flag: a NaN step makes Ipopt reject it rather than use garbage.
+    std::fill(rhs, rhs + *n, std::numeric_limits<double>::quiet_NaN());
+  }
+}
+
+}  // namespace
+
+void KktFactorCache::register_with_ipopt() {
+  static std::once_flag once;
+  std::call_once(once, [] { LSL_setMA27(ma27ad, ma27bd, ma27cd, ma27id); });
+}
+
+}  // namespace concord::solver

@@ -1,0 +1,77 @@
+#pragma once
+// MUMPS behind Ipopt's MA27 interface, with the symbolic analysis kept per sparsity pattern.
+//
+// Why: Ipopt 3.11 redoes MUMPS's analysis (ordering, symbolic factorization) on every
+// ReOptimizeTNLP, about a quarter of a one-iteration call, although a tick's KKT pattern depends
+// only on which feet are in stance at each stage, and a gait cycles through a few dozen patterns.
+// Ipopt's linear-solver loader takes MA27 routines from the application (LSL_setMA27); ours keep
+// one MUMPS instance per pattern, analysed once, and only refactorize and solve on later calls.
+// The numerics are MUMPS's with the options Ipopt's own MUMPS interface uses (no scaling, no
+// permutation, the same pivot tolerance), so iterates do not change.
+//
+// Use: a KktFactorCache per SubsystemSolver; the solver makes it the calling thread's active cache
+// (KktFactorCache::Activation) around each Ipopt call and sets linear_solver = ma27.
+
+#include <cstdint>
+#include <list>
+#include <memory>
+#include <vector>
+
+namespace concord::solver {
+
+struct KktFactorCacheStats {
+  long analyses = 0;        ///< patterns analysed (cache misses)
+  long reuses = 0;          ///< calls that found their pattern analysed
+  long factorizations = 0;  ///< numeric factorizations (including retries for wrong inertia)
+  long evictions = 0;       ///< patterns dropped because the cache was full
+};
+
+class KktFactorCache {
+ public:
+  /// capacity: how many patterns keep their analysis (least recently used dropped first).
+  explicit KktFactorCache(int capacity = 96);
+  ~KktFactorCache();
+  KktFactorCache(const KktFactorCache&) = delete;
+  KktFactorCache& operator=(const KktFactorCache&) = delete;
+
+  const KktFactorCacheStats& stats() const { return stats_; }
+  int size() const { return static_cast<int>(entries_.size()); }
+  int capacity() const { return capacity_; }
+
+  /// Makes `cache` the calling thread's active cache for the lifetime of this object.
+  class Activation {
+   public:
+    explicit Activation(KktFactorCache& cache);
+    ~Activation();
+    Activation(const Activation&) = delete;
+    Activation& operator=(const Activation&) = delete;
+
+   private:
+    KktFactorCache* previous_;
+  };
+
+  /// Registers the MA27 routines with Ipopt's linear-solver loader (once per process).
+  static void register_with_ipopt();
+
+  // The MA27 entry points' work (called through the C functions registered with Ipopt).
+  struct Pattern;
+  /// Finds or analyses the pattern; returns its handle, or -1 with *error set.
+  int analyse(int n, int nz, const int* irn, const int* jcn, int* error);
+  /// Factorizes the values for the pattern `handle`. Returns the MA27 INFO(1) code (0, 3 =
+  /// singular, < 0 = error) and the number of negative pivots.
+  int factorize(int handle, const double* values, double pivot_tolerance, int* negative_pivots);
+  /// Solves in place with the last factorization of `handle`; false on a MUMPS error.
+  bool solve(int handle, double* rhs);
+
+  static KktFactorCache* active();
+
+ private:
+  Pattern* find(int handle);
+
+  int capacity_;
+  int next_handle_ = 1;
+  std::list<std::unique_ptr<Pattern>> entries_;  ///< most recently used first
+  KktFactorCacheStats stats_;
+};
+
+}  // namespace concord::solver

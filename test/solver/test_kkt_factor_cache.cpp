@@ -1,0 +1,105 @@
+// The KKT factor cache: MUMPS behind Ipopt's MA27 slot with the analysis kept per pattern. It must
+// solve indefinite systems with the right inertia, reuse an analysis only for an identical pattern,
+// and leave Ipopt's iterates where Ipopt's own MUMPS interface puts them.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+
+#include "ocp_fixtures.hpp"
+#include "solver/ipopt_solver.hpp"
+#include "solver/kkt_factor_cache.hpp"
+
+namespace concord::solver {
+namespace {
+
+// A 3 x 3 KKT matrix [H A^T; A 0] with H = diag(2, 1), A = [1 1]: lower triangle, 1-based.
+const int kIrn[] = {1, 2, 3, 3};
+const int kJcn[] = {1, 2, 1, 2};
+const double kValues[] = {2.0, 1.0, 1.0, 1.0};
+
+TEST(KktFactorCache, SolvesAnIndefiniteSystemAndCountsItsNegativePivots) {
+  KktFactorCache cache;
+  int error = 0;
+  const int h = cache.analyse(3, 4, kIrn, kJcn, &error);
+  ASSERT_GT(h, 0);
+  int negative = -1;
+  ASSERT_EQ(cache.factorize(h, kValues, 1e-6, &negative), 0);
+  EXPECT_EQ(negative, 1);  // one constraint: one negative eigenvalue
+  Eigen::Matrix3d K;
+  K << 2, 0, 1, 0, 1, 1, 1, 1, 0;
+  const Eigen::Vector3d b(1, 2, 3);
+  Eigen::Vector3d x = b;
+  ASSERT_TRUE(cache.solve(h, x.data()));
+  EXPECT_LT((K * x - b).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+TEST(KktFactorCache, ReusesTheAnalysisOnlyForTheSamePattern) {
+  KktFactorCache cache(2);
+  int error = 0;
+  const int a = cache.analyse(3, 4, kIrn, kJcn, &error);
+  EXPECT_EQ(cache.analyse(3, 4, kIrn, kJcn, &error), a);
+  const int other_jcn[] = {1, 2, 2, 1};  // same rows, the coupling entries swapped
+  const int b = cache.analyse(3, 4, kIrn, other_jcn, &error);
+  EXPECT_NE(b, a);
+  EXPECT_EQ(cache.stats().analyses, 2);
+  EXPECT_EQ(cache.stats().reuses, 1);
+  // A third pattern evicts the least recently used one (a).
+  const int diag_irn[] = {1, 2, 3}, diag_jcn[] = {1, 2, 3};
+  cache.analyse(3, 3, diag_irn, diag_jcn, &error);
+  EXPECT_EQ(cache.stats().evictions, 1);
+  EXPECT_EQ(cache.size(), 2);
+  int negative = 0;
+  EXPECT_LT(cache.factorize(a, kValues, 1e-6, &negative), 0);  // gone: an error, not a crash
+  EXPECT_NE(cache.analyse(3, 4, kIrn, kJcn, &error), a);       // analysed again
+  EXPECT_EQ(cache.stats().analyses, 4);
+}
+
+TEST(KktFactorCache, ReportsASingularMatrix) {
+  KktFactorCache cache;
+  int error = 0;
+  const int h = cache.analyse(3, 4, kIrn, kJcn, &error);
+  const double singular[] = {0.0, 0.0, 0.0, 0.0};
+  int negative = 0;
+  EXPECT_EQ(cache.factorize(h, singular, 1e-6, &negative), 3);  // MA27's "rank deficient"
+}
+
+// One-iteration warm calls while the contact pattern changes from call to call: the cached solver
+// analyses each pattern once and reproduces the iterates of Ipopt's own MUMPS interface.
+TEST(KktFactorCache, IpoptIteratesMatchIpoptsOwnMumpsInterface) {
+  const config::Config config = testing::aliengo_config();
+  OcpProblem problem(config, "whole");
+  VectorX q, v;
+  testing::standing_state(problem, q, v);
+  problem.set_initial_state(q, v);
+  const auto stand = testing::standing_reference(problem);
+  const auto trot = testing::standing_reference(problem, {0, 3}, 4, 9);
+  SolverOptions cached_options, ipopt_options;
+  ipopt_options.linear_solver = "mumps";
+  SubsystemSolver cached(problem, cached_options), reference(problem, ipopt_options);
+  const int calls = 24;
+  for (int call = 0; call < calls; ++call) {
+    problem.set_reference(call % 3 == 2 ? stand : trot);
+    const SolveResult a = cached.solve();
+    const SolveResult b = reference.solve();
+    ASSERT_TRUE(a.usable) << a.status_text;
+    ASSERT_TRUE(b.usable) << b.status_text;
+    const double scale = 1.0 + reference.x().cwiseAbs().maxCoeff();
+    ASSERT_LT((cached.x() - reference.x()).cwiseAbs().maxCoeff(), 1e-9 * scale) << "call " << call;
+  }
+  const auto& s = cached.kkt_cache_stats();
+  EXPECT_EQ(s.analyses, 2);  // the two contact patterns
+  EXPECT_EQ(s.analyses + s.reuses, calls);
+  EXPECT_GE(s.factorizations, calls);
+  EXPECT_EQ(reference.kkt_cache_stats().factorizations, 0);
+}
+
+TEST(KktFactorCache, UnknownLinearSolverIsAClearError) {
+  const config::Config config = testing::aliengo_config();
+  OcpProblem problem(config, "whole");
+  SolverOptions o;
+  o.linear_solver = "ma57";
+  EXPECT_THROW(SubsystemSolver(problem, o), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace concord::solver
