@@ -1,12 +1,14 @@
 // Ipopt on the subsystem OCP: per-call time of a warm-started one-iteration call (one MPC tick)
 // split into our evaluation and the rest (Ipopt's per-call work, MUMPS), and a full solve from
 // cold, for the whole quadruped and its front half at the default horizon.
-// Run: build/benchmark/bench_ocp [--calls N] [--threads T]   (docs/benchmarks.md)
+// Run: build/benchmark/bench_ocp [--calls N] [--threads T] [--only quadruped/front]
+//      [--linear-solver mumps-cached|mumps]   (docs/benchmarks.md; both linear solvers by default)
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <string>
 #include <memory>
+#include <stdexcept>
 #include <vector>
 
 #include "common/config/config.hpp"
@@ -50,6 +52,24 @@ void standing(solver::OcpProblem& p) {
 }
 
 std::vector<std::pair<std::string, std::string>> g_extra;
+std::vector<std::string> g_linear_solvers = {"mumps-cached", "mumps"};
+
+/// "mumps-cached" or "mumps", optionally followed by MUMPS ICNTL settings: "mumps-cached:6=5,7=6".
+void set_linear_solver(const std::string& spec, solver::SolverOptions& o) {
+  const std::size_t colon = spec.find(':');
+  o.linear_solver = spec.substr(0, colon);
+  if (colon == std::string::npos) return;
+  std::string rest = spec.substr(colon + 1);
+  for (std::size_t pos = 0; pos < rest.size();) {
+    std::size_t end = rest.find(',', pos);
+    if (end == std::string::npos) end = rest.size();
+    const std::string item = rest.substr(pos, end - pos);
+    const std::size_t eq = item.find('=');
+    if (eq == std::string::npos) throw std::runtime_error("bad ICNTL setting '" + item + "'");
+    o.mumps_icntl.emplace_back(std::stoi(item.substr(0, eq)), std::stoi(item.substr(eq + 1)));
+    pos = end + 1;
+  }
+}
 
 /// The interface wrench of a half at the centralized solution of the same problem (exact: see
 /// test_split_exactness), so that the half's problem has the centralized motion as its solution.
@@ -105,12 +125,12 @@ void run(const config::Config& cfg, const std::string& name, int calls, int thre
   }
   // The warm one-iteration call with the KKT analysis cached (the default) and with Ipopt's own
   // MUMPS interface (analysis on every call), interleaved so that both see the same machine load.
-  const std::vector<std::string> solvers = {"mumps-cached", "mumps"};
+  const std::vector<std::string>& solvers = g_linear_solvers;
   std::vector<std::unique_ptr<solver::SubsystemSolver>> s;
   for (const auto& ls : solvers) {
     solver::SolverOptions rti;
     rti.extra = g_extra;
-    rti.linear_solver = ls;
+    set_linear_solver(ls, rti);
     s.push_back(std::make_unique<solver::SubsystemSolver>(p, rti));
   }
   std::vector<std::vector<double>> wall(solvers.size()), eval(solvers.size());
@@ -130,7 +150,7 @@ void run(const config::Config& cfg, const std::string& name, int calls, int thre
                 1e3 * e50, 100 * e50 / w50);
     std::printf("    Ipopt and MUMPS (the rest): median %.3f ms\n", 1e3 * (w50 - e50));
   }
-  const auto& st = s[0]->kkt_cache_stats();
+  const auto& st = s.front()->kkt_cache_stats();
   std::printf("    KKT patterns analysed %ld, reused %ld times, %ld factorizations\n", st.analyses,
               st.reuses, st.factorizations);
 }
@@ -139,13 +159,23 @@ void run(const config::Config& cfg, const std::string& name, int calls, int thre
 
 int main(int argc, char** argv) {
   int calls = 200, threads = 1;
+  std::string only;  // --only ROBOT/SUBSYSTEM, e.g. quadruped/front (for profiling one problem)
+  bool solvers_given = false;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--help")) {
-      std::printf("usage: bench_ocp [--calls N] [--threads T] [--ipopt NAME VALUE]...\n");
+      std::printf(
+          "usage: bench_ocp [--calls N] [--threads T] [--only quadruped|arm/SUBSYSTEM] "
+          "[--linear-solver mumps-cached[:ICNTL=V,...]|mumps]... [--ipopt NAME VALUE]...\n");
       return 0;
     }
     if (!std::strcmp(argv[i], "--calls") && i + 1 < argc) calls = std::atoi(argv[++i]);
     if (!std::strcmp(argv[i], "--threads") && i + 1 < argc) threads = std::atoi(argv[++i]);
+    if (!std::strcmp(argv[i], "--only") && i + 1 < argc) only = argv[++i];
+    if (!std::strcmp(argv[i], "--linear-solver") && i + 1 < argc) {  // repeatable
+      if (!solvers_given) g_linear_solvers.clear();
+      solvers_given = true;
+      g_linear_solvers.emplace_back(argv[++i]);
+    }
     if (!std::strcmp(argv[i], "--ipopt") && i + 2 < argc) {  // --ipopt NAME VALUE, repeatable
       g_extra.emplace_back(argv[i + 1], argv[i + 2]);
       i += 2;
@@ -154,11 +184,14 @@ int main(int argc, char** argv) {
   const auto cfg = config::load(std::string(CONCORD_CONFIG_DIR) + "/aliengo.yaml");
   const auto arm = config::load(std::string(CONCORD_CONFIG_DIR) + "/aliengo_z1.yaml");
   std::printf("bench_ocp: %d warm calls per problem, %d evaluation thread(s)\n", calls, threads);
-  run(cfg, "whole", calls, threads);
-  run(cfg, "front", calls, threads);
+  auto bench = [&](const config::Config& c, const std::string& robot, const std::string& sub) {
+    if (only.empty() || only == robot + "/" + sub) run(c, sub, calls, threads);
+  };
+  bench(cfg, "quadruped", "whole");
+  bench(cfg, "quadruped", "front");
   std::printf("\nthe quadruped with the Z1 arm (config/aliengo_z1.yaml):\n");
-  run(arm, "whole", calls, threads);
-  run(arm, "front", calls, threads);
-  run(arm, "arm", calls, threads);
+  bench(arm, "arm", "whole");
+  bench(arm, "arm", "front");
+  bench(arm, "arm", "arm");
   return 0;
 }

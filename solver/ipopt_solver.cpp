@@ -144,7 +144,8 @@ SubsystemSolver::SubsystemSolver(OcpProblem& problem, const SolverOptions& optio
     : problem_(problem),
       options_(options),
       app_(IpoptApplicationFactory()),
-      tnlp_(new IpoptTnlp(problem)) {
+      tnlp_(new IpoptTnlp(problem)),
+      kkt_cache_(96, options.mumps_icntl) {
   auto o = app_->Options();
   o->SetStringValue("sb", "yes");  // no banner
   o->SetIntegerValue("print_level", options.print_level);

@@ -24,6 +24,8 @@ struct SolverOptions {
   /// "mumps-cached": MUMPS with its analysis kept per KKT pattern (kkt_factor_cache.hpp);
   /// "mumps": Ipopt's own MUMPS interface (analysis on every call), for comparison.
   std::string linear_solver = "mumps-cached";
+  /// MUMPS ICNTL(i) = value over kkt_factor_cache.cpp's defaults (mumps-cached only).
+  std::vector<std::pair<int, int>> mumps_icntl;
   /// Any further Ipopt options, name -> value (parsed as integer, number or string, in that order).
   std::vector<std::pair<std::string, std::string>> extra;
 };

@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <limits>
 #include <mutex>
+#include <stdexcept>
+#include <string>
 
 namespace concord::solver {
 
@@ -43,8 +45,11 @@ struct KktFactorCache::Pattern {
   std::vector<int> irn, jcn;  // our copies: MUMPS reads them again at each factorization
   DMUMPS_STRUC_C mumps{};
   bool initialized = false;
+  bool analysed = false;
 
-  Pattern(int n, int nz, const int* row, const int* col) : irn(row, row + nz), jcn(col, col + nz) {
+  Pattern(int n, int nz, const int* row, const int* col,
+          const std::vector<std::pair<int, int>>& icntl)
+      : irn(row, row + nz), jcn(col, col + nz) {
     mumps.job = -1;
     mumps.par = 1;
     mumps.sym = 2;  // general symmetric (indefinite): LDL^T with 1x1 and 2x2 pivots
@@ -56,15 +61,19 @@ struct KktFactorCache::Pattern {
     mumps.nnz = nz;
     mumps.irn = irn.data();
     mumps.jcn = jcn.data();
-    // The options of Ipopt's MUMPS interface as concord sets them (ipopt_solver.cpp): quiet, no
-    // MC64 permutation or scaling, automatic ordering, no iterative refinement inside MUMPS.
+    // Quiet, no scaling, no iterative refinement inside MUMPS (Ipopt refines). The analysis runs
+    // once per pattern, so it can afford an MC64 matching (on the pattern's first values) that
+    // pairs each constraint row with a variable for the ordering, and QAMD: 10-15 % off a
+    // one-iteration call against Ipopt's settings (no matching, AMF) in
+    // `bench_ocp --linear-solver mumps-cached:6=0,7=7 --linear-solver mumps-cached`.
     mumps.icntl[0] = mumps.icntl[1] = mumps.icntl[2] = mumps.icntl[3] = 0;
-    mumps.icntl[5] = 0;   // ICNTL(6): no column permutation
-    mumps.icntl[6] = 7;   // ICNTL(7): ordering chosen by MUMPS (AMF here)
+    mumps.icntl[5] = 5;   // ICNTL(6): MC64 maximum-product matching (used for the ordering)
+    mumps.icntl[6] = 6;   // ICNTL(7): QAMD ordering
     mumps.icntl[7] = 0;   // ICNTL(8): no scaling
     mumps.icntl[9] = 0;   // ICNTL(10): no iterative refinement
     mumps.icntl[12] = 1;  // ICNTL(13): no ScaLAPACK root, so the inertia is exact
     mumps.icntl[13] = kMemoryPercent;
+    for (const auto& [i, value] : icntl) mumps.icntl[i - 1] = value;
   }
   ~Pattern() {
     if (!initialized) return;
@@ -80,7 +89,14 @@ struct KktFactorCache::Pattern {
   }
 };
 
-KktFactorCache::KktFactorCache(int capacity) : capacity_(std::max(1, capacity)) {}
+KktFactorCache::KktFactorCache(int capacity, std::vector<std::pair<int, int>> icntl)
+    : capacity_(std::max(1, capacity)), icntl_(std::move(icntl)) {
+  for (const auto& [i, value] : icntl_) {
+    if (i < 1 || i > 60) {
+      throw std::invalid_argument("MUMPS ICNTL(" + std::to_string(i) + ") does not exist (1..60)");
+    }
+  }
+}
 KktFactorCache::~KktFactorCache() = default;
 
 KktFactorCache::Activation::Activation(KktFactorCache& cache) : previous_(g_active) {
@@ -106,7 +122,7 @@ int KktFactorCache::analyse(int n, int nz, const int* irn, const int* jcn, int* 
       return entries_.front()->handle;
     }
   }
-  auto p = std::make_unique<Pattern>(n, nz, irn, jcn);
+  auto p = std::make_unique<Pattern>(n, nz, irn, jcn, icntl_);
   p->hash = h;
   p->handle = next_handle_++;
   if (!p->initialized) {
@@ -114,15 +130,6 @@ int KktFactorCache::analyse(int n, int nz, const int* irn, const int* jcn, int* 
     *error = -1;
     return -1;
   }
-  p->mumps.job = 1;
-  dmumps_c(&p->mumps);
-  if (p->mumps.info[0] < 0) {
-    std::fprintf(stderr, "concord: MUMPS analysis failed, INFO(1) = %d, INFO(2) = %d\n",
-                 p->mumps.info[0], p->mumps.info[1]);
-    *error = -1;
-    return -1;
-  }
-  ++stats_.analyses;
   entries_.push_front(std::move(p));
   if (static_cast<int>(entries_.size()) > capacity_) {
     entries_.pop_back();
@@ -140,8 +147,22 @@ int KktFactorCache::factorize(int handle, const double* values, double pivot_tol
   }
   ++stats_.factorizations;
   DMUMPS_STRUC_C& m = p->mumps;
-  m.a = const_cast<double*>(values);  // read during the factorization only (no refinement)
+  m.a = const_cast<double*>(values);  // read during analysis and factorization only
   m.cntl[0] = pivot_tolerance;        // CNTL(1): relative threshold for pivoting
+  if (!p->analysed) {
+    // The analysis runs at the pattern's first factorization, when values exist: options that
+    // look at them (a matching, a scaling) are computed once per pattern too.
+    m.job = 1;
+    dmumps_c(&m);
+    if (m.info[0] < 0) {
+      std::fprintf(stderr, "concord: MUMPS analysis failed, INFO(1) = %d, INFO(2) = %d\n",
+                   m.info[0], m.info[1]);
+      m.a = nullptr;
+      return -1;
+    }
+    p->analysed = true;
+    ++stats_.analyses;
+  }
   m.job = 2;
   dmumps_c(&m);
   for (int retry = 0; retry < kMaxMemoryRetries && (m.info[0] == -8 || m.info[0] == -9); ++retry) {

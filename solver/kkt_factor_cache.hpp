@@ -6,8 +6,9 @@
 // only on which feet are in stance at each stage, and a gait cycles through a few dozen patterns.
 // Ipopt's linear-solver loader takes MA27 routines from the application (LSL_setMA27); ours keep
 // one MUMPS instance per pattern, analysed once, and only refactorize and solve on later calls.
-// The numerics are MUMPS's with the options Ipopt's own MUMPS interface uses (no scaling, no
-// permutation, the same pivot tolerance), so iterates do not change.
+// The numerics are MUMPS's threshold-pivoting LDL^T with Ipopt's pivot tolerances; only the fill-in
+// ordering differs from Ipopt's MUMPS interface (computed once per pattern, see the .cpp), so the
+// iterates agree with it to rounding (test_kkt_factor_cache).
 //
 // Use: a KktFactorCache per SubsystemSolver; the solver makes it the calling thread's active cache
 // (KktFactorCache::Activation) around each Ipopt call and sets linear_solver = ma27.
@@ -15,21 +16,24 @@
 #include <cstdint>
 #include <list>
 #include <memory>
+#include <utility>
 #include <vector>
 
 namespace concord::solver {
 
 struct KktFactorCacheStats {
-  long analyses = 0;        ///< patterns analysed (cache misses)
-  long reuses = 0;          ///< calls that found their pattern analysed
+  long analyses = 0;        ///< patterns analysed (cache misses; at their first factorization)
+  long reuses = 0;          ///< Ipopt calls that found their pattern in the cache
   long factorizations = 0;  ///< numeric factorizations (including retries for wrong inertia)
   long evictions = 0;       ///< patterns dropped because the cache was full
 };
 
 class KktFactorCache {
  public:
-  /// capacity: how many patterns keep their analysis (least recently used dropped first).
-  explicit KktFactorCache(int capacity = 96);
+  /// capacity: how many patterns keep their analysis (least recently used dropped first);
+  /// icntl: MUMPS ICNTL(i) = value settings over the defaults below (1-based i, as in MUMPS's
+  /// guide).
+  explicit KktFactorCache(int capacity = 96, std::vector<std::pair<int, int>> icntl = {});
   ~KktFactorCache();
   KktFactorCache(const KktFactorCache&) = delete;
   KktFactorCache& operator=(const KktFactorCache&) = delete;
@@ -55,10 +59,12 @@ class KktFactorCache {
 
   // The MA27 entry points' work (called through the C functions registered with Ipopt).
   struct Pattern;
-  /// Finds or analyses the pattern; returns its handle, or -1 with *error set.
+  /// Finds the pattern or adds it (analysed at its first factorization, when values exist);
+  /// returns its handle, or -1 with *error set.
   int analyse(int n, int nz, const int* irn, const int* jcn, int* error);
-  /// Factorizes the values for the pattern `handle`. Returns the MA27 INFO(1) code (0, 3 =
-  /// singular, < 0 = error) and the number of negative pivots.
+  /// Factorizes the values (in the pattern's entry order) for the pattern `handle`, analysing it
+  /// first if new. Returns the MA27 INFO(1) code (0, 3 = singular, < 0 = error) and the number of
+  /// negative pivots.
   int factorize(int handle, const double* values, double pivot_tolerance, int* negative_pivots);
   /// Solves in place with the last factorization of `handle`; false on a MUMPS error.
   bool solve(int handle, double* rhs);
@@ -69,6 +75,7 @@ class KktFactorCache {
   Pattern* find(int handle);
 
   int capacity_;
+  std::vector<std::pair<int, int>> icntl_;
   int next_handle_ = 1;
   std::list<std::unique_ptr<Pattern>> entries_;  ///< most recently used first
   KktFactorCacheStats stats_;

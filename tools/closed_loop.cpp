@@ -100,6 +100,7 @@ int main(int argc, char** argv) {
       const int ee = !ee_name.empty() && robot.has_frame(ee_name) ? robot.frame_id(ee_name) : -1;
       const rbd::Vector3 ee_target(sc.config.robot.end_effector_target.data());
       std::vector<double> ee_error;
+      std::vector<std::vector<double>> solve_times;  // per subsystem, per tick
       int tick = 0;
       const auto result = tools::run_in_process_admm(
           controller, plant, loop, [&](double t, const simulator::PlantState& s) {
@@ -109,6 +110,9 @@ int main(int argc, char** argv) {
               rbd::forward_kinematics(robot, data, q);
               ee_error.push_back((rbd::frame_position_in_base(robot, data, ee) - ee_target).norm());
             }
+            const auto& tm = controller.timing();
+            solve_times.resize(tm.num_subsystems);
+            for (int i = 0; i < tm.num_subsystems; ++i) solve_times[i].push_back(tm.solve_time[i]);
             if (quiet || (tick++ % trace_every) != 0) return;
             const auto& st = controller.status();
             std::printf(
@@ -124,6 +128,15 @@ int main(int argc, char** argv) {
           "mean height %.3f m, fallbacks %d\n",
           result.fell ? "FELL" : (result.non_finite ? "NaN" : "no fall"), result.ticks,
           result.mean_speed, loop.window, sc.speed, result.mean_height, result.fallbacks);
+      for (int i = 0; i < controller.num_solvers(); ++i) {
+        const auto& kkt = controller.solver(i).kkt_cache_stats();
+        std::printf(
+            "solver [%s]: solve median %.2f ms per tick (one after the other here); KKT patterns "
+            "%ld analysed, %ld calls reused an analysis, %ld evicted; %ld factorizations\n",
+            controller.problem(i).subsystem().name.c_str(),
+            i < static_cast<int>(solve_times.size()) ? 1e3 * median(solve_times[i]) : 0.0,
+            kkt.analyses, kkt.reuses, kkt.evictions, kkt.factorizations);
+      }
       if (!ee_error.empty()) {
         std::sort(ee_error.begin(), ee_error.end());
         std::printf(
@@ -158,8 +171,10 @@ int main(int argc, char** argv) {
         result.mean_speed, loop.window, loop.speed, result.mean_height, cfg.gait.base_height,
         1e3 * median(result.solve_times), result.fallbacks);
     const auto& kkt = mpc.solver().kkt_cache_stats();
-    std::printf("KKT patterns: %ld analysed, %ld calls reused an analysis, %ld evicted\n",
-                kkt.analyses, kkt.reuses, kkt.evictions);
+    std::printf(
+        "KKT patterns: %ld analysed, %ld calls reused an analysis, %ld evicted; %ld "
+        "factorizations\n",
+        kkt.analyses, kkt.reuses, kkt.evictions, kkt.factorizations);
     if (result.fell) std::printf("fell at t = %.2f s\n", result.fall_time);
     return result.fell || result.non_finite ? 1 : 0;
   } catch (const std::exception& e) {

@@ -27,6 +27,7 @@ class InProcessAdmm {
   const concord::subsystem_solution_t& answer(int i) const { return answers_[i]; }
   solver::OcpProblem& problem(int i) { return *problems_[i]; }
   solver::SubsystemSolver& solver(int i) { return *solvers_[i]; }
+  int num_solvers() const { return static_cast<int>(solvers_.size()); }
 
  private:
   coordinator::Coordinator coordinator_;
