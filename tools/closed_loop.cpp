@@ -19,7 +19,9 @@ void usage() {
   std::printf(
       "usage: concord_closed_loop [--config FILE] [--stand S] [--duration S] [--speed V] [--rate "
       "HZ]\n"
-      "                           [--iterations N] [--threads T] [--quiet]\n"
+      "                           [--iterations N] [--threads T] [--linear-solver "
+      "mumps-cached|mumps]\n"
+      "                           [--quiet]\n"
       "       concord_closed_loop --scenario FILE [--duration S] [--trace-every N]\n"
       "                           [--start-from-centralized] [--quiet]\n"
       "Runs the centralized MPC on the MuJoCo plant in one process: stand for --stand seconds, "
@@ -29,7 +31,9 @@ void usage() {
       "exits 1 if the robot falls. With --scenario, the scenario's coordinator and all its solvers "
       "run\n"
       "in this process through the LCM message types (ADMM for a distributed scenario);\n"
-      "--start-from-centralized starts the subsystems from a centralized solve (diagnostic).\n");
+      "--start-from-centralized starts the subsystems from a centralized solve (diagnostic).\n"
+      "--linear-solver mumps: Ipopt's own MUMPS interface instead of the KKT factor cache, for\n"
+      "comparison (docs/ocp.md).\n");
 }
 double median(std::vector<double> v) {
   if (v.empty()) return 0;
@@ -72,6 +76,8 @@ int main(int argc, char** argv) {
       settings.solver.max_iterations = std::atoi(next());
     } else if (a == "--threads") {
       settings.threads = std::atoi(next());
+    } else if (a == "--linear-solver") {
+      settings.solver.linear_solver = next();
     } else if (a == "--scenario") {
       scenario_path = next();
     } else if (a == "--start-from-centralized") {
