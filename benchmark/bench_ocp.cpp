@@ -151,8 +151,11 @@ void run(const config::Config& cfg, const std::string& name, int calls, int thre
     std::printf("    Ipopt and MUMPS (the rest): median %.3f ms\n", 1e3 * (w50 - e50));
   }
   const auto& st = s.front()->kkt_cache_stats();
-  std::printf("    KKT patterns analysed %ld, reused %ld times, %ld factorizations\n", st.analyses,
-              st.reuses, st.factorizations);
+  std::printf(
+      "    KKT patterns analysed %ld, reused %ld times, %ld factorizations; last factorization "
+      "%.2f Mflop, %ld factor entries, %ld delayed pivots\n",
+      st.analyses, st.reuses, st.factorizations, 1e-6 * st.last_flops, st.last_factor_entries,
+      st.last_delayed_pivots);
 }
 
 }  // namespace

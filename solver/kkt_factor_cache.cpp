@@ -169,6 +169,9 @@ int KktFactorCache::factorize(int handle, const double* values, double pivot_tol
     m.icntl[13] *= 2;
     dmumps_c(&m);
   }
+  stats_.last_flops = m.rinfog[2];           // RINFOG(3)
+  stats_.last_factor_entries = m.infog[8];   // INFOG(9)
+  stats_.last_delayed_pivots = m.infog[12];  // INFOG(13)
   m.a = nullptr;
   *negative_pivots = m.infog[11];  // INFOG(12)
   if (m.info[0] == -10) return 3;  // numerically singular: Ipopt regularizes and retries

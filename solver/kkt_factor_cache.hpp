@@ -26,6 +26,10 @@ struct KktFactorCacheStats {
   long reuses = 0;          ///< Ipopt calls that found their pattern in the cache
   long factorizations = 0;  ///< numeric factorizations (including retries for wrong inertia)
   long evictions = 0;       ///< patterns dropped because the cache was full
+  // Of the last factorization (MUMPS's RINFOG(3), INFOG(9), INFOG(13)):
+  double last_flops = 0;         ///< floating-point operations of the elimination
+  long last_factor_entries = 0;  ///< entries of the factors
+  long last_delayed_pivots = 0;  ///< pivots delayed to a parent front for stability
 };
 
 class KktFactorCache {
