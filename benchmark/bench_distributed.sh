@@ -4,7 +4,8 @@
 # configuration: tick time (median, p90), the critical path (per ADMM iteration the slowest
 # subsystem's CPU time, plus the coordinator and the messaging: what a tick takes with one core per
 # subsystem), ADMM iterations per tick, tracking errors (forward velocity and height RMS, end effector
-# median), falls, and the ratios centralized/distributed;
+# median), falls, where the time goes (the slowest subsystem's Ipopt call, evaluation, message
+# handling, waiting for a core, coordinator, messaging), and the ratios centralized/distributed;
 # writes the solve-time histograms into the output directory.
 # Usage: benchmark/bench_distributed.sh [--duration S] [--out DIR]   (docs/benchmarks.md)
 set -euo pipefail
@@ -15,7 +16,7 @@ while [[ $# -gt 0 ]]; do
   case $1 in
     --duration) duration=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
-    --help|-h) sed -n 2,8p "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --help|-h) sed -n 2,10p "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "bench_distributed: unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -53,6 +54,19 @@ def load(s):
     t = f("sim_time")
     start = next((tt for tt, b in zip(t, vr) if b > 0), float("inf")) + 3.0
     steady = [(a - b) for a, b, tt in zip(v, vr, t) if tt >= start]
+    # Where the time goes, medians per tick: the slowest subsystem (largest median Ipopt call) split
+    # into its Ipopt call (evaluation apart) and its message handling, from solves.csv.
+    per = {}
+    for r in list(csv.DictReader(open(os.path.join(d, "solves.csv")))):
+        if r["tick"] != "0":
+            per.setdefault(r["subsystem"], []).append(r)
+    med = lambda xs: statistics.median(xs) if xs else float("nan")
+    slowest = max(per, key=lambda k: med([float(r["solve_time"]) for r in per[k]])) if per else None
+    sr = per.get(slowest, [])
+    split = dict(slowest=slowest or "-", ipopt=med([float(r["solve_time"]) - float(r["eval_time"]) for r in sr]),
+                 eval=med([float(r["eval_time"]) for r in sr]),
+                 io=med([float(r["receive_to_send"]) - float(r["solve_time"]) for r in sr]),
+                 cpu=med(cpu), wait=med([max(0.0, a - b) for a, b in zip(crit, cpu)]), coord=med(coord), msg=med(msg))
     summ = open(os.path.join(d, "summary.txt")).read()
     fell = "falls       0" not in summ
     q = lambda xs, p: sorted(xs)[min(len(xs) - 1, int(p * (len(xs) - 1) + 0.5))] if xs else float("nan")
@@ -61,7 +75,7 @@ def load(s):
                 vrms=math.sqrt(statistics.mean([e * e for e in moving])) if moving else float("nan"),
                 vsteady=math.sqrt(statistics.mean([e * e for e in steady])) if steady else float("nan"),
                 zrms=math.sqrt(statistics.mean([(a - b) ** 2 for a, b in zip(z, zr)])) if z else float("nan"),
-                ee50=q(ee, .5), fell=fell, dir=d)
+                ee50=q(ee, .5), fell=fell, dir=d, split=split)
 res = {s: load(s) for s in ["quadruped_trot_centralized", "quadruped_trot_distributed", "arm_trot_centralized", "arm_trot_distributed"]}
 print()
 print("%-28s %6s %9s %9s %10s %10s %7s %9s %9s %8s %8s %s" % ("configuration", "ticks", "tick p50", "tick p90", "path p50", "path p90", "ADMM it", "v rms", "v steady", "z rms", "ee p50", "falls"))
@@ -71,6 +85,19 @@ for s, r in res.items():
     ee = "%6.1fmm" % (1e3 * r["ee50"]) if r["ee50"] == r["ee50"] else "%8s" % "-"
     print("%-28s %6d %7.2fms %7.2fms %8.2fms %8.2fms %7.2f %7.3fm/s %7.3fm/s %6.3fm %s %s" % (s, r["ticks"], 1e3*r["tick50"], 1e3*r["tick90"],
           1e3*r["path50"], 1e3*r["path90"], r["iters"], r["vrms"], r["vsteady"], r["zrms"], ee, "FELL" if r["fell"] else "none"))
+print()
+print("where the time goes (medians per tick; the slowest subsystem's Ipopt call without the evaluation, its")
+print("evaluation, its message decoding/encoding; its process CPU time; its wait for a core on this machine;")
+print("the coordinator; the messaging = round trip - slowest solver's wall time, which on 2 cores also holds")
+print("scheduling delays when solvers outnumber cores)")
+print("%-28s %-8s %9s %9s %9s %9s %9s %9s %9s" % ("configuration", "slowest", "Ipopt", "eval", "msg io", "CPU", "waiting", "coord", "messaging"))
+for s, r in res.items():
+    if r is None:
+        continue
+    x = r["split"]
+    print("%-28s %-8s %7.2fms %7.2fms %7.2fms %7.2fms %7.2fms %7.2fms %7.2fms" % (s, x["slowest"], 1e3*x["ipopt"], 1e3*x["eval"], 1e3*x["io"],
+          1e3*x["cpu"], 1e3*x["wait"], 1e3*x["coord"], 1e3*x["msg"]))
+print()
 for robot in ["quadruped", "arm"]:
     c, d = res.get(robot + "_trot_centralized"), res.get(robot + "_trot_distributed")
     if c and d:
