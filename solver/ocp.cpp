@@ -119,6 +119,9 @@ struct OcpProblem::StageCache {
   Vector3 ee_rel = Vector3::Zero();  // end effector in the trunk frame
   MatrixX ee_rel_qc;                 // 3 x nq, its derivative in q's coordinates
   MatrixX ee_dr;                     // 3 x nv, its derivative in the tangent space
+  // The stage's own variables at the last evaluation (see evaluate_stage).
+  VectorX input;
+  bool input_valid = false;
 };
 
 OcpProblem::OcpProblem(const config::Config& config, const std::string& name, int threads)
@@ -195,6 +198,7 @@ OcpProblem::OcpProblem(const config::Config& config, const std::string& name, in
   }
   for (int k = 0; k <= N_; ++k) {
     cache_.push_back(std::make_unique<StageCache>(model_, nf_));
+    cache_.back()->input.setZero(k < N_ ? 2 * nq_ + 2 * nv_ + nj_ + 3 * nf_ + nw_ : nq_);
   }
   hess_diag_.setZero(n_);
   int count = 0;
@@ -422,7 +426,36 @@ void OcpProblem::hessian_structure(int* rows, int* cols) const {
   });
 }
 
+bool OcpProblem::stage_inputs_unchanged(int k, const double* x) {
+  StageCache& c = *cache_[k];  // c.input is sized in the constructor
+  bool same = c.input_valid;
+  int n = 0;
+  auto take = [&](int start, int len) {
+    for (int i = 0; i < len; ++i, ++n) {
+      if (!(c.input[n] == x[start + i])) {  // NaN never compares equal: recomputed
+        same = false;
+        c.input[n] = x[start + i];
+      }
+    }
+  };
+  take(idx_q(k), nq_);
+  if (k < N_) {
+    take(idx_v(k), nv_);
+    take(idx_v(k + 1), nv_);
+    take(idx_q(k + 1), nq_);
+    take(idx_tau(k), nj_);
+    take(idx_lambda(k), 3 * nf_);
+    if (nw_ > 0) take(idx_wrench(k), nw_);
+  }
+  c.input_valid = true;
+  return same;
+}
+
 void OcpProblem::evaluate_stage(int k, const double* x) {
+  // A stage's dynamics, integration, foot and end-effector terms depend only on its own
+  // variables; a warm-started call starts where the last one ended, so most stages are unchanged
+  // at its first evaluation (the initial state and the ADMM terms change costs and stage 0 only).
+  if (stage_inputs_unchanged(k, x)) return;
   StageCache& c = *cache_[k];
   const Eigen::Map<const VectorX> q(x + idx_q(k), nq_);
   c.q = q;

@@ -130,6 +130,8 @@ class OcpProblem {
   template <typename Emit>
   void emit_hessian(Emit&& emit) const;
   void evaluate_stage(int k, const double* x);
+  /// True when stage k's variables equal those of its last evaluation (and records them).
+  bool stage_inputs_unchanged(int k, const double* x);
   void add_costs(const double* x);
   bool related(int r, int c) const { return related_(r, c) != 0; }
 

@@ -1,5 +1,6 @@
 // The NLP's constraint Jacobian, cost gradient and Gauss-Newton Hessian against central finite
-// differences, for the whole quadruped and for its front half with the ADMM terms switched on.
+// differences, for the whole quadruped and for its front half with the ADMM terms switched on; and
+// a re-evaluation (which skips unchanged stages) against an evaluation from scratch.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -140,6 +141,35 @@ TEST_P(OcpDerivatives, GaussNewtonHessianIsExactWhenResidualsAreLinear) {
   }
   const double err = (H - H_fd).cwiseAbs().maxCoeff() / std::max(1.0, H_fd.cwiseAbs().maxCoeff());
   EXPECT_LT(err, 1e-6);
+}
+
+// evaluate() recomputes only the stages whose variables changed since the last evaluation: after
+// changing one stage's variables, every output equals that of a problem evaluated from scratch.
+TEST_P(OcpDerivatives, ReevaluationMatchesAFreshEvaluation) {
+  const auto config = load(GetParam());
+  OcpProblem p(config, GetParam().subsystem);
+  VectorX q, v;
+  standing_state(p, q, v);
+  const auto ref = standing_reference(p, {0, 3}, 2, 9);
+  p.set_initial_state(q, v);
+  p.set_reference(ref);
+  std::mt19937 rng(5);
+  VectorX x = random_point(p, rng);
+  p.evaluate(x.data());
+  for (int k : {0, 4, p.num_stages()}) {  // first, middle and terminal stage
+    x[p.idx_q(k) + 2] += 0.01;
+    x[p.idx_v(k) + 7] -= 0.02;
+    p.evaluate(x.data());
+    OcpProblem fresh(config, GetParam().subsystem);
+    fresh.set_initial_state(q, v);
+    fresh.set_reference(ref);
+    fresh.evaluate(x.data());
+    EXPECT_EQ(p.cost(), fresh.cost()) << "stage " << k;
+    EXPECT_EQ(p.gradient(), fresh.gradient()) << "stage " << k;
+    EXPECT_EQ(p.constraints(), fresh.constraints()) << "stage " << k;
+    EXPECT_EQ(p.jacobian_values(), fresh.jacobian_values()) << "stage " << k;
+    EXPECT_EQ(p.hessian_values(), fresh.hessian_values()) << "stage " << k;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Subsystems, OcpDerivatives,
