@@ -125,13 +125,20 @@ void run(const config::Config& cfg, const std::string& name, int calls, int thre
   }
   // The warm one-iteration call with the KKT analysis cached (the default) and with Ipopt's own
   // MUMPS interface (analysis on every call), interleaved so that both see the same machine load.
+  // Each variant has its own copy of the problem: the evaluation skips stages unchanged since the
+  // problem's last evaluation, which must be its own solver's last point.
   const std::vector<std::string>& solvers = g_linear_solvers;
+  std::vector<std::unique_ptr<solver::OcpProblem>> problems;
   std::vector<std::unique_ptr<solver::SubsystemSolver>> s;
   for (const auto& ls : solvers) {
+    problems.push_back(std::make_unique<solver::OcpProblem>(cfg, name, threads));
+    solver::OcpProblem& copy = *problems.back();
+    standing(copy);
+    copy.admm() = p.admm();
     solver::SolverOptions rti;
     rti.extra = g_extra;
     set_linear_solver(ls, rti);
-    s.push_back(std::make_unique<solver::SubsystemSolver>(p, rti));
+    s.push_back(std::make_unique<solver::SubsystemSolver>(copy, rti));
   }
   std::vector<std::vector<double>> wall(solvers.size()), eval(solvers.size());
   for (int i = 0; i < calls + 10; ++i) {
