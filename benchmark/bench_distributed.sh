@@ -5,8 +5,9 @@
 # subsystem's CPU time, plus the coordinator and the messaging: what a tick takes with one core per
 # subsystem), ADMM iterations per tick, tracking errors (forward velocity and height RMS, end effector
 # median), falls, where the time goes (the slowest subsystem's Ipopt call, evaluation, message
-# handling, waiting for a core, coordinator, messaging), and the ratios centralized/distributed;
-# writes the solve-time histograms into the output directory.
+# handling, waiting for a core, coordinator, messaging and its transport part), and the ratios
+# centralized/distributed, also with the measured transport as the messaging (without the waits of
+# solvers that outnumber the cores); writes the solve-time histograms into the output directory.
 # Usage: benchmark/bench_distributed.sh [--duration S] [--out DIR]   (docs/benchmarks.md)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -16,7 +17,7 @@ while [[ $# -gt 0 ]]; do
   case $1 in
     --duration) duration=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
-    --help|-h) sed -n 2,10p "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --help|-h) sed -n 2,11p "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "bench_distributed: unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -47,6 +48,22 @@ def load(s):
     # messaging (the round trip minus the slowest solver's wall-clock busy time).
     msg = [max(0.0, r - c) for c, r in zip(crit, rt)]
     path = [c + co + m for c, co, m in zip(cpu, coord, msg)]
+    # The same with the messaging measured as transport: per ADMM iteration the least-delayed
+    # subsystem's iterate-to-receipt plus answer-to-logger time (solves.csv), summed over the tick's
+    # iterations. Round trip minus the slowest solver's wall time (above) also holds the wait of a
+    # solver that got its iterate while every core was busy, which one core per subsystem would not.
+    best = {}
+    for r in csv.DictReader(open(os.path.join(d, "solves.csv"))):
+        if r.get("to_solver") in (None, "", "nan") or r.get("to_logger") in (None, "", "nan"):
+            continue
+        key = (int(r["tick"]), int(r["iteration"]))
+        best[key] = min(best.get(key, float("inf")), float(r["to_solver"]) + float(r["to_logger"]))
+    transport = {}
+    for (tk, _), v in best.items():
+        transport[tk] = transport.get(tk, 0.0) + v
+    ticks_ = [int(r["tick"]) for r in rows]
+    path_t = [c + co + transport.get(tk, float("nan")) for c, co, tk in zip(cpu, coord, ticks_)]
+    path_t = [x for x in path_t if x == x]
     ee = f("ee_error")
     v, vr, z, zr = f("forward_velocity"), f("ref_forward_velocity"), f("base_z"), f("ref_height")
     moving = [(a - b) for a, b in zip(v, vr) if b > 0]
@@ -66,11 +83,14 @@ def load(s):
     split = dict(slowest=slowest or "-", ipopt=med([float(r["solve_time"]) - float(r["eval_time"]) for r in sr]),
                  eval=med([float(r["eval_time"]) for r in sr]),
                  io=med([float(r["receive_to_send"]) - float(r["solve_time"]) for r in sr]),
-                 cpu=med(cpu), wait=med([max(0.0, a - b) for a, b in zip(crit, cpu)]), coord=med(coord), msg=med(msg))
+                 cpu=med(cpu), wait=med([max(0.0, a - b) for a, b in zip(crit, cpu)]), coord=med(coord), msg=med(msg),
+                 to_solver=med([float(r["to_solver"]) for r in sr if r.get("to_solver") not in (None, "", "nan")]),
+                 back=med([float(r["to_logger"]) for r in sr if r.get("to_logger") not in (None, "", "nan")]))
     summ = open(os.path.join(d, "summary.txt")).read()
     fell = "falls       0" not in summ
     q = lambda xs, p: sorted(xs)[min(len(xs) - 1, int(p * (len(xs) - 1) + 0.5))] if xs else float("nan")
     return dict(ticks=len(rows), tick50=q(tick, .5), tick90=q(tick, .9), path50=q(path, .5), path90=q(path, .9),
+                patht50=q(path_t, .5),
                 iters=statistics.mean(f("admm_iterations")) if rows else float("nan"),
                 vrms=math.sqrt(statistics.mean([e * e for e in moving])) if moving else float("nan"),
                 vsteady=math.sqrt(statistics.mean([e * e for e in steady])) if steady else float("nan"),
@@ -88,21 +108,24 @@ for s, r in res.items():
 print()
 print("where the time goes (medians per tick; the slowest subsystem's Ipopt call without the evaluation, its")
 print("evaluation, its message decoding/encoding; its process CPU time; its wait for a core on this machine;")
-print("the coordinator; the messaging = round trip - slowest solver's wall time, which on 2 cores also holds")
-print("scheduling delays when solvers outnumber cores)")
-print("%-28s %-8s %9s %9s %9s %9s %9s %9s %9s" % ("configuration", "slowest", "Ipopt", "eval", "msg io", "CPU", "waiting", "coord", "messaging"))
+print("the coordinator; the messaging = round trip - slowest solver's wall time, and of it the slowest solver's")
+print("iterate from publication to receipt (to solver) and its answer from publication to the logger (back);")
+print("on 2 cores these hold the wait for a process to run when solvers outnumber cores)")
+print("%-28s %-8s %9s %9s %9s %9s %9s %9s %9s %9s %9s" % ("configuration", "slowest", "Ipopt", "eval", "msg io", "CPU", "waiting", "coord", "messaging", "to solver", "back"))
 for s, r in res.items():
     if r is None:
         continue
     x = r["split"]
-    print("%-28s %-8s %7.2fms %7.2fms %7.2fms %7.2fms %7.2fms %7.2fms %7.2fms" % (s, x["slowest"], 1e3*x["ipopt"], 1e3*x["eval"], 1e3*x["io"],
-          1e3*x["cpu"], 1e3*x["wait"], 1e3*x["coord"], 1e3*x["msg"]))
+    print("%-28s %-8s %7.2fms %7.2fms %7.2fms %7.2fms %7.2fms %7.2fms %7.2fms %7.2fms %7.2fms" % (s, x["slowest"], 1e3*x["ipopt"], 1e3*x["eval"],
+          1e3*x["io"], 1e3*x["cpu"], 1e3*x["wait"], 1e3*x["coord"], 1e3*x["msg"], 1e3*x["to_solver"], 1e3*x["back"]))
 print()
 for robot in ["quadruped", "arm"]:
     c, d = res.get(robot + "_trot_centralized"), res.get(robot + "_trot_distributed")
     if c and d:
         print("%-9s centralized/distributed: tick %.2fx, critical path %.2fx (paper: %s)" % (robot, c["tick50"] / d["tick50"],
               c["path50"] / d["path50"], "2x" if robot == "quadruped" else "4x"))
+        print("%-9s   with the least-delayed subsystem's transport as the messaging: %.2f against %.2f ms, %.2fx" % (
+              "", 1e3 * c["patht50"], 1e3 * d["patht50"], c["patht50"] / d["patht50"]))
 PY
 for robot in quadruped arm; do
   a=$(ls -d "$out/${robot}_trot_centralized"/*/ 2>/dev/null | tail -1); b=$(ls -d "$out/${robot}_trot_distributed"/*/ 2>/dev/null | tail -1)

@@ -206,6 +206,7 @@ class Loader : public LogVisitor {
   }
   void on_admm_iterate(std::int64_t t, const std::string& sub,
                        const concord::admm_iterate_t& m) override {
+    last_iterate_[sub] = {m.tick, m.iteration, m.utime};
     if (options_.keep_iterates) run_.iterates[sub].push_back({t, m});
   }
   void on_subsystem_solution(std::int64_t t, const std::string& sub,
@@ -222,6 +223,12 @@ class Loader : public LogVisitor {
     r.solve_time = m.solve_time;
     r.eval_time = m.eval_time;
     r.receive_to_send = m.receive_to_send;
+    r.send_utime = m.utime;
+    const auto it = last_iterate_.find(sub);  // an answer follows its iterate in the log
+    if (it != last_iterate_.end() && it->second.tick == m.tick &&
+        it->second.iteration == m.iteration) {
+      r.iterate_utime = it->second.utime;
+    }
     if (m.num_stages >= 1 && m.base_pose.size() >= static_cast<std::size_t>(m.num_stages) &&
         m.base_pose[static_cast<std::size_t>(m.num_stages) - 1].size() >= 3) {
       const auto& last = m.base_pose[static_cast<std::size_t>(m.num_stages) - 1];
@@ -243,6 +250,12 @@ class Loader : public LogVisitor {
  private:
   RunLog& run_;
   const LoadOptions& options_;
+  struct IterateStamp {
+    std::int64_t tick = -1;
+    std::int32_t iteration = -1;
+    std::int64_t utime = 0;
+  };
+  std::map<std::string, IterateStamp> last_iterate_;  // per subsystem, the latest iterate
 };
 
 }  // namespace

@@ -133,6 +133,10 @@ struct SolveRecord {
   double solve_time = 0;       ///< s
   double eval_time = 0;        ///< s
   double receive_to_send = 0;  ///< s
+  /// us since the Unix epoch: when the solver published the answer (its utime), and when the
+  /// coordinator published the iterate it answers (0 if that iterate is not in the log).
+  std::int64_t send_utime = 0;
+  std::int64_t iterate_utime = 0;
   /// m, world: the subsystem's base position at its last stage (base_pose[num_stages-1][0..2]),
   /// the end of its horizon integrated from its own base twists; NaN when the answer has no stage.
   double end_position[3] = {std::numeric_limits<double>::quiet_NaN(),

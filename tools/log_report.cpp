@@ -689,12 +689,22 @@ void Report::write_residuals_csv(std::ostream& out) const {
 }
 
 void Report::write_solves_csv(std::ostream& out) const {
-  out << "subsystem,tick,iteration,solve_time,eval_time,receive_to_send,ipopt_iterations,usable\n";
+  // to_solver: from the coordinator publishing the iterate to the solver receiving it (transport
+  // plus any wait for the solver's process to run); to_logger: from the solver publishing the
+  // answer to the logger receiving it (as the coordinator does). Wall clocks of one machine.
+  out << "subsystem,tick,iteration,solve_time,eval_time,receive_to_send,ipopt_iterations,usable,"
+         "to_solver,to_logger\n";
   for (const auto& [name, records] : run_.solves) {
     for (const auto& r : records) {
+      const double to_solver =
+          r.iterate_utime > 0 && r.send_utime > 0
+              ? 1e-6 * static_cast<double>(r.send_utime - r.iterate_utime) - r.receive_to_send
+              : kNan;
+      const double to_logger =
+          r.send_utime > 0 ? 1e-6 * static_cast<double>(r.log_utime - r.send_utime) : kNan;
       out << name << "," << r.tick << "," << r.iteration << "," << num(r.solve_time) << ","
           << num(r.eval_time) << "," << num(r.receive_to_send) << "," << r.ipopt_iterations << ","
-          << (r.usable ? 1 : 0) << "\n";
+          << (r.usable ? 1 : 0) << "," << num(to_solver) << "," << num(to_logger) << "\n";
     }
   }
 }

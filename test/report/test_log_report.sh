@@ -107,6 +107,15 @@ check "ticks.csv: one row per MPC_TIMING message ($rows rows, $timing messages)"
 rows=$(($(wc -l <"$run_dir/solves.csv") - 1))
 check "solves.csv: one row per SUBSYSTEM_SOLUTION_WHOLE message ($rows rows, $solutions messages)" \
   "s > 0 && r == s" -v r="$rows" -v s="${solutions:-0}"
+# The message latencies of every answer: from the iterate's publication to the solver, and from the
+# answer's publication to the logger; both from the log's own time stamps, finite and >= 0 (to the
+# microsecond of LCM's utime).
+bad=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) col[$i] = i; next }
+  { a = $col["to_solver"]; b = $col["to_logger"];
+    if (a == "nan" || b == "nan" || a + 0 < -2e-6 || b + 0 < -2e-6 || a + 0 > 1 || b + 0 > 1) ++n }
+  END { print n + 0 }' "$run_dir/solves.csv")
+check "solves.csv: every answer has its latencies to the solver and back ($bad rows without)" \
+  "b == 0" -v b="$bad"
 rows=$(($(wc -l <"$run_dir/residuals.csv") - 1))
 check "residuals.csv has a row per ADMM iteration ($rows rows)" "r > 0" -v r="$rows"
 
