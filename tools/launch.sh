@@ -31,6 +31,8 @@ summary.json, the timing report (report.txt, CSVs) and its plots (PNGs).
   --grace S             realtime: when a controller process dies early, keep the simulator (in
                         its damping mode) and the logger running S more seconds (default: 3)
   --viewer              open the simulator's MuJoCo window
+  --pin-solvers         pin solver i to CPU i mod (number of CPUs) with taskset, so that each keeps
+                        its core (and its cache) when the solvers fit on the cores
   --help                this text
 
 Executables come from \$CONCORD_BUILD_DIR (default: <repo>/build).
@@ -56,6 +58,7 @@ url=${LCM_DEFAULT_URL:-}
 log_dir=$root/runs
 grace=3
 viewer=0
+pin_solvers=0
 while (($# > 0)); do
   opt=$1
   if [[ $opt == --*=* ]]; then # --opt=value
@@ -75,7 +78,7 @@ while (($# > 0)); do
         shift
       fi
       ;;
-    --help | -h | --viewer)
+    --help | -h | --viewer | --pin-solvers)
       ((has_value)) && die_usage "$opt takes no value"
       ;;
     *) die_usage "unknown argument '$opt'" ;;
@@ -92,6 +95,7 @@ while (($# > 0)); do
     --log-dir) log_dir=$value ;;
     --grace) grace=$value ;;
     --viewer) viewer=1 ;;
+    --pin-solvers) pin_solvers=1 ;;
   esac
 done
 
@@ -318,9 +322,14 @@ start lcm-logger lcm-logger.log lcm-logger --lcm-url="$url" "$run_dir/lcm.log"
 logger_pid=$started_pid
 settle_or_death || died=$event_pid
 if [[ -z $died ]] && ((interrupts == 0)); then
+  cpus=$(nproc 2>/dev/null || echo 1)
+  i=0
   for s in "${solvers[@]}"; do
-    start "concord_solver[$s]" "solver_$s.log" "$solver_exe" --config "$config_file" --subsystem "$s" --lcm-url "$url"
+    pin=()
+    ((pin_solvers)) && pin=(taskset -c "$((i % cpus))")
+    start "concord_solver[$s]" "solver_$s.log" "${pin[@]}" "$solver_exe" --config "$config_file" --subsystem "$s" --lcm-url "$url"
     controller+=("$started_pid")
+    i=$((i + 1))
   done
   start concord_coordinator coordinator.log "$coordinator_exe" --scenario "$scenario_file" --lcm-url "$url"
   coordinator_pid=$started_pid
