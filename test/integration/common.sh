@@ -77,16 +77,17 @@ require_build() {
   fi
 }
 
-# launch_lockstep SCENARIO DURATION TIMEOUT: one run of tools/launch.sh in lockstep on the test's
-# URL into $tmp (made by the caller); checks its exit status and that no process is left, prints its
-# output, and sets run_dir to the run's directory (empty if none). The launch script stops
-# everything on SIGTERM (SIGINT is ignored by background jobs of non-interactive shells); timeout's
-# SIGKILL is the last resort.
+# launch_lockstep SCENARIO DURATION TIMEOUT [LAUNCH OPTION...]: one run of tools/launch.sh in
+# lockstep on the test's URL into $tmp (made by the caller); checks its exit status and that no
+# process is left, prints its output, and sets run_dir to the run's directory (empty if none). The
+# launch script stops everything on SIGTERM (SIGINT is ignored by background jobs of
+# non-interactive shells); timeout's SIGKILL is the last resort.
 launch_lockstep() {
   local scenario=$1 duration=$2 limit=$3 start=$SECONDS rc
-  note "tools/launch.sh --scenario $scenario --duration $duration (lockstep) --lcm-url $url"
+  shift 3
+  note "tools/launch.sh --scenario $scenario --duration $duration (lockstep) --lcm-url $url $*"
   timeout --signal=TERM --kill-after=30 "$limit" "$root/tools/launch.sh" --scenario "$scenario" \
-    --duration "$duration" --clock lockstep --lcm-url "$url" --log-dir "$tmp" >"$tmp/launch.out" 2>&1
+    --duration "$duration" --clock lockstep --lcm-url "$url" --log-dir "$tmp" "$@" >"$tmp/launch.out" 2>&1
   rc=$?
   sed 's/^/  | /' "$tmp/launch.out"
   note "launch.sh exited with $rc after $((SECONDS - start)) s"

@@ -34,12 +34,15 @@ csv_median() {
 run_distributed() {
   tmp=$(mktemp -d "${TMPDIR:-/tmp}/concord_$test_name.XXXXXX")
   trap kill_run_processes EXIT
-  launch_lockstep "$scenario" "$duration" 480
+  launch_lockstep "$scenario" "$duration" 480 --pin-solvers
   local json=$run_dir/summary.json
   if [[ -z $run_dir || ! -s $json || ! -s $run_dir/lcm.log ]]; then
     fail "no run directory with an lcm.log and a summary.json in $tmp"
     finish
   fi
+  local pinned
+  pinned=$(grep -c 'started concord_solver\[.*taskset -c [0-9]' "$run_dir/launch.log")
+  check "--pin-solvers: every solver started under taskset ($pinned)" "p >= 2" -v p="${pinned:-0}"
   [[ -s $run_dir/report.txt ]] && sed 's/^/  | /' "$run_dir/report.txt"
 
   local falls fwd
