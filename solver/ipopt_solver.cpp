@@ -145,7 +145,7 @@ SubsystemSolver::SubsystemSolver(OcpProblem& problem, const SolverOptions& optio
       options_(options),
       app_(IpoptApplicationFactory()),
       tnlp_(new IpoptTnlp(problem)),
-      kkt_cache_(96, options.mumps_icntl) {
+      kkt_cache_(options.kkt_cache_capacity, options.mumps_icntl) {
   auto o = app_->Options();
   o->SetStringValue("sb", "yes");  // no banner
   o->SetIntegerValue("print_level", options.print_level);
@@ -159,14 +159,14 @@ SubsystemSolver::SubsystemSolver(OcpProblem& problem, const SolverOptions& optio
     o->SetNumericValue("ma27_pivtolmax", 0.1);
   } else if (options.linear_solver == "mumps") {
     o->SetStringValue("linear_solver", "mumps");
+    // MC64 permutation and scaling of the KKT matrix redone on every call cost about 40 % of a
+    // one-iteration call on these problems and buy nothing at this conditioning.
+    o->SetIntegerValue("mumps_permuting_scaling", 0);
+    o->SetIntegerValue("mumps_scaling", 0);
   } else {
     throw std::runtime_error("unknown linear_solver '" + options.linear_solver +
                              "' (mumps-cached or mumps)");
   }
-  // MC64 permutation and scaling of the KKT matrix cost about 40 % of a one-iteration call on these
-  // problems and buy nothing at this conditioning (benchmark/bench_ocp --ipopt ... to compare).
-  o->SetIntegerValue("mumps_permuting_scaling", 0);
-  o->SetIntegerValue("mumps_scaling", 0);
   // Ipopt's default of one forced iterative-refinement step costs a second MUMPS back-solve (about
   // 10 % of a one-iteration call). Refinement still runs whenever the KKT residual ratio exceeds
   // residual_ratio_max; after 40 warm one-iteration calls with a rolling trot the iterate moved by

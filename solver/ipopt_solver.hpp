@@ -24,7 +24,11 @@ struct SolverOptions {
   /// "mumps-cached": MUMPS with its analysis kept per KKT pattern (kkt_factor_cache.hpp);
   /// "mumps": Ipopt's own MUMPS interface (analysis on every call), for comparison.
   std::string linear_solver = "mumps-cached";
-  /// MUMPS ICNTL(i) = value over kkt_factor_cache.cpp's defaults (mumps-cached only).
+  /// KKT patterns kept analysed (mumps-cached; about 1.3 MB each for the whole quadruped; the
+  /// default trot meets 68).
+  int kkt_cache_capacity = 96;
+  /// MUMPS ICNTL(i) = value over kkt_factor_cache.cpp's defaults (mumps-cached only; i in 6, 7, 8,
+  /// 12, 14: matching, ordering, scaling, compressed ordering, workspace).
   std::vector<std::pair<int, int>> mumps_icntl;
   /// Any further Ipopt options, name -> value (parsed as integer, number or string, in that order).
   std::vector<std::pair<std::string, std::string>> extra;

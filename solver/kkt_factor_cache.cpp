@@ -4,6 +4,7 @@
 #include <dmumps_c.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstdio>
 #include <limits>
 #include <mutex>
@@ -15,6 +16,7 @@ namespace concord::solver {
 namespace {
 
 thread_local KktFactorCache* g_active = nullptr;
+std::atomic<int> g_next_handle{1};
 
 constexpr int kUseCommWorld = -987654;  // MUMPS's "sequential / MPI_COMM_WORLD" communicator
 // Workspace over MUMPS's estimate, in percent; doubled on MUMPS's "not enough memory" (-8, -9).
@@ -91,9 +93,12 @@ struct KktFactorCache::Pattern {
 
 KktFactorCache::KktFactorCache(int capacity, std::vector<std::pair<int, int>> icntl)
     : capacity_(std::max(1, capacity)), icntl_(std::move(icntl)) {
+  // Only the options that keep what the MA27 entry points assume (a centralized assembled matrix,
+  // one dense right-hand side solved in place, no refinement inside MUMPS).
   for (const auto& [i, value] : icntl_) {
-    if (i < 1 || i > 60) {
-      throw std::invalid_argument("MUMPS ICNTL(" + std::to_string(i) + ") does not exist (1..60)");
+    if (i != 6 && i != 7 && i != 8 && i != 12 && i != 14) {
+      throw std::invalid_argument("MUMPS ICNTL(" + std::to_string(i) +
+                                  ") cannot be set here (6, 7, 8, 12 or 14)");
     }
   }
 }
@@ -124,7 +129,7 @@ int KktFactorCache::analyse(int n, int nz, const int* irn, const int* jcn, int* 
   }
   auto p = std::make_unique<Pattern>(n, nz, irn, jcn, icntl_);
   p->hash = h;
-  p->handle = next_handle_++;
+  p->handle = g_next_handle++;  // unique in the process: a handle never names another pattern
   if (!p->initialized) {
     std::fprintf(stderr, "concord: MUMPS initialization failed, INFO(1) = %d\n", p->mumps.info[0]);
     *error = -1;
@@ -138,13 +143,15 @@ int KktFactorCache::analyse(int n, int nz, const int* irn, const int* jcn, int* 
   return entries_.front()->handle;
 }
 
-int KktFactorCache::factorize(int handle, const double* values, double pivot_tolerance,
-                              int* negative_pivots) {
+int KktFactorCache::factorize(int handle, int n, int nz, const double* values,
+                              double pivot_tolerance, int* negative_pivots, int* rank) {
   Pattern* p = find(handle);
-  if (p == nullptr) {
-    std::fprintf(stderr, "concord: KKT factorization for an unknown pattern %d\n", handle);
+  if (p == nullptr || p->mumps.n != n || static_cast<int>(p->irn.size()) != nz) {
+    std::fprintf(stderr, "concord: KKT factorization for an unknown pattern %d (n %d, nz %d)\n",
+                 handle, n, nz);
     return -1;
   }
+  *rank = n;
   ++stats_.factorizations;
   DMUMPS_STRUC_C& m = p->mumps;
   m.a = const_cast<double*>(values);  // read during analysis and factorization only
@@ -174,7 +181,10 @@ int KktFactorCache::factorize(int handle, const double* values, double pivot_tol
   stats_.last_delayed_pivots = m.infog[12];  // INFOG(13)
   m.a = nullptr;
   *negative_pivots = m.infog[11];  // INFOG(12)
-  if (m.info[0] == -10) return 3;  // numerically singular: Ipopt regularizes and retries
+  if (m.info[0] == -10) {          // numerically singular: Ipopt regularizes and retries
+    *rank = m.info[1];             // INFO(2): the pivots eliminated
+    return 3;
+  }
   if (m.info[0] < 0) {
     std::fprintf(stderr, "concord: MUMPS factorization failed, INFO(1) = %d, INFO(2) = %d\n",
                  m.info[0], m.info[1]);
@@ -183,9 +193,9 @@ int KktFactorCache::factorize(int handle, const double* values, double pivot_tol
   return 0;
 }
 
-bool KktFactorCache::solve(int handle, double* rhs) {
+bool KktFactorCache::solve(int handle, int n, double* rhs) {
   Pattern* p = find(handle);
-  if (p == nullptr) return false;
+  if (p == nullptr || p->mumps.n != n) return false;
   DMUMPS_STRUC_C& m = p->mumps;
   m.rhs = rhs;
   m.nrhs = 1;
@@ -235,7 +245,7 @@ void ma27ad(ipfint* n, ipfint* nz, const ipfint* irn, const ipfint* icn, ipfint*
   info[5] = 1;  // INFO(6): integer workspace wanted (Ipopt allocates a multiple)
 }
 
-void ma27bd(ipfint* /*n*/, ipfint* /*nz*/, const ipfint* /*irn*/, const ipfint* /*icn*/, double* a,
+void ma27bd(ipfint* n, ipfint* nz, const ipfint* /*irn*/, const ipfint* /*icn*/, double* a,
             ipfint* /*la*/, ipfint* iw, ipfint* liw, ipfint* ikeep, ipfint* /*nsteps*/,
             ipfint* maxfrt, ipfint* /*iw1*/, ipfint* /*icntl*/, double* cntl, ipfint* info) {
   std::fill(info, info + 20, 0);
@@ -245,8 +255,9 @@ void ma27bd(ipfint* /*n*/, ipfint* /*nz*/, const ipfint* /*irn*/, const ipfint* 
     info[0] = -1;
     return;
   }
-  int negative = 0;
-  info[0] = cache->factorize(ikeep[0], a, cntl[0], &negative);
+  int negative = 0, rank = *n;
+  info[0] = cache->factorize(ikeep[0], *n, *nz, a, cntl[0], &negative, &rank);
+  info[1] = rank;       // INFO(2): the rank when singular (ma27_ignore_singularity uses it)
   info[14] = negative;  // INFO(15): negative eigenvalues, Ipopt's inertia check
   iw[0] = ikeep[0];
 }
@@ -255,8 +266,9 @@ void ma27cd(ipfint* n, double* /*a*/, ipfint* /*la*/, ipfint* iw, ipfint* /*liw*
             ipfint* /*maxfrt*/, double* rhs, ipfint* /*iw1*/, ipfint* /*nsteps*/, ipfint* /*icntl*/,
             double* /*cntl*/) {
   KktFactorCache* cache = KktFactorCache::active();
-  if (cache == nullptr || !cache->solve(iw[0], rhs)) {
-    // MA27CD has no error flag: a NaN step makes Ipopt reject it rather than use garbage.
+  if (cache == nullptr || !cache->solve(iw[0], *n, rhs)) {
+    // MA27CD has no error flag: a NaN step makes every trial point fail to evaluate, so Ipopt
+    // ends the call with an error status instead of using a wrong step.
     std::fill(rhs, rhs + *n, std::numeric_limits<double>::quiet_NaN());
   }
 }

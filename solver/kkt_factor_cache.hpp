@@ -66,12 +66,14 @@ class KktFactorCache {
   /// Finds the pattern or adds it (analysed at its first factorization, when values exist);
   /// returns its handle, or -1 with *error set.
   int analyse(int n, int nz, const int* irn, const int* jcn, int* error);
-  /// Factorizes the values (in the pattern's entry order) for the pattern `handle`, analysing it
-  /// first if new. Returns the MA27 INFO(1) code (0, 3 = singular, < 0 = error) and the number of
-  /// negative pivots.
-  int factorize(int handle, const double* values, double pivot_tolerance, int* negative_pivots);
-  /// Solves in place with the last factorization of `handle`; false on a MUMPS error.
-  bool solve(int handle, double* rhs);
+  /// Factorizes the values (in the pattern's entry order) for the pattern `handle` of size n with
+  /// nz entries, analysing it first if new. Returns the MA27 INFO(1) code (0, 3 = singular, < 0 =
+  /// error), the number of negative pivots and the rank (n unless singular).
+  int factorize(int handle, int n, int nz, const double* values, double pivot_tolerance,
+                int* negative_pivots, int* rank);
+  /// Solves in place (n values) with the last factorization of `handle`; false on a MUMPS error
+  /// or a handle or size that is not this cache's.
+  bool solve(int handle, int n, double* rhs);
 
   static KktFactorCache* active();
 
@@ -80,7 +82,6 @@ class KktFactorCache {
 
   int capacity_;
   std::vector<std::pair<int, int>> icntl_;
-  int next_handle_ = 1;
   std::list<std::unique_ptr<Pattern>> entries_;  ///< most recently used first
   KktFactorCacheStats stats_;
 };

@@ -24,29 +24,29 @@ TEST(KktFactorCache, SolvesAnIndefiniteSystemAndCountsItsNegativePivots) {
   int error = 0;
   const int h = cache.analyse(3, 4, kIrn, kJcn, &error);
   ASSERT_GT(h, 0);
-  int negative = -1;
-  ASSERT_EQ(cache.factorize(h, kValues, 1e-6, &negative), 0);
+  int negative = -1, rank = 0;
+  ASSERT_EQ(cache.factorize(h, 3, 4, kValues, 1e-6, &negative, &rank), 0);
   EXPECT_EQ(negative, 1);  // one constraint: one negative eigenvalue
   Eigen::Matrix3d K;
   K << 2, 0, 1, 0, 1, 1, 1, 1, 0;
   const Eigen::Vector3d b(1, 2, 3);
   Eigen::Vector3d x = b;
-  ASSERT_TRUE(cache.solve(h, x.data()));
+  ASSERT_TRUE(cache.solve(h, 3, x.data()));
   EXPECT_LT((K * x - b).cwiseAbs().maxCoeff(), 1e-12);
 }
 
 TEST(KktFactorCache, ReusesTheAnalysisOnlyForTheSamePattern) {
   KktFactorCache cache(2);
-  int error = 0, negative = 0;
+  int error = 0, negative = 0, rank = 0;
   const int a = cache.analyse(3, 4, kIrn, kJcn, &error);
-  ASSERT_EQ(cache.factorize(a, kValues, 1e-6, &negative), 0);
+  ASSERT_EQ(cache.factorize(a, 3, 4, kValues, 1e-6, &negative, &rank), 0);
   EXPECT_EQ(cache.analyse(3, 4, kIrn, kJcn, &error), a);
-  ASSERT_EQ(cache.factorize(a, kValues, 1e-6, &negative), 0);
+  ASSERT_EQ(cache.factorize(a, 3, 4, kValues, 1e-6, &negative, &rank), 0);
   EXPECT_EQ(cache.stats().analyses, 1);
   const int other_jcn[] = {1, 2, 2, 1};  // same rows, the coupling entries swapped
   const int b = cache.analyse(3, 4, kIrn, other_jcn, &error);
   EXPECT_NE(b, a);
-  ASSERT_EQ(cache.factorize(b, kValues, 1e-6, &negative), 0);
+  ASSERT_EQ(cache.factorize(b, 3, 4, kValues, 1e-6, &negative, &rank), 0);
   EXPECT_EQ(cache.stats().analyses, 2);
   EXPECT_EQ(cache.stats().reuses, 1);
   // A third pattern evicts the least recently used one (a).
@@ -54,10 +54,11 @@ TEST(KktFactorCache, ReusesTheAnalysisOnlyForTheSamePattern) {
   cache.analyse(3, 3, diag_irn, diag_jcn, &error);
   EXPECT_EQ(cache.stats().evictions, 1);
   EXPECT_EQ(cache.size(), 2);
-  EXPECT_LT(cache.factorize(a, kValues, 1e-6, &negative), 0);  // gone: an error, not a crash
-  const int again = cache.analyse(3, 4, kIrn, kJcn, &error);   // a new entry, analysed again
+  EXPECT_LT(cache.factorize(a, 3, 4, kValues, 1e-6, &negative, &rank),
+            0);                                               // gone: an error, not a crash
+  const int again = cache.analyse(3, 4, kIrn, kJcn, &error);  // a new entry, analysed again
   EXPECT_NE(again, a);
-  ASSERT_EQ(cache.factorize(again, kValues, 1e-6, &negative), 0);
+  ASSERT_EQ(cache.factorize(again, 3, 4, kValues, 1e-6, &negative, &rank), 0);
   EXPECT_EQ(cache.stats().analyses, 3);
 }
 
@@ -66,8 +67,26 @@ TEST(KktFactorCache, ReportsASingularMatrix) {
   int error = 0;
   const int h = cache.analyse(3, 4, kIrn, kJcn, &error);
   const double singular[] = {0.0, 0.0, 0.0, 0.0};
-  int negative = 0;
-  EXPECT_EQ(cache.factorize(h, singular, 1e-6, &negative), 3);  // MA27's "rank deficient"
+  int negative = 0, rank = 0;
+  EXPECT_EQ(cache.factorize(h, 3, 4, singular, 1e-6, &negative, &rank),
+            3);  // MA27's "rank deficient"
+  EXPECT_LT(rank, 3);
+}
+
+TEST(KktFactorCache, RefusesAWrongSizeAnUnknownHandleAndUnsupportedOptions) {
+  KktFactorCache cache;
+  int error = 0, negative = 0, rank = 0;
+  const int h = cache.analyse(3, 4, kIrn, kJcn, &error);
+  EXPECT_LT(cache.factorize(h, 4, 4, kValues, 1e-6, &negative, &rank),
+            0);  // n is not the pattern's
+  EXPECT_LT(cache.factorize(h, 3, 3, kValues, 1e-6, &negative, &rank), 0);  // nor is nz
+  ASSERT_EQ(cache.factorize(h, 3, 4, kValues, 1e-6, &negative, &rank), 0);
+  double rhs[4] = {1, 2, 3, 4};
+  EXPECT_FALSE(cache.solve(h, 4, rhs));
+  KktFactorCache other;  // handles are unique in the process: h is not the other cache's
+  EXPECT_LT(other.factorize(h, 3, 4, kValues, 1e-6, &negative, &rank), 0);
+  EXPECT_THROW(KktFactorCache(8, {{18, 1}}), std::invalid_argument);  // distributed input
+  EXPECT_NO_THROW(KktFactorCache(8, {{7, 2}, {14, 50}}));
 }
 
 // One-iteration warm calls while the contact pattern changes from call to call: the cached solver
