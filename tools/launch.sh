@@ -31,8 +31,8 @@ summary.json, the timing report (report.txt, CSVs) and its plots (PNGs).
   --grace S             realtime: when a controller process dies early, keep the simulator (in
                         its damping mode) and the logger running S more seconds (default: 3)
   --viewer              open the simulator's MuJoCo window
-  --pin-solvers         pin solver i to CPU i mod (number of CPUs) with taskset, so that each keeps
-                        its core (and its cache) when the solvers fit on the cores
+  --pin-solvers         pin solver i to the i-th allowed CPU (modulo their number) with taskset, so
+                        that each keeps its core (and its cache) when the solvers fit on the cores
   --help                this text
 
 Executables come from \$CONCORD_BUILD_DIR (default: <repo>/build).
@@ -322,11 +322,21 @@ start lcm-logger lcm-logger.log lcm-logger --lcm-url="$url" "$run_dir/lcm.log"
 logger_pid=$started_pid
 settle_or_death || died=$event_pid
 if [[ -z $died ]] && ((interrupts == 0)); then
-  cpus=$(nproc 2>/dev/null || echo 1)
+  # The CPUs this script may use (a container or cgroup may allow other IDs than 0..n-1).
+  cpu_ids=()
+  IFS=, read -ra cpu_ranges <<<"$(awk '/^Cpus_allowed_list/ { print $2 }' /proc/self/status 2>/dev/null)"
+  for range in "${cpu_ranges[@]}"; do
+    if [[ $range == *-* ]]; then
+      for ((c = ${range%-*}; c <= ${range#*-}; ++c)); do cpu_ids+=("$c"); done
+    else
+      cpu_ids+=("$range")
+    fi
+  done
+  ((${#cpu_ids[@]} > 0)) || cpu_ids=(0)
   i=0
   for s in "${solvers[@]}"; do
     pin=()
-    ((pin_solvers)) && pin=(taskset -c "$((i % cpus))")
+    ((pin_solvers)) && pin=(taskset -c "${cpu_ids[$((i % ${#cpu_ids[@]}))]}")
     start "concord_solver[$s]" "solver_$s.log" "${pin[@]}" "$solver_exe" --config "$config_file" --subsystem "$s" --lcm-url "$url"
     controller+=("$started_pid")
     i=$((i + 1))
