@@ -45,14 +45,19 @@ void Admm::update(const std::vector<SubsystemAnswer>& answers) {
   }
   const Vector6 sw = weight_.cwiseSqrt();
   double r2 = 0, s2 = 0, u2 = 0, z2 = 0, y2 = 0;
+  const double alpha = config_.over_relaxation;
   for (int k = 1; k <= N_; ++k) {
     const Vector6 z_prev = z_[k];
+    // Over-relaxed iterates (Boyd 3.4.3; alpha = 1: the answers themselves).
+    auto relaxed = [&](int i) -> Vector6 {
+      return alpha * answers[i].base_twist[k] + (1 - alpha) * z_prev;
+    };
     Vector6 sum = Vector6::Zero();
-    for (int i = 0; i < n_; ++i) sum += answers[i].base_twist[k] + y_[i][k];
+    for (int i = 0; i < n_; ++i) sum += relaxed(i) + y_[i][k];
     z_[k] = sum / n_;
     for (int i = 0; i < n_; ++i) {
+      y_[i][k] += relaxed(i) - z_[k];
       const Vector6 r = answers[i].base_twist[k] - z_[k];
-      y_[i][k] += r;
       r2 += sw.cwiseProduct(r).squaredNorm();
       u2 += sw.cwiseProduct(answers[i].base_twist[k]).squaredNorm();
     }

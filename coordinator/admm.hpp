@@ -38,6 +38,8 @@ class Admm {
   double dual_residual() const { return dual_; }
   double rho() const { return rho_; }
   const Vector6& z(int k) const { return z_[k]; }
+  /// Moves the consensus twist of stage k (a warm start; the duals stay).
+  void shift_z(int k, const Vector6& delta) { z_[k] += delta; }
   const Vector6& y(int i, int k) const { return y_[i][k]; }
   /// The target of subsystem i's interface wrench at stage k (its weight: AdmmConfig).
   const Vector6& wrench(int i, int k) const { return wrench_[i][k]; }

@@ -34,6 +34,21 @@ void Coordinator::reset() {
   admm_.reset();
   first_ = true;
   have_command_ = false;
+  last_ref_twist_.clear();
+}
+
+void Coordinator::shift_consensus(const std::vector<solver::StageReference>& ref) {
+  std::vector<Vector6> twist(ref.size());
+  for (std::size_t k = 0; k < ref.size(); ++k) {
+    twist[k] << ref[k].base_linear_velocity, ref[k].base_angular_velocity;
+  }
+  if (scenario_.admm.shift_consensus_with_reference && !first_ &&
+      last_ref_twist_.size() == twist.size()) {
+    for (std::size_t k = 1; k < twist.size(); ++k) {
+      admm_.shift_z(static_cast<int>(k), twist[k] - last_ref_twist_[k]);
+    }
+  }
+  last_ref_twist_ = std::move(twist);
 }
 
 int Coordinator::begin_tick(const concord::robot_state_t& s) {
@@ -70,6 +85,7 @@ int Coordinator::begin_tick(const concord::robot_state_t& s) {
   if (!have_command_) q_des_ = q.tail(nj);
   references_->set_command({s.sim_time >= scenario_.stand ? scenario_.speed : 0.0, 0, 0});
   const std::vector<solver::StageReference> ref = references_->make(s.sim_time, q, v);
+  shift_consensus(ref);
 
   // Everything but the ADMM terms is the same for every solver.
   const int S = static_cast<int>(ref.size());

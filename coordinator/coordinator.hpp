@@ -51,6 +51,9 @@ class Coordinator {
   void reset();
 
  private:
+  /// With admm.shift_consensus_with_reference: z_k += (this tick's twist reference of stage k) -
+  /// (the last tick's).
+  void shift_consensus(const std::vector<solver::StageReference>& ref);
   void fill_iterates();
   config::Scenario scenario_;
   rbd::Model robot_;
@@ -62,6 +65,7 @@ class Coordinator {
   int64_t tick_ = -1;
   int iteration_ = 0, planned_ = 1;
   bool first_ = true;
+  std::vector<Vector6> last_ref_twist_;  ///< per stage, the last tick's base twist reference
   double sim_time_ = 0;
   int8_t stop_reason_ = concord::admm_status_t::STOP_CONVERGED;
   bool converged_ = false;

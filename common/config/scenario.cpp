@@ -73,6 +73,9 @@ Scenario load_scenario(const std::string& path) {
     c.eps_abs = number(a, f, "eps_abs", c.eps_abs);
     c.eps_rel = number(a, f, "eps_rel", c.eps_rel);
     c.time_budget = number(a, f, "time_budget", c.time_budget);
+    c.over_relaxation = number(a, f, "over_relaxation", c.over_relaxation);
+    if (!(c.over_relaxation > 0 && c.over_relaxation < 2))
+      throw std::runtime_error(f + ".over_relaxation must lie in (0, 2)");
     c.wrench_relaxation = number(a, f, "wrench_relaxation", c.wrench_relaxation);
     if (!(c.wrench_relaxation > 0 && c.wrench_relaxation <= 1))
       throw std::runtime_error(f + ".wrench_relaxation must lie in (0, 1]");
@@ -101,6 +104,9 @@ Scenario load_scenario(const std::string& path) {
       }
     }
     if (a["adaptive_rho"]) c.adaptive_rho = a["adaptive_rho"].as<bool>();
+    if (a["shift_consensus_with_reference"]) {
+      c.shift_consensus_with_reference = a["shift_consensus_with_reference"].as<bool>();
+    }
     if (a["twist_weight"]) {
       if (!a["twist_weight"].IsSequence() || a["twist_weight"].size() != 6) {
         throw std::runtime_error(f + ".twist_weight: expected 6 numbers");

@@ -20,6 +20,12 @@ struct AdmmConfig {
   double eps_abs = 1e-4, eps_rel = 1e-3;  ///< Boyd's stopping test
   double time_budget = 0;                 ///< s per tick for the ADMM loop, 0 = none
   bool adaptive_rho = false;              ///< residual balancing (Boyd 3.4.1)
+  /// Over-relaxation alpha in (0, 2) of the twist consensus (Boyd 3.4.3): the z and y updates use
+  /// alpha x_i + (1 - alpha) z_old in place of x_i; 1 = plain ADMM.
+  double over_relaxation = 1.0;
+  /// Each tick, move the consensus twist z_k by the change of stage k's base twist reference since
+  /// the last tick (a warm start of z: the subsystems' anchor follows a new command at once).
+  bool shift_consensus_with_reference = true;
   double wrench_relaxation = 1.0;  ///< F <- a F_new + (1 - a) F_old, a in (0, 1] (formula only)
   /// How the interface wrenches are coupled (docs/admm.md): kFormula pins each F_i to the
   /// coordinator's formula; kSharing lets each subsystem move its F_i and enforces sum_i F_i = 0

@@ -42,12 +42,23 @@ TEST(InProcessAdmm, DistributedScenarioTrots) {
   tools::LoopSettings loop;
   loop.duration = 6.0;
   loop.window = 5.0;
-  const tools::LoopResult r = tools::run_in_process_admm(controller, plant, loop);
+  // Forward progress in the first second of trotting: the consensus follows the new command at
+  // once (admm.shift_consensus_with_reference); without it this was 0.09 m/s, the centralized MPC
+  // 0.15 m/s (docs/admm.md).
+  double x_start = 0, x_end = 0;
+  const tools::LoopResult r = tools::run_in_process_admm(
+      controller, plant, loop, [&](double t, const simulator::PlantState& s) {
+        if (t <= sc.stand) x_start = s.q[0];
+        if (t <= sc.stand + 1.0) x_end = s.q[0];
+      });
   ASSERT_FALSE(r.non_finite);
   ASSERT_FALSE(r.fell) << "fell at t = " << r.fall_time;
   EXPECT_EQ(r.fallbacks, 0);
-  std::printf("mean speed %.3f m/s, mean height %.3f m\n", r.mean_speed, r.mean_height);
+  const double first_second = x_end - x_start;
+  std::printf("mean speed %.3f m/s, mean height %.3f m, first second of trotting %.3f m/s\n",
+              r.mean_speed, r.mean_height, first_second);
   EXPECT_NEAR(r.mean_speed, sc.speed, 0.1);
+  EXPECT_GT(first_second, 0.12);
   EXPECT_NEAR(r.mean_height, sc.config.gait.base_height, 0.03);
   EXPECT_EQ(controller.status().subsystems.size(), 2u);
 }
