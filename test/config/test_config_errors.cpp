@@ -126,5 +126,18 @@ TEST(ScenarioErrors, UnknownCouplingAndBadWrenchWeight) {
   for (const auto& f : {good, p, w, u}) std::filesystem::remove(f);
 }
 
+TEST(ScenarioErrors, OverRelaxationOutOfRangeAndTheConsensusShiftSwitch) {
+  const auto bad =
+      scenario_variant("relax", "coupling", "coupling: sharing\n  over_relaxation: 2.5");
+  expect_error([&] { config::load_scenario(bad); }, {bad, "admm.over_relaxation", "(0, 2)"});
+  const auto off = scenario_variant("shift", "coupling",
+                                    "coupling: sharing\n  shift_consensus_with_reference: false");
+  EXPECT_FALSE(config::load_scenario(off).admm.shift_consensus_with_reference);
+  const auto good = scenario_variant("good2", "coupling", "coupling: sharing");
+  EXPECT_TRUE(config::load_scenario(good).admm.shift_consensus_with_reference);  // the default
+  EXPECT_EQ(config::load_scenario(good).admm.over_relaxation, 1.0);
+  for (const auto& f : {bad, off, good}) std::filesystem::remove(f);
+}
+
 }  // namespace
 }  // namespace concord

@@ -23,6 +23,34 @@ SubsystemAnswer random_answer(std::mt19937& rng, int N, double mobility_scale) {
   return a;
 }
 
+TEST(AdmmUpdate, OverRelaxationAndTheConsensusShift) {
+  // z = mean(alpha x_i + (1 - alpha) z_old + y_i), y_i += alpha x_i + (1 - alpha) z_old - z
+  // (Boyd 3.4.3); shift_z moves z and leaves the duals.
+  std::mt19937 rng(5);
+  const std::vector<double> dt = {0.01, 0.03};
+  config::AdmmConfig c;
+  c.rho = 1.0;
+  c.over_relaxation = 1.6;
+  Admm admm(c, 2, dt);
+  const std::vector<SubsystemAnswer> first = {random_answer(rng, 2, 1.0),
+                                              random_answer(rng, 2, 1.0)};
+  admm.update(first);  // z_old = 0, y = 0: z = alpha mean(x)
+  const Vector6 mean1 = (first[0].base_twist[1] + first[1].base_twist[1]) / 2;
+  EXPECT_LT((admm.z(1) - 1.6 * mean1).norm(), 1e-12);
+  const Vector6 delta = Vector6::Constant(0.3);
+  admm.shift_z(1, delta);
+  EXPECT_LT((admm.z(1) - (1.6 * mean1 + delta)).norm(), 1e-12);
+  const Vector6 y0 = admm.y(0, 1), y1 = admm.y(1, 1), z_old = admm.z(1);
+  const std::vector<SubsystemAnswer> second = {random_answer(rng, 2, 1.0),
+                                               random_answer(rng, 2, 1.0)};
+  admm.update(second);
+  const Vector6 h0 = 1.6 * second[0].base_twist[1] - 0.6 * z_old;
+  const Vector6 h1 = 1.6 * second[1].base_twist[1] - 0.6 * z_old;
+  const Vector6 z = (h0 + y0 + h1 + y1) / 2;
+  EXPECT_LT((admm.z(1) - z).norm(), 1e-12);
+  EXPECT_LT((admm.y(0, 1) - (y0 + h0 - z)).norm(), 1e-12);
+}
+
 TEST(AdmmUpdate, ConsensusDualsAndResiduals) {
   std::mt19937 rng(3);
   const std::vector<double> dt = {0.01, 0.01, 0.03};
