@@ -20,3 +20,4 @@ admm:
   sigma: 0.0
   eps_abs: 1.0e-5
   eps_rel: 1.0e-4
+  shift_consensus_with_reference: true  # z follows each change of the twist reference (docs/admm.md)

@@ -20,4 +20,6 @@ admm:
   eps_abs: 1.0e-5
   eps_rel: 1.0e-4
   adaptive_rho: false
+  shift_consensus_with_reference: true  # z follows each change of the twist reference (docs/admm.md)
+  over_relaxation: 1.0            # Boyd 3.4.3; 1.5-1.8 measured, no gain
   twist_weight: [1, 1, 1, 1, 1, 1]
