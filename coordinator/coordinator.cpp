@@ -38,17 +38,15 @@ void Coordinator::reset() {
 }
 
 void Coordinator::shift_consensus(const std::vector<solver::StageReference>& ref) {
-  std::vector<Vector6> twist(ref.size());
+  const bool shift = scenario_.admm.shift_consensus_with_reference && !first_ &&
+                     last_ref_twist_.size() == ref.size();
+  last_ref_twist_.resize(ref.size());
   for (std::size_t k = 0; k < ref.size(); ++k) {
-    twist[k] << ref[k].base_linear_velocity, ref[k].base_angular_velocity;
+    Vector6 twist;
+    twist << ref[k].base_linear_velocity, ref[k].base_angular_velocity;
+    if (shift && k >= 1) admm_.shift_z(static_cast<int>(k), twist - last_ref_twist_[k]);
+    last_ref_twist_[k] = twist;
   }
-  if (scenario_.admm.shift_consensus_with_reference && !first_ &&
-      last_ref_twist_.size() == twist.size()) {
-    for (std::size_t k = 1; k < twist.size(); ++k) {
-      admm_.shift_z(static_cast<int>(k), twist[k] - last_ref_twist_[k]);
-    }
-  }
-  last_ref_twist_ = std::move(twist);
 }
 
 int Coordinator::begin_tick(const concord::robot_state_t& s) {
