@@ -15,6 +15,12 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# Eigen must not spread its matrix products over OpenMP threads (OpenMP is linked for the
+# evaluation threads): on these small blocks the spinning workers cost more than the product, and
+# they take the cores of the other solver processes. Defined for every target, so that all
+# translation units see the same Eigen.
+add_compile_definitions(EIGEN_DONT_PARALLELIZE)
+
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(ConcordDependencies)
 include(ConcordWarnings)

@@ -52,7 +52,7 @@ void standing(solver::OcpProblem& p) {
 }
 
 std::vector<std::pair<std::string, std::string>> g_extra;
-std::vector<std::string> g_linear_solvers = {"mumps-cached", "mumps"};
+std::vector<std::string> g_linear_solvers = {"riccati", "mumps-cached", "mumps"};
 
 /// "mumps-cached" or "mumps", optionally followed by MUMPS ICNTL settings: "mumps-cached:6=5,7=6".
 void set_linear_solver(const std::string& spec, solver::SolverOptions& o) {
@@ -140,13 +140,18 @@ void run(const config::Config& cfg, const std::string& name, int calls, int thre
     set_linear_solver(ls, rti);
     s.push_back(std::make_unique<solver::SubsystemSolver>(copy, rti));
   }
-  std::vector<std::vector<double>> wall(solvers.size()), eval(solvers.size());
+  std::vector<std::vector<double>> wall(solvers.size()), eval(solvers.size()),
+      factor(solvers.size()), backsolve(solvers.size());
   for (int i = 0; i < calls + 10; ++i) {
     for (std::size_t j = 0; j < solvers.size(); ++j) {
+      const solver::KktFactorCacheStats before = s[j]->kkt_cache_stats();
       const auto r = s[j]->solve();
       if (i < 10) continue;  // the first calls converge from cold
+      const solver::KktFactorCacheStats& after = s[j]->kkt_cache_stats();
       wall[j].push_back(r.wall_time);
       eval[j].push_back(r.eval_time);
+      factor[j].push_back(after.factorize_seconds - before.factorize_seconds);
+      backsolve[j].push_back(after.solve_seconds - before.solve_seconds);
     }
   }
   for (std::size_t j = 0; j < solvers.size(); ++j) {
@@ -155,14 +160,30 @@ void run(const config::Config& cfg, const std::string& name, int calls, int thre
                 solvers[j].c_str(), 1e3 * w50, 1e3 * percentile(wall[j], 0.9));
     std::printf("    evaluation (model, derivatives, assembly): median %.3f ms (%.0f %%)\n",
                 1e3 * e50, 100 * e50 / w50);
-    std::printf("    Ipopt and MUMPS (the rest): median %.3f ms\n", 1e3 * (w50 - e50));
+    const auto& st = s[j]->kkt_cache_stats();
+    if (st.factorizations == 0) {  // Ipopt's own MUMPS interface: not timed separately
+      std::printf("    Ipopt and MUMPS (the rest): median %.3f ms\n", 1e3 * (w50 - e50));
+      continue;
+    }
+    const double f50 = percentile(factor[j], 0.5), b50 = percentile(backsolve[j], 0.5);
+    std::printf(
+        "    KKT factorization: median %.3f ms (%.0f %%); back-solves: median %.3f ms "
+        "(%.0f %%)\n",
+        1e3 * f50, 100 * f50 / w50, 1e3 * b50, 100 * b50 / w50);
+    std::printf("    Ipopt's own work (the rest): %.3f ms (%.0f %%)\n",
+                1e3 * (w50 - e50 - f50 - b50), 100 * (w50 - e50 - f50 - b50) / w50);
+    std::printf("    KKT patterns analysed %ld, reused %ld times, %ld factorizations", st.analyses,
+                st.reuses, st.factorizations);
+    if (st.riccati_factorizations + st.riccati_fallbacks > 0) {
+      std::printf(" (%ld by the Riccati recursion, %ld by MUMPS%s%s)", st.riccati_factorizations,
+                  st.riccati_fallbacks, st.riccati_fallbacks > 0 ? ": " : "", st.last_fallback);
+    }
+    if (st.last_flops > 0) {
+      std::printf("; last MUMPS factorization %.2f Mflop, %ld factor entries, %ld delayed pivots",
+                  1e-6 * st.last_flops, st.last_factor_entries, st.last_delayed_pivots);
+    }
+    std::printf("\n");
   }
-  const auto& st = s.front()->kkt_cache_stats();
-  std::printf(
-      "    KKT patterns analysed %ld, reused %ld times, %ld factorizations; last factorization "
-      "%.2f Mflop, %ld factor entries, %ld delayed pivots\n",
-      st.analyses, st.reuses, st.factorizations, 1e-6 * st.last_flops, st.last_factor_entries,
-      st.last_delayed_pivots);
 }
 
 }  // namespace
@@ -175,7 +196,8 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--help")) {
       std::printf(
           "usage: bench_ocp [--calls N] [--threads T] [--only quadruped|arm/SUBSYSTEM] "
-          "[--linear-solver mumps-cached[:ICNTL=V,...]|mumps]... [--ipopt NAME VALUE]...\n");
+          "[--linear-solver riccati|mumps-cached[:ICNTL=V,...]|mumps]... [--ipopt NAME "
+          "VALUE]...\n");
       return 0;
     }
     if (!std::strcmp(argv[i], "--calls") && i + 1 < argc) calls = std::atoi(argv[++i]);

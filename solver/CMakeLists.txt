@@ -1,5 +1,5 @@
 # The subsystem OCP and its Ipopt solver (library), and the solver process (thin main).
-add_library(concord_solver ocp.cpp ipopt_solver.cpp kkt_factor_cache.cpp)
+add_library(concord_solver ocp.cpp ipopt_solver.cpp kkt_factor_cache.cpp riccati_kkt.cpp)
 target_include_directories(concord_solver PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(concord_solver PUBLIC concord_rbd concord_config concord::ipopt PRIVATE concord::mumps OpenMP::OpenMP_CXX)
 concord_warnings(concord_solver)

@@ -2,6 +2,7 @@
 
 #include <IpTNLP.hpp>
 #include <chrono>
+#include <algorithm>
 #include <cstdlib>
 #include <stdexcept>
 
@@ -145,11 +146,12 @@ SubsystemSolver::SubsystemSolver(OcpProblem& problem, const SolverOptions& optio
       options_(options),
       app_(IpoptApplicationFactory()),
       tnlp_(new IpoptTnlp(problem)),
-      kkt_cache_(options.kkt_cache_capacity, options.mumps_icntl) {
+      kkt_cache_(options.kkt_cache_capacity, options.mumps_icntl,
+                 options.linear_solver == "riccati") {
   auto o = app_->Options();
   o->SetStringValue("sb", "yes");  // no banner
   o->SetIntegerValue("print_level", options.print_level);
-  if (options.linear_solver == "mumps-cached") {
+  if (options.linear_solver == "mumps-cached" || options.linear_solver == "riccati") {
     // MUMPS through Ipopt's MA27 slot, analysis reused per pattern (kkt_factor_cache.hpp). The
     // pivot tolerances are those of Ipopt's MUMPS interface (mumps_pivtol, mumps_pivtolmax).
     KktFactorCache::register_with_ipopt();
@@ -165,7 +167,7 @@ SubsystemSolver::SubsystemSolver(OcpProblem& problem, const SolverOptions& optio
     o->SetIntegerValue("mumps_scaling", 0);
   } else {
     throw std::runtime_error("unknown linear_solver '" + options.linear_solver +
-                             "' (mumps-cached or mumps)");
+                             "' (riccati, mumps-cached or mumps)");
   }
   // Ipopt's default of one forced iterative-refinement step costs a second MUMPS back-solve (about
   // 10 % of a one-iteration call). Refinement still runs whenever the KKT residual ratio exceeds
@@ -237,6 +239,10 @@ SolveResult SubsystemSolver::solve() {
   t.begin_call(options_.time_budget);
   const auto t0 = Clock::now();
   const KktFactorCache::Activation active_cache(kkt_cache_);
+  if (kkt_cache_.uses_riccati()) {
+    kkt_layout_ = kkt_stage_layout(problem_);
+    kkt_cache_.set_stage_layout(&kkt_layout_);
+  }
   const Ipopt::ApplicationReturnStatus status =
       first_call_ ? app_->OptimizeTNLP(tnlp_) : app_->ReOptimizeTNLP(tnlp_);
   first_call_ = false;
@@ -259,6 +265,33 @@ SolveResult SubsystemSolver::solve() {
   if (!t.evaluated_at(t.x_)) problem_.evaluate(t.x_.data());
   r.max_dynamics_residual = problem_.max_dynamics_residual();
   return r;
+}
+
+KktStageLayout kkt_stage_layout(const OcpProblem& problem) {
+  const int n = problem.num_variables(), m = problem.num_constraints();
+  std::vector<double> x_l(n), x_u(n), g_l(m), g_u(m);
+  problem.bounds(x_l.data(), x_u.data(), g_l.data(), g_u.data());
+  KktStageLayout l;
+  l.num_stages = problem.num_stages();
+  l.state_size = problem.num_dynamics_rows() + problem.num_integration_rows();
+  const int stage = problem.stage_size();
+  const int rows = problem.num_stages() > 1 ? problem.constraint_offset(1) : m;
+  for (int i = 0; i < n; ++i) {
+    if (x_l[i] == x_u[i]) continue;  // fixed: Ipopt makes it a parameter
+    const int k = std::min(i / stage, problem.num_stages()), local = i - k * stage;
+    l.x_stage.push_back(k);
+    l.x_state.push_back(local < l.state_size ? local : -1);
+  }
+  for (int j = 0; j < m; ++j) {
+    const int k = j / rows, local = j - k * rows;
+    if (g_l[j] == g_u[j]) {
+      l.c_stage.push_back(k);
+      l.c_transition.push_back(local < l.state_size ? local : -1);
+    } else {
+      l.d_stage.push_back(k);
+    }
+  }
+  return l;
 }
 
 std::string status_name(int status) {

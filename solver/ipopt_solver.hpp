@@ -21,9 +21,10 @@ struct SolverOptions {
   double warm_start_push = 1e-9;  ///< all four warm_start_*_push options
   double time_budget = 0;         ///< s per call, 0 = none (checked in intermediate_callback)
   int print_level = 0;
-  /// "mumps-cached": MUMPS with its analysis kept per KKT pattern (kkt_factor_cache.hpp);
-  /// "mumps": Ipopt's own MUMPS interface (analysis on every call), for comparison.
-  std::string linear_solver = "mumps-cached";
+  /// "riccati": a Riccati recursion over the stages (riccati_kkt.hpp), MUMPS (cached) wherever it
+  /// does not apply; "mumps-cached": MUMPS with its analysis kept per KKT pattern
+  /// (kkt_factor_cache.hpp); "mumps": Ipopt's own MUMPS interface (analysis on every call).
+  std::string linear_solver = "riccati";
   /// KKT patterns kept analysed (mumps-cached; about 1.3 MB each for the whole quadruped; the
   /// default trot meets 68).
   int kkt_cache_capacity = 96;
@@ -79,8 +80,13 @@ class SubsystemSolver {
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app_;
   Ipopt::SmartPtr<IpoptTnlp> tnlp_;
   KktFactorCache kkt_cache_;
+  KktStageLayout kkt_layout_;  // of the current call's KKT systems (riccati)
   bool first_call_ = true;
 };
+
+/// The stage layout of Ipopt's KKT systems for the problem's current bounds, by Ipopt 3.11's rules
+/// (TNLPAdapter): variables with equal bounds are removed, rows with equal bounds are equalities.
+KktStageLayout kkt_stage_layout(const OcpProblem& problem);
 
 /// Ipopt's status as text, e.g. "Maximum_Iterations_Exceeded".
 std::string status_name(int status);

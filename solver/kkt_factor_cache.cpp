@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cstdio>
 #include <limits>
 #include <mutex>
@@ -23,6 +24,20 @@ constexpr int kUseCommWorld = -987654;  // MUMPS's "sequential / MPI_COMM_WORLD"
 // Ipopt's own default (1000) would multiply the memory of every cached pattern by ten.
 constexpr int kMemoryPercent = 100;
 constexpr int kMaxMemoryRetries = 8;
+
+using Clock = std::chrono::steady_clock;
+// Adds the wall time of its scope to *total.
+class ScopedTimer {
+ public:
+  explicit ScopedTimer(double* total) : total_(total), start_(Clock::now()) {}
+  ~ScopedTimer() { *total_ += std::chrono::duration<double>(Clock::now() - start_).count(); }
+  ScopedTimer(const ScopedTimer&) = delete;
+  ScopedTimer& operator=(const ScopedTimer&) = delete;
+
+ private:
+  double* total_;
+  Clock::time_point start_;
+};
 
 std::uint64_t pattern_hash(int n, int nz, const int* irn, const int* jcn) {
   std::uint64_t h = 1469598103934665603ULL;  // FNV-1a
@@ -48,6 +63,9 @@ struct KktFactorCache::Pattern {
   DMUMPS_STRUC_C mumps{};
   bool initialized = false;
   bool analysed = false;
+  KktStageLayout layout;                // with the recursion: part of the pattern's identity
+  std::unique_ptr<RiccatiKkt> riccati;  // null: MUMPS only
+  bool riccati_factors = false;         // the last factorization is the recursion's
 
   Pattern(int n, int nz, const int* row, const int* col,
           const std::vector<std::pair<int, int>>& icntl)
@@ -85,14 +103,32 @@ struct KktFactorCache::Pattern {
   Pattern(const Pattern&) = delete;
   Pattern& operator=(const Pattern&) = delete;
 
-  bool matches(std::uint64_t h, int n, int nz, const int* row, const int* col) const {
+  bool matches(std::uint64_t h, int n, int nz, const int* row, const int* col,
+               const KktStageLayout* stage_layout) const {
     return h == hash && n == mumps.n && nz == static_cast<int>(irn.size()) &&
-           std::equal(row, row + nz, irn.begin()) && std::equal(col, col + nz, jcn.begin());
+           std::equal(row, row + nz, irn.begin()) && std::equal(col, col + nz, jcn.begin()) &&
+           (stage_layout == nullptr || *stage_layout == layout);
   }
 };
 
-KktFactorCache::KktFactorCache(int capacity, std::vector<std::pair<int, int>> icntl)
-    : capacity_(std::max(1, capacity)), icntl_(std::move(icntl)) {
+std::string kkt_summary(const KktFactorCacheStats& s) {
+  char line[512];
+  std::snprintf(line, sizeof line,
+                "KKT: %ld patterns met (%ld evicted), %ld calls reused one; %ld factorizations",
+                s.patterns, s.evictions, s.reuses, s.factorizations);
+  std::string out = line;
+  if (s.riccati_factorizations + s.riccati_fallbacks > 0) {
+    std::snprintf(line, sizeof line, " (%ld by the Riccati recursion, %ld by MUMPS%s%s)",
+                  s.riccati_factorizations, s.riccati_fallbacks,
+                  s.riccati_fallbacks > 0 ? ", the last because of " : "", s.last_fallback);
+    out += line;
+  }
+  std::snprintf(line, sizeof line, ", %ld MUMPS analyses", s.analyses);
+  return out + line;
+}
+
+KktFactorCache::KktFactorCache(int capacity, std::vector<std::pair<int, int>> icntl, bool riccati)
+    : capacity_(std::max(1, capacity)), icntl_(std::move(icntl)), riccati_(riccati) {
   // Only the options that keep what the MA27 entry points assume (a centralized assembled matrix,
   // one dense right-hand side solved in place, no refinement inside MUMPS).
   for (const auto& [i, value] : icntl_) {
@@ -120,8 +156,9 @@ KktFactorCache::Pattern* KktFactorCache::find(int handle) {
 
 int KktFactorCache::analyse(int n, int nz, const int* irn, const int* jcn, int* error) {
   const std::uint64_t h = pattern_hash(n, nz, irn, jcn);
+  const KktStageLayout* stage_layout = riccati_ ? layout_ : nullptr;
   for (auto it = entries_.begin(); it != entries_.end(); ++it) {
-    if ((*it)->matches(h, n, nz, irn, jcn)) {
+    if ((*it)->matches(h, n, nz, irn, jcn, stage_layout)) {
       entries_.splice(entries_.begin(), entries_, it);  // most recently used
       ++stats_.reuses;
       return entries_.front()->handle;
@@ -135,6 +172,19 @@ int KktFactorCache::analyse(int n, int nz, const int* irn, const int* jcn, int* 
     *error = -1;
     return -1;
   }
+  if (stage_layout != nullptr) {
+    p->layout = *stage_layout;
+    p->riccati = std::make_unique<RiccatiKkt>();
+    if (!p->riccati->analyse(*stage_layout, n, nz, irn, jcn)) {
+      if (!warned_) {
+        std::fprintf(stderr, "concord: KKT pattern not in stage form (%s): MUMPS factorizes it\n",
+                     p->riccati->why());
+        warned_ = true;
+      }
+      p->riccati.reset();
+    }
+  }
+  ++stats_.patterns;
   entries_.push_front(std::move(p));
   if (static_cast<int>(entries_.size()) > capacity_) {
     entries_.pop_back();
@@ -151,8 +201,20 @@ int KktFactorCache::factorize(int handle, int n, int nz, const double* values,
                  handle, n, nz);
     return -1;
   }
+  const ScopedTimer timer(&stats_.factorize_seconds);
   *rank = n;
   ++stats_.factorizations;
+  p->riccati_factors = false;
+  if (p->riccati) {
+    if (p->riccati->factorize(values)) {
+      ++stats_.riccati_factorizations;
+      p->riccati_factors = true;
+      *negative_pivots = p->riccati->negative_eigenvalues();
+      return 0;
+    }
+    ++stats_.riccati_fallbacks;
+    stats_.last_fallback = p->riccati->why();
+  }
   DMUMPS_STRUC_C& m = p->mumps;
   m.a = const_cast<double*>(values);  // read during analysis and factorization only
   m.cntl[0] = pivot_tolerance;        // CNTL(1): relative threshold for pivoting
@@ -196,6 +258,11 @@ int KktFactorCache::factorize(int handle, int n, int nz, const double* values,
 bool KktFactorCache::solve(int handle, int n, double* rhs) {
   Pattern* p = find(handle);
   if (p == nullptr || p->mumps.n != n) return false;
+  const ScopedTimer timer(&stats_.solve_seconds);
+  if (p->riccati_factors) {
+    p->riccati->solve(rhs);
+    return true;
+  }
   DMUMPS_STRUC_C& m = p->mumps;
   m.rhs = rhs;
   m.nrhs = 1;

@@ -16,13 +16,17 @@
 #include <cstdint>
 #include <list>
 #include <memory>
+#include <string>
 #include <utility>
 #include <vector>
+
+#include "solver/riccati_kkt.hpp"
 
 namespace concord::solver {
 
 struct KktFactorCacheStats {
-  long analyses = 0;        ///< patterns analysed (cache misses; at their first factorization)
+  long patterns = 0;        ///< distinct KKT patterns met (cache entries made)
+  long analyses = 0;        ///< MUMPS analyses (at a pattern's first MUMPS factorization)
   long reuses = 0;          ///< Ipopt calls that found their pattern in the cache
   long factorizations = 0;  ///< numeric factorizations (including retries for wrong inertia)
   long evictions = 0;       ///< patterns dropped because the cache was full
@@ -30,14 +34,25 @@ struct KktFactorCacheStats {
   double last_flops = 0;         ///< floating-point operations of the elimination
   long last_factor_entries = 0;  ///< entries of the factors
   long last_delayed_pivots = 0;  ///< pivots delayed to a parent front for stability
+  // With the Riccati recursion (riccati_kkt.hpp) in front of MUMPS:
+  long riccati_factorizations = 0;  ///< factorizations done by the recursion
+  long riccati_fallbacks = 0;       ///< factorizations it handed to MUMPS
+  const char* last_fallback = "";   ///< why it handed over the last one
+  double factorize_seconds = 0;     ///< wall time in factorizations (either solver)
+  double solve_seconds = 0;         ///< wall time in back-solves
 };
+
+/// One line for the logs: patterns, factorizations by solver, reuses, evictions.
+std::string kkt_summary(const KktFactorCacheStats& s);
 
 class KktFactorCache {
  public:
   /// capacity: how many patterns keep their analysis (least recently used dropped first);
   /// icntl: MUMPS ICNTL(i) = value settings over the defaults below (1-based i, as in MUMPS's
-  /// guide).
-  explicit KktFactorCache(int capacity = 96, std::vector<std::pair<int, int>> icntl = {});
+  /// guide); riccati: factorize with the stage recursion when the active layout allows it (see
+  /// set_stage_layout), MUMPS otherwise.
+  explicit KktFactorCache(int capacity = 96, std::vector<std::pair<int, int>> icntl = {},
+                          bool riccati = false);
   ~KktFactorCache();
   KktFactorCache(const KktFactorCache&) = delete;
   KktFactorCache& operator=(const KktFactorCache&) = delete;
@@ -77,11 +92,19 @@ class KktFactorCache {
 
   static KktFactorCache* active();
 
+  /// The stage layout of the KKT systems Ipopt will pass next (the caller keeps it alive while
+  /// Ipopt runs); a pattern is identified by its triplets and this layout. Null: MUMPS only.
+  void set_stage_layout(const KktStageLayout* layout) { layout_ = layout; }
+  bool uses_riccati() const { return riccati_; }
+
  private:
   Pattern* find(int handle);
 
   int capacity_;
   std::vector<std::pair<int, int>> icntl_;
+  bool riccati_ = false;
+  const KktStageLayout* layout_ = nullptr;
+  bool warned_ = false;  // the recursion's analysis refused a pattern (said once)
   std::list<std::unique_ptr<Pattern>> entries_;  ///< most recently used first
   KktFactorCacheStats stats_;
 };

@@ -178,8 +178,7 @@ int main(int argc, char** argv) {
         answered ? 1e3 * solve_sum / answered : 0.0,
         static_cast<unsigned long long>(filter.total_dropped()));
     const auto& kkt = solver.kkt_cache_stats();
-    std::printf("concord_solver[%s]: KKT patterns %ld analysed, %ld reused, %ld evicted\n",
-                subsystem.c_str(), kkt.analyses, kkt.reuses, kkt.evictions);
+    std::printf("concord_solver[%s]: %s\n", subsystem.c_str(), solver::kkt_summary(kkt).c_str());
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "concord_solver: %s\n", e.what());

@@ -20,7 +20,7 @@ void usage() {
       "usage: concord_closed_loop [--config FILE] [--stand S] [--duration S] [--speed V] [--rate "
       "HZ]\n"
       "                           [--iterations N] [--threads T] [--linear-solver "
-      "mumps-cached|mumps]\n"
+      "riccati|mumps-cached|mumps]\n"
       "                           [--quiet]\n"
       "       concord_closed_loop --scenario FILE [--duration S] [--trace-every N]\n"
       "                           [--start-from-centralized] [--quiet]\n"
@@ -32,8 +32,9 @@ void usage() {
       "run\n"
       "in this process through the LCM message types (ADMM for a distributed scenario);\n"
       "--start-from-centralized starts the subsystems from a centralized solve (diagnostic).\n"
-      "--linear-solver mumps: Ipopt's own MUMPS interface instead of the KKT factor cache, for\n"
-      "comparison (docs/ocp.md).\n");
+      "--linear-solver: the KKT solver, for comparison (docs/ocp.md): riccati (default; the stage\n"
+      "recursion, MUMPS where it does not apply), mumps-cached (MUMPS, analysis kept per pattern)\n"
+      "or mumps (Ipopt's own MUMPS interface).\n");
 }
 double median(std::vector<double> v) {
   if (v.empty()) return 0;
@@ -136,12 +137,10 @@ int main(int argc, char** argv) {
           result.mean_speed, loop.window, sc.speed, result.mean_height, result.fallbacks);
       for (int i = 0; i < controller.num_solvers(); ++i) {
         const auto& kkt = controller.solver(i).kkt_cache_stats();
-        std::printf(
-            "solver [%s]: solve median %.2f ms per tick (one after the other here); KKT patterns "
-            "%ld analysed, %ld calls reused an analysis, %ld evicted; %ld factorizations\n",
-            controller.problem(i).subsystem().name.c_str(),
-            i < static_cast<int>(solve_times.size()) ? 1e3 * median(solve_times[i]) : 0.0,
-            kkt.analyses, kkt.reuses, kkt.evictions, kkt.factorizations);
+        std::printf("solver [%s]: solve median %.2f ms per tick (one after the other here); %s\n",
+                    controller.problem(i).subsystem().name.c_str(),
+                    i < static_cast<int>(solve_times.size()) ? 1e3 * median(solve_times[i]) : 0.0,
+                    solver::kkt_summary(kkt).c_str());
       }
       if (!ee_error.empty()) {
         std::sort(ee_error.begin(), ee_error.end());
@@ -177,10 +176,7 @@ int main(int argc, char** argv) {
         result.mean_speed, loop.window, loop.speed, result.mean_height, cfg.gait.base_height,
         1e3 * median(result.solve_times), result.fallbacks);
     const auto& kkt = mpc.solver().kkt_cache_stats();
-    std::printf(
-        "KKT patterns: %ld analysed, %ld calls reused an analysis, %ld evicted; %ld "
-        "factorizations\n",
-        kkt.analyses, kkt.reuses, kkt.evictions, kkt.factorizations);
+    std::printf("%s\n", solver::kkt_summary(kkt).c_str());
     if (result.fell) std::printf("fell at t = %.2f s\n", result.fall_time);
     return result.fell || result.non_finite ? 1 : 0;
   } catch (const std::exception& e) {

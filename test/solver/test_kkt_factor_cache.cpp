@@ -6,6 +6,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cstdio>
+#include <string>
 
 #include "ocp_fixtures.hpp"
 #include "solver/ipopt_solver.hpp"
@@ -101,6 +102,7 @@ TEST(KktFactorCache, IpoptIteratesMatchIpoptsOwnMumpsInterface) {
   const auto stand = testing::standing_reference(problem);
   const auto trot = testing::standing_reference(problem, {0, 3}, 4, 9);
   SolverOptions cached_options, ipopt_options;
+  cached_options.linear_solver = "mumps-cached";
   ipopt_options.linear_solver = "mumps";
   SubsystemSolver cached(problem, cached_options), reference(problem, ipopt_options);
   const int calls = 24;
@@ -119,10 +121,56 @@ TEST(KktFactorCache, IpoptIteratesMatchIpoptsOwnMumpsInterface) {
   std::printf("largest relative deviation of the iterates over %d calls: %.1e\n", calls, worst);
   const auto& s = cached.kkt_cache_stats();
   EXPECT_EQ(s.analyses, 2);  // the two contact patterns
+  EXPECT_EQ(s.patterns, 2);
   EXPECT_EQ(s.analyses + s.reuses, calls);
   EXPECT_GE(s.factorizations, calls);
   EXPECT_EQ(reference.kkt_cache_stats().factorizations, 0);
 }
+
+// The Riccati recursion against MUMPS on the same Ipopt calls: the whole robot and the front half
+// (with its interface wrench and ADMM terms), contacts changing from call to call.
+void expect_riccati_matches_mumps(const std::string& subsystem) {
+  const config::Config config = testing::aliengo_config();
+  OcpProblem problem(config, subsystem);
+  VectorX q, v;
+  testing::standing_state(problem, q, v);
+  problem.set_initial_state(q, v);
+  if (problem.has_interface()) {
+    problem.admm().rho = 10;
+    problem.admm().sigma = 1e-2;
+    for (auto& z : problem.admm().z) z << 0.2, 0, 0, 0, 0, 0;
+  }
+  const auto stand = testing::standing_reference(problem);
+  const auto trot = testing::standing_reference(problem, {0, 3}, 4, 9);
+  SolverOptions riccati_options, mumps_options;
+  riccati_options.linear_solver = "riccati";
+  mumps_options.linear_solver = "mumps-cached";
+  SubsystemSolver riccati(problem, riccati_options), mumps(problem, mumps_options);
+  const int calls = 24;
+  double worst = 0;
+  for (int call = 0; call < calls; ++call) {
+    problem.set_reference(call % 3 == 2 ? stand : trot);
+    const SolveResult a = riccati.solve();
+    const SolveResult b = mumps.solve();
+    ASSERT_TRUE(a.usable) << a.status_text;
+    ASSERT_TRUE(b.usable) << b.status_text;
+    const double scale = 1.0 + mumps.x().cwiseAbs().maxCoeff();
+    const double deviation = (riccati.x() - mumps.x()).cwiseAbs().maxCoeff() / scale;
+    ASSERT_LT(deviation, 1e-7) << subsystem << ", call " << call;
+    worst = std::max(worst, deviation);
+  }
+  const auto& s = riccati.kkt_cache_stats();
+  std::printf(
+      "%s: largest relative deviation over %d calls %.1e; %ld factorizations by the "
+      "recursion, %ld by MUMPS (last reason: %s)\n",
+      subsystem.c_str(), calls, worst, s.riccati_factorizations, s.riccati_fallbacks,
+      s.last_fallback);
+  EXPECT_GE(s.riccati_factorizations, calls);  // every call's step came from the recursion
+  EXPECT_EQ(mumps.kkt_cache_stats().riccati_factorizations, 0);
+}
+
+TEST(RiccatiKkt, IpoptIteratesMatchMumpsForTheWholeRobot) { expect_riccati_matches_mumps("whole"); }
+TEST(RiccatiKkt, IpoptIteratesMatchMumpsForTheFrontHalf) { expect_riccati_matches_mumps("front"); }
 
 TEST(KktFactorCache, UnknownLinearSolverIsAClearError) {
   const config::Config config = testing::aliengo_config();

@@ -1,0 +1,423 @@
+#include "solver/riccati_kkt.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace concord::solver {
+
+namespace {
+
+// A Cholesky pivot this small against the block's largest diagonal entry means the block is
+// (numerically) not positive definite: MUMPS decides instead.
+constexpr double kPivotRatio = 1e-16;
+// Reciprocal condition estimate of E below which it counts as singular.
+constexpr double kMinRcond = 1e-13;
+
+bool well_posed(const Eigen::LLT<Eigen::MatrixXd>& llt, const Eigen::MatrixXd& block) {
+  if (llt.info() != Eigen::Success) return false;
+  if (block.rows() == 0) return true;
+  const double largest = block.diagonal().cwiseAbs().maxCoeff();
+  const double smallest = llt.matrixLLT().diagonal().minCoeff();
+  return std::isfinite(largest) && smallest * smallest > kPivotRatio * largest;
+}
+
+}  // namespace
+
+bool RiccatiKkt::analyse(const KktStageLayout& layout, int n, int nz, const int* irn,
+                         const int* jcn) {
+  if (layout.size() != n) return fail("the layout's size is not the matrix's");
+  N_ = layout.num_stages;
+  nx_ = layout.state_size;
+  nx_total_ = static_cast<int>(layout.x_stage.size());
+  nc_ = static_cast<int>(layout.c_stage.size());
+  nd_ = static_cast<int>(layout.d_stage.size());
+  n_ = n;
+  nz_ = nz;
+  if (N_ < 1 || nx_ < 1) return fail("no stages");
+  stages_.assign(N_ + 1, Stage{});
+
+  // Stage blocks: each stage's free states (all or none, by state index) and controls.
+  std::vector<int> local(nx_total_, -1);  // index in its own stage's (x_k, u_k)
+  for (auto& s : stages_) s.x_rows.assign(nx_, -1);
+  for (int i = 0; i < nx_total_; ++i) {
+    const int k = layout.x_stage[i], si = layout.x_state[i];
+    if (k < 0 || k > N_ || si >= nx_) return fail("a variable outside the stages");
+    Stage& s = stages_[k];
+    if (si >= 0) {
+      if (s.x_rows[si] >= 0) return fail("a state index twice in one stage");
+      s.x_rows[si] = i;
+    } else {
+      if (k == N_) return fail("a control at the terminal stage");
+      s.u_rows.push_back(i);
+    }
+  }
+  for (int k = 0; k <= N_; ++k) {
+    Stage& s = stages_[k];
+    const int present = static_cast<int>(
+        std::count_if(s.x_rows.begin(), s.x_rows.end(), [](int r) { return r >= 0; }));
+    if (present == 0 && k == 0) {
+      s.x_rows.clear();
+    } else if (present != nx_) {
+      return fail("a stage whose state is partly fixed");
+    }
+    s.nxk = static_cast<int>(s.x_rows.size());
+    s.nuk = static_cast<int>(s.u_rows.size());
+  }
+  for (int k = 0; k <= N_; ++k) {
+    Stage& s = stages_[k];
+    for (std::size_t j = 0; j < s.x_rows.size(); ++j) local[s.x_rows[j]] = static_cast<int>(j);
+    for (std::size_t j = 0; j < s.u_rows.size(); ++j) {
+      local[s.u_rows[j]] = s.nxk + static_cast<int>(j);
+    }
+  }
+  // Equality rows: nx transition rows per stage k < N, the rest path rows.
+  const int off_s = nx_total_, off_c = off_s + nd_, off_d = off_c + nc_;
+  std::vector<int> path_index(nc_, -1);
+  for (auto& s : stages_) s.t_rows.assign(nx_, -1);
+  for (int e = 0; e < nc_; ++e) {
+    const int k = layout.c_stage[e], t = layout.c_transition[e];
+    if (k < 0 || k >= N_ || t >= nx_) return fail("an equality row outside the stages");
+    Stage& s = stages_[k];
+    if (t >= 0) {
+      if (s.t_rows[t] >= 0) return fail("a transition row twice");
+      s.t_rows[t] = off_c + e;
+    } else {
+      path_index[e] = s.np++;
+      s.p_rows.push_back(off_c + e);
+    }
+  }
+  for (int k = 0; k < N_; ++k) {
+    for (int r : stages_[k].t_rows) {
+      if (r < 0) return fail("a stage without all its transition rows");
+    }
+  }
+  stages_[N_].t_rows.clear();
+  ineq_.assign(nd_, Inequality{});
+  for (int e = 0; e < nd_; ++e) {
+    ineq_[e].stage = layout.d_stage[e];
+    if (ineq_[e].stage < 0 || ineq_[e].stage >= N_) return fail("an inequality outside the stages");
+  }
+
+  // The local index of variable row i in stage k's xi = [x_k, u_k, x_{k+1}], or -1.
+  auto xi_of = [&](int i, int k) -> int {
+    const int vk = layout.x_stage[i];
+    if (vk == k) return local[i];
+    if (vk == k + 1 && k < N_ && layout.x_state[i] >= 0) {
+      return stages_[k].nxk + stages_[k].nuk + layout.x_state[i];
+    }
+    return -1;
+  };
+
+  dest_.assign(nz, Destination{Kind::kZero, 0, 0, 0});
+  for (int t = 0; t < nz; ++t) {
+    const int a = irn[t] - 1, b = jcn[t] - 1;
+    if (a < 0 || b < 0 || a >= n || b >= n) return fail("an index outside the matrix");
+    const int r = std::max(a, b), c = std::min(a, b);
+    Destination& d = dest_[t];
+    if (r < off_s) {  // x-x: the Hessian (with D_x and the primal regularization)
+      const int k = std::min(layout.x_stage[r], layout.x_stage[c]);
+      const int i = xi_of(r, k), j = xi_of(c, k);
+      if (i < 0 || j < 0) return fail("a Hessian entry between distant stages");
+      d = {Kind::kHessian, k, i, j};
+      Stage& hs = stages_[k];
+      const int nzk = hs.nxk + hs.nuk;
+      if ((i < nzk) != (j < nzk)) hs.cross_hessian = true;
+    } else if (r < off_c) {  // s-s
+      if (c != r) return fail("an off-diagonal slack entry");
+      d = {Kind::kSlack, 0, r - off_s, 0};
+    } else if (r < off_d) {  // y_c with x (the equality Jacobian) or itself (-delta_c)
+      const int e = r - off_c;
+      if (c == r) {
+        d = {Kind::kEqualityDiag, 0, e, 0};
+        continue;
+      }
+      if (c >= off_s) return fail("an equality row coupled to a slack or another row");
+      const int k = layout.c_stage[e];
+      const int i = xi_of(c, k);
+      if (i < 0) return fail("an equality row on a variable outside its stage");
+      const int tr = layout.c_transition[e];
+      if (tr >= 0) {
+        d = {Kind::kTransition, k, tr, i};
+      } else {
+        d = {Kind::kPath, k, path_index[e], i};
+      }
+    } else {  // y_d with x (the inequality Jacobian), its slack, or itself (-delta_d)
+      const int e = r - off_d;
+      if (c == r) {
+        d = {Kind::kIneqY, 0, e, 0};
+      } else if (c >= off_s && c < off_c) {
+        if (c - off_s != e) return fail("an inequality row coupled to another row's slack");
+        d = {Kind::kSlackY, 0, e, 0};
+      } else if (c < off_s) {
+        Inequality& q = ineq_[e];
+        const int i = xi_of(c, q.stage);
+        if (i < 0) return fail("an inequality row on a variable outside its stage");
+        d = {Kind::kIneqJ, 0, e, static_cast<int>(q.xi.size())};
+        q.xi.push_back(i);
+        q.entries.push_back(t);
+        const Stage& qs = stages_[q.stage];
+        if (i >= qs.nxk + qs.nuk)
+          q.reaches_next = true;
+        else
+          q.reaches_own = true;
+        q.spans_next_state = q.reaches_next && q.reaches_own;
+      } else {
+        return fail("an inequality row coupled to an equality row");
+      }
+    }
+  }
+  for (int k = 0; k <= N_; ++k) {
+    Stage& s = stages_[k];
+    const int nzk = s.nxk + s.nuk, nxi = nzk + (k < N_ ? nx_ : 0);
+    s.Q.setZero(nxi, nxi);
+    if (k < N_) {
+      s.E.setZero(nx_, nx_);
+      s.AB.setZero(nx_, nzk);
+      s.D.setZero(s.np, nxi);
+    }
+  }
+  jd_values_.assign(nz, 0.0);
+  work_.setZero(nx_total_);
+  return true;
+}
+
+bool RiccatiKkt::factorize(const double* values) {
+  for (int k = 0; k <= N_; ++k) {
+    Stage& s = stages_[k];
+    s.Q.setZero();
+    if (k < N_) {
+      s.E.setZero();
+      s.AB.setZero();
+      s.D.setZero();
+    }
+  }
+  for (auto& q : ineq_) q.a = q.o = q.c = 0;
+  bool regularized_equalities = false;
+  for (int t = 0; t < nz_; ++t) {
+    const double v = values[t];
+    const Destination& d = dest_[t];
+    switch (d.kind) {
+      case Kind::kHessian: {
+        Matrix& Q = stages_[d.stage].Q;
+        Q(d.row, d.col) += v;
+        if (d.row != d.col) Q(d.col, d.row) += v;
+        break;
+      }
+      case Kind::kTransition: {
+        Stage& s = stages_[d.stage];
+        const int nzk = s.nxk + s.nuk;
+        if (d.col < nzk) {
+          s.AB(d.row, d.col) += v;
+        } else {
+          s.E(d.row, d.col - nzk) += v;
+        }
+        break;
+      }
+      case Kind::kPath:
+        stages_[d.stage].D(d.row, d.col) += v;
+        break;
+      case Kind::kSlack:
+        ineq_[d.row].a += v;
+        break;
+      case Kind::kSlackY:
+        ineq_[d.row].o += v;
+        break;
+      case Kind::kIneqY:
+        ineq_[d.row].c -= v;
+        break;
+      case Kind::kIneqJ:
+        jd_values_[t] = v;
+        break;
+      case Kind::kEqualityDiag:
+        regularized_equalities |= (v != 0.0);
+        break;
+      case Kind::kZero:
+        break;
+    }
+  }
+  // Ipopt regularizes the equality rows only when it judged the Jacobian rank deficient: MUMPS.
+  if (regularized_equalities) return fail("regularized equality rows");
+  values_ = values;
+  // Each inequality row's (s, y_d) pair: sigma J^T J into its stage's Hessian.
+  for (auto& q : ineq_) {
+    q.den = q.a * q.c + q.o * q.o;
+    if (!(q.den > 0) || !std::isfinite(q.den)) return fail("a singular inequality block");
+  }
+  for (auto& st : stages_) st.cross = st.cross_hessian;
+  for (auto& q : ineq_) {
+    const double sigma = q.a / q.den;
+    if (sigma == 0) continue;
+    stages_[q.stage].cross |= q.spans_next_state;
+    Matrix& Q = stages_[q.stage].Q;
+    for (std::size_t i = 0; i < q.xi.size(); ++i) {
+      const double vi = sigma * jd_values_[q.entries[i]];
+      for (std::size_t j = 0; j < q.xi.size(); ++j) {
+        Q(q.xi[i], q.xi[j]) += vi * jd_values_[q.entries[j]];
+      }
+    }
+  }
+
+  // Backward recursion.
+  {
+    Stage& last = stages_[N_];
+    last.P = 0.5 * (last.Q + last.Q.transpose());
+  }
+  for (int k = N_ - 1; k >= 0; --k) {
+    Stage& s = stages_[k];
+    const int nxk = s.nxk, nuk = s.nuk, nzk = nxk + nuk, np = s.np;
+    s.Q.bottomRightCorner(nx_, nx_) += stages_[k + 1].P;
+    s.lu.compute(s.E);
+    if (!(s.lu.rcond() > kMinRcond)) return fail("a singular transition Jacobian");
+    s.G.noalias() = s.lu.solve(s.AB);
+    s.G = -s.G;
+    // Qz = Qzz + Qzp G + G^T Qpz + G^T Qpp G, the reduced Hessian over (x_k, u_k). With Qpp = L L^T
+    // (it is the next value function plus this stage's terms, positive definite in practice) the
+    // last term is a symmetric rank update with L^T G, half the work of the general product.
+    s.Qz = s.Q.topLeftCorner(nzk, nzk);
+    if (s.cross) {
+      s.QzpG.noalias() = s.Q.topRightCorner(nzk, nx_) * s.G;
+      s.Qz += s.QzpG + s.QzpG.transpose();
+    }
+    s.Qpp_llt.compute(s.Q.bottomRightCorner(nx_, nx_));
+    if (s.Qpp_llt.info() == Eigen::Success) {
+      s.LG.noalias() = s.Qpp_llt.matrixU() * s.G;
+      s.Qz.selfadjointView<Eigen::Lower>().rankUpdate(s.LG.transpose());
+      s.Qz.triangularView<Eigen::StrictlyUpper>() = s.Qz.transpose();
+    } else {
+      s.LG.noalias() = s.Q.bottomRightCorner(nx_, nx_) * s.G;
+      s.Qz.noalias() += s.G.transpose() * s.LG;
+    }
+    s.Dz = s.D.leftCols(nzk);
+    s.Dz.noalias() += s.D.rightCols(nx_) * s.G;
+    const Matrix Ruu = s.Qz.bottomRightCorner(nuk, nuk);
+    s.R.compute(Ruu);
+    if (!well_posed(s.R, Ruu)) return fail("a reduced Hessian that is not positive definite");
+    s.Y = s.Qz.bottomLeftCorner(nuk, nxk);
+    s.R.matrixL().solveInPlace(s.Y);
+    s.Dt = s.Dz.rightCols(nuk).transpose();
+    s.R.matrixL().solveInPlace(s.Dt);
+    s.P = s.Qz.topLeftCorner(nxk, nxk);
+    s.P.noalias() -= s.Y.transpose() * s.Y;
+    if (np > 0) {
+      const Matrix Sm = s.Dt.transpose() * s.Dt;
+      s.S.compute(Sm);
+      if (!well_posed(s.S, Sm)) return fail("path rows that are (nearly) dependent");
+      s.W = s.Dz.leftCols(nxk);
+      s.W.noalias() -= s.Dt.transpose() * s.Y;
+      Matrix V = s.W;
+      s.S.matrixL().solveInPlace(V);
+      s.P.noalias() += V.transpose() * V;
+    } else {
+      s.W.resize(0, nxk);
+    }
+    s.P = 0.5 * (s.P + s.P.transpose()).eval();
+  }
+  if (stages_[0].nxk > 0) {
+    first_state_.compute(stages_[0].P);
+    if (!well_posed(first_state_, stages_[0].P)) return fail("an initial state block");
+  }
+  return true;
+}
+
+void RiccatiKkt::solve(double* rhs) {
+  const int off_s = nx_total_, off_d = off_s + nd_ + nc_;
+  // The inequality rows' (s, y_d) right-hand sides folded into the variables' rows.
+  Eigen::Map<Vector> bx(rhs, nx_total_);
+  work_ = bx;
+  auto row_of = [&](int k, int i) -> int {  // Ipopt row of stage k's xi index i
+    const Stage& s = stages_[k];
+    if (i < s.nxk) return s.x_rows[i];
+    if (i < s.nxk + s.nuk) return s.u_rows[i - s.nxk];
+    return stages_[k + 1].x_rows[i - s.nxk - s.nuk];
+  };
+  for (int e = 0; e < nd_; ++e) {
+    const Inequality& q = ineq_[e];
+    const double f = (q.o * rhs[off_s + e] - q.a * rhs[off_d + e]) / q.den;
+    if (f == 0) continue;
+    for (std::size_t i = 0; i < q.xi.size(); ++i) {
+      work_[row_of(q.stage, q.xi[i])] -= jd_values_[q.entries[i]] * f;
+    }
+  }
+  // Backward pass.
+  {
+    Stage& last = stages_[N_];
+    last.rho.resize(nx_);
+    for (int i = 0; i < nx_; ++i) last.rho[i] = work_[last.x_rows[i]];
+  }
+  for (int k = N_ - 1; k >= 0; --k) {
+    Stage& s = stages_[k];
+    const int nxk = s.nxk, nuk = s.nuk, nzk = nxk + nuk, np = s.np;
+    Vector rt(nx_);
+    for (int i = 0; i < nx_; ++i) rt[i] = rhs[s.t_rows[i]];
+    s.c = s.lu.solve(rt);
+    s.rho_p = stages_[k + 1].rho;
+    s.rho_p.noalias() -= s.Q.bottomRightCorner(nx_, nx_) * s.c;
+    s.rho_z.resize(nzk);
+    for (int i = 0; i < nxk; ++i) s.rho_z[i] = work_[s.x_rows[i]];
+    for (int i = 0; i < nuk; ++i) s.rho_z[nxk + i] = work_[s.u_rows[i]];
+    if (s.cross) s.rho_z.noalias() -= s.Q.topRightCorner(nzk, nx_) * s.c;
+    s.rho_z.noalias() += s.G.transpose() * s.rho_p;
+    s.alpha = s.rho_z.tail(nuk);
+    s.R.matrixL().solveInPlace(s.alpha);
+    s.rho = s.rho_z.head(nxk);
+    s.rho.noalias() -= s.Y.transpose() * s.alpha;
+    if (np > 0) {
+      Vector dp(np);
+      for (int i = 0; i < np; ++i) dp[i] = rhs[s.p_rows[i]];
+      dp.noalias() -= s.D.rightCols(nx_) * s.c;
+      s.beta = s.Dt.transpose() * s.alpha - dp;
+      s.S.matrixL().solveInPlace(s.beta);
+      Vector tmp = s.beta;
+      s.S.matrixU().solveInPlace(tmp);
+      s.rho.noalias() -= s.W.transpose() * tmp;
+    }
+  }
+  // Forward pass: states, controls and multipliers, written over the right-hand side.
+  Vector x = stages_[0].rho;
+  if (stages_[0].nxk > 0) x = first_state_.solve(x);
+  for (int i = 0; i < stages_[0].nxk; ++i) rhs[stages_[0].x_rows[i]] = x[i];
+  for (int k = 0; k < N_; ++k) {
+    Stage& s = stages_[k];
+    const int nxk = s.nxk, nuk = s.nuk, nzk = nxk + nuk, np = s.np;
+    Vector nu(np);
+    Vector v = s.alpha;
+    v.noalias() -= s.Y * x;
+    if (np > 0) {
+      Vector wx = s.W * x;
+      s.S.matrixL().solveInPlace(wx);
+      nu = s.beta + wx;
+      s.S.matrixU().solveInPlace(nu);
+      v.noalias() -= s.Dt * nu;
+    }
+    s.R.matrixU().solveInPlace(v);  // u
+    Vector z(nzk);
+    z << x, v;
+    Vector xn = s.c;
+    xn.noalias() += s.G * z;
+    // Transition multipliers from the next state's rows: E^T mu = rho_{k+1} - Q_pz z - Q_pp x+
+    // - D_p^T nu.
+    Vector m = stages_[k + 1].rho;
+    if (s.cross) m.noalias() -= s.Q.bottomLeftCorner(nx_, nzk) * z;
+    m.noalias() -= s.Q.bottomRightCorner(nx_, nx_) * xn;
+    if (np > 0) m.noalias() -= s.D.rightCols(nx_).transpose() * nu;
+    const Vector mu = s.lu.transpose().solve(m);
+    for (int i = 0; i < nuk; ++i) rhs[s.u_rows[i]] = v[i];
+    for (int i = 0; i < np; ++i) rhs[s.p_rows[i]] = nu[i];
+    for (int i = 0; i < nx_; ++i) rhs[s.t_rows[i]] = mu[i];
+    for (int i = 0; i < nx_; ++i) rhs[stages_[k + 1].x_rows[i]] = xn[i];
+    x = xn;
+  }
+  // The inequality rows' slacks and multipliers from the variables.
+  for (int e = 0; e < nd_; ++e) {
+    const Inequality& q = ineq_[e];
+    double jw = 0;
+    for (std::size_t i = 0; i < q.xi.size(); ++i) {
+      jw += jd_values_[q.entries[i]] * rhs[row_of(q.stage, q.xi[i])];
+    }
+    const double bs = rhs[off_s + e], bd = rhs[off_d + e];
+    rhs[off_d + e] = (q.o * bs - q.a * bd + q.a * jw) / q.den;
+    rhs[off_s + e] = (q.c * bs + q.o * (bd - jw)) / q.den;
+  }
+}
+
+}  // namespace concord::solver
