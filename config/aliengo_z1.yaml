@@ -37,16 +37,18 @@ subsystems:
   front:
     joints: [FL_hip_joint, FL_thigh_joint, FL_calf_joint, FR_hip_joint, FR_thigh_joint, FR_calf_joint]
     feet: [FL_foot, FR_foot]
-    base_share: 0.5
+    base_share: 0.49
   hind:
     joints: [RL_hip_joint, RL_thigh_joint, RL_calf_joint, RR_hip_joint, RR_thigh_joint, RR_calf_joint]
     feet: [RL_foot, RR_foot]
-    base_share: 0.5
+    base_share: 0.49
   arm:
     joints: [arm_joint1, arm_joint2, arm_joint3, arm_joint4, arm_joint5, arm_joint6]
     feet: []
-    base_share: 0.0                        # no trunk share: the arm's own links make its base block
-                                           # positive definite
+    base_share: 0.02                       # a small trunk share: without one, a base rotation about
+                                           # joint 1's axis undone by joint 1 moves no mass, the arm's
+                                           # mass matrix is singular, and its KKT systems need MUMPS
+                                           # instead of the Riccati recursion (docs/ocp.md)
 
 ocp:
   horizon:                                 # stage durations: 3 x 10 ms then 12 x 30 ms (0.39 s)

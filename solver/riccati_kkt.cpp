@@ -10,8 +10,9 @@ namespace {
 // A Cholesky pivot this small against the block's largest diagonal entry means the block is
 // (numerically) not positive definite: MUMPS decides instead.
 constexpr double kPivotRatio = 1e-16;
-// Reciprocal condition estimate of E below which it counts as singular.
-constexpr double kMinRcond = 1e-13;
+// Smallest |pivot| of the LU of E's mass-matrix block, against the largest, for it to count as
+// invertible.
+constexpr double kMinPivotRatio = 1e-12;
 
 bool well_posed(const Eigen::LLT<Eigen::MatrixXd>& llt, const Eigen::MatrixXd& block) {
   if (llt.info() != Eigen::Success) return false;
@@ -22,6 +23,24 @@ bool well_posed(const Eigen::LLT<Eigen::MatrixXd>& llt, const Eigen::MatrixXd& b
 }
 
 }  // namespace
+
+template <typename Dense>
+void RiccatiKkt::solve_transition(const Stage& s, Dense& y) {
+  const int r = s.split, nq = static_cast<int>(s.dg.size());
+  y.topRows(r) = s.lu.solve(y.topRows(r));
+  if (nq == 0) return;
+  y.bottomRows(nq).noalias() -= s.X * y.topRows(r);
+  y.bottomRows(nq) = s.dg.cwiseInverse().asDiagonal() * y.bottomRows(nq);
+}
+
+void RiccatiKkt::solve_transition_transposed(const Stage& s, Vector& y) {
+  const int r = s.split, nq = static_cast<int>(s.dg.size());
+  if (nq > 0) {
+    y.tail(nq) = y.tail(nq).cwiseQuotient(s.dg);
+    y.head(r).noalias() -= s.X.transpose() * y.tail(nq);
+  }
+  y.head(r) = s.lu.transpose().solve(y.head(r));
+}
 
 bool RiccatiKkt::analyse(const KktStageLayout& layout, int n, int nz, const int* irn,
                          const int* jcn) {
@@ -166,6 +185,28 @@ bool RiccatiKkt::analyse(const KktStageLayout& layout, int n, int nz, const int*
       }
     }
   }
+  // E's trailing columns whose only entry is their diagonal one.
+  {
+    std::vector<std::vector<int>> column_rows(static_cast<std::size_t>(N_) * nx_);
+    for (const Destination& d : dest_) {
+      if (d.kind != Kind::kTransition) continue;
+      const Stage& s = stages_[d.stage];
+      const int col = d.col - s.nxk - s.nuk;
+      if (col >= 0) column_rows[static_cast<std::size_t>(d.stage) * nx_ + col].push_back(d.row);
+    }
+    for (int k = 0; k < N_; ++k) {
+      int split = nx_;
+      while (split > 0) {
+        const auto& rows = column_rows[static_cast<std::size_t>(k) * nx_ + split - 1];
+        const bool diagonal_only =
+            !rows.empty() && std::all_of(rows.begin(), rows.end(),
+                                         [&](int row) { return row == split - 1; });
+        if (!diagonal_only) break;
+        --split;
+      }
+      stages_[k].split = split;
+    }
+  }
   for (int k = 0; k <= N_; ++k) {
     Stage& s = stages_[k];
     const int nzk = s.nxk + s.nuk, nxi = nzk + (k < N_ ? nx_ : 0);
@@ -266,10 +307,19 @@ bool RiccatiKkt::factorize(const double* values) {
     Stage& s = stages_[k];
     const int nxk = s.nxk, nuk = s.nuk, nzk = nxk + nuk, np = s.np;
     s.Q.bottomRightCorner(nx_, nx_) += stages_[k + 1].P;
-    s.lu.compute(s.E);
-    if (!(s.lu.rcond() > kMinRcond)) return fail("a singular transition Jacobian");
-    s.G.noalias() = s.lu.solve(s.AB);
-    s.G = -s.G;
+    const int r = s.split, nq = nx_ - r;
+    s.lu.compute(s.E.topLeftCorner(r, r));
+    s.X = s.E.bottomLeftCorner(nq, r);
+    s.dg = s.E.diagonal().tail(nq);
+    {
+      const auto pivots = s.lu.matrixLU().diagonal().cwiseAbs();
+      if (r > 0 && !(pivots.minCoeff() > kMinPivotRatio * pivots.maxCoeff())) {
+        return fail("a singular transition Jacobian");
+      }
+      if (nq > 0 && !(s.dg.cwiseAbs().minCoeff() > 0)) return fail("a singular transition Jacobian");
+    }
+    s.G = -s.AB;
+    solve_transition(s, s.G);
     // Qz = Qzz + Qzp G + G^T Qpz + G^T Qpp G, the reduced Hessian over (x_k, u_k). With Qpp = L L^T
     // (it is the next value function plus this stage's terms, positive definite in practice) the
     // last term is a symmetric rank update with L^T G, half the work of the general product.
@@ -349,7 +399,8 @@ void RiccatiKkt::solve(double* rhs) {
     const int nxk = s.nxk, nuk = s.nuk, nzk = nxk + nuk, np = s.np;
     Vector rt(nx_);
     for (int i = 0; i < nx_; ++i) rt[i] = rhs[s.t_rows[i]];
-    s.c = s.lu.solve(rt);
+    s.c = rt;
+    solve_transition(s, s.c);
     s.rho_p = stages_[k + 1].rho;
     s.rho_p.noalias() -= s.Q.bottomRightCorner(nx_, nx_) * s.c;
     s.rho_z.resize(nzk);
@@ -400,7 +451,8 @@ void RiccatiKkt::solve(double* rhs) {
     if (s.cross) m.noalias() -= s.Q.bottomLeftCorner(nx_, nzk) * z;
     m.noalias() -= s.Q.bottomRightCorner(nx_, nx_) * xn;
     if (np > 0) m.noalias() -= s.D.rightCols(nx_).transpose() * nu;
-    const Vector mu = s.lu.transpose().solve(m);
+    solve_transition_transposed(s, m);
+    const Vector& mu = m;
     for (int i = 0; i < nuk; ++i) rhs[s.u_rows[i]] = v[i];
     for (int i = 0; i < np; ++i) rhs[s.p_rows[i]] = nu[i];
     for (int i = 0; i < nx_; ++i) rhs[s.t_rows[i]] = mu[i];

@@ -77,7 +77,12 @@ class RiccatiKkt {
     bool cross_hessian = false;       // Hessian entries between (x_k, u_k) and x_{k+1}
     bool cross = false;               // Q has a (x_k, u_k)-x_{k+1} block in this factorization
     // Factors.
-    Eigen::PartialPivLU<Matrix> lu;  // of E
+    // E = [M 0; X Dg] with Dg diagonal on its trailing `split` columns (integration rows in the
+    // next configuration), found from the pattern: only M needs a factorization.
+    int split = 0;                   // size of M
+    Eigen::PartialPivLU<Matrix> lu;  // of M
+    Matrix X;                        // E's bottom-left block
+    Vector dg;                       // E's trailing diagonal
     Matrix G;                        // x_{k+1} = c + G (x_k, u_k): G = -E^-1 [A B]
     Eigen::LLT<Matrix> Qpp_llt;      // of the x_{k+1} block of Q (with the value function)
     Matrix LG, QzpG;                 // products of the reduction
@@ -113,6 +118,11 @@ class RiccatiKkt {
     Kind kind;
     int stage, row, col;  // meaning by kind (row/col in xi or in the row's block)
   };
+
+  /// y = E^-1 y (in place, a vector or the columns of a matrix) and y = E^-T y, for stage s.
+  template <typename Dense>
+  static void solve_transition(const Stage& s, Dense& y);
+  static void solve_transition_transposed(const Stage& s, Vector& y);
 
   bool fail(const char* why) {
     why_ = why;
