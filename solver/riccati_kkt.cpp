@@ -199,8 +199,8 @@ bool RiccatiKkt::analyse(const KktStageLayout& layout, int n, int nz, const int*
       while (split > 0) {
         const auto& rows = column_rows[static_cast<std::size_t>(k) * nx_ + split - 1];
         const bool diagonal_only =
-            !rows.empty() && std::all_of(rows.begin(), rows.end(),
-                                         [&](int row) { return row == split - 1; });
+            !rows.empty() &&
+            std::all_of(rows.begin(), rows.end(), [&](int row) { return row == split - 1; });
         if (!diagonal_only) break;
         --split;
       }
@@ -316,7 +316,8 @@ bool RiccatiKkt::factorize(const double* values) {
       if (r > 0 && !(pivots.minCoeff() > kMinPivotRatio * pivots.maxCoeff())) {
         return fail("a singular transition Jacobian");
       }
-      if (nq > 0 && !(s.dg.cwiseAbs().minCoeff() > 0)) return fail("a singular transition Jacobian");
+      if (nq > 0 && !(s.dg.cwiseAbs().minCoeff() > 0))
+        return fail("a singular transition Jacobian");
     }
     s.G = -s.AB;
     solve_transition(s, s.G);

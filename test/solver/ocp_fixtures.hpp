@@ -12,6 +12,10 @@ inline config::Config aliengo_config() {
   return config::load(std::string(CONCORD_CONFIG_DIR) + "/aliengo.yaml");
 }
 
+inline config::Config aliengo_z1_config() {
+  return config::load(std::string(CONCORD_CONFIG_DIR) + "/aliengo_z1.yaml");
+}
+
 /// The nominal standing state of a subsystem: trunk at 0.3748 m (feet on the ground), at rest.
 inline void standing_state(const OcpProblem& p, VectorX& q, VectorX& v) {
   q = p.model().neutral();

@@ -127,15 +127,15 @@ TEST(KktFactorCache, IpoptIteratesMatchIpoptsOwnMumpsInterface) {
   EXPECT_EQ(reference.kkt_cache_stats().factorizations, 0);
 }
 
-// The Riccati recursion against MUMPS on the same Ipopt calls: the whole robot and the front half
-// (with its interface wrench and ADMM terms), contacts changing from call to call.
-void expect_riccati_matches_mumps(const std::string& subsystem) {
-  const config::Config config = testing::aliengo_config();
+// The Riccati recursion against MUMPS on the same Ipopt calls, contacts changing from call to call.
+// by_recursion: whether the recursion should factorize every system, or hand every one to MUMPS.
+void expect_riccati_matches_mumps(const config::Config& config, const std::string& subsystem,
+                                  bool by_recursion) {
   OcpProblem problem(config, subsystem);
   VectorX q, v;
   testing::standing_state(problem, q, v);
   problem.set_initial_state(q, v);
-  if (problem.has_interface()) {
+  if (problem.has_interface()) {  // the ADMM terms of a subsystem
     problem.admm().rho = 10;
     problem.admm().sigma = 1e-2;
     for (auto& z : problem.admm().z) z << 0.2, 0, 0, 0, 0, 0;
@@ -160,17 +160,36 @@ void expect_riccati_matches_mumps(const std::string& subsystem) {
     worst = std::max(worst, deviation);
   }
   const auto& s = riccati.kkt_cache_stats();
-  std::printf(
-      "%s: largest relative deviation over %d calls %.1e; %ld factorizations by the "
-      "recursion, %ld by MUMPS (last reason: %s)\n",
-      subsystem.c_str(), calls, worst, s.riccati_factorizations, s.riccati_fallbacks,
-      s.last_fallback);
-  EXPECT_GE(s.riccati_factorizations, calls);  // every call's step came from the recursion
+  std::printf("%s: largest relative deviation over %d calls %.1e; %s\n", subsystem.c_str(), calls,
+              worst, kkt_summary(s).c_str());
+  if (by_recursion) {
+    EXPECT_EQ(s.riccati_factorizations, s.factorizations);
+    EXPECT_GE(s.riccati_factorizations, calls);  // every call's step came from the recursion
+  } else {
+    EXPECT_EQ(s.riccati_fallbacks, s.factorizations);
+    EXPECT_STREQ(s.last_fallback, "a singular transition Jacobian");
+  }
   EXPECT_EQ(mumps.kkt_cache_stats().riccati_factorizations, 0);
 }
 
-TEST(RiccatiKkt, IpoptIteratesMatchMumpsForTheWholeRobot) { expect_riccati_matches_mumps("whole"); }
-TEST(RiccatiKkt, IpoptIteratesMatchMumpsForTheFrontHalf) { expect_riccati_matches_mumps("front"); }
+TEST(RiccatiKkt, IpoptIteratesMatchMumpsForTheWholeRobot) {
+  expect_riccati_matches_mumps(testing::aliengo_config(), "whole", true);
+}
+TEST(RiccatiKkt, IpoptIteratesMatchMumpsForTheFrontHalf) {
+  expect_riccati_matches_mumps(testing::aliengo_config(), "front", true);
+}
+TEST(RiccatiKkt, IpoptIteratesMatchMumpsForTheArm) {
+  expect_riccati_matches_mumps(testing::aliengo_z1_config(), "arm", true);
+}
+// Without a trunk share the arm's mass matrix is singular (a base rotation about joint 1's axis
+// undone by joint 1 moves no mass): the recursion refuses, and MUMPS solves every system.
+TEST(RiccatiKkt, HandsASingularTransitionToMumps) {
+  config::Config config = testing::aliengo_z1_config();
+  for (auto& sub : config.subsystems) {
+    if (sub.name == "arm") sub.base_share = 0.0;
+  }
+  expect_riccati_matches_mumps(config, "arm", false);
+}
 
 TEST(KktFactorCache, UnknownLinearSolverIsAClearError) {
   const config::Config config = testing::aliengo_config();
