@@ -54,6 +54,21 @@ std::uint64_t pattern_hash(int n, int nz, const int* irn, const int* jcn) {
   return h;
 }
 
+std::uint64_t layout_hash(int n, int nz, const KktStageLayout& l) {
+  std::uint64_t h = 1469598103934665603ULL;  // FNV-1a
+  auto mix = [&h](std::uint64_t v) {
+    h ^= v;
+    h *= 1099511628211ULL;
+  };
+  mix(static_cast<std::uint64_t>(n));
+  mix(static_cast<std::uint64_t>(nz));
+  for (const auto* v : {&l.x_stage, &l.x_state, &l.c_stage, &l.c_transition, &l.d_stage}) {
+    mix(v->size());
+    for (int i : *v) mix(static_cast<std::uint32_t>(i));
+  }
+  return h;
+}
+
 }  // namespace
 
 struct KktFactorCache::Pattern {
@@ -106,8 +121,8 @@ struct KktFactorCache::Pattern {
   bool matches(std::uint64_t h, int n, int nz, const int* row, const int* col,
                const KktStageLayout* stage_layout) const {
     return h == hash && n == mumps.n && nz == static_cast<int>(irn.size()) &&
-           std::equal(row, row + nz, irn.begin()) && std::equal(col, col + nz, jcn.begin()) &&
-           (stage_layout == nullptr || *stage_layout == layout);
+           (stage_layout == nullptr || *stage_layout == layout) &&
+           std::equal(row, row + nz, irn.begin()) && std::equal(col, col + nz, jcn.begin());
   }
 };
 
@@ -155,8 +170,11 @@ KktFactorCache::Pattern* KktFactorCache::find(int handle) {
 }
 
 int KktFactorCache::analyse(int n, int nz, const int* irn, const int* jcn, int* error) {
-  const std::uint64_t h = pattern_hash(n, nz, irn, jcn);
   const KktStageLayout* stage_layout = riccati_ ? layout_ : nullptr;
+  // With a layout, the layout (a tenth of the triplets' size) tells the patterns apart; the
+  // triplets are still compared in full for the one that matches.
+  const std::uint64_t h =
+      stage_layout != nullptr ? layout_hash(n, nz, *stage_layout) : pattern_hash(n, nz, irn, jcn);
   for (auto it = entries_.begin(); it != entries_.end(); ++it) {
     if ((*it)->matches(h, n, nz, irn, jcn, stage_layout)) {
       entries_.splice(entries_.begin(), entries_, it);  // most recently used

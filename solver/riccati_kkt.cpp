@@ -14,12 +14,25 @@ constexpr double kPivotRatio = 1e-16;
 // invertible.
 constexpr double kMinPivotRatio = 1e-12;
 
-bool well_posed(const Eigen::LLT<Eigen::MatrixXd>& llt, const Eigen::MatrixXd& block) {
+template <typename Block>
+bool well_posed(const Eigen::LLT<Eigen::MatrixXd>& llt, const Block& block) {
   if (llt.info() != Eigen::Success) return false;
   if (block.rows() == 0) return true;
   const double largest = block.diagonal().cwiseAbs().maxCoeff();
   const double smallest = llt.matrixLLT().diagonal().minCoeff();
   return std::isfinite(largest) && smallest * smallest > kPivotRatio * largest;
+}
+
+void copy_lower_to_upper(Eigen::MatrixXd& m) {
+  for (Eigen::Index j = 1; j < m.cols(); ++j) {
+    for (Eigen::Index i = 0; i < j; ++i) m(i, j) = m(j, i);
+  }
+}
+
+void symmetrize(Eigen::MatrixXd& m) {
+  for (Eigen::Index j = 1; j < m.cols(); ++j) {
+    for (Eigen::Index i = 0; i < j; ++i) m(i, j) = m(j, i) = 0.5 * (m(i, j) + m(j, i));
+  }
 }
 
 }  // namespace
@@ -211,10 +224,20 @@ bool RiccatiKkt::analyse(const KktStageLayout& layout, int n, int nz, const int*
     Stage& s = stages_[k];
     const int nzk = s.nxk + s.nuk, nxi = nzk + (k < N_ ? nx_ : 0);
     s.Q.setZero(nxi, nxi);
+    s.xs.setZero(s.nxk);
+    s.rho.setZero(s.nxk);
     if (k < N_) {
       s.E.setZero(nx_, nx_);
       s.AB.setZero(nx_, nzk);
       s.D.setZero(s.np, nxi);
+      s.c.setZero(nx_);
+      s.m.setZero(nx_);
+      s.rho_p.setZero(nx_);
+      s.rho_z.setZero(nzk);
+      s.z.setZero(nzk);
+      s.dp.setZero(s.np);
+      s.beta.setZero(s.np);
+      s.nu.setZero(s.np);
     }
   }
   jd_values_.assign(nz, 0.0);
@@ -301,7 +324,8 @@ bool RiccatiKkt::factorize(const double* values) {
   // Backward recursion.
   {
     Stage& last = stages_[N_];
-    last.P = 0.5 * (last.Q + last.Q.transpose());
+    last.P = last.Q;
+    symmetrize(last.P);
   }
   for (int k = N_ - 1; k >= 0; --k) {
     Stage& s = stages_[k];
@@ -333,14 +357,14 @@ bool RiccatiKkt::factorize(const double* values) {
     if (s.Qpp_llt.info() == Eigen::Success) {
       s.LG.noalias() = s.Qpp_llt.matrixU() * s.G;
       s.Qz.selfadjointView<Eigen::Lower>().rankUpdate(s.LG.transpose());
-      s.Qz.triangularView<Eigen::StrictlyUpper>() = s.Qz.transpose();
+      copy_lower_to_upper(s.Qz);
     } else {
       s.LG.noalias() = s.Q.bottomRightCorner(nx_, nx_) * s.G;
       s.Qz.noalias() += s.G.transpose() * s.LG;
     }
     s.Dz = s.D.leftCols(nzk);
     s.Dz.noalias() += s.D.rightCols(nx_) * s.G;
-    const Matrix Ruu = s.Qz.bottomRightCorner(nuk, nuk);
+    const auto Ruu = s.Qz.bottomRightCorner(nuk, nuk);
     s.R.compute(Ruu);
     if (!well_posed(s.R, Ruu)) return fail("a reduced Hessian that is not positive definite");
     s.Y = s.Qz.bottomLeftCorner(nuk, nxk);
@@ -350,18 +374,18 @@ bool RiccatiKkt::factorize(const double* values) {
     s.P = s.Qz.topLeftCorner(nxk, nxk);
     s.P.noalias() -= s.Y.transpose() * s.Y;
     if (np > 0) {
-      const Matrix Sm = s.Dt.transpose() * s.Dt;
-      s.S.compute(Sm);
-      if (!well_posed(s.S, Sm)) return fail("path rows that are (nearly) dependent");
+      s.Sm.noalias() = s.Dt.transpose() * s.Dt;
+      s.S.compute(s.Sm);
+      if (!well_posed(s.S, s.Sm)) return fail("path rows that are (nearly) dependent");
       s.W = s.Dz.leftCols(nxk);
       s.W.noalias() -= s.Dt.transpose() * s.Y;
-      Matrix V = s.W;
-      s.S.matrixL().solveInPlace(V);
-      s.P.noalias() += V.transpose() * V;
+      s.V = s.W;
+      s.S.matrixL().solveInPlace(s.V);
+      s.P.noalias() += s.V.transpose() * s.V;
     } else {
       s.W.resize(0, nxk);
     }
-    s.P = 0.5 * (s.P + s.P.transpose()).eval();
+    symmetrize(s.P);
   }
   if (stages_[0].nxk > 0) {
     first_state_.compute(stages_[0].P);
@@ -392,73 +416,72 @@ void RiccatiKkt::solve(double* rhs) {
   // Backward pass.
   {
     Stage& last = stages_[N_];
-    last.rho.resize(nx_);
     for (int i = 0; i < nx_; ++i) last.rho[i] = work_[last.x_rows[i]];
   }
   for (int k = N_ - 1; k >= 0; --k) {
     Stage& s = stages_[k];
-    const int nxk = s.nxk, nuk = s.nuk, nzk = nxk + nuk, np = s.np;
-    Vector rt(nx_);
-    for (int i = 0; i < nx_; ++i) rt[i] = rhs[s.t_rows[i]];
-    s.c = rt;
+    const int nxk = s.nxk, nuk = s.nuk, np = s.np;
+    for (int i = 0; i < nx_; ++i) s.c[i] = rhs[s.t_rows[i]];
     solve_transition(s, s.c);
     s.rho_p = stages_[k + 1].rho;
     s.rho_p.noalias() -= s.Q.bottomRightCorner(nx_, nx_) * s.c;
-    s.rho_z.resize(nzk);
     for (int i = 0; i < nxk; ++i) s.rho_z[i] = work_[s.x_rows[i]];
     for (int i = 0; i < nuk; ++i) s.rho_z[nxk + i] = work_[s.u_rows[i]];
-    if (s.cross) s.rho_z.noalias() -= s.Q.topRightCorner(nzk, nx_) * s.c;
+    if (s.cross) s.rho_z.noalias() -= s.Q.topRightCorner(s.nxk + nuk, nx_) * s.c;
     s.rho_z.noalias() += s.G.transpose() * s.rho_p;
     s.alpha = s.rho_z.tail(nuk);
     s.R.matrixL().solveInPlace(s.alpha);
     s.rho = s.rho_z.head(nxk);
     s.rho.noalias() -= s.Y.transpose() * s.alpha;
     if (np > 0) {
-      Vector dp(np);
-      for (int i = 0; i < np; ++i) dp[i] = rhs[s.p_rows[i]];
-      dp.noalias() -= s.D.rightCols(nx_) * s.c;
-      s.beta = s.Dt.transpose() * s.alpha - dp;
+      for (int i = 0; i < np; ++i) s.dp[i] = rhs[s.p_rows[i]];
+      s.dp.noalias() -= s.D.rightCols(nx_) * s.c;
+      s.beta.noalias() = s.Dt.transpose() * s.alpha;
+      s.beta -= s.dp;
       s.S.matrixL().solveInPlace(s.beta);
-      Vector tmp = s.beta;
-      s.S.matrixU().solveInPlace(tmp);
-      s.rho.noalias() -= s.W.transpose() * tmp;
+      s.nu = s.beta;
+      s.S.matrixU().solveInPlace(s.nu);
+      s.rho.noalias() -= s.W.transpose() * s.nu;
     }
   }
   // Forward pass: states, controls and multipliers, written over the right-hand side.
-  Vector x = stages_[0].rho;
-  if (stages_[0].nxk > 0) x = first_state_.solve(x);
-  for (int i = 0; i < stages_[0].nxk; ++i) rhs[stages_[0].x_rows[i]] = x[i];
+  {
+    Stage& first = stages_[0];
+    first.xs = first.rho;
+    if (first.nxk > 0) first_state_.solveInPlace(first.xs);
+    for (int i = 0; i < first.nxk; ++i) rhs[first.x_rows[i]] = first.xs[i];
+  }
   for (int k = 0; k < N_; ++k) {
     Stage& s = stages_[k];
+    Stage& next = stages_[k + 1];
     const int nxk = s.nxk, nuk = s.nuk, nzk = nxk + nuk, np = s.np;
-    Vector nu(np);
-    Vector v = s.alpha;
-    v.noalias() -= s.Y * x;
+    const Vector& x = s.xs;
+    // nu = S^-1 (D' R^-1 rho'_u - d' + W x), u = R^-1 (rho'_u - Qz_ux x - D'_u^T nu).
+    auto u = s.z.tail(nuk);
+    u = s.alpha;
+    u.noalias() -= s.Y * x;
     if (np > 0) {
-      Vector wx = s.W * x;
-      s.S.matrixL().solveInPlace(wx);
-      nu = s.beta + wx;
-      s.S.matrixU().solveInPlace(nu);
-      v.noalias() -= s.Dt * nu;
+      s.nu.noalias() = s.W * x;
+      s.S.matrixL().solveInPlace(s.nu);
+      s.nu += s.beta;
+      s.S.matrixU().solveInPlace(s.nu);
+      u.noalias() -= s.Dt * s.nu;
     }
-    s.R.matrixU().solveInPlace(v);  // u
-    Vector z(nzk);
-    z << x, v;
-    Vector xn = s.c;
-    xn.noalias() += s.G * z;
+    s.R.matrixU().solveInPlace(u);
+    s.z.head(nxk) = x;
+    next.xs = s.c;
+    next.xs.noalias() += s.G * s.z;
     // Transition multipliers from the next state's rows: E^T mu = rho_{k+1} - Q_pz z - Q_pp x+
     // - D_p^T nu.
-    Vector m = stages_[k + 1].rho;
-    if (s.cross) m.noalias() -= s.Q.bottomLeftCorner(nx_, nzk) * z;
-    m.noalias() -= s.Q.bottomRightCorner(nx_, nx_) * xn;
-    if (np > 0) m.noalias() -= s.D.rightCols(nx_).transpose() * nu;
-    solve_transition_transposed(s, m);
-    const Vector& mu = m;
-    for (int i = 0; i < nuk; ++i) rhs[s.u_rows[i]] = v[i];
-    for (int i = 0; i < np; ++i) rhs[s.p_rows[i]] = nu[i];
-    for (int i = 0; i < nx_; ++i) rhs[s.t_rows[i]] = mu[i];
-    for (int i = 0; i < nx_; ++i) rhs[stages_[k + 1].x_rows[i]] = xn[i];
-    x = xn;
+    s.m = next.rho;
+    if (s.cross) s.m.noalias() -= s.Q.bottomLeftCorner(nx_, nzk) * s.z;
+    s.m.noalias() -= s.Q.bottomRightCorner(nx_, nx_) * next.xs;
+    if (np > 0) s.m.noalias() -= s.D.rightCols(nx_).transpose() * s.nu;
+    solve_transition_transposed(s, s.m);
+    for (int i = 0; i < nuk; ++i) rhs[s.u_rows[i]] = u[i];
+    for (int i = 0; i < np; ++i) rhs[s.p_rows[i]] = s.nu[i];
+    for (int i = 0; i < nx_; ++i) rhs[s.t_rows[i]] = s.m[i];
+    for (int i = 0; i < nx_; ++i) rhs[next.x_rows[i]] = next.xs[i];
   }
   // The inequality rows' slacks and multipliers from the variables.
   for (int e = 0; e < nd_; ++e) {

@@ -90,10 +90,13 @@ class RiccatiKkt {
     Matrix Dz;                       // path rows over (x_k, u_k)
     Eigen::LLT<Matrix> R;            // of the control block of Qz
     Matrix Y, Dt, W;                 // L^-1 Qz_ux, L^-1 Dz_u^T, Dz_x - Dt^T Y
+    Matrix Sm, V;                    // Dt^T Dt, LS^-1 W
     Eigen::LLT<Matrix> S;            // of Dt^T Dt
     Matrix P;                        // value function Hessian on x_k (after this stage)
-    // Solve workspace.
-    Vector c, rho_p, rho_z, alpha, beta, rho;
+    // Solve workspace (sized at the analysis): c = E^-1 r_T, the reduced right-hand sides, the
+    // path rows' right-hand side and multipliers, the stage's (x_k, u_k), its state x_k, and the
+    // transition multipliers.
+    Vector c, rho_p, rho_z, alpha, beta, rho, dp, nu, z, xs, m;
   };
   struct Inequality {
     int stage = 0;
