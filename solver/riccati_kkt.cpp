@@ -18,9 +18,10 @@ template <typename Block>
 bool well_posed(const Eigen::LLT<Eigen::MatrixXd>& llt, const Block& block) {
   if (llt.info() != Eigen::Success) return false;
   if (block.rows() == 0) return true;
+  const auto pivots = llt.matrixLLT().diagonal();
+  if (!block.diagonal().allFinite() || !pivots.allFinite()) return false;  // NaN never passes
   const double largest = block.diagonal().cwiseAbs().maxCoeff();
-  const double smallest = llt.matrixLLT().diagonal().minCoeff();
-  return std::isfinite(largest) && smallest * smallest > kPivotRatio * largest;
+  return pivots.minCoeff() * pivots.minCoeff() > kPivotRatio * largest;
 }
 
 void copy_lower_to_upper(Eigen::MatrixXd& m) {
@@ -337,7 +338,8 @@ bool RiccatiKkt::factorize(const double* values) {
     s.dg = s.E.diagonal().tail(nq);
     {
       const auto pivots = s.lu.matrixLU().diagonal().cwiseAbs();
-      if (r > 0 && !(pivots.minCoeff() > kMinPivotRatio * pivots.maxCoeff())) {
+      if (r > 0 &&
+          (!pivots.allFinite() || !(pivots.minCoeff() > kMinPivotRatio * pivots.maxCoeff()))) {
         return fail("a singular transition Jacobian");
       }
       if (nq > 0 && !(s.dg.cwiseAbs().minCoeff() > 0))
@@ -345,6 +347,7 @@ bool RiccatiKkt::factorize(const double* values) {
     }
     s.G = -s.AB;
     solve_transition(s, s.G);
+    if (!s.G.allFinite()) return fail("non-finite values");
     // Qz = Qzz + Qzp G + G^T Qpz + G^T Qpp G, the reduced Hessian over (x_k, u_k). With Qpp = L L^T
     // (it is the next value function plus this stage's terms, positive definite in practice) the
     // last term is a symmetric rank update with L^T G, half the work of the general product.
@@ -386,6 +389,7 @@ bool RiccatiKkt::factorize(const double* values) {
       s.W.resize(0, nxk);
     }
     symmetrize(s.P);
+    if (!s.P.allFinite()) return fail("non-finite values");
   }
   if (stages_[0].nxk > 0) {
     first_state_.compute(stages_[0].P);
