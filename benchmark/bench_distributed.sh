@@ -8,16 +8,19 @@
 # handling, waiting for a core, coordinator, messaging and its transport part), and the ratios
 # centralized/distributed, also with the measured transport as the messaging (without the waits of
 # solvers that outnumber the cores); writes the solve-time histograms into the output directory.
-# Usage: benchmark/bench_distributed.sh [--duration S] [--out DIR]   (docs/benchmarks.md)
+# Usage: benchmark/bench_distributed.sh [--duration S] [--out DIR] [--linear-solver S]
+#        (docs/benchmarks.md; --linear-solver: riccati, the default, mumps-cached or mumps)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 duration=6
+linear_solver=riccati
 out=$root/runs/bench_distributed_$(date +%Y%m%d-%H%M%S)
 while [[ $# -gt 0 ]]; do
   case $1 in
     --duration) duration=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
-    --help|-h) sed -n 2,11p "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --linear-solver) linear_solver=$2; shift 2 ;;
+    --help|-h) sed -n 2,12p "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "bench_distributed: unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -26,7 +29,7 @@ port=7801
 for scenario in quadruped_trot_centralized quadruped_trot_distributed arm_trot_centralized arm_trot_distributed; do
   echo "bench_distributed: $scenario, $duration s ..."
   "$root/tools/launch.sh" --scenario "$scenario" --duration "$duration" --clock lockstep \
-    --lcm-url "udpm://239.255.76.67:$port?ttl=0" --log-dir "$out/$scenario" > "$out/$scenario.out" 2>&1 || \
+    --linear-solver "$linear_solver" --lcm-url "udpm://239.255.76.67:$port?ttl=0" --log-dir "$out/$scenario" > "$out/$scenario.out" 2>&1 || \
     echo "bench_distributed: $scenario ended with status $? (see $out/$scenario.out)"
   port=$((port + 1))
 done

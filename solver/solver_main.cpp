@@ -33,13 +33,16 @@ void on_signal(int) { g_stop = 1; }
 void usage() {
   std::printf(
       "usage: concord_solver --config FILE --subsystem NAME [--lcm-url URL] [--threads T] "
-      "[--quiet]\n"
+      "[--linear-solver S] [--quiet]\n"
       "Builds the subsystem's OCP once, then answers each admm_iterate_t on ADMM_ITERATE_<NAME> "
       "with one\n"
       "warm-started Ipopt call (as many iterations as the iterate asks) and a subsystem_solution_t "
       "on\n"
       "SUBSYSTEM_SOLUTION_<NAME>. Runs until SIGINT/SIGTERM. LCM URL: --lcm-url, else "
-      "$LCM_DEFAULT_URL.\n");
+      "$LCM_DEFAULT_URL.\n"
+      "--linear-solver: Ipopt's KKT solver, riccati (default: the stage recursion, MUMPS where it "
+      "does\n"
+      "not apply), mumps-cached or mumps (docs/ocp.md).\n");
 }
 
 int64_t now_us() {
@@ -53,6 +56,7 @@ int main(int argc, char** argv) {
   std::string config_path, subsystem, url = lcmutil::lcm_url();
   int threads = 1;
   bool quiet = false;
+  solver::SolverOptions options;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -73,6 +77,8 @@ int main(int argc, char** argv) {
       url = next();
     } else if (a == "--threads") {
       threads = std::stoi(next());
+    } else if (a == "--linear-solver") {
+      options.linear_solver = next();
     } else if (a == "--quiet") {
       quiet = true;
     } else {
@@ -87,7 +93,7 @@ int main(int argc, char** argv) {
   try {
     const config::Config cfg = config::load(config_path);
     solver::OcpProblem problem(cfg, subsystem, threads);
-    solver::SubsystemSolver solver(problem, solver::SolverOptions{});
+    solver::SubsystemSolver solver(problem, options);
     const rbd::Model robot = rbd::build_model(cfg.robot.urdf, {{}, 1.0, cfg.robot.feet});
     lcm::LCM lcm(url);
     if (!lcm.good()) throw std::runtime_error("cannot open LCM at " + url);

@@ -33,6 +33,7 @@ summary.json, the timing report (report.txt, CSVs) and its plots (PNGs).
   --viewer              open the simulator's MuJoCo window
   --pin-solvers         pin solver i to the i-th allowed CPU (modulo their number) with taskset, so
                         that each keeps its core (and its cache) when the solvers fit on the cores
+  --linear-solver S     every solver's KKT solver: riccati (default), mumps-cached or mumps
   --help                this text
 
 Executables come from \$CONCORD_BUILD_DIR (default: <repo>/build).
@@ -59,6 +60,7 @@ log_dir=$root/runs
 grace=3
 viewer=0
 pin_solvers=0
+linear_solver=riccati
 while (($# > 0)); do
   opt=$1
   if [[ $opt == --*=* ]]; then # --opt=value
@@ -71,7 +73,7 @@ while (($# > 0)); do
     has_value=0
   fi
   case $opt in
-    --scenario | --duration | --clock | --lcm-url | --log-dir | --grace)
+    --scenario | --duration | --clock | --lcm-url | --log-dir | --grace | --linear-solver)
       if ((!has_value)); then
         (($# > 0)) || die_usage "$opt needs a value"
         value=$1
@@ -96,6 +98,7 @@ while (($# > 0)); do
     --grace) grace=$value ;;
     --viewer) viewer=1 ;;
     --pin-solvers) pin_solvers=1 ;;
+    --linear-solver) linear_solver=$value ;;
   esac
 done
 
@@ -105,6 +108,8 @@ fi
 is_number "$grace" || die_usage "--grace $grace: must be a number of seconds >= 0"
 [[ $clock == lockstep || $clock == realtime ]] || die_usage "--clock $clock: must be lockstep or realtime"
 [[ -n $url ]] || die_usage "--lcm-url: empty URL"
+[[ $linear_solver == riccati || $linear_solver == mumps-cached || $linear_solver == mumps ]] ||
+  die_usage "--linear-solver $linear_solver: must be riccati, mumps-cached or mumps"
 [[ -n $log_dir ]] || die_usage "--log-dir: empty directory name"
 
 if [[ -f $scenario ]]; then
@@ -313,7 +318,7 @@ died=
 url_regex=$(printf '%s' "$url" | sed 's:[][\\.*^$?+(){}|]:\\&:g')
 others=$(pgrep -af -- "$url_regex" 2>/dev/null | grep -cE 'concord_(simulator|solver|coordinator)')
 say "run directory $run_dir"
-say "scenario $scenario_name ($scenario_file), ${#solvers[@]} solver(s): ${solvers[*]}; $clock clock, ${duration} s; LCM $url"
+say "scenario $scenario_name ($scenario_file), ${#solvers[@]} solver(s): ${solvers[*]} ($linear_solver); $clock clock, ${duration} s; LCM $url"
 if ((${others:-0} > 0)); then
   warn "warning: $others concord process(es) already use $url; the runs will hear each other"
 fi
@@ -337,7 +342,7 @@ if [[ -z $died ]] && ((interrupts == 0)); then
   for s in "${solvers[@]}"; do
     pin=()
     ((pin_solvers)) && pin=(taskset -c "${cpu_ids[$((i % ${#cpu_ids[@]}))]}")
-    start "concord_solver[$s]" "solver_$s.log" "${pin[@]}" "$solver_exe" --config "$config_file" --subsystem "$s" --lcm-url "$url"
+    start "concord_solver[$s]" "solver_$s.log" "${pin[@]}" "$solver_exe" --config "$config_file" --subsystem "$s" --lcm-url "$url" --linear-solver "$linear_solver"
     controller+=("$started_pid")
     i=$((i + 1))
   done
