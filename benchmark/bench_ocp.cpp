@@ -172,12 +172,7 @@ void run(const config::Config& cfg, const std::string& name, int calls, int thre
         1e3 * f50, 100 * f50 / w50, 1e3 * b50, 100 * b50 / w50);
     std::printf("    Ipopt's own work (the rest): %.3f ms (%.0f %%)\n",
                 1e3 * (w50 - e50 - f50 - b50), 100 * (w50 - e50 - f50 - b50) / w50);
-    std::printf("    KKT patterns analysed %ld, reused %ld times, %ld factorizations", st.analyses,
-                st.reuses, st.factorizations);
-    if (st.riccati_factorizations + st.riccati_fallbacks > 0) {
-      std::printf(" (%ld by the Riccati recursion, %ld by MUMPS%s%s)", st.riccati_factorizations,
-                  st.riccati_fallbacks, st.riccati_fallbacks > 0 ? ": " : "", st.last_fallback);
-    }
+    std::printf("    %s", solver::kkt_summary(st).c_str());
     if (st.last_flops > 0) {
       std::printf("; last MUMPS factorization %.2f Mflop, %ld factor entries, %ld delayed pivots",
                   1e-6 * st.last_flops, st.last_factor_entries, st.last_delayed_pivots);

@@ -157,7 +157,7 @@ SubsystemSolver::SubsystemSolver(OcpProblem& problem, const SolverOptions& optio
     KktFactorCache::register_with_ipopt();
     o->SetStringValue("linear_solver", "ma27");
     o->SetStringValue("linear_system_scaling", "none");
-    o->SetNumericValue("ma27_pivtol", 1e-6);
+    o->SetNumericValue("ma27_pivtol", KktFactorCache::kInitialPivotTolerance);
     o->SetNumericValue("ma27_pivtolmax", 0.1);
   } else if (options.linear_solver == "mumps") {
     o->SetStringValue("linear_solver", "mumps");

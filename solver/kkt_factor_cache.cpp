@@ -132,10 +132,14 @@ std::string kkt_summary(const KktFactorCacheStats& s) {
                 "KKT: %ld patterns met (%ld evicted), %ld calls reused one; %ld factorizations",
                 s.patterns, s.evictions, s.reuses, s.factorizations);
   std::string out = line;
-  if (s.riccati_factorizations + s.riccati_fallbacks > 0) {
-    std::snprintf(line, sizeof line, " (%ld by the Riccati recursion, %ld by MUMPS%s%s)",
-                  s.riccati_factorizations, s.riccati_fallbacks,
-                  s.riccati_fallbacks > 0 ? ", the last because of " : "", s.last_fallback);
+  if (s.riccati_factorizations + s.riccati_fallbacks + s.mumps_only_patterns > 0) {
+    std::snprintf(
+        line, sizeof line,
+        " (%ld by the Riccati recursion, %ld by MUMPS: %ld handed over by the recursion%s%s,"
+        " %ld patterns not in stage form)",
+        s.riccati_factorizations, s.mumps_factorizations, s.riccati_fallbacks,
+        s.riccati_fallbacks > 0 ? ", the last because of " : "", s.last_fallback,
+        s.mumps_only_patterns);
     out += line;
   }
   std::snprintf(line, sizeof line, ", %ld MUMPS analyses", s.analyses);
@@ -194,7 +198,10 @@ int KktFactorCache::analyse(int n, int nz, const int* irn, const int* jcn, int* 
     p->layout = *stage_layout;
     p->riccati = std::make_unique<RiccatiKkt>();
     if (!p->riccati->analyse(*stage_layout, n, nz, irn, jcn)) {
-      if (!warned_) {
+      ++stats_.mumps_only_patterns;
+      // A system of another size is Ipopt's restoration phase (its own variables): expected.
+      const bool other_size = stage_layout->size() != n;
+      if (!warned_ && !other_size) {
         std::fprintf(stderr, "concord: KKT pattern not in stage form (%s): MUMPS factorizes it\n",
                      p->riccati->why());
         warned_ = true;
@@ -224,15 +231,20 @@ int KktFactorCache::factorize(int handle, int n, int nz, const double* values,
   ++stats_.factorizations;
   p->riccati_factors = false;
   if (p->riccati) {
-    if (p->riccati->factorize(values)) {
+    if (pivot_tolerance > kInitialPivotTolerance) {
+      ++stats_.riccati_fallbacks;
+      stats_.last_fallback = "Ipopt asked for a more stable factorization";
+    } else if (p->riccati->factorize(values)) {
       ++stats_.riccati_factorizations;
       p->riccati_factors = true;
       *negative_pivots = p->riccati->negative_eigenvalues();
       return 0;
+    } else {
+      ++stats_.riccati_fallbacks;
+      stats_.last_fallback = p->riccati->why();
     }
-    ++stats_.riccati_fallbacks;
-    stats_.last_fallback = p->riccati->why();
   }
+  ++stats_.mumps_factorizations;
   DMUMPS_STRUC_C& m = p->mumps;
   m.a = const_cast<double*>(values);  // read during analysis and factorization only
   m.cntl[0] = pivot_tolerance;        // CNTL(1): relative threshold for pivoting

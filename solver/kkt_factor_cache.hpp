@@ -30,14 +30,16 @@ struct KktFactorCacheStats {
   long reuses = 0;          ///< Ipopt calls that found their pattern in the cache
   long factorizations = 0;  ///< numeric factorizations (including retries for wrong inertia)
   long evictions = 0;       ///< patterns dropped because the cache was full
-  // Of the last factorization (MUMPS's RINFOG(3), INFOG(9), INFOG(13)):
+  // Of the last MUMPS factorization (its RINFOG(3), INFOG(9), INFOG(13)):
   double last_flops = 0;         ///< floating-point operations of the elimination
   long last_factor_entries = 0;  ///< entries of the factors
   long last_delayed_pivots = 0;  ///< pivots delayed to a parent front for stability
   // With the Riccati recursion (riccati_kkt.hpp) in front of MUMPS:
   long riccati_factorizations = 0;  ///< factorizations done by the recursion
-  long riccati_fallbacks = 0;       ///< factorizations it handed to MUMPS
+  long mumps_factorizations = 0;    ///< factorizations done by MUMPS (all of them)
+  long riccati_fallbacks = 0;       ///< of those, systems of a stage-form pattern it handed over
   const char* last_fallback = "";   ///< why it handed over the last one
+  long mumps_only_patterns = 0;     ///< patterns not in stage form (e.g. Ipopt's restoration phase)
   double factorize_seconds = 0;     ///< wall time in factorizations (either solver)
   double solve_seconds = 0;         ///< wall time in back-solves
 };
@@ -47,6 +49,11 @@ std::string kkt_summary(const KktFactorCacheStats& s);
 
 class KktFactorCache {
  public:
+  /// Ipopt's first pivot tolerance (ma27_pivtol, set by SubsystemSolver). Ipopt raises it when a
+  /// solve was not accurate enough; the recursion has no pivoting to tighten, so a raised
+  /// tolerance sends the factorization to MUMPS.
+  static constexpr double kInitialPivotTolerance = 1e-6;
+
   /// capacity: how many patterns keep their analysis (least recently used dropped first);
   /// icntl: MUMPS ICNTL(i) = value settings over the defaults below (1-based i, as in MUMPS's
   /// guide); riccati: factorize with the stage recursion when the active layout allows it (see

@@ -7,9 +7,10 @@ namespace concord::solver {
 
 namespace {
 
-// A Cholesky pivot this small against the block's largest diagonal entry means the block is
-// (numerically) not positive definite: MUMPS decides instead.
-constexpr double kPivotRatio = 1e-16;
+// A Cholesky pivot (squared) this small against its own diagonal entry means the block is
+// (numerically) not positive definite, or singular: MUMPS decides instead. Per pivot, so that a
+// barrier term of 1e10 on one variable does not make a small weight on another look singular.
+constexpr double kPivotRatio = 1e-12;
 // Smallest |pivot| of the LU of E's mass-matrix block, against the largest, for it to count as
 // invertible.
 constexpr double kMinPivotRatio = 1e-12;
@@ -19,9 +20,12 @@ bool well_posed(const Eigen::LLT<Eigen::MatrixXd>& llt, const Block& block) {
   if (llt.info() != Eigen::Success) return false;
   if (block.rows() == 0) return true;
   const auto pivots = llt.matrixLLT().diagonal();
-  if (!block.diagonal().allFinite() || !pivots.allFinite()) return false;  // NaN never passes
-  const double largest = block.diagonal().cwiseAbs().maxCoeff();
-  return pivots.minCoeff() * pivots.minCoeff() > kPivotRatio * largest;
+  const auto diagonal = block.diagonal();
+  if (!diagonal.allFinite() || !pivots.allFinite()) return false;  // NaN never passes
+  for (Eigen::Index i = 0; i < pivots.size(); ++i) {
+    if (!(pivots[i] * pivots[i] > kPivotRatio * std::abs(diagonal[i]))) return false;
+  }
+  return true;
 }
 
 void copy_lower_to_upper(Eigen::MatrixXd& m) {
@@ -37,6 +41,13 @@ void symmetrize(Eigen::MatrixXd& m) {
 }
 
 }  // namespace
+
+// L^-1 B or L^-T B in place; nothing for an empty B (Eigen's triangular solve binds a reference to
+// its data, null for an empty matrix).
+template <typename Triangle, typename Dense>
+void solve_in_place(const Triangle& t, Dense&& b) {
+  if (b.size() > 0) t.solveInPlace(b);
+}
 
 template <typename Dense>
 void RiccatiKkt::solve_transition(const Stage& s, Dense& y) {
@@ -257,7 +268,7 @@ bool RiccatiKkt::factorize(const double* values) {
     }
   }
   for (auto& q : ineq_) q.a = q.o = q.c = 0;
-  bool regularized_equalities = false;
+  bool regularized_equalities = false, finite = true;
   for (int t = 0; t < nz_; ++t) {
     const double v = values[t];
     const Destination& d = dest_[t];
@@ -292,6 +303,7 @@ bool RiccatiKkt::factorize(const double* values) {
         break;
       case Kind::kIneqJ:
         jd_values_[t] = v;
+        finite &= std::isfinite(v);  // unused when its row's sigma is 0: checked here
         break;
       case Kind::kEqualityDiag:
         regularized_equalities |= (v != 0.0);
@@ -302,7 +314,7 @@ bool RiccatiKkt::factorize(const double* values) {
   }
   // Ipopt regularizes the equality rows only when it judged the Jacobian rank deficient: MUMPS.
   if (regularized_equalities) return fail("regularized equality rows");
-  values_ = values;
+  if (!finite) return fail("non-finite values");
   // Each inequality row's (s, y_d) pair: sigma J^T J into its stage's Hessian.
   for (auto& q : ineq_) {
     q.den = q.a * q.c + q.o * q.o;
@@ -371,9 +383,9 @@ bool RiccatiKkt::factorize(const double* values) {
     s.R.compute(Ruu);
     if (!well_posed(s.R, Ruu)) return fail("a reduced Hessian that is not positive definite");
     s.Y = s.Qz.bottomLeftCorner(nuk, nxk);
-    s.R.matrixL().solveInPlace(s.Y);
+    solve_in_place(s.R.matrixL(), s.Y);
     s.Dt = s.Dz.rightCols(nuk).transpose();
-    s.R.matrixL().solveInPlace(s.Dt);
+    solve_in_place(s.R.matrixL(), s.Dt);
     s.P = s.Qz.topLeftCorner(nxk, nxk);
     s.P.noalias() -= s.Y.transpose() * s.Y;
     if (np > 0) {
@@ -383,7 +395,7 @@ bool RiccatiKkt::factorize(const double* values) {
       s.W = s.Dz.leftCols(nxk);
       s.W.noalias() -= s.Dt.transpose() * s.Y;
       s.V = s.W;
-      s.S.matrixL().solveInPlace(s.V);
+      solve_in_place(s.S.matrixL(), s.V);
       s.P.noalias() += s.V.transpose() * s.V;
     } else {
       s.W.resize(0, nxk);
@@ -434,7 +446,7 @@ void RiccatiKkt::solve(double* rhs) {
     if (s.cross) s.rho_z.noalias() -= s.Q.topRightCorner(s.nxk + nuk, nx_) * s.c;
     s.rho_z.noalias() += s.G.transpose() * s.rho_p;
     s.alpha = s.rho_z.tail(nuk);
-    s.R.matrixL().solveInPlace(s.alpha);
+    solve_in_place(s.R.matrixL(), s.alpha);
     s.rho = s.rho_z.head(nxk);
     s.rho.noalias() -= s.Y.transpose() * s.alpha;
     if (np > 0) {
@@ -442,9 +454,9 @@ void RiccatiKkt::solve(double* rhs) {
       s.dp.noalias() -= s.D.rightCols(nx_) * s.c;
       s.beta.noalias() = s.Dt.transpose() * s.alpha;
       s.beta -= s.dp;
-      s.S.matrixL().solveInPlace(s.beta);
+      solve_in_place(s.S.matrixL(), s.beta);
       s.nu = s.beta;
-      s.S.matrixU().solveInPlace(s.nu);
+      solve_in_place(s.S.matrixU(), s.nu);
       s.rho.noalias() -= s.W.transpose() * s.nu;
     }
   }
@@ -466,12 +478,12 @@ void RiccatiKkt::solve(double* rhs) {
     u.noalias() -= s.Y * x;
     if (np > 0) {
       s.nu.noalias() = s.W * x;
-      s.S.matrixL().solveInPlace(s.nu);
+      solve_in_place(s.S.matrixL(), s.nu);
       s.nu += s.beta;
-      s.S.matrixU().solveInPlace(s.nu);
+      solve_in_place(s.S.matrixU(), s.nu);
       u.noalias() -= s.Dt * s.nu;
     }
-    s.R.matrixU().solveInPlace(u);
+    solve_in_place(s.R.matrixU(), u);
     s.z.head(nxk) = x;
     next.xs = s.c;
     next.xs.noalias() += s.G * s.z;

@@ -14,13 +14,14 @@
 //   [ 0         D_s   0       -I    ]
 //   [ J_c       0     -d_c    0     ]
 //   [ J_d       -I    0       -d_d  ]
-// Each inequality row's (s, y_d) pair is eliminated first (a 2 x 2 block of inertia (1, 1) whatever
-// its values), adding sigma J_d^T J_d to W. Then, stage k from the last: the next state x_{k+1}
-// and the transition multipliers (a block of inertia (n, n) when the transition Jacobian E is
-// invertible), then the controls u_k (the reduced Hessian R, which must be positive definite) and
-// the path-row multipliers (-D R^-1 D^T, negative definite when D has full row rank). When all
-// three hold the inertia is exactly the one Ipopt asks for; when one fails, or d_c is not zero,
-// factorize() returns false and the caller uses MUMPS, which finds the true inertia.
+// Each inequality row's (s, y_d) pair is eliminated first (a 2 x 2 block [D_s -1; -1 -d_d] of
+// inertia (1, 1) whenever D_s d_d + 1 > 0, checked), adding sigma J_d^T J_d to W. Then, stage k
+// from the last: the next state x_{k+1} and the transition multipliers (a block of inertia (n, n)
+// when the transition Jacobian E is invertible), then the controls u_k (the reduced Hessian R,
+// which must be positive definite) and the path-row multipliers (-D R^-1 D^T, negative definite
+// when D has full row rank). When all three hold the inertia is exactly the one Ipopt asks for;
+// when one fails, or d_c is not zero, factorize() returns false and the caller uses MUMPS, which
+// finds the true inertia.
 
 #include <Eigen/Dense>
 #include <vector>
@@ -137,7 +138,6 @@ class RiccatiKkt {
   std::vector<Inequality> ineq_;
   std::vector<Destination> dest_;
   Eigen::LLT<Matrix> first_state_;  // of P_0 when stage 0 has free states
-  const double* values_ = nullptr;
   std::vector<double> jd_values_;  // the inequality rows' Jacobian values of the last factorization
   Vector work_;
   const char* why_ = "";

@@ -164,9 +164,11 @@ void expect_riccati_matches_mumps(const config::Config& config, const std::strin
               worst, kkt_summary(s).c_str());
   if (by_recursion) {
     EXPECT_EQ(s.riccati_factorizations, s.factorizations);
+    EXPECT_EQ(s.mumps_factorizations, 0);
     EXPECT_GE(s.riccati_factorizations, calls);  // every call's step came from the recursion
   } else {
     EXPECT_EQ(s.riccati_fallbacks, s.factorizations);
+    EXPECT_EQ(s.mumps_factorizations, s.factorizations);
     EXPECT_STREQ(s.last_fallback, "a singular transition Jacobian");
   }
   EXPECT_EQ(mumps.kkt_cache_stats().riccati_factorizations, 0);

@@ -30,7 +30,7 @@ struct Chain {
   std::vector<double> values;
 
   explicit Chain(unsigned seed, double slack_weight_of_spanning_rows = 0.3,
-                 double control_curvature = 1.0) {
+                 double control_curvature = 1.0, int path_rows = 1) {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     layout.num_stages = N;
@@ -58,8 +58,10 @@ struct Chain {
         layout.c_stage.push_back(k);
         layout.c_transition.push_back(t);
       }
-      layout.c_stage.push_back(k);
-      layout.c_transition.push_back(-1);
+      for (int p = 0; p < path_rows; ++p) {
+        layout.c_stage.push_back(k);
+        layout.c_transition.push_back(-1);
+      }
       layout.d_stage.push_back(k);
       layout.d_stage.push_back(k);
     }
@@ -102,8 +104,8 @@ struct Chain {
         for (int j : x_of[k]) sym(row, j, u(rng));
         for (int j : u_of[k]) sym(row, j, u(rng));
       }
-      // Path row on x_k, u_k and x_{k+1}.
-      {
+      // Path rows on x_k, u_k and x_{k+1}.
+      for (int p = 0; p < path_rows; ++p) {
         const int row = off_c + c++;
         for (int j : x_of[k]) sym(row, j, u(rng));
         sym(row, u_of[k][0], 1.0 + u(rng) * 0.5);
@@ -193,6 +195,16 @@ TEST(RiccatiKktSynthetic, RefusesAnIndefiniteReducedHessian) {
   EXPECT_STREQ(r.why(), "a reduced Hessian that is not positive definite");
 }
 
+// More path rows than controls: their control block cannot have full row rank, so the recursion
+// cannot eliminate them (they constrain the state), whatever the matrix's inertia: MUMPS decides.
+TEST(RiccatiKktSynthetic, RefusesMorePathRowsThanControls) {
+  Chain ch(6, 0.3, 1.0, 3);
+  RiccatiKkt r;
+  ASSERT_TRUE(r.analyse(ch.layout, ch.n, ch.nz(), ch.irn.data(), ch.jcn.data())) << r.why();
+  EXPECT_FALSE(r.factorize(ch.values.data()));
+  EXPECT_STREQ(r.why(), "path rows that are (nearly) dependent");
+}
+
 TEST(RiccatiKktSynthetic, RefusesRegularizedEqualityRowsAndNonFiniteValues) {
   Chain ch(4);
   RiccatiKkt r;
@@ -208,6 +220,23 @@ TEST(RiccatiKktSynthetic, RefusesRegularizedEqualityRowsAndNonFiniteValues) {
   v[0] = std::numeric_limits<double>::quiet_NaN();
   EXPECT_FALSE(r.factorize(v.data()));
   EXPECT_TRUE(r.factorize(ch.values.data()));  // and recovers on good values
+  // A NaN in a free inequality row's Jacobian (D_s = 0, so the row adds nothing to the Hessian).
+  Chain free_rows(4, 0.0);
+  ASSERT_TRUE(r.analyse(free_rows.layout, free_rows.n, free_rows.nz(), free_rows.irn.data(),
+                        free_rows.jcn.data()));
+  v = free_rows.values;
+  const int off_d = free_rows.nxt + free_rows.nd + free_rows.nc;
+  bool poisoned = false;
+  for (int t = 0; t < free_rows.nz() && !poisoned; ++t) {
+    const int row = free_rows.irn[t] - 1, col = free_rows.jcn[t] - 1;
+    if (row == off_d + 1 && col < free_rows.nxt) {  // stage 0's spanning row, a variable entry
+      v[t] = std::numeric_limits<double>::infinity();
+      poisoned = true;
+    }
+  }
+  ASSERT_TRUE(poisoned);
+  EXPECT_FALSE(r.factorize(v.data()));
+  EXPECT_STREQ(r.why(), "non-finite values");
 }
 
 TEST(RiccatiKktSynthetic, RefusesPatternsOutsideTheStageForm) {
