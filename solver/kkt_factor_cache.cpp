@@ -39,34 +39,39 @@ class ScopedTimer {
   Clock::time_point start_;
 };
 
-std::uint64_t pattern_hash(int n, int nz, const int* irn, const int* jcn) {
-  std::uint64_t h = 1469598103934665603ULL;  // FNV-1a
-  auto mix = [&h](std::uint64_t v) {
-    h ^= v;
-    h *= 1099511628211ULL;
-  };
-  mix(static_cast<std::uint64_t>(n));
-  mix(static_cast<std::uint64_t>(nz));
-  for (int i = 0; i < nz; ++i) {
-    mix((static_cast<std::uint64_t>(static_cast<std::uint32_t>(irn[i])) << 32) |
-        static_cast<std::uint32_t>(jcn[i]));
+// FNV-1a over 64-bit words.
+class Fnv {
+ public:
+  void mix(std::uint64_t v) {
+    h_ ^= v;
+    h_ *= 1099511628211ULL;
   }
-  return h;
+  std::uint64_t value() const { return h_; }
+
+ private:
+  std::uint64_t h_ = 1469598103934665603ULL;
+};
+
+std::uint64_t pattern_hash(int n, int nz, const int* irn, const int* jcn) {
+  Fnv h;
+  h.mix(static_cast<std::uint64_t>(n));
+  h.mix(static_cast<std::uint64_t>(nz));
+  for (int i = 0; i < nz; ++i) {
+    h.mix((static_cast<std::uint64_t>(static_cast<std::uint32_t>(irn[i])) << 32) |
+          static_cast<std::uint32_t>(jcn[i]));
+  }
+  return h.value();
 }
 
 std::uint64_t layout_hash(int n, int nz, const KktStageLayout& l) {
-  std::uint64_t h = 1469598103934665603ULL;  // FNV-1a
-  auto mix = [&h](std::uint64_t v) {
-    h ^= v;
-    h *= 1099511628211ULL;
-  };
-  mix(static_cast<std::uint64_t>(n));
-  mix(static_cast<std::uint64_t>(nz));
+  Fnv h;
+  h.mix(static_cast<std::uint64_t>(n));
+  h.mix(static_cast<std::uint64_t>(nz));
   for (const auto* v : {&l.x_stage, &l.x_state, &l.c_stage, &l.c_transition, &l.d_stage}) {
-    mix(v->size());
-    for (int i : *v) mix(static_cast<std::uint32_t>(i));
+    h.mix(v->size());
+    for (int i : *v) h.mix(static_cast<std::uint32_t>(i));
   }
-  return h;
+  return h.value();
 }
 
 }  // namespace

@@ -90,6 +90,27 @@ TEST(KktFactorCache, RefusesAWrongSizeAnUnknownHandleAndUnsupportedOptions) {
   EXPECT_NO_THROW(KktFactorCache(8, {{7, 2}, {14, 50}}));
 }
 
+// Runs `calls` one-iteration warm calls of both solvers on the same problem, the contacts changing
+// from call to call (a trot, every third call standing), and records the largest relative
+// deviation of a's iterate from b's in *worst (each call must stay under 1e-7).
+void compare_iterates(OcpProblem& problem, SubsystemSolver& a, SubsystemSolver& b, int calls,
+                      double* worst) {
+  const auto stand = testing::standing_reference(problem);
+  const auto trot = testing::standing_reference(problem, {0, 3}, 4, 9);
+  *worst = 0;
+  for (int call = 0; call < calls; ++call) {
+    problem.set_reference(call % 3 == 2 ? stand : trot);
+    const SolveResult ra = a.solve();
+    const SolveResult rb = b.solve();
+    ASSERT_TRUE(ra.usable) << ra.status_text;
+    ASSERT_TRUE(rb.usable) << rb.status_text;
+    const double scale = 1.0 + b.x().cwiseAbs().maxCoeff();
+    const double deviation = (a.x() - b.x()).cwiseAbs().maxCoeff() / scale;
+    ASSERT_LT(deviation, 1e-7) << problem.subsystem().name << ", call " << call;
+    *worst = std::max(*worst, deviation);
+  }
+}
+
 // One-iteration warm calls while the contact pattern changes from call to call: the cached solver
 // analyses each pattern once and reproduces the iterates of Ipopt's own MUMPS interface (to
 // rounding: the two order the KKT matrix differently).
@@ -99,25 +120,14 @@ TEST(KktFactorCache, IpoptIteratesMatchIpoptsOwnMumpsInterface) {
   VectorX q, v;
   testing::standing_state(problem, q, v);
   problem.set_initial_state(q, v);
-  const auto stand = testing::standing_reference(problem);
-  const auto trot = testing::standing_reference(problem, {0, 3}, 4, 9);
   SolverOptions cached_options, ipopt_options;
   cached_options.linear_solver = "mumps-cached";
   ipopt_options.linear_solver = "mumps";
   SubsystemSolver cached(problem, cached_options), reference(problem, ipopt_options);
   const int calls = 24;
   double worst = 0;
-  for (int call = 0; call < calls; ++call) {
-    problem.set_reference(call % 3 == 2 ? stand : trot);
-    const SolveResult a = cached.solve();
-    const SolveResult b = reference.solve();
-    ASSERT_TRUE(a.usable) << a.status_text;
-    ASSERT_TRUE(b.usable) << b.status_text;
-    const double scale = 1.0 + reference.x().cwiseAbs().maxCoeff();
-    const double deviation = (cached.x() - reference.x()).cwiseAbs().maxCoeff() / scale;
-    ASSERT_LT(deviation, 1e-7) << "call " << call;
-    worst = std::max(worst, deviation);
-  }
+  compare_iterates(problem, cached, reference, calls, &worst);
+  if (HasFatalFailure()) return;
   std::printf("largest relative deviation of the iterates over %d calls: %.1e\n", calls, worst);
   const auto& s = cached.kkt_cache_stats();
   EXPECT_EQ(s.analyses, 2);  // the two contact patterns
@@ -140,25 +150,14 @@ void expect_riccati_matches_mumps(const config::Config& config, const std::strin
     problem.admm().sigma = 1e-2;
     for (auto& z : problem.admm().z) z << 0.2, 0, 0, 0, 0, 0;
   }
-  const auto stand = testing::standing_reference(problem);
-  const auto trot = testing::standing_reference(problem, {0, 3}, 4, 9);
   SolverOptions riccati_options, mumps_options;
   riccati_options.linear_solver = "riccati";
   mumps_options.linear_solver = "mumps-cached";
   SubsystemSolver riccati(problem, riccati_options), mumps(problem, mumps_options);
   const int calls = 24;
   double worst = 0;
-  for (int call = 0; call < calls; ++call) {
-    problem.set_reference(call % 3 == 2 ? stand : trot);
-    const SolveResult a = riccati.solve();
-    const SolveResult b = mumps.solve();
-    ASSERT_TRUE(a.usable) << a.status_text;
-    ASSERT_TRUE(b.usable) << b.status_text;
-    const double scale = 1.0 + mumps.x().cwiseAbs().maxCoeff();
-    const double deviation = (riccati.x() - mumps.x()).cwiseAbs().maxCoeff() / scale;
-    ASSERT_LT(deviation, 1e-7) << subsystem << ", call " << call;
-    worst = std::max(worst, deviation);
-  }
+  compare_iterates(problem, riccati, mumps, calls, &worst);
+  if (::testing::Test::HasFatalFailure()) return;
   const auto& s = riccati.kkt_cache_stats();
   std::printf("%s: largest relative deviation over %d calls %.1e; %s\n", subsystem.c_str(), calls,
               worst, kkt_summary(s).c_str());
