@@ -152,8 +152,9 @@ SubsystemSolver::SubsystemSolver(OcpProblem& problem, const SolverOptions& optio
   o->SetStringValue("sb", "yes");  // no banner
   o->SetIntegerValue("print_level", options.print_level);
   if (options.linear_solver == "mumps-cached" || options.linear_solver == "riccati") {
-    // MUMPS through Ipopt's MA27 slot, analysis reused per pattern (kkt_factor_cache.hpp). The
-    // pivot tolerances are those of Ipopt's MUMPS interface (mumps_pivtol, mumps_pivtolmax).
+    // Our KKT solve through Ipopt's MA27 slot: the Riccati recursion (riccati_kkt.hpp) and/or MUMPS
+    // with its analysis reused per pattern (kkt_factor_cache.hpp). The pivot tolerances are those
+    // of Ipopt's MUMPS interface (mumps_pivtol, mumps_pivtolmax).
     KktFactorCache::register_with_ipopt();
     o->SetStringValue("linear_solver", "ma27");
     o->SetStringValue("linear_system_scaling", "none");
