@@ -8,39 +8,47 @@
 # handling, waiting for a core, coordinator, messaging and its transport part), and the ratios
 # centralized/distributed, also with the measured transport as the messaging (without the waits of
 # solvers that outnumber the cores); writes the solve-time histograms into the output directory.
-# Usage: benchmark/bench_distributed.sh [--duration S] [--out DIR] [--linear-solver S]
-#        (docs/benchmarks.md; --linear-solver: riccati, the default, mumps-cached or mumps)
+# Usage: benchmark/bench_distributed.sh [--duration S] [--out DIR] [--linear-solver S] [--repeat N]
+#        (docs/benchmarks.md; --linear-solver: riccati, the default, mumps-cached or mumps;
+#        --repeat: the four runs N times in turn, the tables of the last, the ratios of each and
+#        their medians)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 duration=6
 linear_solver=riccati
+repeat=1
 out=$root/runs/bench_distributed_$(date +%Y%m%d-%H%M%S)
 while [[ $# -gt 0 ]]; do
   case $1 in
     --duration) duration=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
     --linear-solver) linear_solver=$2; shift 2 ;;
-    --help|-h) sed -n 2,12p "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --repeat) repeat=$2; shift 2 ;;
+    --help|-h) sed -n 2,14p "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "bench_distributed: unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
 done
+[[ $repeat =~ ^[1-9][0-9]*$ ]] || { echo "bench_distributed: --repeat $repeat: must be a count >= 1" >&2; exit 2; }
 mkdir -p "$out"
 port=7801
-for scenario in quadruped_trot_centralized quadruped_trot_distributed arm_trot_centralized arm_trot_distributed; do
-  echo "bench_distributed: $scenario, $duration s ..."
-  "$root/tools/launch.sh" --scenario "$scenario" --duration "$duration" --clock lockstep \
-    --linear-solver "$linear_solver" --lcm-url "udpm://239.255.76.67:$port?ttl=0" --log-dir "$out/$scenario" > "$out/$scenario.out" 2>&1 || \
-    echo "bench_distributed: $scenario ended with status $? (see $out/$scenario.out)"
-  port=$((port + 1))
+for ((rep = 1; rep <= repeat; ++rep)); do
+  for scenario in quadruped_trot_centralized quadruped_trot_distributed arm_trot_centralized arm_trot_distributed; do
+    echo "bench_distributed: $scenario, $duration s (run $rep of $repeat) ..."
+    "$root/tools/launch.sh" --scenario "$scenario" --duration "$duration" --clock lockstep \
+      --linear-solver "$linear_solver" --lcm-url "udpm://239.255.76.67:$port?ttl=0" --log-dir "$out/$scenario" >> "$out/$scenario.out" 2>&1 || \
+      echo "bench_distributed: $scenario ended with status $? (see $out/$scenario.out)"
+    port=$((port + 1))
+  done
 done
 /usr/bin/python3 - "$out" <<'PY'
 import csv, glob, math, os, statistics, sys
 out = sys.argv[1]
-def run_dir(s):
-    d = sorted(glob.glob(os.path.join(out, s, "*")))
-    return d[-1] if d else None
-def load(s):
-    d = run_dir(s)
+def run_dirs(s):
+    return sorted(glob.glob(os.path.join(out, s, "*")))  # one per repetition, oldest first
+def load(s, d=None):
+    if d is None:
+        dirs = run_dirs(s)
+        d = dirs[-1] if dirs else None
     if not d or not os.path.exists(os.path.join(d, "ticks.csv")):
         return None
     rows = list(csv.DictReader(open(os.path.join(d, "ticks.csv"))))[1:]  # the cold first tick apart
@@ -129,6 +137,22 @@ for robot in ["quadruped", "arm"]:
               c["path50"] / d["path50"], "2x" if robot == "quadruped" else "4x"))
         print("%-9s   with the least-delayed subsystem's transport as the messaging: %.2f against %.2f ms, %.2fx" % (
               "", 1e3 * c["patht50"], 1e3 * d["patht50"], c["patht50"] / d["patht50"]))
+# With --repeat: the ratios of every repetition (centralized and distributed runs of the same turn)
+# and their medians, the figure to quote on a noisy machine.
+for robot in ["quadruped", "arm"]:
+    cs, ds = run_dirs(robot + "_trot_centralized"), run_dirs(robot + "_trot_distributed")
+    if min(len(cs), len(ds)) < 2:
+        continue
+    path, trans = [], []
+    for cd, dd in zip(cs, ds):
+        c, d = load(None, cd), load(None, dd)
+        if c and d:
+            path.append(c["path50"] / d["path50"])
+            trans.append(c["patht50"] / d["patht50"])
+    if path:
+        print("%-9s over %d runs: critical path %.2fx median (%s), transport path %.2fx median (%s)" % (
+              robot, len(path), statistics.median(path), ", ".join("%.2f" % x for x in path),
+              statistics.median(trans), ", ".join("%.2f" % x for x in trans)))
 PY
 for robot in quadruped arm; do
   a=$(ls -d "$out/${robot}_trot_centralized"/*/ 2>/dev/null | tail -1); b=$(ls -d "$out/${robot}_trot_distributed"/*/ 2>/dev/null | tail -1)
