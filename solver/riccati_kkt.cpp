@@ -51,18 +51,18 @@ void solve_in_place(const Triangle& t, Dense&& b) {
 
 template <typename Dense>
 void RiccatiKkt::solve_transition(const Stage& s, Dense& y) {
-  const int r = s.split, nq = static_cast<int>(s.dg.size());
+  const int r = s.split, nq = static_cast<int>(s.E.rows()) - r;
   y.topRows(r) = s.lu.solve(y.topRows(r));
   if (nq == 0) return;
-  y.bottomRows(nq).noalias() -= s.X * y.topRows(r);
-  y.bottomRows(nq) = s.dg.cwiseInverse().asDiagonal() * y.bottomRows(nq);
+  y.bottomRows(nq).noalias() -= s.E.bottomLeftCorner(nq, r) * y.topRows(r);
+  y.bottomRows(nq) = s.E.diagonal().tail(nq).cwiseInverse().asDiagonal() * y.bottomRows(nq);
 }
 
 void RiccatiKkt::solve_transition_transposed(const Stage& s, Vector& y) {
-  const int r = s.split, nq = static_cast<int>(s.dg.size());
+  const int r = s.split, nq = static_cast<int>(s.E.rows()) - r;
   if (nq > 0) {
-    y.tail(nq) = y.tail(nq).cwiseQuotient(s.dg);
-    y.head(r).noalias() -= s.X.transpose() * y.tail(nq);
+    y.tail(nq) = y.tail(nq).cwiseQuotient(s.E.diagonal().tail(nq));
+    y.head(r).noalias() -= s.E.bottomLeftCorner(nq, r).transpose() * y.tail(nq);
   }
   y.head(r) = s.lu.transpose().solve(y.head(r));
 }
@@ -75,7 +75,6 @@ bool RiccatiKkt::analyse(const KktStageLayout& layout, int n, int nz, const int*
   nx_total_ = static_cast<int>(layout.x_stage.size());
   nc_ = static_cast<int>(layout.c_stage.size());
   nd_ = static_cast<int>(layout.d_stage.size());
-  n_ = n;
   nz_ = nz;
   if (N_ < 1 || nx_ < 1) return fail("no stages");
   stages_.assign(N_ + 1, Stage{});
@@ -346,15 +345,13 @@ bool RiccatiKkt::factorize(const double* values) {
     s.Q.bottomRightCorner(nx_, nx_) += stages_[k + 1].P;
     const int r = s.split, nq = nx_ - r;
     s.lu.compute(s.E.topLeftCorner(r, r));
-    s.X = s.E.bottomLeftCorner(nq, r);
-    s.dg = s.E.diagonal().tail(nq);
     {
       const auto pivots = s.lu.matrixLU().diagonal().cwiseAbs();
       if (r > 0 &&
           (!pivots.allFinite() || !(pivots.minCoeff() > kMinPivotRatio * pivots.maxCoeff()))) {
         return fail("a singular transition Jacobian");
       }
-      if (nq > 0 && !(s.dg.cwiseAbs().minCoeff() > 0))
+      if (nq > 0 && !(s.E.diagonal().tail(nq).cwiseAbs().minCoeff() > 0))
         return fail("a singular transition Jacobian");
     }
     s.G = -s.AB;

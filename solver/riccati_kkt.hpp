@@ -82,8 +82,6 @@ class RiccatiKkt {
     // next configuration), found from the pattern: only M needs a factorization.
     int split = 0;                   // size of M
     Eigen::PartialPivLU<Matrix> lu;  // of M
-    Matrix X;                        // E's bottom-left block
-    Vector dg;                       // E's trailing diagonal
     Matrix G;                        // x_{k+1} = c + G (x_k, u_k): G = -E^-1 [A B]
     Eigen::LLT<Matrix> Qpp_llt;      // of the x_{k+1} block of Q (with the value function)
     Matrix LG, QzpG;                 // products of the reduction
@@ -133,7 +131,7 @@ class RiccatiKkt {
     return false;
   }
 
-  int n_ = 0, nx_total_ = 0, nc_ = 0, nd_ = 0, N_ = 0, nx_ = 0, nz_ = 0;
+  int nx_total_ = 0, nc_ = 0, nd_ = 0, N_ = 0, nx_ = 0, nz_ = 0;
   std::vector<Stage> stages_;
   std::vector<Inequality> ineq_;
   std::vector<Destination> dest_;
