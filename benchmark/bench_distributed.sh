@@ -8,15 +8,21 @@
 # handling, waiting for a core, coordinator, messaging and its transport part), and the ratios
 # centralized/distributed, also with the measured transport as the messaging (without the waits of
 # solvers that outnumber the cores); writes the solve-time histograms into the output directory.
+# Each distributed scenario runs twice: with the coordinator's parallel dispatch (the real tick on
+# this machine) and with its sequential dispatch (the same iterates, one solver at a time, so that
+# each computes alone: its critical path is the one-core-per-subsystem figure without the solvers
+# slowing each other down or waiting for a core).
 # Usage: benchmark/bench_distributed.sh [--duration S] [--out DIR] [--linear-solver S] [--repeat N]
+#                                       [--dispatch parallel|sequential|both]
 #        (docs/benchmarks.md; --linear-solver: riccati, the default, mumps-cached or mumps;
-#        --repeat: the four runs N times in turn, the tables of the last, the ratios of each and
-#        their medians)
+#        --repeat: the runs N times in turn, the tables of the last, the ratios of each and their
+#        medians; --dispatch: which distributed runs, default both)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 duration=6
 linear_solver=riccati
 repeat=1
+dispatch=both
 out=$root/runs/bench_distributed_$(date +%Y%m%d-%H%M%S)
 while [[ $# -gt 0 ]]; do
   case $1 in
@@ -24,19 +30,31 @@ while [[ $# -gt 0 ]]; do
     --out) out=$2; shift 2 ;;
     --linear-solver) linear_solver=$2; shift 2 ;;
     --repeat) repeat=$2; shift 2 ;;
-    --help|-h) sed -n 2,14p "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --dispatch) dispatch=$2; shift 2 ;;
+    --help|-h) sed -n 2,20p "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "bench_distributed: unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
 done
 [[ $repeat =~ ^[1-9][0-9]*$ ]] || { echo "bench_distributed: --repeat $repeat: must be a count >= 1" >&2; exit 2; }
+[[ $dispatch == parallel || $dispatch == sequential || $dispatch == both ]] || { echo "bench_distributed: --dispatch $dispatch: parallel, sequential or both" >&2; exit 2; }
 mkdir -p "$out"
+# Run names: the scenario, and for the sequential dispatch the scenario with _sequential appended.
+runs=()
+for robot in quadruped arm; do
+  runs+=("${robot}_trot_centralized")
+  [[ $dispatch == sequential ]] || runs+=("${robot}_trot_distributed")
+  [[ $dispatch == parallel ]] || runs+=("${robot}_trot_distributed_sequential")
+done
 port=7801
 for ((rep = 1; rep <= repeat; ++rep)); do
-  for scenario in quadruped_trot_centralized quadruped_trot_distributed arm_trot_centralized arm_trot_distributed; do
-    echo "bench_distributed: $scenario, $duration s (run $rep of $repeat) ..."
-    "$root/tools/launch.sh" --scenario "$scenario" --duration "$duration" --clock lockstep \
-      --linear-solver "$linear_solver" --lcm-url "udpm://239.255.76.67:$port?ttl=0" --log-dir "$out/$scenario" >> "$out/$scenario.out" 2>&1 || \
-      echo "bench_distributed: $scenario ended with status $? (see $out/$scenario.out)"
+  for run in "${runs[@]}"; do
+    scenario=${run%_sequential}
+    mode=parallel
+    [[ $run == *_sequential ]] && mode=sequential
+    echo "bench_distributed: $scenario, $mode dispatch, $duration s (run $rep of $repeat) ..."
+    "$root/tools/launch.sh" --scenario "$scenario" --duration "$duration" --clock lockstep --dispatch "$mode" \
+      --linear-solver "$linear_solver" --lcm-url "udpm://239.255.76.67:$port?ttl=0" --log-dir "$out/$run" >> "$out/$run.out" 2>&1 || \
+      echo "bench_distributed: $run ended with status $? (see $out/$run.out)"
     port=$((port + 1))
   done
 done
@@ -107,14 +125,17 @@ def load(s, d=None):
                 vsteady=math.sqrt(statistics.mean([e * e for e in steady])) if steady else float("nan"),
                 zrms=math.sqrt(statistics.mean([(a - b) ** 2 for a, b in zip(z, zr)])) if z else float("nan"),
                 ee50=q(ee, .5), fell=fell, dir=d, split=split)
-res = {s: load(s) for s in ["quadruped_trot_centralized", "quadruped_trot_distributed", "arm_trot_centralized", "arm_trot_distributed"]}
+names = [r + s for r in ["quadruped_trot_", "arm_trot_"] for s in ["centralized", "distributed", "distributed_sequential"]]
+res = {s: load(s) for s in names if run_dirs(s)}
 print()
-print("%-28s %6s %9s %9s %10s %10s %7s %9s %9s %8s %8s %s" % ("configuration", "ticks", "tick p50", "tick p90", "path p50", "path p90", "ADMM it", "v rms", "v steady", "z rms", "ee p50", "falls"))
+print("(_sequential: the coordinator's sequential dispatch; its tick is the sum of the solvers', its path the")
+print("longest single solver's CPU time, coordinator and messaging: one core per subsystem)")
+print("%-38s %6s %9s %9s %10s %10s %7s %9s %9s %8s %8s %s" % ("configuration", "ticks", "tick p50", "tick p90", "path p50", "path p90", "ADMM it", "v rms", "v steady", "z rms", "ee p50", "falls"))
 for s, r in res.items():
     if r is None:
-        print("%-28s (no log)" % s); continue
+        print("%-38s (no log)" % s); continue
     ee = "%6.1fmm" % (1e3 * r["ee50"]) if r["ee50"] == r["ee50"] else "%8s" % "-"
-    print("%-28s %6d %7.2fms %7.2fms %8.2fms %8.2fms %7.2f %7.3fm/s %7.3fm/s %6.3fm %s %s" % (s, r["ticks"], 1e3*r["tick50"], 1e3*r["tick90"],
+    print("%-38s %6d %7.2fms %7.2fms %8.2fms %8.2fms %7.2f %7.3fm/s %7.3fm/s %6.3fm %s %s" % (s, r["ticks"], 1e3*r["tick50"], 1e3*r["tick90"],
           1e3*r["path50"], 1e3*r["path90"], r["iters"], r["vrms"], r["vsteady"], r["zrms"], ee, "FELL" if r["fell"] else "none"))
 print()
 print("where the time goes (medians per tick; the slowest subsystem's Ipopt call without the evaluation, its")
@@ -122,40 +143,51 @@ print("evaluation, its message decoding/encoding; its process CPU time; its wait
 print("the coordinator; the messaging = round trip - slowest solver's wall time, and of it the slowest solver's")
 print("iterate from publication to receipt (to solver) and its answer from publication to the logger (back);")
 print("on 2 cores these hold the wait for a process to run when solvers outnumber cores)")
-print("%-28s %-8s %9s %9s %9s %9s %9s %9s %9s %9s %9s" % ("configuration", "slowest", "Ipopt", "eval", "msg io", "CPU", "waiting", "coord", "messaging", "to solver", "back"))
+print("%-38s %-8s %9s %9s %9s %9s %9s %9s %9s %9s %9s" % ("configuration", "slowest", "Ipopt", "eval", "msg io", "CPU", "waiting", "coord", "messaging", "to solver", "back"))
 for s, r in res.items():
     if r is None:
         continue
     x = r["split"]
-    print("%-28s %-8s %7.2fms %7.2fms %7.2fms %7.2fms %7.2fms %7.2fms %7.2fms %7.2fms %7.2fms" % (s, x["slowest"], 1e3*x["ipopt"], 1e3*x["eval"],
+    print("%-38s %-8s %7.2fms %7.2fms %7.2fms %7.2fms %7.2fms %7.2fms %7.2fms %7.2fms %7.2fms" % (s, x["slowest"], 1e3*x["ipopt"], 1e3*x["eval"],
           1e3*x["io"], 1e3*x["cpu"], 1e3*x["wait"], 1e3*x["coord"], 1e3*x["msg"], 1e3*x["to_solver"], 1e3*x["back"]))
 print()
 for robot in ["quadruped", "arm"]:
-    c, d = res.get(robot + "_trot_centralized"), res.get(robot + "_trot_distributed")
+    paper = "2x" if robot == "quadruped" else "4x"
+    c, d, q = (res.get(robot + "_trot_" + s) for s in ["centralized", "distributed", "distributed_sequential"])
     if c and d:
         print("%-9s centralized/distributed: tick %.2fx, critical path %.2fx (paper: %s)" % (robot, c["tick50"] / d["tick50"],
-              c["path50"] / d["path50"], "2x" if robot == "quadruped" else "4x"))
+              c["path50"] / d["path50"], paper))
         print("%-9s   with the least-delayed subsystem's transport as the messaging: %.2f against %.2f ms, %.2fx" % (
               "", 1e3 * c["patht50"], 1e3 * d["patht50"], c["patht50"] / d["patht50"]))
+    if c and q:
+        print("%-9s centralized/distributed, one core per subsystem (sequential dispatch): critical path %.2f against %.2f ms, %.2fx (paper: %s)" % (
+              robot, 1e3 * c["path50"], 1e3 * q["path50"], c["path50"] / q["path50"], paper))
 # With --repeat: the ratios of every repetition (centralized and distributed runs of the same turn)
 # and their medians, the figure to quote on a noisy machine.
 for robot in ["quadruped", "arm"]:
-    cs, ds = run_dirs(robot + "_trot_centralized"), run_dirs(robot + "_trot_distributed")
-    if min(len(cs), len(ds)) < 2:
+    cs, ds, qs = (run_dirs(robot + "_trot_" + s) for s in ["centralized", "distributed", "distributed_sequential"])
+    if len(cs) < 2:
         continue
-    path, trans = [], []
+    path, trans, alone = [], [], []
     for cd, dd in zip(cs, ds):
         c, d = load(None, cd), load(None, dd)
         if c and d:
             path.append(c["path50"] / d["path50"])
             trans.append(c["patht50"] / d["patht50"])
+    for cd, qd in zip(cs, qs):
+        c, q = load(None, cd), load(None, qd)
+        if c and q:
+            alone.append(c["path50"] / q["path50"])
+    fmt = lambda xs: "%.2fx median (%s)" % (statistics.median(xs), ", ".join("%.2f" % x for x in xs))
     if path:
-        print("%-9s over %d runs: critical path %.2fx median (%s), transport path %.2fx median (%s)" % (
-              robot, len(path), statistics.median(path), ", ".join("%.2f" % x for x in path),
-              statistics.median(trans), ", ".join("%.2f" % x for x in trans)))
+        print("%-9s over %d runs: critical path %s, transport path %s" % (robot, len(path), fmt(path), fmt(trans)))
+    if alone:
+        print("%-9s over %d runs: one core per subsystem (sequential dispatch) %s" % (robot, len(alone), fmt(alone)))
 PY
 for robot in quadruped arm; do
-  a=$(ls -d "$out/${robot}_trot_centralized"/*/ 2>/dev/null | tail -1); b=$(ls -d "$out/${robot}_trot_distributed"/*/ 2>/dev/null | tail -1)
+  a=$(ls -d "$out/${robot}_trot_centralized"/*/ 2>/dev/null | tail -1)
+  b=$(ls -d "$out/${robot}_trot_distributed"/*/ 2>/dev/null | tail -1)
+  [[ -n "$b" ]] || b=$(ls -d "$out/${robot}_trot_distributed_sequential"/*/ 2>/dev/null | tail -1)
   if [[ -n "$a" && -n "$b" ]]; then
     "$root/tools/plot_run.py" --compare "$a" "$b" --labels centralized distributed --out "$out/$robot" > /dev/null 2>&1 || true
   fi

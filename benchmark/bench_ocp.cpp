@@ -142,6 +142,7 @@ void run(const config::Config& cfg, const std::string& name, int calls, int thre
   }
   std::vector<std::vector<double>> wall(solvers.size()), eval(solvers.size()),
       factor(solvers.size()), backsolve(solvers.size());
+  std::vector<long> points(solvers.size(), 0);
   for (int i = 0; i < calls + 10; ++i) {
     for (std::size_t j = 0; j < solvers.size(); ++j) {
       const solver::KktFactorCacheStats before = s[j]->kkt_cache_stats();
@@ -152,14 +153,17 @@ void run(const config::Config& cfg, const std::string& name, int calls, int thre
       eval[j].push_back(r.eval_time);
       factor[j].push_back(after.factorize_seconds - before.factorize_seconds);
       backsolve[j].push_back(after.solve_seconds - before.solve_seconds);
+      points[j] += r.evaluations;
     }
   }
   for (std::size_t j = 0; j < solvers.size(); ++j) {
     const double w50 = percentile(wall[j], 0.5), e50 = percentile(eval[j], 0.5);
     std::printf("  one-iteration warm call, linear solver %s: median %.3f ms, p90 %.3f ms\n",
                 solvers[j].c_str(), 1e3 * w50, 1e3 * percentile(wall[j], 0.9));
-    std::printf("    evaluation (model, derivatives, assembly): median %.3f ms (%.0f %%)\n",
-                1e3 * e50, 100 * e50 / w50);
+    std::printf(
+        "    evaluation (model, derivatives, assembly): median %.3f ms (%.0f %%), %.2f points "
+        "per call\n",
+        1e3 * e50, 100 * e50 / w50, static_cast<double>(points[j]) / calls);
     const auto& st = s[j]->kkt_cache_stats();
     if (st.factorizations == 0) {  // Ipopt's own MUMPS interface: not timed separately
       std::printf("    Ipopt and MUMPS (the rest): median %.3f ms\n", 1e3 * (w50 - e50));

@@ -32,7 +32,9 @@ int64_t now_us() {
 
 void usage() {
   std::printf(
-      "usage: concord_coordinator --scenario FILE [--lcm-url URL] [--quiet]\n"
+      "usage: concord_coordinator --scenario FILE [--lcm-url URL] [--dispatch "
+      "parallel|sequential]\n"
+      "                           [--quiet]\n"
       "       concord_coordinator --scenario FILE --list-solvers | --print-config\n"
       "Runs the MPC's coordinator: on every ROBOT_STATE it builds the references, sends each "
       "solver its\n"
@@ -42,6 +44,11 @@ void usage() {
       "A solver that does not answer in time: its joints keep their previous command, the tick is\n"
       "reported (ADMM_STATUS stop_reason, missing_answers) and ADMM restarts cold. Runs until "
       "SIGINT/SIGTERM.\n"
+      "--dispatch sequential (a measurement mode; default parallel) sends each solver its iterate\n"
+      "only after the previous solver answered: the same iterates and answers, but every solver\n"
+      "computes alone on the machine, as with a core per subsystem; MPC_TIMING's round trip is "
+      "then\n"
+      "the longest of the solvers' own round trips (what a parallel iteration would take).\n"
       "--list-solvers prints the scenario's solver subsystems, --print-config its robot config "
       "file.\n");
 }
@@ -70,7 +77,7 @@ struct Queue {
 
 int main(int argc, char** argv) {
   std::string scenario_path, url = lcmutil::lcm_url();
-  bool quiet = false, list = false, print_config = false;
+  bool quiet = false, list = false, print_config = false, sequential = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -87,6 +94,14 @@ int main(int argc, char** argv) {
       scenario_path = next();
     } else if (a == "--lcm-url") {
       url = next();
+    } else if (a == "--dispatch") {
+      const std::string d = next();
+      if (d != "parallel" && d != "sequential") {
+        std::fprintf(stderr, "concord_coordinator: --dispatch %s: parallel or sequential\n",
+                     d.c_str());
+        return 2;
+      }
+      sequential = d == "sequential";
     } else if (a == "--quiet") {
       quiet = true;
     } else if (a == "--list-solvers") {
@@ -137,7 +152,7 @@ int main(int argc, char** argv) {
     if (!quiet) {
       std::printf("concord_coordinator: scenario %s, solvers:", scenario.name.c_str());
       for (const auto& s : scenario.solvers) std::printf(" %s", s.c_str());
-      std::printf(", LCM %s\n", url.c_str());
+      std::printf(", %s dispatch, LCM %s\n", sequential ? "sequential" : "parallel", url.c_str());
       std::fflush(stdout);
     }
     auto publish_iterates = [&](const std::vector<std::string>& only) {
@@ -203,20 +218,43 @@ int main(int argc, char** argv) {
       coord.begin_tick(state);
       const double timeout =
           coord.first_tick() ? scenario.startup_timeout : scenario.solver_timeout;
-      bool more = true;
-      while (more && !g_stop) {
-        const auto t_iter = Clock::now();
-        publish_iterates({});
+      // Waits until the solvers in `who` (none: all) have answered or the iteration's timeout.
+      auto await_answers = [&](const std::vector<std::string>& who, Clock::time_point t_iter) {
         auto last_send = Clock::now();
-        while (!coord.all_answered() && since(t_iter) < timeout && !g_stop) {
+        auto pending = [&] {
+          const auto m = coord.missing();
+          if (who.empty()) return !m.empty();
+          return std::find(m.begin(), m.end(), who.front()) != m.end();
+        };
+        while (pending() && since(t_iter) < timeout && !g_stop) {
           const int wait_ms =
               std::max(1, static_cast<int>(1000 * std::min(0.1, timeout - since(t_iter))));
           lcm.handleTimeout(wait_ms);
           take_answers();
-          if (coord.first_tick() && since(last_send) > 1.0 && !coord.all_answered()) {
-            publish_iterates(coord.missing());  // solvers may still be starting
+          if (coord.first_tick() && since(last_send) > 1.0 && pending()) {
+            publish_iterates(who.empty() ? coord.missing() : who);  // solvers may still be starting
             last_send = Clock::now();
           }
+        }
+      };
+      bool more = true;
+      while (more && !g_stop) {
+        const auto t_iter = Clock::now();
+        double round_trip = 0;
+        if (sequential) {
+          // One solver at a time, each with the whole timeout; the iteration's round trip is the
+          // longest single one.
+          for (const auto& s : scenario.solvers) {
+            const auto t_solver = Clock::now();
+            publish_iterates({s});
+            await_answers({s}, t_solver);
+            round_trip = std::max(round_trip, since(t_solver));
+            if (g_stop) break;
+          }
+        } else {
+          publish_iterates({});
+          await_answers({}, t_iter);
+          round_trip = since(t_iter);
         }
         if (g_stop) break;  // stopping: do not report a fallback for a wait cut short
         if (!coord.all_answered()) {
@@ -229,7 +267,7 @@ int main(int argc, char** argv) {
                        timeout);
           ++fallbacks;
         }
-        more = coord.end_iteration(since(t_iter));
+        more = coord.end_iteration(round_trip);
       }
       if (g_stop) break;
       coord.finish_tick(since(t_tick), command, status, timing);

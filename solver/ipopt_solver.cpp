@@ -114,6 +114,7 @@ class IpoptTnlp : public Ipopt::TNLP {
     call_start_ = Clock::now();
     budget_ = budget;
     eval_time_ = 0;
+    evaluations_ = 0;
     iterations_ = 0;
     finite_ = false;
     evaluated_ = false;  // the problem's inputs may have changed since the last call
@@ -124,7 +125,7 @@ class IpoptTnlp : public Ipopt::TNLP {
   OcpProblem& p_;
   VectorX x_, z_l_, z_u_, lambda_;
   double cost_ = 0, budget_ = 0, eval_time_ = 0;
-  int iterations_ = 0;
+  int iterations_ = 0, evaluations_ = 0;
   bool finite_ = false, has_solution_ = false;
   Clock::time_point call_start_;
 
@@ -135,6 +136,7 @@ class IpoptTnlp : public Ipopt::TNLP {
     p_.evaluate(x);
     last_x_ = Eigen::Map<const VectorX>(x, p_.num_variables());
     evaluated_ = true;
+    ++evaluations_;
     eval_time_ += seconds_since(t0);
   }
   bool evaluated_ = false;
@@ -253,6 +255,7 @@ SolveResult SubsystemSolver::solve() {
   r.status_text = status_name(status);
   r.iterations = t.iterations_;
   r.eval_time = t.eval_time_;
+  r.evaluations = t.evaluations_;
   r.cost = t.cost_;
   // A fixed-iteration call ends in Maximum_Iterations_Exceeded (or User_Requested_Stop on the
   // time budget) by design: its iterate is what ADMM and the MPC use.

@@ -41,6 +41,7 @@ struct SolveResult {
   double cost = 0;
   double wall_time = 0;              ///< s, the whole call
   double eval_time = 0;              ///< s, inside our evaluation callbacks
+  int evaluations = 0;               ///< points evaluated (the start, then each line-search trial)
   double max_dynamics_residual = 0;  ///< at the returned iterate
   bool usable = false;               ///< the iterate is finite and may be applied
   std::string status_text;

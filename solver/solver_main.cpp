@@ -104,6 +104,7 @@ int main(int argc, char** argv) {
     concord::subsystem_solution_t out;
     int64_t seq = 0, answered = 0, last_tick = -1;
     double solve_sum = 0;
+    long long evaluation_sum = 0;
     struct Handler {
       void handle(const lcm::ReceiveBuffer* rbuf, const std::string&) {
         pending = true;
@@ -169,6 +170,7 @@ int main(int argc, char** argv) {
       lcm.publish(out_channel, &out);
       ++answered;
       solve_sum += r.wall_time;
+      evaluation_sum += r.evaluations;
       if (!r.usable) {
         std::fprintf(
             stderr,
@@ -179,9 +181,11 @@ int main(int argc, char** argv) {
       }
     }
     std::printf(
-        "concord_solver[%s]: answered %lld iterates, mean solve %.2f ms, dropped %llu messages\n",
+        "concord_solver[%s]: answered %lld iterates, mean solve %.2f ms, %.2f evaluated points "
+        "per call, dropped %llu messages\n",
         subsystem.c_str(), static_cast<long long>(answered),
         answered ? 1e3 * solve_sum / answered : 0.0,
+        answered ? static_cast<double>(evaluation_sum) / static_cast<double>(answered) : 0.0,
         static_cast<unsigned long long>(filter.total_dropped()));
     const auto& kkt = solver.kkt_cache_stats();
     std::printf("concord_solver[%s]: %s\n", subsystem.c_str(), solver::kkt_summary(kkt).c_str());

@@ -15,7 +15,8 @@ readonly drain=0.5          # s after the simulator's end, so that the last mess
 usage() {
   cat <<EOF
 usage: tools/launch.sh [--scenario NAME|FILE] [--duration S] [--clock lockstep|realtime]
-                       [--lcm-url URL] [--log-dir DIR] [--grace S] [--viewer] [--help]
+                       [--lcm-url URL] [--log-dir DIR] [--grace S] [--viewer] [--pin-solvers]
+                       [--linear-solver S] [--dispatch parallel|sequential] [--help]
 
 Runs lcm-logger, the scenario's solvers, the coordinator and the simulator (started in that order,
 all on the same LCM URL) until the simulator has simulated --duration seconds, then stops them and
@@ -34,6 +35,9 @@ summary.json, the timing report (report.txt, CSVs) and its plots (PNGs).
   --pin-solvers         pin solver i to the i-th allowed CPU (modulo their number) with taskset, so
                         that each keeps its core (and its cache) when the solvers fit on the cores
   --linear-solver S     every solver's KKT solver: riccati (default), mumps-cached or mumps
+  --dispatch D          the coordinator's dispatch: parallel (default) or sequential (a
+                        measurement mode: one solver at a time, so that each computes alone, as
+                        with a core per subsystem; same iterates, longer ticks)
   --help                this text
 
 Executables come from \$CONCORD_BUILD_DIR (default: <repo>/build).
@@ -61,6 +65,7 @@ grace=3
 viewer=0
 pin_solvers=0
 linear_solver=riccati
+dispatch=parallel
 while (($# > 0)); do
   opt=$1
   if [[ $opt == --*=* ]]; then # --opt=value
@@ -73,7 +78,7 @@ while (($# > 0)); do
     has_value=0
   fi
   case $opt in
-    --scenario | --duration | --clock | --lcm-url | --log-dir | --grace | --linear-solver)
+    --scenario | --duration | --clock | --lcm-url | --log-dir | --grace | --linear-solver | --dispatch)
       if ((!has_value)); then
         (($# > 0)) || die_usage "$opt needs a value"
         value=$1
@@ -99,6 +104,7 @@ while (($# > 0)); do
     --viewer) viewer=1 ;;
     --pin-solvers) pin_solvers=1 ;;
     --linear-solver) linear_solver=$value ;;
+    --dispatch) dispatch=$value ;;
   esac
 done
 
@@ -110,6 +116,8 @@ is_number "$grace" || die_usage "--grace $grace: must be a number of seconds >= 
 [[ -n $url ]] || die_usage "--lcm-url: empty URL"
 [[ $linear_solver == riccati || $linear_solver == mumps-cached || $linear_solver == mumps ]] ||
   die_usage "--linear-solver $linear_solver: must be riccati, mumps-cached or mumps"
+[[ $dispatch == parallel || $dispatch == sequential ]] ||
+  die_usage "--dispatch $dispatch: must be parallel or sequential"
 [[ -n $log_dir ]] || die_usage "--log-dir: empty directory name"
 
 if [[ -f $scenario ]]; then
@@ -318,7 +326,7 @@ died=
 url_regex=$(printf '%s' "$url" | sed 's:[][\\.*^$?+(){}|]:\\&:g')
 others=$(pgrep -af -- "$url_regex" 2>/dev/null | grep -cE 'concord_(simulator|solver|coordinator)')
 say "run directory $run_dir"
-say "scenario $scenario_name ($scenario_file), ${#solvers[@]} solver(s): ${solvers[*]} ($linear_solver); $clock clock, ${duration} s; LCM $url"
+say "scenario $scenario_name ($scenario_file), ${#solvers[@]} solver(s): ${solvers[*]} ($linear_solver, $dispatch dispatch); $clock clock, ${duration} s; LCM $url"
 if ((${others:-0} > 0)); then
   warn "warning: $others concord process(es) already use $url; the runs will hear each other"
 fi
@@ -346,7 +354,7 @@ if [[ -z $died ]] && ((interrupts == 0)); then
     controller+=("$started_pid")
     i=$((i + 1))
   done
-  start concord_coordinator coordinator.log "$coordinator_exe" --scenario "$scenario_file" --lcm-url "$url"
+  start concord_coordinator coordinator.log "$coordinator_exe" --scenario "$scenario_file" --lcm-url "$url" --dispatch "$dispatch"
   coordinator_pid=$started_pid
   controller+=("$started_pid")
   settle_or_death || died=$event_pid

@@ -10,7 +10,8 @@
 # (integration_log_probe forward-speed: base displacement along the heading over the sim time)
 # within 0.1 m/s of 0.3; the end-of-horizon base position disagreement (summary.json, over the
 # ticks after the first) has a median below 5 mm, and equals the one integration_log_probe computes
-# from the raw solver answers, as does the ticks.csv column; with ee_limit, report.txt's
+# from the raw solver answers, as does the ticks.csv column; the solvers' calls overlap in time
+# (the coordinator's parallel dispatch) in at least 90 % of the iterations; with ee_limit, report.txt's
 # end-effector error median (after the stand phase) below ee_limit and ticks.csv has its column.
 # The figures are printed as "figure: ..." lines.
 
@@ -44,6 +45,10 @@ run_distributed() {
   pinned=$(grep -c 'started concord_solver\[.*taskset -c [0-9]' "$run_dir/launch.log")
   check "--pin-solvers: every solver started under taskset ($pinned)" "p >= 2" -v p="${pinned:-0}"
   [[ -s $run_dir/report.txt ]] && sed 's/^/  | /' "$run_dir/report.txt"
+  local overlapping iterations
+  read -r overlapping iterations < <("$probe" "$run_dir/lcm.log" solver-overlap 2>&1)
+  check "parallel dispatch: the solvers computed at the same time ($overlapping of $iterations iterations overlap)" \
+    "i > 0 && o >= 0.9 * i" -v o="${overlapping:-0}" -v i="${iterations:-0}"
 
   local falls fwd
   falls=$(json_get "$json" falls)

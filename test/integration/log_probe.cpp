@@ -18,6 +18,11 @@
 //                                                 answers to the tick's last ADMM iteration
 //                                                 (ADMM_STATUS.iteration - 1); prints
 //                                                 "<median m> <p90 m> <ticks>"
+//   integration_log_probe LOG solver-overlap      per ADMM iteration answered by two or more
+//                                                 solvers, whether one solver's iterate was
+//                                                 published (utime) before another solver's
+//                                                 answer to the same iteration was: prints
+//                                                 "<overlapping iterations> <iterations>"
 //
 // Prints "<value> <count>" on one line; exit 1 when no state falls in the window or the log cannot
 // be read, 2 on bad usage.
@@ -30,6 +35,7 @@
 #include <map>
 #include <string>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 #include "tools/log_reader.hpp"
@@ -110,6 +116,24 @@ class Disagreement : public concord::tools::LogVisitor {
   std::map<long, int> last_iteration;
 };
 
+class Overlap : public concord::tools::LogVisitor {
+ public:
+  void on_admm_iterate(std::int64_t, const std::string& subsystem,
+                       const concord::admm_iterate_t& m) override {
+    // A re-sent iterate (a solver still starting) counts from its first publication.
+    spans[{m.tick, m.iteration}].try_emplace(subsystem, m.utime, -1);
+  }
+  void on_subsystem_solution(std::int64_t, const std::string& subsystem,
+                             const concord::subsystem_solution_t& m) override {
+    auto& span = spans[{m.tick, m.iteration}];
+    const auto it = span.find(subsystem);
+    if (it != span.end()) it->second.second = m.utime;
+  }
+  /// [published iterate, published answer] per solver, per (tick, iteration).
+  std::map<std::tuple<long, int>, std::map<std::string, std::pair<std::int64_t, std::int64_t>>>
+      spans;
+};
+
 /// numpy's default percentile of sorted values.
 double percentile(const std::vector<double>& v, double q) {
   const double pos = q / 100.0 * static_cast<double>(v.size() - 1);
@@ -123,7 +147,8 @@ int usage() {
                "usage: integration_log_probe LOG joint-speed T0 T1\n"
                "       integration_log_probe LOG sim-time\n"
                "       integration_log_probe LOG forward-speed T0 T1\n"
-               "       integration_log_probe LOG horizon-disagreement\n");
+               "       integration_log_probe LOG horizon-disagreement\n"
+               "       integration_log_probe LOG solver-overlap\n");
   return 2;
 }
 
@@ -164,6 +189,33 @@ int main(int argc, char** argv) {
         return 1;
       }
       std::printf("%.6f %ld\n", probe.speed(), probe.states);
+      return 0;
+    }
+    if (what == "solver-overlap" && argc == 3) {
+      Overlap probe;
+      concord::tools::read_log(log, probe);
+      long iterations = 0, overlapping = 0;
+      for (const auto& [key, per_solver] : probe.spans) {
+        std::vector<std::pair<std::int64_t, std::int64_t>> answered;
+        for (const auto& [name, span] : per_solver) {
+          if (span.second >= 0) answered.push_back(span);
+        }
+        if (answered.size() < 2) continue;
+        std::sort(answered.begin(), answered.end());
+        ++iterations;
+        for (std::size_t i = 1; i < answered.size(); ++i) {
+          if (answered[i].first < answered[i - 1].second) {
+            ++overlapping;
+            break;
+          }
+        }
+      }
+      if (iterations == 0) {
+        std::fprintf(stderr, "integration_log_probe: no iteration with two answers in %s\n",
+                     log.c_str());
+        return 1;
+      }
+      std::printf("%ld %ld\n", overlapping, iterations);
       return 0;
     }
     if (what == "horizon-disagreement" && argc == 3) {
