@@ -2,7 +2,9 @@
 // split into our evaluation and the rest (Ipopt's per-call work, MUMPS), and a full solve from
 // cold, for the whole quadruped and its front half at the default horizon.
 // Run: build/benchmark/bench_ocp [--calls N] [--threads T] [--only quadruped/front]
-//      [--linear-solver mumps-cached|mumps]   (docs/benchmarks.md; both linear solvers by default)
+//      [--linear-solver riccati|mumps-cached|mumps] [--evict-cache MB]   (docs/benchmarks.md)
+// --evict-cache writes MB megabytes of other memory before every call: the caches a solver
+// process finds after the simulator, coordinator, logger and other solvers ran in between.
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
@@ -52,6 +54,13 @@ void standing(solver::OcpProblem& p) {
 }
 
 std::vector<std::pair<std::string, std::string>> g_extra;
+std::vector<char> g_evict;  // --evict-cache: written before every warm call
+
+void evict_caches() {
+  static char round = 0;
+  ++round;
+  for (std::size_t i = 0; i < g_evict.size(); i += 64) g_evict[i] = round;
+}
 std::vector<std::string> g_linear_solvers = {"riccati", "mumps-cached", "mumps"};
 
 /// "mumps-cached" or "mumps", optionally followed by MUMPS ICNTL settings: "mumps-cached:6=5,7=6".
@@ -146,6 +155,7 @@ void run(const config::Config& cfg, const std::string& name, int calls, int thre
   for (int i = 0; i < calls + 10; ++i) {
     for (std::size_t j = 0; j < solvers.size(); ++j) {
       const solver::KktFactorCacheStats before = s[j]->kkt_cache_stats();
+      evict_caches();
       const auto r = s[j]->solve();
       if (i < 10) continue;  // the first calls converge from cold
       const solver::KktFactorCacheStats& after = s[j]->kkt_cache_stats();
@@ -196,12 +206,15 @@ int main(int argc, char** argv) {
       std::printf(
           "usage: bench_ocp [--calls N] [--threads T] [--only quadruped|arm/SUBSYSTEM] "
           "[--linear-solver riccati|mumps-cached[:ICNTL=V,...]|mumps]... [--ipopt NAME "
-          "VALUE]...\n");
+          "VALUE]... [--evict-cache MB]\n");
       return 0;
     }
     if (!std::strcmp(argv[i], "--calls") && i + 1 < argc) calls = std::atoi(argv[++i]);
     if (!std::strcmp(argv[i], "--threads") && i + 1 < argc) threads = std::atoi(argv[++i]);
     if (!std::strcmp(argv[i], "--only") && i + 1 < argc) only = argv[++i];
+    if (!std::strcmp(argv[i], "--evict-cache") && i + 1 < argc) {
+      g_evict.assign(static_cast<std::size_t>(std::atof(argv[++i]) * (1 << 20)), 0);
+    }
     if (!std::strcmp(argv[i], "--linear-solver") && i + 1 < argc) {  // repeatable
       if (!solvers_given) g_linear_solvers.clear();
       solvers_given = true;
@@ -214,7 +227,9 @@ int main(int argc, char** argv) {
   }
   const auto cfg = config::load(std::string(CONCORD_CONFIG_DIR) + "/aliengo.yaml");
   const auto arm = config::load(std::string(CONCORD_CONFIG_DIR) + "/aliengo_z1.yaml");
-  std::printf("bench_ocp: %d warm calls per problem, %d evaluation thread(s)\n", calls, threads);
+  std::printf("bench_ocp: %d warm calls per problem, %d evaluation thread(s)", calls, threads);
+  if (!g_evict.empty()) std::printf(", %zu MB written before every call", g_evict.size() >> 20);
+  std::printf("\n");
   auto bench = [&](const config::Config& c, const std::string& robot, const std::string& sub) {
     if (only.empty() || only == robot + "/" + sub) run(c, sub, calls, threads);
   };

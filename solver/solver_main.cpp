@@ -30,6 +30,41 @@ double process_cpu_seconds() {
 volatile std::sig_atomic_t g_stop = 0;
 void on_signal(int) { g_stop = 1; }
 
+/// Where the time of the one-iteration Ipopt calls went (means).
+struct CallTotals {
+  void add(const solver::SolveResult& r, const solver::KktFactorCacheStats& before,
+           const solver::KktFactorCacheStats& after) {
+    ++calls;
+    wall += r.wall_time;
+    eval += r.eval_time;
+    points += r.evaluations;
+    factorizations += after.factorizations - before.factorizations;
+    factor += after.factorize_seconds - before.factorize_seconds;
+    backsolve += after.solve_seconds - before.solve_seconds;
+  }
+  std::string summary() const {
+    const double n = calls > 0 ? static_cast<double>(calls) : 1.0;
+    char text[400];
+    const int used =
+        std::snprintf(text, sizeof text,
+                      "%ld one-iteration calls, mean %.2f ms = evaluation %.2f ms (%.2f points) + ",
+                      calls, 1e3 * wall / n, 1e3 * eval / n, static_cast<double>(points) / n);
+    const std::size_t at = used > 0 ? static_cast<std::size_t>(used) : 0;
+    if (factorizations == 0) {  // Ipopt's own MUMPS interface: its factorization not timed apart
+      std::snprintf(text + at, sizeof text - at, "Ipopt and MUMPS %.2f ms",
+                    1e3 * (wall - eval) / n);
+    } else {
+      std::snprintf(text + at, sizeof text - at,
+                    "KKT factorization %.2f + back-solves %.2f + Ipopt's own work %.2f ms",
+                    1e3 * factor / n, 1e3 * backsolve / n,
+                    1e3 * (wall - eval - factor - backsolve) / n);
+    }
+    return text;
+  }
+  long calls = 0, points = 0, factorizations = 0;
+  double wall = 0, eval = 0, factor = 0, backsolve = 0;
+};
+
 void usage() {
   std::printf(
       "usage: concord_solver --config FILE --subsystem NAME [--lcm-url URL] [--threads T] "
@@ -103,8 +138,7 @@ int main(int argc, char** argv) {
     concord::admm_iterate_t msg;
     concord::subsystem_solution_t out;
     int64_t seq = 0, answered = 0, last_tick = -1;
-    double solve_sum = 0;
-    long long evaluation_sum = 0;
+    CallTotals one_iteration;  // the warm one-iteration calls (not the cold first tick's)
     struct Handler {
       void handle(const lcm::ReceiveBuffer* rbuf, const std::string&) {
         pending = true;
@@ -159,7 +193,9 @@ int main(int argc, char** argv) {
       const solver::CallSettings call = solver::apply_iterate(msg, problem, x_prev);
       solver.set_max_iterations(call.max_ipopt_iterations);
       solver.set_time_budget(call.time_budget);
+      const solver::KktFactorCacheStats before = solver.kkt_cache_stats();
       const solver::SolveResult r = solver.solve();
+      if (call.max_ipopt_iterations == 1) one_iteration.add(r, before, solver.kkt_cache_stats());
       solver::fill_solution(msg, problem, solver, r, out);
       out.utime = now_us();
       out.seq = seq++;
@@ -169,8 +205,6 @@ int main(int argc, char** argv) {
       out.receive_to_send_cpu = std::max(0.0, process_cpu_seconds() - handler.received_cpu);
       lcm.publish(out_channel, &out);
       ++answered;
-      solve_sum += r.wall_time;
-      evaluation_sum += r.evaluations;
       if (!r.usable) {
         std::fprintf(
             stderr,
@@ -180,13 +214,10 @@ int main(int argc, char** argv) {
         solver.reset();
       }
     }
-    std::printf(
-        "concord_solver[%s]: answered %lld iterates, mean solve %.2f ms, %.2f evaluated points "
-        "per call, dropped %llu messages\n",
-        subsystem.c_str(), static_cast<long long>(answered),
-        answered ? 1e3 * solve_sum / answered : 0.0,
-        answered ? static_cast<double>(evaluation_sum) / static_cast<double>(answered) : 0.0,
-        static_cast<unsigned long long>(filter.total_dropped()));
+    std::printf("concord_solver[%s]: answered %lld iterates, dropped %llu messages\n",
+                subsystem.c_str(), static_cast<long long>(answered),
+                static_cast<unsigned long long>(filter.total_dropped()));
+    std::printf("concord_solver[%s]: %s\n", subsystem.c_str(), one_iteration.summary().c_str());
     const auto& kkt = solver.kkt_cache_stats();
     std::printf("concord_solver[%s]: %s\n", subsystem.c_str(), solver::kkt_summary(kkt).c_str());
     return 0;
