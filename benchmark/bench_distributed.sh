@@ -59,7 +59,7 @@ for ((rep = 1; rep <= repeat; ++rep)); do
   done
 done
 /usr/bin/python3 - "$out" <<'PY'
-import csv, glob, math, os, statistics, sys
+import csv, glob, math, os, re, statistics, sys
 out = sys.argv[1]
 def run_dirs(s):
     return sorted(glob.glob(os.path.join(out, s, "*")))  # one per repetition, oldest first
@@ -115,6 +115,15 @@ def load(s, d=None):
                  cpu=med(cpu), wait=med([max(0.0, a - b) for a, b in zip(crit, cpu)]), coord=med(coord), msg=med(msg),
                  to_solver=med([float(r["to_solver"]) for r in sr if r.get("to_solver") not in (None, "", "nan")]),
                  back=med([float(r["to_logger"]) for r in sr if r.get("to_logger") not in (None, "", "nan")]))
+    # The slowest subsystem's one-iteration Ipopt calls split by its solver process (at its exit):
+    # evaluation, KKT factorization, back-solves and Ipopt's own work, means in ms.
+    calls = None
+    log = os.path.join(d, "solver_%s.log" % (slowest or "").lower())
+    if os.path.exists(log):
+        m = re.search(r"one-iteration calls, mean ([0-9.]+) ms = evaluation ([0-9.]+) ms \([0-9.]+ points\) \+ "
+                      r"KKT factorization ([0-9.]+) \+ back-solves ([0-9.]+) \+ Ipopt's own work ([0-9.]+) ms", open(log).read())
+        if m:
+            calls = [float(x) for x in m.groups()]
     summ = open(os.path.join(d, "summary.txt")).read()
     fell = "falls       0" not in summ
     q = lambda xs, p: sorted(xs)[min(len(xs) - 1, int(p * (len(xs) - 1) + 0.5))] if xs else float("nan")
@@ -124,7 +133,7 @@ def load(s, d=None):
                 vrms=math.sqrt(statistics.mean([e * e for e in moving])) if moving else float("nan"),
                 vsteady=math.sqrt(statistics.mean([e * e for e in steady])) if steady else float("nan"),
                 zrms=math.sqrt(statistics.mean([(a - b) ** 2 for a, b in zip(z, zr)])) if z else float("nan"),
-                ee50=q(ee, .5), fell=fell, dir=d, split=split)
+                ee50=q(ee, .5), fell=fell, dir=d, split=split, calls=calls)
 names = [r + s for r in ["quadruped_trot_", "arm_trot_"] for s in ["centralized", "distributed", "distributed_sequential"]]
 res = {s: load(s) for s in names if run_dirs(s)}
 print()
@@ -150,6 +159,15 @@ for s, r in res.items():
     x = r["split"]
     print("%-38s %-8s %7.2fms %7.2fms %7.2fms %7.2fms %7.2fms %7.2fms %7.2fms %7.2fms %7.2fms" % (s, x["slowest"], 1e3*x["ipopt"], 1e3*x["eval"],
           1e3*x["io"], 1e3*x["cpu"], 1e3*x["wait"], 1e3*x["coord"], 1e3*x["msg"], 1e3*x["to_solver"], 1e3*x["back"]))
+print()
+print("the slowest subsystem's one-iteration Ipopt call, as its solver process split it (means, ms): the")
+print("evaluation (model, derivatives), the KKT factorization and back-solves (linear algebra), and the rest")
+print("(Ipopt's own per-call work: its vectors, matrices, line search, convergence checks, set-up)")
+print("%-38s %-8s %9s %9s %9s %9s %9s" % ("configuration", "slowest", "call", "eval", "factor", "solves", "Ipopt own"))
+for s, r in res.items():
+    if r is None or not r["calls"]:
+        continue
+    print("%-38s %-8s %7.2fms %7.2fms %7.2fms %7.2fms %7.2fms" % ((s, r["split"]["slowest"]) + tuple(r["calls"])))
 print()
 for robot in ["quadruped", "arm"]:
     paper = "2x" if robot == "quadruped" else "4x"
