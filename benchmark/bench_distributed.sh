@@ -26,12 +26,16 @@ dispatch=both
 out=$root/runs/bench_distributed_$(date +%Y%m%d-%H%M%S)
 while [[ $# -gt 0 ]]; do
   case $1 in
+    --duration|--out|--linear-solver|--repeat|--dispatch)
+      [[ $# -ge 2 ]] || { echo "bench_distributed: $1 needs a value (see --help)" >&2; exit 2; } ;;
+  esac
+  case $1 in
     --duration) duration=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
     --linear-solver) linear_solver=$2; shift 2 ;;
     --repeat) repeat=$2; shift 2 ;;
     --dispatch) dispatch=$2; shift 2 ;;
-    --help|-h) sed -n 2,20p "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --help|-h) sed -n 2,19p "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "bench_distributed: unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
 done

@@ -54,7 +54,7 @@ void standing(solver::OcpProblem& p) {
 }
 
 std::vector<std::pair<std::string, std::string>> g_extra;
-std::vector<char> g_evict;  // --evict-cache: written before every warm call
+std::vector<char> g_evict;  // --evict-cache: written before every call of the interleaved loop
 
 void evict_caches() {
   static char round = 0;
@@ -213,7 +213,13 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--threads") && i + 1 < argc) threads = std::atoi(argv[++i]);
     if (!std::strcmp(argv[i], "--only") && i + 1 < argc) only = argv[++i];
     if (!std::strcmp(argv[i], "--evict-cache") && i + 1 < argc) {
-      g_evict.assign(static_cast<std::size_t>(std::atof(argv[++i]) * (1 << 20)), 0);
+      const double mb = std::atof(argv[++i]);
+      if (!(mb > 0 && mb <= 4096)) {
+        std::fprintf(stderr, "bench_ocp: --evict-cache %s: a size in MB, > 0 and <= 4096\n",
+                     argv[i]);
+        return 2;
+      }
+      g_evict.assign(static_cast<std::size_t>(mb * (1 << 20)), 0);
     }
     if (!std::strcmp(argv[i], "--linear-solver") && i + 1 < argc) {  // repeatable
       if (!solvers_given) g_linear_solvers.clear();
@@ -228,7 +234,10 @@ int main(int argc, char** argv) {
   const auto cfg = config::load(std::string(CONCORD_CONFIG_DIR) + "/aliengo.yaml");
   const auto arm = config::load(std::string(CONCORD_CONFIG_DIR) + "/aliengo_z1.yaml");
   std::printf("bench_ocp: %d warm calls per problem, %d evaluation thread(s)", calls, threads);
-  if (!g_evict.empty()) std::printf(", %zu MB written before every call", g_evict.size() >> 20);
+  if (!g_evict.empty()) {
+    std::printf(", %.1f MB written before every call",
+                static_cast<double>(g_evict.size()) / (1 << 20));
+  }
   std::printf("\n");
   auto bench = [&](const config::Config& c, const std::string& robot, const std::string& sub) {
     if (only.empty() || only == robot + "/" + sub) run(c, sub, calls, threads);

@@ -243,13 +243,15 @@ int main(int argc, char** argv) {
         double round_trip = 0;
         if (sequential) {
           // One solver at a time, each with the whole timeout; the iteration's round trip is the
-          // longest single one.
+          // longest single one. A solver that does not answer in time ends the iteration (the
+          // fallback below), so that no late answer is taken while the next solver computes.
           for (const auto& s : scenario.solvers) {
             const auto t_solver = Clock::now();
             publish_iterates({s});
             await_answers({s}, t_solver);
             round_trip = std::max(round_trip, since(t_solver));
-            if (g_stop) break;
+            const auto m = coord.missing();
+            if (g_stop || std::find(m.begin(), m.end(), s) != m.end()) break;
           }
         } else {
           publish_iterates({});

@@ -46,9 +46,9 @@ run_distributed() {
   check "--pin-solvers: every solver started under taskset ($pinned)" "p >= 2" -v p="${pinned:-0}"
   [[ -s $run_dir/report.txt ]] && sed 's/^/  | /' "$run_dir/report.txt"
   local overlapping iterations
-  read -r overlapping iterations < <("$probe" "$run_dir/lcm.log" solver-overlap 2>&1)
+  read -r overlapping iterations < <("$probe" "$run_dir/lcm.log" solver-overlap)
   check "parallel dispatch: the solvers computed at the same time ($overlapping of $iterations iterations overlap)" \
-    "i > 0 && o >= 0.9 * i" -v o="${overlapping:-0}" -v i="${iterations:-0}"
+    "o + 0 == o && i + 0 == i && i > 0 && o >= 0.9 * i" -v o="${overlapping:-x}" -v i="${iterations:-x}"
 
   local falls fwd
   falls=$(json_get "$json" falls)

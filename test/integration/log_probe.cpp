@@ -125,9 +125,10 @@ class Overlap : public concord::tools::LogVisitor {
   }
   void on_subsystem_solution(std::int64_t, const std::string& subsystem,
                              const concord::subsystem_solution_t& m) override {
+    // The first answer counts, as in Coordinator::accept (a re-sent iterate can be answered twice).
     auto& span = spans[{m.tick, m.iteration}];
     const auto it = span.find(subsystem);
-    if (it != span.end()) it->second.second = m.utime;
+    if (it != span.end() && it->second.second < 0) it->second.second = m.utime;
   }
   /// [published iterate, published answer] per solver, per (tick, iteration).
   std::map<std::tuple<long, int>, std::map<std::string, std::pair<std::int64_t, std::int64_t>>>

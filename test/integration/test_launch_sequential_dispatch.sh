@@ -32,9 +32,9 @@ fi
 grep -q 'sequential dispatch' "$run_dir/coordinator.log" ||
   fail "the coordinator's log does not say 'sequential dispatch'"
 
-read -r overlapping iterations < <("$probe" "$log" solver-overlap 2>&1)
+read -r overlapping iterations < <("$probe" "$log" solver-overlap)
 check "one solver at a time: $overlapping of $iterations iterations with a solver's iterate sent before another's answer" \
-  "i >= 190 && o == 0" -v o="${overlapping:-1}" -v i="${iterations:-0}"
+  "o + 0 == o && i + 0 == i && i >= 190 && o == 0" -v o="${overlapping:-x}" -v i="${iterations:-x}"
 
 note "concord_resolve LOG --scenario $scenario --tolerance 1e-9"
 "$resolve" "$log" --scenario "$scenario" --tolerance 1e-9 --quiet >"$tmp/resolve.out" 2>&1
