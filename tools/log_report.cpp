@@ -37,7 +37,9 @@ const char* const kUsage =
     "if missing):\n"
     "  report.txt     tick time median/p90/p99/max (MPC_TIMING.tick_time); solve time per solver,\n"
     "                 per tick and per Ipopt call (SUBSYSTEM_SOLUTION_*.solve_time); the critical\n"
-    "                 path; ADMM iterations per tick; primal and dual residuals; ticks over the\n"
+    "                 path; the coordinator's dispatch (parallel or sequential, from the logged\n"
+    "                 utimes); ADMM iterations per tick; primal and dual residuals; ticks over "
+    "the\n"
     "                 budget (tick_time > 1 / mpc rate); forward velocity and height tracking RMS\n"
     "                 against the stage-0 references of the ADMM iterates; the end-of-horizon\n"
     "                 base position disagreement of the subsystems (2 or more); the end-effector\n"
@@ -260,6 +262,39 @@ class Report {
   std::uint64_t ee_mismatched_ = 0;  ///< states whose joints are not the model's
   double ee_from_ = kNan;            ///< s, sim time where the stand phase ends; NaN: all
 };
+
+/// How the coordinator dispatched: per ADMM iteration answered by two or more solvers (from the
+/// logged utimes), whether one solver's iterate was published before another's answer. None
+/// overlapping: the coordinator's sequential dispatch (concord_coordinator --dispatch).
+struct DispatchOverlap {
+  long iterations = 0, overlapping = 0;
+};
+DispatchOverlap dispatch_overlap(const RunLog& run) {
+  std::map<std::pair<std::int64_t, std::int32_t>,
+           std::vector<std::pair<std::int64_t, std::int64_t>>>
+      spans;
+  for (const auto& [name, records] : run.solves) {
+    std::set<std::pair<std::int64_t, std::int32_t>> seen;  // the first answer of each iteration
+    for (const auto& r : records) {
+      if (r.iterate_utime <= 0 || r.send_utime <= 0 || !seen.insert({r.tick, r.iteration}).second)
+        continue;
+      spans[{r.tick, r.iteration}].emplace_back(r.iterate_utime, r.send_utime);
+    }
+  }
+  DispatchOverlap d;
+  for (auto& [key, s] : spans) {
+    if (s.size() < 2) continue;
+    std::sort(s.begin(), s.end());
+    ++d.iterations;
+    for (std::size_t i = 1; i < s.size(); ++i) {
+      if (s[i].first < s[i - 1].second) {
+        ++d.overlapping;
+        break;
+      }
+    }
+  }
+  return d;
+}
 
 void Report::collect_subsystems() {
   std::set<std::string> seen;
@@ -501,6 +536,17 @@ void Report::write_text(std::ostream& out) const {
     << ms_dist(dist_of(path)) << "\n";
   o << "coordinator  references + ADMM updates per tick: " << ms_dist(coord) << "\n";
   o << "round trip   publish the iterates .. last answer, summed per tick: " << ms_dist(rt) << "\n";
+  if (const DispatchOverlap d = dispatch_overlap(run_); d.iterations > 0) {
+    if (d.overlapping == 0) {
+      o << "dispatch     sequential: in none of the " << d.iterations
+        << " ADMM iterations with several answers did a solver get its iterate before another had "
+           "answered (concord_coordinator --dispatch sequential): the tick and solve times are "
+           "those of one solver after the other, the round trip the longest single solver's\n";
+    } else {
+      o << "dispatch     parallel: the solvers' calls overlapped in " << d.overlapping << " of "
+        << d.iterations << " ADMM iterations with several answers\n";
+    }
+  }
 
   // ADMM.
   std::vector<double> iterations, primal_last, dual_last, primal_all, dual_all;

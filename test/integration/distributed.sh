@@ -49,6 +49,8 @@ run_distributed() {
   read -r overlapping iterations < <("$probe" "$run_dir/lcm.log" solver-overlap)
   check "parallel dispatch: the solvers computed at the same time ($overlapping of $iterations iterations overlap)" \
     "o + 0 == o && i + 0 == i && i > 0 && o >= 0.9 * i" -v o="${overlapping:-x}" -v i="${iterations:-x}"
+  grep -q "^dispatch     parallel: the solvers' calls overlapped in $overlapping of $iterations " "$run_dir/report.txt" ||
+    fail "report.txt's dispatch line does not give the probe's $overlapping of $iterations overlapping iterations"
 
   local falls fwd
   falls=$(json_get "$json" falls)

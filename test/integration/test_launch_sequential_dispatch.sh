@@ -3,9 +3,10 @@
 # docs/benchmarks.md). The distributed quadruped through tools/launch.sh --dispatch sequential,
 # lockstep clock, 2 s, on a private LCM port. Checks: exit 0, no process left; the coordinator says
 # it dispatches sequentially; no solver got its iterate before the other had answered
-# (integration_log_probe solver-overlap, from the logged utimes); and the run's answers are those of
-# the parallel ADMM: concord_resolve re-solves the log through the same scenario (its in-process ADMM
-# computes the same iterates as the parallel processes) and meets the logged torques to 1e-9.
+# (integration_log_probe solver-overlap, from the logged utimes), and report.txt says so; the run's
+# answers are those of the parallel ADMM: concord_resolve re-solves the log through the same
+# scenario (its in-process ADMM computes the same iterates as the parallel processes) and meets the
+# logged torques to 1e-9.
 set -uo pipefail
 test_name=test_launch_sequential_dispatch
 url='udpm://239.255.76.67:7715?ttl=0'
@@ -35,6 +36,9 @@ grep -q 'sequential dispatch' "$run_dir/coordinator.log" ||
 read -r overlapping iterations < <("$probe" "$log" solver-overlap)
 check "one solver at a time: $overlapping of $iterations iterations with a solver's iterate sent before another's answer" \
   "o + 0 == o && i + 0 == i && i >= 190 && o == 0" -v o="${overlapping:-x}" -v i="${iterations:-x}"
+
+grep -q '^dispatch     sequential' "$run_dir/report.txt" ||
+  fail "report.txt does not report the sequential dispatch"
 
 note "concord_resolve LOG --scenario $scenario --tolerance 1e-9"
 "$resolve" "$log" --scenario "$scenario" --tolerance 1e-9 --quiet >"$tmp/resolve.out" 2>&1
