@@ -71,7 +71,8 @@ def load(s, d=None):
     if d is None:
         dirs = run_dirs(s)
         d = dirs[-1] if dirs else None
-    if not d or not os.path.exists(os.path.join(d, "ticks.csv")):
+    # A run that ended before its report (see its .out file) counts as missing.
+    if not d or not all(os.path.exists(os.path.join(d, f)) for f in ("ticks.csv", "solves.csv", "summary.txt")):
         return None
     rows = list(csv.DictReader(open(os.path.join(d, "ticks.csv"))))[1:]  # the cold first tick apart
     f = lambda k: [float(r[k]) for r in rows if r.get(k) not in (None, "", "nan")]
