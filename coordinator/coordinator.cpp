@@ -170,6 +170,13 @@ bool Coordinator::all_answered() const {
   return true;
 }
 
+bool Coordinator::answered(const std::string& solver) const {
+  for (std::size_t i = 0; i < answers_.size(); ++i) {
+    if (scenario_.solvers[i] == solver) return answers_[i].has_value();
+  }
+  return false;
+}
+
 std::vector<std::string> Coordinator::missing() const {
   std::vector<std::string> m;
   for (std::size_t i = 0; i < answers_.size(); ++i) {

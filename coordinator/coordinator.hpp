@@ -32,6 +32,8 @@ class Coordinator {
   /// Offers an answer (validated); returns false if it is not for the current tick and iteration.
   bool accept(const concord::subsystem_solution_t& answer);
   bool all_answered() const;
+  /// Whether the named solver has answered the current iteration.
+  bool answered(const std::string& solver) const;
   /// Ends the current iteration (missing answers count as a timeout); returns true when ADMM goes
   /// on with another iteration, false when the tick is done (then call finish_tick).
   bool end_iteration(double round_trip_s);

@@ -218,21 +218,18 @@ int main(int argc, char** argv) {
       coord.begin_tick(state);
       const double timeout =
           coord.first_tick() ? scenario.startup_timeout : scenario.solver_timeout;
-      // Waits until the solvers in `who` (none: all) have answered or the iteration's timeout.
-      auto await_answers = [&](const std::vector<std::string>& who, Clock::time_point t_iter) {
+      // Waits until solver `only` (empty: every solver) has answered or the iteration's timeout.
+      auto await_answers = [&](const std::string& only, Clock::time_point t_iter) {
         auto last_send = Clock::now();
-        auto pending = [&] {
-          const auto m = coord.missing();
-          if (who.empty()) return !m.empty();
-          return std::find(m.begin(), m.end(), who.front()) != m.end();
-        };
+        auto pending = [&] { return only.empty() ? !coord.all_answered() : !coord.answered(only); };
         while (pending() && since(t_iter) < timeout && !g_stop) {
           const int wait_ms =
               std::max(1, static_cast<int>(1000 * std::min(0.1, timeout - since(t_iter))));
           lcm.handleTimeout(wait_ms);
           take_answers();
           if (coord.first_tick() && since(last_send) > 1.0 && pending()) {
-            publish_iterates(who.empty() ? coord.missing() : who);  // solvers may still be starting
+            // Solvers may still be starting.
+            publish_iterates(only.empty() ? coord.missing() : std::vector<std::string>{only});
             last_send = Clock::now();
           }
         }
@@ -248,14 +245,13 @@ int main(int argc, char** argv) {
           for (const auto& s : scenario.solvers) {
             const auto t_solver = Clock::now();
             publish_iterates({s});
-            await_answers({s}, t_solver);
+            await_answers(s, t_solver);
             round_trip = std::max(round_trip, since(t_solver));
-            const auto m = coord.missing();
-            if (g_stop || std::find(m.begin(), m.end(), s) != m.end()) break;
+            if (g_stop || !coord.answered(s)) break;
           }
         } else {
           publish_iterates({});
-          await_answers({}, t_iter);
+          await_answers("", t_iter);
           round_trip = since(t_iter);
         }
         if (g_stop) break;  // stopping: do not report a fallback for a wait cut short
