@@ -36,6 +36,8 @@ add_subdirectory(common)
 add_subdirectory(solver)
 add_subdirectory(simulator)
 add_subdirectory(coordinator)
+add_subdirectory(in_process)
+add_subdirectory(analysis)
 add_subdirectory(tools)
 
 if(CONCORD_BUILD_TESTS)

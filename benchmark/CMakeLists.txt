@@ -4,12 +4,12 @@ target_compile_definitions(bench_rbd PRIVATE CONCORD_MODELS_DIR="${CONCORD_MODEL
 concord_warnings(bench_rbd)
 
 add_executable(bench_ocp bench_ocp.cpp)
-target_link_libraries(bench_ocp PRIVATE concord_solver concord_coordinator)
+target_link_libraries(bench_ocp PRIVATE concord_ocp concord_admm concord_cli)
 target_compile_definitions(bench_ocp PRIVATE CONCORD_CONFIG_DIR="${CONCORD_CONFIG_DIR}")
 concord_warnings(bench_ocp)
 
 add_executable(bench_pipeline bench_pipeline.cpp)
-target_link_libraries(bench_pipeline PRIVATE concord_in_process_admm concord_log_reader)
+target_link_libraries(bench_pipeline PRIVATE concord_in_process concord_analysis concord_cli)
 target_compile_definitions(bench_pipeline PRIVATE CONCORD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                   CONCORD_BINARY_DIR="${PROJECT_BINARY_DIR}")
 concord_warnings(bench_pipeline)

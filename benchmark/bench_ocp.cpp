@@ -2,19 +2,21 @@
 // split into our evaluation and the rest (Ipopt's per-call work, MUMPS), and a full solve from
 // cold, for the whole quadruped and its front half at the default horizon.
 // Run: build/benchmark/bench_ocp [--calls N] [--threads T] [--only quadruped/front]
-//      [--linear-solver riccati|mumps-cached|mumps] [--evict-cache MB]   (docs/benchmarks.md)
+//      [--linear-solver riccati|mumps-cached|mumps]... [--ipopt NAME VALUE]... [--evict-cache MB]
+//      (docs/benchmarks.md; --help lists the options)
 // --evict-cache writes MB megabytes of other memory before every call: the caches a solver
 // process finds after the simulator, coordinator, logger and other solvers ran in between.
 #include <algorithm>
 #include <cstdio>
-#include <cstring>
 #include <string>
 #include <memory>
 #include <stdexcept>
 #include <vector>
 
+#include "common/cli/cli.hpp"
 #include "common/config/config.hpp"
-#include "coordinator/subsystem_answer.hpp"
+#include "coordinator/admm.hpp"
+#include "solver/solver_core.hpp"
 #include "solver/ipopt_solver.hpp"
 
 namespace {
@@ -34,7 +36,7 @@ void standing(solver::OcpProblem& p) {
   for (std::size_t j = 0; j < names.size(); ++j)
     q[7 + j] = p.config().robot.nominal_joints.at(names[j]);
   p.set_initial_state(q, v);
-  std::vector<solver::StageReference> ref(p.num_stages() + 1);
+  std::vector<control::StageReference> ref(p.num_stages() + 1);
   const auto& feet = p.config().robot.feet;
   for (int k = 0; k <= p.num_stages(); ++k) {
     ref[k].base_position = {0, 0, 0.375};
@@ -98,7 +100,10 @@ void set_centralized_wrench(const config::Config& cfg, solver::OcpProblem& p) {
     solver::OcpProblem h(cfg, half);
     standing(h);
     const VectorX x = h.restrict_from(whole, s.x());
-    answers.push_back(coordinator::answer_from(h, x));
+    h.evaluate(x.data());
+    answers.emplace_back();
+    solver::answer_terms(h, x, answers.back());
+    answers.back().usable = true;
   }
   config::AdmmConfig ac;
   ac.rho = 1;
@@ -200,37 +205,35 @@ void run(const config::Config& cfg, const std::string& name, int calls, int thre
 int main(int argc, char** argv) {
   int calls = 200, threads = 1;
   std::string only;  // --only ROBOT/SUBSYSTEM, e.g. quadruped/front (for profiling one problem)
-  bool solvers_given = false;
-  for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--help")) {
-      std::printf(
-          "usage: bench_ocp [--calls N] [--threads T] [--only quadruped|arm/SUBSYSTEM] "
-          "[--linear-solver riccati|mumps-cached[:ICNTL=V,...]|mumps]... [--ipopt NAME "
-          "VALUE]... [--evict-cache MB]\n");
-      return 0;
+  double evict_mb = 0;
+  std::vector<std::string> linear_solvers, ipopt;
+  cli::Parser parser("bench_ocp", "[options]",
+                     "One Ipopt call on the subsystem OCP: per-call time of warm-started "
+                     "one-iteration calls and a\nfull solve from cold, per problem and linear "
+                     "solver (docs/benchmarks.md).");
+  parser.option("--calls", calls, "N", "warm calls per problem (default 200)")
+      .option("--threads", threads, "T", "evaluation threads (default 1)")
+      .option("--only", only, "ROBOT/SUBSYSTEM",
+              "one problem only: quadruped/whole, quadruped/front, arm/whole,\narm/front or "
+              "arm/arm")
+      .list("--linear-solver", linear_solvers, "SOLVER",
+            "riccati, mumps-cached[:ICNTL=V,...] or mumps; repeatable\n(default: all three)")
+      .list("--ipopt", ipopt, "NAME VALUE", "an Ipopt option for every call; repeatable", 2)
+      .option("--evict-cache", evict_mb, "MB",
+              "write MB megabytes of other memory before every call, > 0 and <= 4096");
+  int code = 0;
+  if (!cli::parse_or_exit(parser, argc, argv, code)) return code;
+  if (parser.given("--evict-cache")) {
+    if (!(evict_mb > 0 && evict_mb <= 4096)) {
+      std::fprintf(stderr, "bench_ocp: --evict-cache %g: a size in MB, > 0 and <= 4096\n",
+                   evict_mb);
+      return 2;
     }
-    if (!std::strcmp(argv[i], "--calls") && i + 1 < argc) calls = std::atoi(argv[++i]);
-    if (!std::strcmp(argv[i], "--threads") && i + 1 < argc) threads = std::atoi(argv[++i]);
-    if (!std::strcmp(argv[i], "--only") && i + 1 < argc) only = argv[++i];
-    if (!std::strcmp(argv[i], "--evict-cache") && i + 1 < argc) {
-      const double mb = std::atof(argv[++i]);
-      if (!(mb > 0 && mb <= 4096)) {
-        std::fprintf(stderr, "bench_ocp: --evict-cache %s: a size in MB, > 0 and <= 4096\n",
-                     argv[i]);
-        return 2;
-      }
-      g_evict.assign(static_cast<std::size_t>(mb * (1 << 20)), 0);
-    }
-    if (!std::strcmp(argv[i], "--linear-solver") && i + 1 < argc) {  // repeatable
-      if (!solvers_given) g_linear_solvers.clear();
-      solvers_given = true;
-      g_linear_solvers.emplace_back(argv[++i]);
-    }
-    if (!std::strcmp(argv[i], "--ipopt") && i + 2 < argc) {  // --ipopt NAME VALUE, repeatable
-      g_extra.emplace_back(argv[i + 1], argv[i + 2]);
-      i += 2;
-    }
+    g_evict.assign(static_cast<std::size_t>(evict_mb * (1 << 20)), 0);
   }
+  if (!linear_solvers.empty()) g_linear_solvers = linear_solvers;
+  for (std::size_t i = 0; i + 1 < ipopt.size(); i += 2)
+    g_extra.emplace_back(ipopt[i], ipopt[i + 1]);
   const auto cfg = config::load(std::string(CONCORD_CONFIG_DIR) + "/aliengo.yaml");
   const auto arm = config::load(std::string(CONCORD_CONFIG_DIR) + "/aliengo_z1.yaml");
   std::printf("bench_ocp: %d warm calls per problem, %d evaluation thread(s)", calls, threads);

@@ -1,6 +1,6 @@
 // Per-tick overhead of the multi-process pipeline against the same coordinator and solvers in one
 // process, on the same scenario and duration, in one run:
-//   1. in process: tools::InProcessAdmm on the MuJoCo plant (messages passed by value, no LCM);
+//   1. in process: in_process::InProcessController on the MuJoCo plant (direct calls, no LCM);
 //   2. multi-process: tools/launch.sh in lockstep on a private LCM port, timings read from its log.
 // Per tick: the tick time (state in -> command out at the coordinator), the solver's own Ipopt
 // time, and the rest (messaging, waiting, copying: the pipeline's overhead). Run:
@@ -14,8 +14,9 @@
 
 #include <unistd.h>
 
+#include "common/cli/cli.hpp"
 #include "common/config/scenario.hpp"
-#include "tools/in_process_admm.hpp"
+#include "in_process/closed_loop.hpp"
 #include "tools/log_reader.hpp"
 
 namespace {
@@ -43,20 +44,16 @@ void row(const char* what, const std::vector<double>& tick, const std::vector<do
 int main(int argc, char** argv) {
   std::string scenario = "quadruped_trot_centralized";
   double duration = 6;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--help") {
-      std::printf("usage: bench_pipeline [--scenario NAME] [--duration S]\n");
-      return 0;
-    } else if (a == "--scenario" && i + 1 < argc) {
-      scenario = argv[++i];
-    } else if (a == "--duration" && i + 1 < argc) {
-      duration = std::atof(argv[++i]);
-    } else {
-      std::fprintf(stderr, "bench_pipeline: unknown argument '%s'\n", a.c_str());
-      return 2;
-    }
-  }
+  cli::Parser parser("bench_pipeline", "[--scenario NAME] [--duration S]",
+                     "Per-tick overhead of the multi-process pipeline (tools/launch.sh, lockstep) "
+                     "against the same\ncoordinator and solvers in one process "
+                     "(docs/benchmarks.md).");
+  parser
+      .option("--scenario", scenario, "NAME",
+              "a scenario of config/scenarios/ (default quadruped_trot_centralized)")
+      .option("--duration", duration, "S", "simulated seconds per run (default 6)");
+  int code = 0;
+  if (!cli::parse_or_exit(parser, argc, argv, code)) return code;
   const std::string root = CONCORD_SOURCE_DIR;
   const config::Scenario sc =
       config::load_scenario(root + "/config/scenarios/" + scenario + ".yaml");
@@ -65,23 +62,23 @@ int main(int argc, char** argv) {
 
   std::vector<double> tick_in, solve_in;
   {
-    tools::InProcessAdmm controller(sc);
+    in_process::InProcessController controller(sc);
     simulator::MujocoPlant plant(
         sc.config.robot.mjcf, controller.coordinator().robot().joint_names(), sc.config.robot.feet);
-    tools::LoopSettings loop;
+    in_process::LoopSettings loop;
     loop.duration = duration;
     bool first = true;
-    tools::run_in_process_admm(controller, plant, loop, [&](double, const simulator::PlantState&) {
-      if (first) {
-        first = false;
-        return;
-      }
-      const auto& t = controller.timing();
-      tick_in.push_back(t.tick_time);
-      double slowest = 0;  // in-process solvers run one after the other: the sum is the work
-      for (double s : t.solve_time) slowest += s;
-      solve_in.push_back(slowest);
-    });
+    in_process::run_closed_loop(
+        controller, plant, loop, [&](const control::RobotState&, const control::TickRecord& t) {
+          if (first) {
+            first = false;
+            return;
+          }
+          tick_in.push_back(t.tick_time);
+          double slowest = 0;  // in-process solvers run one after the other: the sum is the work
+          for (double s : t.solve_time) slowest += s;
+          solve_in.push_back(slowest);
+        });
   }
 
   const std::filesystem::path dir = std::filesystem::temp_directory_path() /

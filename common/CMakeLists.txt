@@ -1,3 +1,7 @@
+add_subdirectory(clock)
+add_subdirectory(cli)
 add_subdirectory(rbd)
 add_subdirectory(lcm)
 add_subdirectory(config)
+add_subdirectory(control)
+add_subdirectory(messages)

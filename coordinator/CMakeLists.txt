@@ -1,14 +1,16 @@
-# Gait, references, ADMM and the coordinator's tick logic (libraries), and the coordinator process.
-add_library(concord_coordinator gait.cpp mpc_controller.cpp admm.cpp)
-target_include_directories(concord_coordinator PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(concord_coordinator PUBLIC concord_solver concord_rbd concord_config)
+# The coordinator: gait and references, ADMM, one tick's logic and the rules around it (library
+# concord_admm: no transport, no Ipopt), its LCM wiring (library concord_coordinator_node) and the
+# process (executable concord_coordinator, a thin main).
+add_library(concord_admm gait.cpp admm.cpp coordinator.cpp tick_runner.cpp)
+target_include_directories(concord_admm PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(concord_admm PUBLIC concord_control concord_rbd concord_config concord_clock)
+concord_warnings(concord_admm)
+
+add_library(concord_coordinator_node coordinator_node.cpp)
+target_link_libraries(concord_coordinator_node PUBLIC concord_admm concord_messages
+                      concord::lcm_util concord::lcm)
+concord_warnings(concord_coordinator_node)
+
+add_executable(concord_coordinator coordinator_main.cpp)
+target_link_libraries(concord_coordinator PRIVATE concord_coordinator_node concord_cli)
 concord_warnings(concord_coordinator)
-
-add_library(concord_coordinator_logic coordinator.cpp)
-target_link_libraries(concord_coordinator_logic PUBLIC concord_coordinator concord::lcmtypes)
-concord_warnings(concord_coordinator_logic)
-
-add_executable(concord_coordinator_process coordinator_main.cpp)
-set_target_properties(concord_coordinator_process PROPERTIES OUTPUT_NAME concord_coordinator)
-target_link_libraries(concord_coordinator_process PRIVATE concord_coordinator_logic concord::lcm_util concord::lcm)
-concord_warnings(concord_coordinator_process)

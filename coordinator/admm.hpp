@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "common/config/scenario.hpp"
+#include "common/control/subsystem_io.hpp"
 #include "common/rbd/spatial.hpp"
 
 namespace concord::coordinator {
@@ -16,14 +17,7 @@ namespace concord::coordinator {
 using rbd::Matrix6;
 using rbd::Vector6;
 
-/// One subsystem's answer to one ADMM iteration.
-struct SubsystemAnswer {
-  bool usable = false;
-  std::vector<Vector6> base_twist;  ///< N + 1, base frame
-  std::vector<Vector6> free_twist;  ///< N, the stage k+1 twist without the wrench
-  std::vector<Matrix6> mobility;    ///< N, J_F M^-1 J_F^T
-  std::vector<Vector6> wrench;      ///< N, the subsystem's interface wrench F_ik in its iterate
-};
+using control::SubsystemAnswer;
 
 class Admm {
  public:

@@ -1,21 +1,17 @@
 #pragma once
-// The coordinator's logic for one MPC tick, without the transport: from a robot state it makes
-// the references and the ADMM iterates for every solver, takes their answers, runs the ADMM update
-// and the stopping test, and stitches the joint command. The process (coordinator_main.cpp) wires
-// it to LCM; tests drive it directly.
+// The coordinator's logic for one MPC tick, without any transport: from the robot state it makes
+// the references and every solver's iterate, takes their answers, runs the ADMM update and the
+// stopping test, and stitches the joint command. TickRunner (tick_runner.hpp) drives it through a
+// tick; CoordinatorNode wires that to LCM, the in-process harnesses to direct calls.
 
-#include <concord/admm_iterate_t.hpp>
-#include <concord/admm_status_t.hpp>
-#include <concord/joint_command_t.hpp>
-#include <concord/mpc_timing_t.hpp>
-#include <concord/robot_state_t.hpp>
-#include <concord/subsystem_solution_t.hpp>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
 #include "common/config/scenario.hpp"
+#include "common/control/robot_state.hpp"
+#include "common/control/subsystem_io.hpp"
+#include "common/control/tick_record.hpp"
 #include "coordinator/admm.hpp"
 #include "coordinator/gait.hpp"
 
@@ -25,58 +21,59 @@ class Coordinator {
  public:
   explicit Coordinator(const config::Scenario& scenario);
 
-  /// Starts a tick from a validated robot state. Returns the number of ADMM iterations planned.
-  int begin_tick(const concord::robot_state_t& state);
-  /// The iterate for solver i in the current iteration.
-  const concord::admm_iterate_t& iterate(int i) const { return iterates_[i]; }
-  /// Offers an answer (validated); returns false if it is not for the current tick and iteration.
-  bool accept(const concord::subsystem_solution_t& answer);
+  /// Starts tick `tick` from the measured state: the references of every stage (built once per
+  /// tick) and the first iterate of every solver. Returns the number of ADMM iterations planned.
+  int begin_tick(const control::RobotState& state, std::int64_t tick);
+  /// The iterate of solver i in the current iteration.
+  const control::SubsystemIterate& iterate(int i) const { return iterates_[i]; }
+  /// Offers an answer; false (and ignored) when it is not for the current tick and iteration, is
+  /// from no solver of the scenario, repeats one already taken, or has the wrong sizes.
+  bool accept(const control::SubsystemAnswer& answer);
   bool all_answered() const;
-  /// Whether the named solver has answered the current iteration.
-  bool answered(const std::string& solver) const;
-  /// Ends the current iteration (missing answers count as a timeout); returns true when ADMM goes
-  /// on with another iteration, false when the tick is done (then call finish_tick).
+  /// Whether solver i has answered the current iteration.
+  bool answered(int i) const { return answered_[i]; }
+  /// Ends the current iteration (a missing answer is a timeout, an unusable one a failure: either
+  /// ends the tick); returns true when ADMM goes on with another iteration, false when the tick
+  /// is done (then call finish_tick).
   bool end_iteration(double round_trip_s);
-  /// The command of the tick and its status/timing records.
-  void finish_tick(double tick_time_s, concord::joint_command_t& command,
-                   concord::admm_status_t& status, concord::mpc_timing_t& timing);
+  /// The command of the tick with its status and timing.
+  const control::TickRecord& finish_tick(double tick_time_s);
 
+  int num_solvers() const { return static_cast<int>(scenario_.solvers.size()); }
   const std::vector<std::string>& solvers() const { return scenario_.solvers; }
-  int64_t tick() const { return tick_; }
+  std::int64_t tick() const { return record_.tick; }
   int iteration() const { return iteration_; }
+  /// The cold first tick (more ADMM and Ipopt iterations, a longer timeout), until a tick in
+  /// which some solver answered.
   bool first_tick() const { return first_; }
-  /// Solvers that never answered the current iteration.
+  /// Names of the solvers that have not answered the current iteration.
   std::vector<std::string> missing() const;
   const rbd::Model& robot() const { return robot_; }
   const config::Scenario& scenario() const { return scenario_; }
-  /// Forget all warm starts (e.g. the simulator was reset).
+  /// Forgets all warm starts (the robot state's tick went back: a new run).
   void reset();
 
  private:
   /// With admm.shift_consensus_with_reference: z_k += (this tick's twist reference of stage k) -
   /// (the last tick's).
-  void shift_consensus(const std::vector<solver::StageReference>& ref);
+  void shift_consensus(const std::vector<control::StageReference>& ref);
+  /// Sets the ADMM terms of every iterate for the current iteration and clears the answers.
   void fill_iterates();
+  /// Stitches answer i's joints into the command.
+  void stitch(const control::SubsystemAnswer& answer);
+
   config::Scenario scenario_;
   rbd::Model robot_;
   std::unique_ptr<ReferenceGenerator> references_;
   Admm admm_;
-  std::vector<concord::admm_iterate_t> iterates_;
-  std::vector<std::optional<concord::subsystem_solution_t>> answers_;
-  std::vector<SubsystemAnswer> parsed_;
-  int64_t tick_ = -1;
+  std::vector<control::SubsystemIterate> iterates_;
+  std::vector<control::SubsystemAnswer> answers_;
+  std::vector<bool> answered_;
   int iteration_ = 0, planned_ = 1;
   bool first_ = true;
   std::vector<Vector6> last_ref_twist_;  ///< per stage, the last tick's base twist reference
-  double sim_time_ = 0;
-  int8_t stop_reason_ = concord::admm_status_t::STOP_CONVERGED;
-  bool converged_ = false;
-  int missing_answers_ = 0;
-  std::vector<double> primal_, dual_, rho_, critical_, critical_cpu_, round_trip_;
-  std::vector<double> solve_sum_, busy_sum_;
-  double reference_time_ = 0, coordinator_time_ = 0;
-  Eigen::VectorXd tau_, q_des_, v_des_;  // the last command, kept for joints whose solver failed
-  bool have_command_ = false;
+  control::TickRecord record_;  ///< the tick being run (its command holds the last command)
+  bool have_command_ = false;   ///< some solver has answered since the last reset
 };
 
 }  // namespace concord::coordinator

@@ -99,8 +99,8 @@ std::vector<Vector3> ReferenceGenerator::foot_positions(const VectorX& q) const 
   return out;
 }
 
-std::vector<solver::StageReference> ReferenceGenerator::make(double t, const VectorX& q,
-                                                             const VectorX& v) {
+std::vector<control::StageReference> ReferenceGenerator::make(double t, const VectorX& q,
+                                                              const VectorX& v) {
   const auto& dt = config_.ocp.stage_dt;
   const int N = static_cast<int>(dt.size());
   const int nf = static_cast<int>(foot_frames_.size());
@@ -127,10 +127,10 @@ std::vector<solver::StageReference> ReferenceGenerator::make(double t, const Vec
     p.z() = config_.gait.base_height;
   };
 
-  std::vector<solver::StageReference> ref(N + 1);
+  std::vector<control::StageReference> ref(N + 1);
   double tk = t;
   for (int k = 0; k <= N; ++k) {
-    solver::StageReference& s = ref[k];
+    control::StageReference& s = ref[k];
     double yaw;
     base_at(tk, s.base_position, yaw);
     s.base_orientation = yaw_rotation(yaw);

@@ -7,7 +7,7 @@
 
 #include "common/config/config.hpp"
 #include "common/rbd/model.hpp"
-#include "solver/ocp.hpp"
+#include "common/control/stage_reference.hpp"
 
 namespace concord::coordinator {
 
@@ -53,7 +53,7 @@ class ReferenceGenerator {
   void set_command(const VelocityCommand& c) { command_ = c; }
   const VelocityCommand& command() const { return command_; }
   /// References for stages starting at t, t + dt_0, ... (q, v: the whole robot, measured).
-  std::vector<solver::StageReference> make(double t, const VectorX& q, const VectorX& v);
+  std::vector<control::StageReference> make(double t, const VectorX& q, const VectorX& v);
   /// World positions of the feet at q (robot foot order).
   std::vector<Vector3> foot_positions(const VectorX& q) const;
 

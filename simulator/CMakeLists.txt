@@ -2,16 +2,16 @@
 # (library, testable on memq://) and the simulator process (thin main).
 add_library(concord_plant mujoco_plant.cpp)
 target_include_directories(concord_plant PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(concord_plant PUBLIC Eigen3::Eigen PRIVATE concord::mujoco)
+target_link_libraries(concord_plant PUBLIC concord_control PRIVATE concord::mujoco)
 concord_warnings(concord_plant)
 
 add_library(concord_simulator_core simulator_core.cpp command_line.cpp)
-target_link_libraries(concord_simulator_core PUBLIC concord_plant)
+target_link_libraries(concord_simulator_core PUBLIC concord_plant concord_control PRIVATE concord_cli)
 concord_warnings(concord_simulator_core)
 
-add_library(concord_simulator_node simulator_node.cpp messages.cpp)
-target_link_libraries(concord_simulator_node PUBLIC concord_simulator_core concord::lcmtypes
-                      concord::lcm_util)
+add_library(concord_simulator_node simulator_node.cpp)
+target_link_libraries(concord_simulator_node PUBLIC concord_simulator_core concord_messages
+                      concord_clock concord::lcmtypes concord::lcm_util)
 concord_warnings(concord_simulator_node)
 
 # The optional MuJoCo window: GLFW when found (cmake/ConcordDependencies.cmake), else a stub.
@@ -26,7 +26,12 @@ else()
 endif()
 concord_warnings(concord_simulator_viewer)
 
+# The process after its command line (config, plant, LCM, viewer, node, summary) and its main.
+add_library(concord_simulator_process simulator_process.cpp)
+target_link_libraries(concord_simulator_process PUBLIC concord_simulator_node
+                      PRIVATE concord_simulator_viewer concord_config concord_rbd)
+concord_warnings(concord_simulator_process)
+
 add_executable(concord_simulator simulator_main.cpp)
-target_link_libraries(concord_simulator PRIVATE concord_simulator_node concord_simulator_viewer
-                      concord_config concord_rbd concord::lcmtypes concord::lcm_util)
+target_link_libraries(concord_simulator PRIVATE concord_simulator_process)
 concord_warnings(concord_simulator)

@@ -15,12 +15,12 @@ struct CommandLine {
   bool help = false;         ///< --help (or -h): print usage() and exit 0
 };
 
-/// Parses argv[1..argc-1]; options take their value as the next argument or after '='
-/// (--rate 200, --rate=200). Throws std::invalid_argument with a message naming the option and
-/// value (without the program name). Ranges are checked by SimulatorCore.
+/// Parses argv[1..argc-1] with concord::cli::Parser; options take their value as the next argument
+/// or after '=' (--rate 200, --rate=200). Throws std::invalid_argument with a message naming the
+/// option and value (without the program name). Ranges are checked by SimulatorCore.
 CommandLine parse_command_line(int argc, const char* const* argv);
 
-/// The --help text.
+/// The --help text (the parser's).
 std::string usage();
 
 }  // namespace concord::simulator

@@ -9,24 +9,17 @@
 #include <string>
 #include <vector>
 
+#include "common/control/robot_state.hpp"
+
 struct mjModel_;
 struct mjData_;
 
 namespace concord::simulator {
 
-/// tau = tau_ff + kp (q_des - q) + kd (v_des - v), clamped to the actuator limits; per joint in
-/// the controller's joint order. In damping mode only tau = -kd v is applied.
-struct JointCommand {
-  Eigen::VectorXd tau_ff, q_des, v_des, kp, kd;
-  bool damping = false;
-};
-
-struct PlantState {
-  double time = 0;            ///< s, simulated
-  Eigen::VectorXd q, v;       ///< controller conventions
-  Eigen::VectorXd tau;        ///< N m, torque applied in the last step
-  std::vector<bool> contact;  ///< per foot: its sphere touches the floor
-};
+/// The plant's state and command are the controller's (common/control/robot_state.hpp); the
+/// command's torque is clamped to the actuator limits, per joint in the controller's joint order.
+using JointCommand = control::JointCommand;
+using PlantState = control::RobotState;
 
 class MujocoPlant {
  public:

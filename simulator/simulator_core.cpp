@@ -1,6 +1,5 @@
 #include "simulator/simulator_core.hpp"
 
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <cstdarg>
@@ -39,18 +38,6 @@ const char* to_string(Mode mode) {
       return "damping";
   }
   return "?";
-}
-
-Eigen::Vector2d roll_pitch(const Eigen::VectorXd& q) {
-  const Eigen::Matrix3d R =
-      Eigen::Quaterniond(q[3], q[4], q[5], q[6]).normalized().toRotationMatrix();
-  return {std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0))};
-}
-
-bool fallen(const Eigen::VectorXd& q) {
-  const Eigen::Vector2d rp = roll_pitch(q);
-  const double limit = 45.0 * M_PI / 180.0;
-  return q[2] < 0.20 || std::abs(rp[0]) > limit || std::abs(rp[1]) > limit;
 }
 
 SimulatorCore::SimulatorCore(MujocoPlant& plant, const SimulatorOptions& options, Output output)
@@ -208,9 +195,10 @@ void SimulatorCore::end_of_tick() {
   const bool now_fallen = fallen(s.q);
   if (now_fallen && !is_fallen_) {
     ++stats_.falls;
-    const Eigen::Vector2d rp = roll_pitch(s.q) * 180.0 / M_PI;
+    double roll = 0, pitch = 0;
+    control::roll_pitch(s.q[3], s.q[4], s.q[5], s.q[6], roll, pitch);
     event(format("the robot fell at t = %.3f s (trunk z %.3f m, roll %.0f deg, pitch %.0f deg)",
-                 sim_time(), s.q[2], rp[0], rp[1]));
+                 sim_time(), s.q[2], roll * 180.0 / M_PI, pitch * 180.0 / M_PI));
   }
   is_fallen_ = now_fallen;
   if (steps_ >= next_progress_step_) {

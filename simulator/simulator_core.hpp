@@ -8,6 +8,7 @@
 #include <functional>
 #include <string>
 
+#include "common/control/fall.hpp"
 #include "simulator/mujoco_plant.hpp"
 
 namespace concord::simulator {
@@ -73,12 +74,9 @@ struct Output {
   std::function<void(const std::string&)> info, event;
 };
 
-/// Fall as in docs/conventions.md: trunk below 0.20 m, or roll or pitch beyond 45 degrees.
-/// q = [p, quat (w, x, y, z), joints].
-bool fallen(const Eigen::VectorXd& q);
-
-/// Roll and pitch (rad) of the base orientation in q (ZYX Euler angles).
-Eigen::Vector2d roll_pitch(const Eigen::VectorXd& q);
+/// Fall as in docs/conventions.md: the one rule, concord::control::fallen
+/// (common/control/fall.hpp); fallen(q) with q = [p, quat (w, x, y, z), joints].
+using control::fallen;
 
 class SimulatorCore {
  public:

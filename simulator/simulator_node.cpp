@@ -13,7 +13,8 @@
 #include "concord/lcm/channels.hpp"
 #include "concord/lcm/decode.hpp"
 #include "concord/lcm/validate.hpp"
-#include "simulator/messages.hpp"
+#include "common/clock/clock.hpp"
+#include "common/messages/translate.hpp"
 
 namespace concord::simulator {
 
@@ -81,7 +82,9 @@ void SimulatorNode::on_command(const lcm::ReceiveBuffer* rbuf, const std::string
     awaiting_ = false;
     got_command_ = true;
   }
-  core_.apply(from_message(msg), wall_now());
+  JointCommand command;
+  messages::from_message(msg, command);
+  core_.apply(command, wall_now());
 }
 
 void SimulatorNode::on_control(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
@@ -117,7 +120,10 @@ void SimulatorNode::on_control(const lcm::ReceiveBuffer* rbuf, const std::string
 }
 
 void SimulatorNode::publish_state() {
-  const concord::robot_state_t msg = to_message(core_.state(), core_.tick(), seq_, wall_utime());
+  concord::robot_state_t msg;
+  messages::to_message(core_.state(), core_.tick(), msg);
+  msg.seq = seq_;
+  msg.utime = clock::wall_utime();
   if (lcm_.publish(channels::ROBOT_STATE, &msg) != 0)
     throw std::runtime_error(std::string("LCM cannot publish on ") + channels::ROBOT_STATE);
   ++seq_;

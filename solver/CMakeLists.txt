@@ -1,15 +1,18 @@
-# The subsystem OCP and its Ipopt solver (library), and the solver process (thin main).
-add_library(concord_solver ocp.cpp ipopt_solver.cpp kkt_factor_cache.cpp riccati_kkt.cpp)
-target_include_directories(concord_solver PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(concord_solver PUBLIC concord_rbd concord_config concord::ipopt PRIVATE concord::mumps OpenMP::OpenMP_CXX)
+# The subsystem OCP, its Ipopt solver and the rules for answering an iterate (library concord_ocp:
+# no transport), its LCM wiring (library concord_solver_node) and the process (executable
+# concord_solver, a thin main).
+add_library(concord_ocp ocp.cpp ipopt_solver.cpp kkt_factor_cache.cpp riccati_kkt.cpp
+            solver_core.cpp)
+target_include_directories(concord_ocp PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(concord_ocp PUBLIC concord_control concord_rbd concord_config concord::ipopt
+                      PRIVATE concord_clock concord::mumps OpenMP::OpenMP_CXX)
+concord_warnings(concord_ocp)
+
+add_library(concord_solver_node solver_node.cpp)
+target_link_libraries(concord_solver_node PUBLIC concord_ocp concord_messages concord::lcm_util
+                      concord::lcm PRIVATE concord_clock)
+concord_warnings(concord_solver_node)
+
+add_executable(concord_solver solver_main.cpp)
+target_link_libraries(concord_solver PRIVATE concord_solver_node concord_cli)
 concord_warnings(concord_solver)
-
-# Translation between the problem and its LCM messages.
-add_library(concord_solver_io iterate_io.cpp)
-target_link_libraries(concord_solver_io PUBLIC concord_solver concord::lcmtypes)
-concord_warnings(concord_solver_io)
-
-add_executable(concord_solver_process solver_main.cpp)
-set_target_properties(concord_solver_process PROPERTIES OUTPUT_NAME concord_solver)
-target_link_libraries(concord_solver_process PRIVATE concord_solver_io concord::lcm_util concord::lcm)
-concord_warnings(concord_solver_process)

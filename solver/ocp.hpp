@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "common/config/config.hpp"
+#include "common/control/subsystem_io.hpp"
 #include "common/rbd/algorithms.hpp"
 
 namespace concord::solver {
@@ -22,29 +23,11 @@ using rbd::Vector3;
 using rbd::Vector6;
 using rbd::VectorX;
 
-/// What the subsystem tracks at stage k (k = 0..N; contact and forces for k < N).
-struct StageReference {
-  Vector3 base_position = Vector3::Zero();  ///< m, world
-  Eigen::Quaterniond base_orientation = Eigen::Quaterniond::Identity();
-  Vector3 base_linear_velocity = Vector3::Zero();   ///< m/s, base frame
-  Vector3 base_angular_velocity = Vector3::Zero();  ///< rad/s, base frame
-  std::vector<bool> contact;                        ///< per robot foot (config.robot.feet)
-  std::vector<Vector3> foot_position;               ///< m, world; the swing-foot target
-  double nominal_force = 0;  ///< N, m g / (number of stance feet of the whole robot)
-};
+using control::StageReference;
 
-/// The ADMM inputs of section 2 of the design; all zero for the centralized problem.
-struct AdmmTerms {
-  double rho = 0;                          ///< consensus penalty
-  double sigma = 0;                        ///< proximal weight
-  Vector6 twist_weight = Vector6::Ones();  ///< diagonal weight of the base twist in the norms
-  std::vector<Vector6> z;  ///< consensus target per stage (index 1..N used), base twist
-  std::vector<Vector6> y;  ///< scaled dual per stage
-  /// Target of the interface wrench F_k (base frame, [force; torque]), k < N. F_k is a decision
-  /// variable with the cost wrench_weight/2 ||F_k - wrench_k||^2: a large weight pins it to the
-  /// coordinator's formula, a small one lets the subsystem move it (sharing ADMM, docs/admm.md).
-  std::vector<Vector6> wrench;
-  double wrench_weight = 1e6;
+/// The ADMM terms of the subsystem's cost (section 2 of the design; all zero for the centralized
+/// problem), and the proximal target: the solver's own last iterate.
+struct AdmmTerms : control::AdmmInputs {
   VectorX x_prev;  ///< proximal target (the last iterate), all variables
 };
 

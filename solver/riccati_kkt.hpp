@@ -54,7 +54,7 @@ class RiccatiKkt {
  public:
   /// Maps the pattern (1-based triplets, either triangle) onto the layout's stage blocks. Returns
   /// false, with the reason in why(), when the pattern has entries the recursion cannot place.
-  bool analyse(const KktStageLayout& layout, int n, int nz, const int* irn, const int* jcn);
+  bool analyse(const KktStageLayout& layout, int n, int nnz, const int* irn, const int* jcn);
   /// Factorizes the values (in the pattern's order). False when the recursion does not apply to
   /// these values (see the top of this file); the factors are then unusable.
   bool factorize(const double* values);
@@ -101,6 +101,7 @@ class RiccatiKkt {
     int stage = 0;
     std::vector<int> xi;       // local indices in the stage's xi of the row's entries
     std::vector<int> entries;  // triplet indices of the row's Jacobian entries (same order)
+    // The (s, y_d) block [a o; o -c] (D_s, the coupling -1, d_d), and den = a c + o^2 > 0.
     double a = 0, o = 0, c = 0, den = 1;
     bool reaches_own = false, reaches_next = false;  // entries in (x_k, u_k), in x_{k+1}
     bool spans_next_state = false;                   // both
@@ -126,18 +127,51 @@ class RiccatiKkt {
   static void solve_transition(const Stage& s, Dense& y);
   static void solve_transition_transposed(const Stage& s, Vector& y);
 
+  // analyse(), step by step. Each step returns false (with why()) where the pattern leaves the
+  // stage form. Analysis: the layout and the index maps the steps build (riccati_kkt.cpp).
+  struct Analysis;
+  bool place_variables(Analysis& a);
+  bool place_equality_rows(Analysis& a);
+  bool place_inequality_rows(const KktStageLayout& layout);
+  int xi_of(const Analysis& a, int i, int k) const;
+  bool map_entries(Analysis& a, int n, int nnz, const int* irn, const int* jcn);
+  bool map_hessian_entry(const Analysis& a, int r, int c, Destination& d);
+  bool map_equality_entry(const Analysis& a, int r, int c, Destination& d);
+  bool map_inequality_entry(const Analysis& a, int t, int r, int c, Destination& d);
+  void find_transition_splits();
+  void size_workspaces();
+
+  // factorize(), step by step (false: the recursion does not apply, see the top of this file).
+  void clear_blocks();
+  bool scatter_values(const double* values);
+  bool eliminate_inequalities();
+  bool factorize_stage(int k);
+  bool eliminate_next_state(Stage& s);
+  void substitute_next_state(Stage& s);
+  bool eliminate_controls(Stage& s);
+  bool eliminate_path_rows(Stage& s);
+
+  // solve(), step by step.
+  int ipopt_row(int k, int i) const;  // Ipopt row of stage k's xi index i
+  void fold_inequalities(const double* rhs);
+  void backward_pass(const double* rhs);
+  void forward_pass(double* rhs);
+  void solve_controls(Stage& s);
+  void solve_transition_multipliers(Stage& s, const Stage& next);
+  void recover_inequalities(double* rhs) const;
+
   bool fail(const char* why) {
     why_ = why;
     return false;
   }
 
-  int nx_total_ = 0, nc_ = 0, nd_ = 0, N_ = 0, nx_ = 0, nz_ = 0;
+  int nfree_ = 0, nc_ = 0, nd_ = 0, N_ = 0, nx_ = 0, nnz_ = 0;  // nfree_: states and controls
   std::vector<Stage> stages_;
   std::vector<Inequality> ineq_;
   std::vector<Destination> dest_;
-  Eigen::LLT<Matrix> first_state_;  // of P_0 when stage 0 has free states
+  Eigen::LLT<Matrix> P0_llt_;      // of P_0 when stage 0 has free states
   std::vector<double> jd_values_;  // the inequality rows' Jacobian values of the last factorization
-  Vector work_;
+  Vector rhs_x_;  // the variables' rows of the right-hand side, the inequality rows folded in
   const char* why_ = "";
 };
 

@@ -4,10 +4,9 @@
 //   concord_model_info [--help] [--joints a,b,c] [--base-share s] URDF
 //
 // Exit status: 0 on success, 2 on a usage error or a model that cannot be built (the message goes
-// to stderr as "concord_model_info: <message>").
+// to stderr as "concord_model_info: <message>"; a usage error adds " (see --help)").
 
 #include <cmath>
-#include <cstdlib>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -15,87 +14,21 @@
 #include <string>
 #include <vector>
 
+#include "common/cli/cli.hpp"
 #include "common/rbd/model.hpp"
 
 namespace {
-
-constexpr const char* kProgram = "concord_model_info";
-
-constexpr const char* kUsage =
-    R"(usage: concord_model_info [--help] [--joints a,b,c] [--base-share s] URDF
-
-Prints the floating-base model concord builds from URDF: the body tree (fixed joints merged, children
-in joint-name order) with each body's joint, axis, limits and mass; nq, nv and the total mass; and
-every frame with the body it is attached to.
-
-options:
-  --help            print this help and exit
-  --joints a,b,c    keep only these movable joints (and the base); default: all
-  --base-share s    share of the base's mass and inertia given to the model, in [0, 1]; default 1
-)";
-
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-struct Options {
-  bool help = false;
-  std::string urdf;
-  concord::rbd::ModelOptions model;
-};
 
 std::vector<std::string> split_commas(const std::string& text) {
   std::vector<std::string> parts;
   std::stringstream in(text);
   std::string item;
   while (std::getline(in, item, ',')) {
-    if (item.empty()) throw UsageError("--joints: empty joint name in '" + text + "'");
+    if (item.empty()) throw std::invalid_argument("--joints: empty joint name in '" + text + "'");
     parts.push_back(item);
   }
-  if (parts.empty()) throw UsageError("--joints: no joint names given");
+  if (parts.empty()) throw std::invalid_argument("--joints: no joint names given");
   return parts;
-}
-
-double parse_share(const std::string& text) {
-  std::size_t used = 0;
-  double value = 0;
-  try {
-    value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size() || !std::isfinite(value)) {
-    throw UsageError("--base-share: '" + text + "' is not a number");
-  }
-  return value;
-}
-
-Options parse(int argc, char** argv) {
-  Options opt;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    auto value = [&](const std::string& name) -> std::string {
-      const std::string prefix = name + "=";
-      if (arg.rfind(prefix, 0) == 0) return arg.substr(prefix.size());
-      if (i + 1 >= argc) throw UsageError(name + " needs a value");
-      return argv[++i];
-    };
-    if (arg == "--help" || arg == "-h") {
-      opt.help = true;
-    } else if (arg == "--joints" || arg.rfind("--joints=", 0) == 0) {
-      opt.model.joints = split_commas(value("--joints"));
-    } else if (arg == "--base-share" || arg.rfind("--base-share=", 0) == 0) {
-      opt.model.base_inertia_share = parse_share(value("--base-share"));
-    } else if (arg.size() > 1 && arg[0] == '-') {
-      throw UsageError("unknown option '" + arg + "' (see --help)");
-    } else if (!opt.urdf.empty()) {
-      throw UsageError("more than one URDF given ('" + opt.urdf + "' and '" + arg + "')");
-    } else {
-      opt.urdf = arg;
-    }
-  }
-  if (!opt.help && opt.urdf.empty()) throw UsageError("no URDF given (see --help)");
-  return opt;
 }
 
 std::string vec3(const concord::rbd::Vector3& v) {
@@ -152,17 +85,27 @@ void print_model(const concord::rbd::Model& model, std::ostream& out) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::string urdf, joints;
+  concord::rbd::ModelOptions options;
+  concord::cli::Parser cli("concord_model_info", "[--joints a,b,c] [--base-share s] URDF",
+                           "Prints the floating-base model concord builds from URDF: the body tree "
+                           "(fixed joints merged,\nchildren in joint-name order) with each body's "
+                           "joint, axis, limits and mass; nq, nv\nand the total mass; and every "
+                           "frame with the body it is attached to.");
+  cli.positional("URDF", urdf, "the robot description")
+      .option("--joints", joints, "a,b,c",
+              "keep only these movable joints (and the base); default: all")
+      .option("--base-share", options.base_inertia_share, "s",
+              "share of the base's mass and inertia given to the model, in [0, 1];\ndefault 1")
+      .epilog("Exit status: 0 on success, 2 on a usage error or a model that cannot be built.");
+  int code = 0;
+  if (!concord::cli::parse_or_exit(cli, argc, argv, code)) return code;
   try {
-    const Options opt = parse(argc, argv);
-    if (opt.help) {
-      std::cout << kUsage;
-      return 0;
-    }
-    const concord::rbd::Model model = concord::rbd::build_model(opt.urdf, opt.model);
-    print_model(model, std::cout);
+    if (cli.given("--joints")) options.joints = split_commas(joints);
+    print_model(concord::rbd::build_model(urdf, options), std::cout);
     return 0;
   } catch (const std::exception& e) {
-    std::cerr << kProgram << ": " << e.what() << "\n";
+    std::cerr << "concord_model_info: " << e.what() << "\n";
     return 2;
   }
 }

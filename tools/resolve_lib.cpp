@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cctype>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -15,16 +14,11 @@
 #include "concord/lcm/channels.hpp"
 #include "concord/lcm/message_filter.hpp"
 #include "concord/lcm/validate.hpp"
-#include "coordinator/coordinator.hpp"
-#include "solver/iterate_io.hpp"
+#include "common/messages/translate.hpp"
+#include "in_process/in_process_controller.hpp"
 
 namespace concord::tools {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 
 std::string upper(const std::string& s) {
   std::string u;
@@ -203,75 +197,58 @@ void torque_difference(const std::vector<double>& a, const std::vector<double>& 
 // ---- Resolver ----------------------------------------------------------------------------
 
 Resolver::Resolver(const config::Scenario& scenario)
-    : coordinator_(std::make_unique<coordinator::Coordinator>(scenario)) {
-  for (const auto& name : scenario.solvers) {
-    // As concord_solver: its own OCP (one thread) and a solver with the default options.
-    problems_.push_back(std::make_unique<solver::OcpProblem>(scenario.config, name, 1));
-    solvers_.push_back(
-        std::make_unique<solver::SubsystemSolver>(*problems_.back(), solver::SolverOptions{}));
-  }
-}
+    : controller_(std::make_unique<in_process::InProcessController>(scenario)) {}
 
 Resolver::~Resolver() = default;
 
-const config::Scenario& Resolver::scenario() const { return coordinator_->scenario(); }
+const config::Scenario& Resolver::scenario() const { return controller_->coordinator().scenario(); }
 
-int Resolver::horizon() const { return problems_.empty() ? 0 : problems_.front()->num_stages(); }
-
-void Resolver::reset() {
-  coordinator_->reset();
-  for (auto& s : solvers_) s->reset();
+int Resolver::horizon() const {
+  return controller_->num_solvers() == 0 ? 0 : controller_->solver(0).problem().num_stages();
 }
 
 Resolver::Tick Resolver::tick(const concord::robot_state_t& state, const CallObserver& observer,
                               const CallCount& calls) {
   Tick out;
-  const auto t0 = Clock::now();
-  coordinator::Coordinator& coord = *coordinator_;
-  coord.begin_tick(state);
-  bool more = true;
-  while (more) {
-    const auto t_iteration = Clock::now();
-    double slowest = 0;
-    for (std::size_t i = 0; i < solvers_.size(); ++i) {
-      // As concord_solver's loop on one iterate.
-      const concord::admm_iterate_t& it = coord.iterate(static_cast<int>(i));
-      solver::SubsystemSolver& sv = *solvers_[i];
-      const int n_calls = calls ? std::max(1, calls(static_cast<int>(i), it)) : 1;
-      for (int call_index = 0; call_index < n_calls; ++call_index) {
-        const auto t_received = Clock::now();
-        const solver::VectorX x_prev = sv.has_solution() ? sv.x() : solver::VectorX();
-        const solver::CallSettings call = solver::apply_iterate(it, *problems_[i], x_prev);
-        sv.set_max_iterations(call.max_ipopt_iterations);
-        sv.set_time_budget(call.time_budget);
-        const solver::SolveResult r = sv.solve();
-        solver::fill_solution(it, *problems_[i], sv, r, answer_);
-        answer_.receive_to_send = since(t_received);
-        answer_.receive_to_send_cpu = answer_.receive_to_send;  // one thread, one at a time
-        if (!r.usable) sv.reset();
-        if (observer) observer(static_cast<int>(i), it, answer_);
-        if (call_index > 0) continue;  // the coordinator took the first answer
-        out.usable = out.usable && r.usable;
-        out.solve_sum += r.wall_time;
-        out.ipopt_iterations += r.iterations;
-        slowest = std::max(slowest, r.wall_time);
-        // As concord_coordinator: an answer that fails validation is dropped (it then counts as
-        // missing: the fallback).
-        if (!lcmutil::validate(answer_, -1)) coord.accept(answer_);
-      }
-    }
-    out.solve_critical += slowest;
-    more = coord.end_iteration(since(t_iteration));
-  }
-  concord::admm_status_t status;
-  concord::mpc_timing_t timing;
-  coord.finish_tick(since(t0), out.command, status, timing);
+  in_process::DirectLink& link = controller_->link();
+  // Per ADMM iteration, the slowest solver's first call.
+  std::vector<double> slowest;
+  link.set_call_count([&](int i, const control::SubsystemIterate& it) {
+    if (!calls) return 1;
+    messages::to_message(it, iterate_msg_);
+    return calls(i, iterate_msg_);
+  });
+  int last_solver = -1, last_iteration = -1;
+  link.set_observer(
+      [&](int i, const control::SubsystemIterate& it, const control::SubsystemAnswer& a) {
+        const bool first_call = i != last_solver || it.iteration != last_iteration;
+        last_solver = i;
+        last_iteration = it.iteration;
+        if (observer) {
+          messages::to_message(it, iterate_msg_);
+          messages::to_message(a, answer_msg_);
+          observer(i, iterate_msg_, answer_msg_);
+        }
+        if (!first_call) return;  // the coordinator took the first answer
+        out.usable = out.usable && a.usable;
+        out.solve_sum += a.solve_time;
+        out.ipopt_iterations += a.ipopt_iterations;
+        if (static_cast<int>(slowest.size()) <= it.iteration) slowest.resize(it.iteration + 1, 0.0);
+        slowest[it.iteration] = std::max(slowest[it.iteration], a.solve_time);
+      });
+  control::RobotState s;
+  messages::from_message(state, s);
+  const control::TickRecord& r = controller_->tick(s, state.tick);
+  link.set_observer({});
+  link.set_call_count({});
+  for (double t : slowest) out.solve_critical += t;
+  messages::to_message(r.command, r.tick, out.command);
   out.tick = state.tick;
   out.sim_time = state.sim_time;
-  out.admm_iterations = status.iteration;
-  out.stop_reason = status.stop_reason;
-  out.primal_residual = status.primal_residual.empty() ? 0.0 : status.primal_residual.back();
-  out.tick_time = timing.tick_time;
+  out.admm_iterations = r.iterations;
+  out.stop_reason = static_cast<std::int8_t>(r.stop_reason);
+  out.primal_residual = r.primal_residual.empty() ? 0.0 : r.primal_residual.back();
+  out.tick_time = r.tick_time;
   return out;
 }
 
@@ -287,7 +264,7 @@ ResolveReport resolve_log(const RunLog& log, const config::Scenario& scenario,
 
   Resolver resolver(scenario);
   rep.horizon = resolver.horizon();
-  const int nj = resolver.coordinator().robot().num_joints();
+  const int nj = resolver.controller().coordinator().robot().num_joints();
   const int nf = static_cast<int>(scenario.config.robot.feet.size());
   const std::vector<RecordedTick> ticks = select_ticks(log, nj, nf, options.select, &rep.counts);
   if (ticks.empty()) {
@@ -346,7 +323,6 @@ ResolveReport resolve_log(const RunLog& log, const config::Scenario& scenario,
   for (std::size_t index = 0; index < ticks.size(); ++index) {
     const RecordedTick& rec = ticks[index];
     const std::int64_t from = segment_start[index], to = segment_end[index];
-    if (rec.reset_before) resolver.reset();
     ResolvedTick rt;
     rt.reset_before = rec.reset_before;
 

@@ -25,13 +25,9 @@
 #include "tools/log_reader.hpp"
 #include "tools/run_summary.hpp"
 
-namespace concord::coordinator {
-class Coordinator;
+namespace concord::in_process {
+class InProcessController;
 }
-namespace concord::solver {
-class OcpProblem;
-class SubsystemSolver;
-}  // namespace concord::solver
 
 namespace concord::tools {
 
@@ -74,9 +70,10 @@ std::vector<RecordedTick> select_ticks(const RunLog& log, int num_joints, int nu
 void torque_difference(const std::vector<double>& a, const std::vector<double>& b, double& max_abs,
                        double& rms);
 
-/// The coordinator and every solver of a scenario in one process, driven as concord_coordinator and
-/// concord_solver drive them in a run (lockstep or not: the time budget is the iterate's, normally
-/// off, and the solver timeout never fires since every solver answers every iterate).
+/// The coordinator and every solver of a scenario in one process (in_process::InProcessController:
+/// the rules of concord_coordinator and concord_solver over direct calls). Lockstep or not, the
+/// time budget is the iterate's (normally off), and the solver timeout never fires since every
+/// solver answers every iterate.
 class Resolver {
  public:
   explicit Resolver(const config::Scenario& scenario);
@@ -99,33 +96,28 @@ class Resolver {
     concord::joint_command_t command;  ///< what the coordinator published
   };
 
-  /// Called after every solver call with the iterate and the answer (before the coordinator takes
-  /// it): solver index, iterate, answer.
+  /// Called after every solver call with the iterate and the answer as their messages (utime and
+  /// seq zero): solver index, iterate, answer.
   using CallObserver = std::function<void(int, const concord::admm_iterate_t&,
                                           const concord::subsystem_solution_t&)>;
-
-  /// How many times solver i is called on an iterate (default once). More than once is what a
-  /// solver process does when the coordinator re-sends an iterate (its first tick, while the
-  /// solvers start) and the re-sent copy reaches the solver after it answered the first: it solves
-  /// again, warm-started from its first answer; the coordinator takes the first answer only.
+  /// How many times solver i is called on an iterate (in_process::DirectLink::CallCount): what a
+  /// solver process does when a re-sent iterate reaches it after it answered the first copy.
   using CallCount = std::function<int(int, const concord::admm_iterate_t&)>;
 
-  /// One MPC tick from a recorded state. The observer sees every call, the repeated ones too.
+  /// One MPC tick from a recorded state (a tick lower than the last one starts cold, as in the
+  /// processes). The observer sees every call, the repeated ones too.
   Tick tick(const concord::robot_state_t& state, const CallObserver& observer = {},
             const CallCount& calls = {});
-  /// Forget every warm start, as the processes do when the robot state's tick goes back.
-  void reset();
 
   const config::Scenario& scenario() const;
   /// The horizon's stages N of the scenario's OCP.
   int horizon() const;
-  coordinator::Coordinator& coordinator() { return *coordinator_; }
+  in_process::InProcessController& controller() { return *controller_; }
 
  private:
-  std::unique_ptr<coordinator::Coordinator> coordinator_;
-  std::vector<std::unique_ptr<solver::OcpProblem>> problems_;
-  std::vector<std::unique_ptr<solver::SubsystemSolver>> solvers_;
-  concord::subsystem_solution_t answer_;
+  std::unique_ptr<in_process::InProcessController> controller_;
+  concord::admm_iterate_t iterate_msg_;
+  concord::subsystem_solution_t answer_msg_;
 };
 
 /// One tick of the replay with what the log recorded for it.

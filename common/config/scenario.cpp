@@ -130,4 +130,15 @@ Scenario load_scenario(const std::string& path) {
   return s;
 }
 
+std::string scenario_file(const std::string& name_or_file, const std::string& scenario_dir) {
+  namespace fs = std::filesystem;
+  if (fs::is_regular_file(name_or_file)) return name_or_file;
+  if (name_or_file.find('/') != std::string::npos || fs::path(name_or_file).extension() == ".yaml")
+    throw std::invalid_argument("--scenario " + name_or_file + ": no such file");
+  const std::string path = scenario_dir + "/" + name_or_file + ".yaml";
+  if (!fs::is_regular_file(path))
+    throw std::invalid_argument("--scenario " + name_or_file + ": no " + path);
+  return path;
+}
+
 }  // namespace concord::config

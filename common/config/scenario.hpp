@@ -58,4 +58,8 @@ struct Scenario {
 /// Reads a scenario and the robot config it names; checks that every solver is a subsystem of it.
 Scenario load_scenario(const std::string& path);
 
+/// The scenario file a user means by `name_or_file`: an existing file as it is, else
+/// <scenario_dir>/<name>.yaml. Throws std::invalid_argument naming what is missing.
+std::string scenario_file(const std::string& name_or_file, const std::string& scenario_dir);
+
 }  // namespace concord::config

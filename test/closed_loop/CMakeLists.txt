@@ -1,2 +1,2 @@
-concord_add_test(test_centralized_trot SOURCES test_centralized_trot.cpp LIBS concord_in_process_loop
+concord_add_test(test_centralized_trot SOURCES test_centralized_trot.cpp LIBS concord_in_process
                  LABELS component TIMEOUT 600)

@@ -1,1 +1,1 @@
-concord_add_test(test_config_errors SOURCES test_config_errors.cpp LIBS concord_solver)
+concord_add_test(test_config_errors SOURCES test_config_errors.cpp LIBS concord_ocp)

@@ -7,8 +7,8 @@
 #include <algorithm>
 
 #include "../solver/ocp_fixtures.hpp"
-#include "coordinator/subsystem_answer.hpp"
-#include "solver/ipopt_solver.hpp"
+#include "coordinator/admm.hpp"
+#include "solver/solver_core.hpp"
 
 namespace concord {
 namespace {
@@ -21,7 +21,7 @@ struct AdmmRun {
 };
 
 AdmmRun run_admm(const config::Config& cfg, const VectorX& q, const VectorX& v,
-                 const std::vector<solver::StageReference>& ref, const config::AdmmConfig& ac,
+                 const std::vector<control::StageReference>& ref, const config::AdmmConfig& ac,
                  int iterations, int nj, const solver::OcpProblem* whole = nullptr,
                  const VectorX* xc = nullptr) {
   std::vector<std::unique_ptr<solver::OcpProblem>> probs;
@@ -59,7 +59,9 @@ AdmmRun run_admm(const config::Config& cfg, const VectorX& q, const VectorX& v,
       const auto r = solvers[i]->solve();
       EXPECT_TRUE(r.usable) << r.status_text;
       const VectorX& x = solvers[i]->x();
-      answers[i] = coordinator::answer_from(p, x);
+      p.evaluate(x.data());
+      solver::answer_terms(p, x, answers[i]);
+      answers[i].usable = true;
       for (std::size_t j = 0; j < p.robot_joint_index().size(); ++j) {
         run.tau[p.robot_joint_index()[j]] = x[p.idx_tau(0) + j];
       }
@@ -90,7 +92,7 @@ class AdmmEquivalence : public ::testing::Test {
   solver::OcpProblem whole{cfg, "whole"};
   solver::SubsystemSolver central{whole, solver::SolverOptions{}};
   VectorX q, v, tau_c;
-  std::vector<solver::StageReference> ref;
+  std::vector<control::StageReference> ref;
   int nj = 0;
 };
 

@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 
 #include "../solver/ocp_fixtures.hpp"
-#include "coordinator/subsystem_answer.hpp"
-#include "solver/ipopt_solver.hpp"
+#include "coordinator/admm.hpp"
+#include "solver/solver_core.hpp"
 
 namespace concord {
 namespace {
@@ -41,7 +41,10 @@ TEST(SplitExactness, SubsystemDynamicsVanishAtTheCentralizedOptimum) {
     p.set_initial_state(qs, vs);
     p.set_reference(ref);
     xs.push_back(p.restrict_from(whole, xc));
-    answers.push_back(coordinator::answer_from(p, xs.back()));
+    p.evaluate(xs.back().data());
+    answers.emplace_back();
+    solver::answer_terms(p, xs.back(), answers.back());
+    answers.back().usable = true;
   }
   config::AdmmConfig ac;
   ac.rho = 1.0;

@@ -14,10 +14,10 @@
 #include <vector>
 
 #include "concord/lcm/channels.hpp"
-#include "tools/log_reader.hpp"
-#include "tools/run_summary.hpp"
+#include "analysis/log_reader.hpp"
+#include "analysis/run_summary.hpp"
 
-namespace concord::tools {
+namespace concord::analysis {
 namespace {
 
 namespace fs = std::filesystem;
@@ -421,4 +421,4 @@ TEST(LoadRun, AnEmptyLogHasNothing) {
 }
 
 }  // namespace
-}  // namespace concord::tools
+}  // namespace concord::analysis

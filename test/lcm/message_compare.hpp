@@ -76,6 +76,7 @@ inline void expect_same(const concord::admm_iterate_t& a, const concord::admm_it
   }
   EXPECT_EQ(a.z, b.z);
   EXPECT_EQ(a.y, b.y);
+  EXPECT_EQ(a.num_intervals, b.num_intervals);
   EXPECT_EQ(a.wrench, b.wrench);
   EXPECT_EQ(a.wrench_weight, b.wrench_weight);
   EXPECT_EQ(a.max_ipopt_iterations, b.max_ipopt_iterations);
@@ -101,6 +102,7 @@ inline void expect_same(const concord::subsystem_solution_t& a,
   EXPECT_EQ(a.num_stages, b.num_stages);
   EXPECT_EQ(a.base_twist, b.base_twist);
   EXPECT_EQ(a.base_pose, b.base_pose);
+  EXPECT_EQ(a.num_intervals, b.num_intervals);
   EXPECT_EQ(a.free_twist, b.free_twist);
   EXPECT_EQ(a.mobility, b.mobility);
   EXPECT_EQ(a.wrench, b.wrench);

@@ -175,7 +175,8 @@ inline concord::admm_iterate_t random_admm_iterate(std::mt19937_64& rng,
   }
   msg.z = random_rows(rng, num_stages, 6, -5.0, 5.0);
   msg.y = random_rows(rng, num_stages, 6, -5.0, 5.0);
-  msg.wrench = random_rows(rng, num_stages, 6, -200.0, 200.0);
+  msg.num_intervals = num_stages > 0 ? num_stages - 1 : 0;
+  msg.wrench = random_rows(rng, msg.num_intervals, 6, -200.0, 200.0);
   msg.wrench_weight = uniform(rng, 0.0, 1e6);
   msg.max_ipopt_iterations = static_cast<std::int32_t>(1 + rng() % 10);
   msg.time_budget = uniform(rng, 0.0, 0.01);
@@ -207,9 +208,10 @@ inline concord::subsystem_solution_t random_subsystem_solution(std::mt19937_64& 
   for (auto& pose : msg.base_pose) {
     random_unit_quaternion(rng, pose.data() + 3);
   }
-  msg.free_twist = random_rows(rng, num_stages, 6, -5.0, 5.0);
-  msg.mobility = random_rows(rng, num_stages, 36, -1.0, 1.0);
-  msg.wrench = random_rows(rng, num_stages, 6, -200.0, 200.0);
+  msg.num_intervals = num_stages > 0 ? num_stages - 1 : 0;
+  msg.free_twist = random_rows(rng, msg.num_intervals, 6, -5.0, 5.0);
+  msg.mobility = random_rows(rng, msg.num_intervals, 21, -1.0, 1.0);
+  msg.wrench = random_rows(rng, msg.num_intervals, 6, -200.0, 200.0);
   msg.num_joints = num_joints;
   const std::int32_t first = static_cast<std::int32_t>(rng() % 6);
   msg.joint_index.resize(static_cast<std::size_t>(num_joints));

@@ -224,7 +224,7 @@ TEST(LcmMemq, BadIteratesAndSolutionsAreCountedAndDropped) {
   solution.seq = 5;
   concord::subsystem_solution_t nan_solution = solution;
   nan_solution.seq = 6;
-  nan_solution.mobility[15][35] = std::numeric_limits<double>::infinity();
+  nan_solution.mobility[14][20] = std::numeric_limits<double>::infinity();
   for (const concord::subsystem_solution_t* msg : {&solution, &solution, &nan_solution}) {
     ASSERT_EQ(lcm.publish(solution_channel, msg), 0);
     ++published;
@@ -247,7 +247,7 @@ TEST(LcmMemq, BadIteratesAndSolutionsAreCountedAndDropped) {
   EXPECT_EQ(solutions.ok, 1u);
   EXPECT_EQ(solutions.stale, 1u);
   EXPECT_EQ(solutions.invalid, 1u);
-  EXPECT_NE(solutions.last_error.find("subsystem_solution_t.mobility[15][35] is inf"),
+  EXPECT_NE(solutions.last_error.find("subsystem_solution_t.mobility[14][20] is inf"),
             std::string::npos)
       << solutions.last_error;
 }

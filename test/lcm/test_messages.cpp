@@ -243,6 +243,7 @@ TEST(Decode, HugeCorruptCountIsRejectedNotACrash) {
   concord::subsystem_solution_t msg;
   msg.subsystem = "whole";
   msg.num_stages = 0;
+  msg.num_intervals = 0;
   msg.num_joints = 0;
   std::vector<uint8_t> buf(msg.getEncodedSize());
   ASSERT_EQ(msg.encode(buf.data(), 0, static_cast<int>(buf.size())), static_cast<int>(buf.size()));

@@ -271,8 +271,8 @@ TEST_F(ValidateAdmmIterate, NanAndInf) {
   msg_.twist_weight[4] = kNan;
   expect_error(check(), {"admm_iterate_t.twist_weight[4] is nan"});
   reset();
-  msg_.wrench[15][5] = kInf;
-  expect_error(check(), {"admm_iterate_t.wrench[15][5] is inf"});
+  msg_.wrench[14][5] = kInf;
+  expect_error(check(), {"admm_iterate_t.wrench[14][5] is inf"});
   reset();
   msg_.sim_time = kNan;
   expect_error(check(), {"admm_iterate_t.sim_time is nan"});
@@ -375,9 +375,14 @@ TEST_F(ValidateSubsystemSolution, WrongCounts) {
   expect_error(validate(msg_), {"subsystem_solution_t.num_joints is -12"});
 }
 
+TEST_F(ValidateSubsystemSolution, IntervalsOneFewerThanStages) {
+  msg_.num_intervals = kStages;
+  expect_error(check(), {"subsystem_solution_t.num_intervals is 16", "expected 15"});
+}
+
 TEST_F(ValidateSubsystemSolution, ArraysShorterThanTheirCounts) {
   msg_.mobility.pop_back();
-  expect_error(check(), {"subsystem_solution_t.mobility", "15 entries", "num_stages is 16"});
+  expect_error(check(), {"subsystem_solution_t.mobility", "14 entries", "num_intervals is 15"});
   reset();
   msg_.joint_index.pop_back();
   expect_error(check(), {"subsystem_solution_t.joint_index", "11 entries", "num_joints is 12"});
@@ -390,8 +395,8 @@ TEST_F(ValidateSubsystemSolution, NestedRowOfWrongLength) {
   msg_.base_pose[3].pop_back();
   expect_error(check(), {"subsystem_solution_t.base_pose[3] has 6 entries, must have 7"});
   reset();
-  msg_.mobility[0].resize(35);
-  expect_error(check(), {"subsystem_solution_t.mobility[0] has 35 entries, must have 36"});
+  msg_.mobility[0].resize(20);
+  expect_error(check(), {"subsystem_solution_t.mobility[0] has 20 entries, must have 21"});
   reset();
   msg_.base_twist[15].push_back(1.0);
   expect_error(check(), {"subsystem_solution_t.base_twist[15] has 7 entries, must have 6"});

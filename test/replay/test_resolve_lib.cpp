@@ -8,7 +8,7 @@
 #include <string>
 
 #include "common/config/scenario.hpp"
-#include "coordinator/coordinator.hpp"
+#include "in_process/in_process_controller.hpp"
 #include "tools/resolve_lib.hpp"
 
 namespace concord {
@@ -45,7 +45,7 @@ robot_state_t standing(const config::Scenario& sc, const rbd::Model& robot, int6
 TEST(SelectTicks, TakesTheStatesTheCoordinatorWouldTake) {
   const config::Scenario sc = scenario("quadruped_trot_centralized");
   tools::Resolver resolver(sc);
-  const rbd::Model& robot = resolver.coordinator().robot();
+  const rbd::Model& robot = resolver.controller().coordinator().robot();
   tools::RunLog log;
   int64_t utime = 1000;
   auto add = [&](robot_state_t s) { log.robot_states.push_back({utime++, s}); };
@@ -116,7 +116,7 @@ tools::RunLog make_log(const config::Scenario& sc, int ticks, int calls_on_first
   tools::Resolver first(sc);
   int64_t utime = 1;
   for (int64_t k = 0; k < ticks; ++k) {
-    const robot_state_t s = standing(sc, first.coordinator().robot(), k, k);
+    const robot_state_t s = standing(sc, first.controller().coordinator().robot(), k, k);
     log.robot_states.push_back({utime++, s});
     const auto t = first.tick(
         s,

@@ -11,7 +11,7 @@ set_tests_properties(test_log_report PROPERTIES
 # end-of-horizon disagreement of three subsystems and the end-effector error, on a synthetic log
 # that report_synthetic_log writes (no processes, no network).
 add_executable(report_synthetic_log report_synthetic_log.cpp)
-target_link_libraries(report_synthetic_log PRIVATE concord_log_reader)
+target_link_libraries(report_synthetic_log PRIVATE concord_analysis)
 concord_warnings(report_synthetic_log)
 add_test(NAME test_log_report_figures
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_log_report_figures.sh ${CMAKE_BINARY_DIR})

@@ -34,7 +34,7 @@
 #include <vector>
 
 #include "concord/lcm/channels.hpp"
-#include "tools/log_reader.hpp"
+#include "analysis/log_reader.hpp"
 
 namespace {
 

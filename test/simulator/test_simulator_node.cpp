@@ -17,7 +17,7 @@
 
 #include "concord/lcm/channels.hpp"
 #include "concord/lcm/decode.hpp"
-#include "simulator/messages.hpp"
+#include "common/clock/clock.hpp"
 #include "simulator/simulator_core.hpp"
 #include "simulator/simulator_node.hpp"
 #include "simulator_fixture.hpp"
@@ -42,7 +42,7 @@ class Peer {
   static concord::joint_command_t stand(std::int64_t tick) {
     const simulator::JointCommand c = stand_command(static_cast<int>(robot().joints.size()));
     concord::joint_command_t msg{};
-    msg.utime = simulator::wall_utime();
+    msg.utime = clock::wall_utime();
     msg.tick = tick;
     msg.num_joints = static_cast<int>(c.q_des.size());
     auto to_std = [](const Eigen::VectorXd& v) { return std::vector<double>(v.begin(), v.end()); };
@@ -63,7 +63,7 @@ class Peer {
     ASSERT_EQ(lcm_.publish(channels::JOINT_COMMAND, &msg), 0);
   }
   void control(concord::sim_control_t msg) {
-    msg.utime = simulator::wall_utime();
+    msg.utime = clock::wall_utime();
     msg.seq = ++control_seq_;
     ASSERT_EQ(lcm_.publish(channels::SIM_CONTROL, &msg), 0);
   }
@@ -422,40 +422,6 @@ TEST_F(SimulatorNodeTest, PushMovesTheTrunkAndResetBringsItBack) {
   EXPECT_EQ(count_events("push (100.0, 0.0, 0.0) N for 0.200 s"), 1);
   EXPECT_EQ(count_events("reset to keyframe 'stand'"), 1);
   EXPECT_EQ(count_events("no_such_keyframe"), 1);
-}
-
-TEST(SimulatorMessages, StateAndCommandTranslation) {
-  simulator::PlantState s;
-  s.time = 1.25;
-  s.q.resize(9);
-  s.q << 1, 2, 3, 0.5, 0.5, 0.5, 0.5, 7, 8;
-  s.v.resize(8);
-  s.v << 11, 12, 13, 14, 15, 16, 17, 18;
-  s.tau.resize(2);
-  s.tau << -1, 1;
-  s.contact = {true, false};
-  const concord::robot_state_t m = simulator::to_message(s, 5, 6, 7);
-  EXPECT_EQ(m.tick, 5);
-  EXPECT_EQ(m.seq, 6);
-  EXPECT_EQ(m.utime, 7);
-  EXPECT_EQ(m.sim_time, 1.25);
-  EXPECT_EQ(m.base_position[2], 3);
-  EXPECT_EQ(m.base_quaternion[0], 0.5);
-  EXPECT_EQ(m.base_linear_velocity[0], 11);
-  EXPECT_EQ(m.base_angular_velocity[2], 16);
-  EXPECT_EQ(m.num_joints, 2);
-  EXPECT_EQ(m.q, (std::vector<double>{7, 8}));
-  EXPECT_EQ(m.v, (std::vector<double>{17, 18}));
-  EXPECT_EQ(m.tau, (std::vector<double>{-1, 1}));
-  EXPECT_EQ(m.num_feet, 2);
-  EXPECT_EQ(m.contact, (std::vector<std::int8_t>{1, 0}));
-
-  concord::joint_command_t c = Peer::stand(3);
-  c.mode = concord::joint_command_t::MODE_DAMPING;
-  const simulator::JointCommand j = simulator::from_message(c);
-  EXPECT_TRUE(j.damping);
-  EXPECT_EQ(j.kd.size(), 12);
-  EXPECT_EQ(j.q_des[1], c.q_des[1]);
 }
 
 }  // namespace

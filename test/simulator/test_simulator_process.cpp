@@ -27,7 +27,7 @@
 
 #include "concord/lcm/channels.hpp"
 #include "concord/lcm/decode.hpp"
-#include "simulator/messages.hpp"
+#include "common/clock/clock.hpp"
 #include "simulator_fixture.hpp"
 
 namespace concord::test {
@@ -165,7 +165,7 @@ class Process {
 concord::joint_command_t stand(std::int64_t tick, std::int64_t seq) {
   const simulator::JointCommand c = stand_command(static_cast<int>(robot().joints.size()));
   concord::joint_command_t msg{};
-  msg.utime = simulator::wall_utime();
+  msg.utime = clock::wall_utime();
   msg.seq = seq;
   msg.tick = tick;
   msg.num_joints = static_cast<int>(c.q_des.size());

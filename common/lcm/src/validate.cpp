@@ -1,3 +1,4 @@
+#include <algorithm>
 #include "concord/lcm/validate.hpp"
 
 #include <cmath>
@@ -323,7 +324,10 @@ std::optional<std::string> validate(const concord::admm_iterate_t& msg, int expe
       check_rows(type, "foot_position", msg.foot_position, "num_stages", n, "num_feet", nf, 3));
   CONCORD_RETURN_IF_ERROR(check_rows(type, "z", msg.z, "num_stages", n, nullptr, 6));
   CONCORD_RETURN_IF_ERROR(check_rows(type, "y", msg.y, "num_stages", n, nullptr, 6));
-  CONCORD_RETURN_IF_ERROR(check_rows(type, "wrench", msg.wrench, "num_stages", n, nullptr, 6));
+  CONCORD_RETURN_IF_ERROR(
+      check_count(type, "num_intervals", msg.num_intervals, std::max(0, n - 1)));
+  CONCORD_RETURN_IF_ERROR(
+      check_rows(type, "wrench", msg.wrench, "num_intervals", msg.num_intervals, nullptr, 6));
 
   // Values, in the order of the fields.
   CONCORD_RETURN_IF_ERROR(check_not_negative(type, "iteration", msg.iteration));
@@ -371,10 +375,13 @@ std::optional<std::string> validate(const concord::subsystem_solution_t& msg, in
       check_rows(type, "base_twist", msg.base_twist, "num_stages", n, nullptr, 6));
   CONCORD_RETURN_IF_ERROR(
       check_rows(type, "base_pose", msg.base_pose, "num_stages", n, nullptr, 7));
+  const int ni = msg.num_intervals;
+  CONCORD_RETURN_IF_ERROR(check_count(type, "num_intervals", ni, std::max(0, n - 1)));
   CONCORD_RETURN_IF_ERROR(
-      check_rows(type, "free_twist", msg.free_twist, "num_stages", n, nullptr, 6));
-  CONCORD_RETURN_IF_ERROR(check_rows(type, "mobility", msg.mobility, "num_stages", n, nullptr, 36));
-  CONCORD_RETURN_IF_ERROR(check_rows(type, "wrench", msg.wrench, "num_stages", n, nullptr, 6));
+      check_rows(type, "free_twist", msg.free_twist, "num_intervals", ni, nullptr, 6));
+  CONCORD_RETURN_IF_ERROR(
+      check_rows(type, "mobility", msg.mobility, "num_intervals", ni, nullptr, 21));
+  CONCORD_RETURN_IF_ERROR(check_rows(type, "wrench", msg.wrench, "num_intervals", ni, nullptr, 6));
   CONCORD_RETURN_IF_ERROR(check_count(type, "num_joints", nj, expected_joints));
   CONCORD_RETURN_IF_ERROR(check_size(type, "joint_index", msg.joint_index, "num_joints", nj));
   CONCORD_RETURN_IF_ERROR(check_size(type, "tau", msg.tau, "num_joints", nj));

@@ -48,7 +48,8 @@ std::optional<std::string> validate(const concord::joint_command_t& msg, int exp
 /// Counts: num_stages, num_q, num_v, num_feet not negative and equal to expected_stages,
 /// expected_q, expected_v, expected_feet (any count when the expected one is < 0). Sizes: q has
 /// num_q entries, v num_v; base_position, base_quaternion, base_linear_velocity,
-/// base_angular_velocity, nominal_force, contact, foot_position, z, y, wrench have num_stages rows;
+/// base_angular_velocity, nominal_force, contact, foot_position, z, y have num_stages rows;
+/// num_intervals is num_stages - 1 (0 without stages) and wrench has num_intervals rows;
 /// each row of base_position and of the two velocities has 3 entries, of base_quaternion 4, of z,
 /// y, wrench 6, of contact num_feet; each foot_position[k] has num_feet rows of 3. Values: every
 /// double finite (twist_weight included); iteration and max_ipopt_iterations not negative;
@@ -62,13 +63,14 @@ std::optional<std::string> validate(const concord::admm_iterate_t& msg, int expe
 /// Checks a subsystem's solution (solver -> coordinator) before it is used or published.
 ///
 /// Counts: num_stages == expected_stages and num_joints == expected_joints (any when < 0), neither
-/// negative. Sizes: base_twist, base_pose, free_twist, mobility have num_stages rows of 6, 7, 6 and
-/// 36 entries; joint_index, tau, q_next, v_next have num_joints entries. Values: every double
-/// finite (also when usable is 0: a solver answering with a failed iterate must still send finite
-/// numbers, e.g. zeros); iteration and ipopt_iterations not negative; usable 0 or 1;
-/// max_dynamics_residual, solve_time, eval_time, receive_to_send not negative; the quaternion
-/// base_pose[k][3..6] of unit norm; joint_index entries not negative and all different. status is
-/// not checked (any Ipopt ApplicationReturnStatus).
+/// negative. Sizes: base_twist and base_pose have num_stages rows of 6 and 7 entries;
+/// num_intervals is num_stages - 1 (0 without stages) and free_twist, mobility, wrench have
+/// num_intervals rows of 6, 21 and 6 entries; joint_index, tau, q_next, v_next have num_joints
+/// entries. Values: every double finite (also when usable is 0: a solver answering with a failed
+/// iterate must still send finite numbers, e.g. zeros); iteration and ipopt_iterations not
+/// negative; usable 0 or 1; max_dynamics_residual, solve_time, eval_time, receive_to_send not
+/// negative; the quaternion base_pose[k][3..6] of unit norm; joint_index entries not negative and
+/// all different. status is not checked (any Ipopt ApplicationReturnStatus).
 std::optional<std::string> validate(const concord::subsystem_solution_t& msg,
                                     int expected_stages = -1, int expected_joints = -1);
 

@@ -1,4 +1,4 @@
-#include "tools/run_summary.hpp"
+#include "analysis/run_summary.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,9 +8,11 @@
 #include <set>
 #include <sstream>
 
+#include "analysis/text.hpp"
+#include "common/control/fall.hpp"
 #include "concord/lcm/validate.hpp"
 
-namespace concord::tools {
+namespace concord::analysis {
 
 namespace {
 
@@ -21,13 +23,8 @@ constexpr double kFinalWindow = 0.5;  // s of sim time for final_joint_speed
 const char* const kStopNames[5] = {"converged", "iteration_cap", "time_budget", "solver_timeout",
                                    "solver_failed"};
 
-std::string fmt(const char* format, double value) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, value);
-  return buf;
-}
-
-std::string ms(double seconds) { return fmt("%.2f", 1e3 * seconds) + " ms"; }
+using text::fmt;
+using text::ms;
 
 double yaw_of(const concord::robot_state_t& s) {
   const double w = s.base_quaternion[0], x = s.base_quaternion[1], y = s.base_quaternion[2],
@@ -106,54 +103,6 @@ void stats_json(JsonObject& json, const std::string& prefix, const Stats& s, con
 
 }  // namespace
 
-double percentile(const std::vector<double>& sorted, double q) {
-  if (sorted.empty()) return 0.0;
-  const double pos = std::clamp(q, 0.0, 100.0) / 100.0 * static_cast<double>(sorted.size() - 1);
-  const auto lo = static_cast<std::size_t>(std::floor(pos));
-  const std::size_t hi = std::min(lo + 1, sorted.size() - 1);
-  const double f = pos - static_cast<double>(lo);
-  return sorted[lo] + f * (sorted[hi] - sorted[lo]);
-}
-
-Stats stats_of(std::vector<double> values) {
-  Stats s;
-  values.erase(
-      std::remove_if(values.begin(), values.end(), [](double v) { return !std::isfinite(v); }),
-      values.end());
-  if (values.empty()) return s;
-  std::sort(values.begin(), values.end());
-  s.count = values.size();
-  double sum = 0;
-  for (const double v : values) sum += v;
-  s.mean = sum / static_cast<double>(values.size());
-  s.median = percentile(values, 50);
-  s.p90 = percentile(values, 90);
-  s.max = values.back();
-  return s;
-}
-
-void roll_pitch(const concord::robot_state_t& state, double& roll, double& pitch) {
-  double w = state.base_quaternion[0], x = state.base_quaternion[1], y = state.base_quaternion[2],
-         z = state.base_quaternion[3];
-  const double n = std::sqrt(w * w + x * x + y * y + z * z);
-  if (n > 0) {
-    w /= n;
-    x /= n;
-    y /= n;
-    z /= n;
-  }
-  // R(2,1), R(2,2), R(2,0) of the rotation matrix (as tools/in_process_loop.cpp's fallen()).
-  roll = std::atan2(2.0 * (y * z + w * x), 1.0 - 2.0 * (x * x + y * y));
-  pitch = std::asin(std::clamp(-2.0 * (x * z - w * y), -1.0, 1.0));
-}
-
-bool is_fall(const concord::robot_state_t& state) {
-  double roll = 0, pitch = 0;
-  roll_pitch(state, roll, pitch);
-  const double limit = FALL_TILT / kDeg;
-  return state.base_position[2] < FALL_HEIGHT || std::abs(roll) > limit || std::abs(pitch) > limit;
-}
-
 std::vector<HorizonDisagreement> horizon_disagreement(const RunLog& run) {
   std::vector<HorizonDisagreement> out;
   if (run.solves.size() < 2) return out;
@@ -211,16 +160,11 @@ std::vector<HorizonDisagreement> horizon_disagreement(const RunLog& run) {
   return out;
 }
 
-RunSummary summarize(const RunLog& run) {
-  RunSummary s;
-  s.path = run.index.path;
-  s.duration = run.index.duration();
-  s.events = run.index.events;
-  s.undecodable = run.index.undecodable;
-  s.unread_bytes = run.index.unread_bytes;
-  for (const auto& entry : run.index.channels) s.channels.emplace_back(entry);
+namespace {
 
-  // Robot states: ticks, walking, falls.
+/// Robot states and commands: ticks, the valid states (returned, in log order) and their ticks.
+std::vector<const concord::robot_state_t*> summarize_ticks(const RunLog& run, RunSummary& s,
+                                                           std::set<std::int64_t>& state_ticks) {
   std::vector<const concord::robot_state_t*> states;
   states.reserve(run.robot_states.size());
   for (const auto& logged : run.robot_states) {
@@ -231,7 +175,6 @@ RunSummary summarize(const RunLog& run) {
     }
   }
   s.robot_states = run.robot_states.size();
-  std::set<std::int64_t> state_ticks;
   for (const auto* st : states) state_ticks.insert(st->tick);
   s.ticks = state_ticks.size();
 
@@ -242,50 +185,59 @@ RunSummary summarize(const RunLog& run) {
   }
   s.joint_commands = run.joint_commands.size();
   for (const std::int64_t t : state_ticks) s.ticks_missed += command_ticks.count(t) == 0 ? 1 : 0;
+  return states;
+}
 
-  if (!states.empty()) {
-    const auto& first = *states.front();
-    const auto& last = *states.back();
-    s.sim_time_start = first.sim_time;
-    s.sim_time_end = last.sim_time;
-    const double span = last.sim_time - first.sim_time;
-    if (states.size() >= 2 && span > 0) {
-      s.control_rate = static_cast<double>(states.size() - 1) / span;
-    }
-    s.displacement_x = last.base_position[0] - first.base_position[0];
-    s.displacement_y = last.base_position[1] - first.base_position[1];
-    s.distance = std::hypot(s.displacement_x, s.displacement_y);
-    const double yaw = yaw_of(first);
-    s.forward_distance = s.displacement_x * std::cos(yaw) + s.displacement_y * std::sin(yaw);
-    if (span > 0) s.mean_forward_speed = s.forward_distance / span;
-
-    s.min_height = first.base_position[2];
-    bool fallen = false;
-    double speed_sum = 0;
-    std::size_t speed_count = 0;
-    for (const auto* st : states) {
-      double roll = 0, pitch = 0;
-      roll_pitch(*st, roll, pitch);
-      s.min_height = std::min(s.min_height, st->base_position[2]);
-      s.max_abs_roll = std::max(s.max_abs_roll, std::abs(roll) * kDeg);
-      s.max_abs_pitch = std::max(s.max_abs_pitch, std::abs(pitch) * kDeg);
-      const bool now = is_fall(*st);
-      if (now && !fallen) {
-        ++s.falls;
-        if (s.first_fall_time < 0) s.first_fall_time = st->sim_time;
-      }
-      fallen = now;
-      if (st->sim_time >= last.sim_time - kFinalWindow) {
-        for (const double v : st->v) {
-          speed_sum += std::abs(v);
-          ++speed_count;
-        }
-      }
-    }
-    if (speed_count > 0) s.final_joint_speed = speed_sum / static_cast<double>(speed_count);
+/// Walking: first -> last valid robot state (states not empty).
+void summarize_walking(const std::vector<const concord::robot_state_t*>& states, RunSummary& s) {
+  const auto& first = *states.front();
+  const auto& last = *states.back();
+  s.sim_time_start = first.sim_time;
+  s.sim_time_end = last.sim_time;
+  const double span = last.sim_time - first.sim_time;
+  if (states.size() >= 2 && span > 0) {
+    s.control_rate = static_cast<double>(states.size() - 1) / span;
   }
+  s.displacement_x = last.base_position[0] - first.base_position[0];
+  s.displacement_y = last.base_position[1] - first.base_position[1];
+  s.distance = std::hypot(s.displacement_x, s.displacement_y);
+  const double yaw = yaw_of(first);
+  s.forward_distance = s.displacement_x * std::cos(yaw) + s.displacement_y * std::sin(yaw);
+  if (span > 0) s.mean_forward_speed = s.forward_distance / span;
+}
 
-  // Timing.
+/// Falls (concord::control::fallen), trunk height and tilt, final joint speed (states not empty).
+void summarize_falls(const std::vector<const concord::robot_state_t*>& states, RunSummary& s) {
+  const auto& last = *states.back();
+  s.min_height = states.front()->base_position[2];
+  bool fallen = false;
+  double speed_sum = 0;
+  std::size_t speed_count = 0;
+  for (const auto* st : states) {
+    double roll = 0, pitch = 0;
+    const double* q = st->base_quaternion;
+    control::roll_pitch(q[0], q[1], q[2], q[3], roll, pitch);
+    s.min_height = std::min(s.min_height, st->base_position[2]);
+    s.max_abs_roll = std::max(s.max_abs_roll, std::abs(roll) * kDeg);
+    s.max_abs_pitch = std::max(s.max_abs_pitch, std::abs(pitch) * kDeg);
+    const bool now = control::fallen(st->base_position[2], st->base_quaternion);
+    if (now && !fallen) {
+      ++s.falls;
+      if (s.first_fall_time < 0) s.first_fall_time = st->sim_time;
+    }
+    fallen = now;
+    if (st->sim_time >= last.sim_time - kFinalWindow) {
+      for (const double v : st->v) {
+        speed_sum += std::abs(v);
+        ++speed_count;
+      }
+    }
+  }
+  if (speed_count > 0) s.final_joint_speed = speed_sum / static_cast<double>(speed_count);
+}
+
+/// Timing: tick time (MPC_TIMING) and every solver's answers.
+void summarize_timing(const RunLog& run, RunSummary& s) {
   std::vector<double> tick_times;
   tick_times.reserve(run.mpc_timing.size());
   for (const auto& logged : run.mpc_timing) tick_times.push_back(logged.msg.tick_time);
@@ -303,8 +255,10 @@ RunSummary summarize(const RunLog& run) {
     solver.ipopt_iterations = stats_of(std::move(iterations));
     s.solvers.push_back(std::move(solver));
   }
+}
 
-  // ADMM.
+/// ADMM: ADMM_STATUS against the robot states' ticks.
+void summarize_admm(const RunLog& run, const std::set<std::int64_t>& state_ticks, RunSummary& s) {
   s.admm_status = run.admm_status.size();
   std::map<std::int64_t, int> status_per_tick;
   std::vector<double> iterations;
@@ -327,8 +281,10 @@ RunSummary summarize(const RunLog& run) {
     s.ticks_without_status += status_per_tick.count(t) == 0 ? 1 : 0;
   }
   for (const auto& [tick, n] : status_per_tick) s.ticks_with_several_status += n > 1 ? 1 : 0;
+}
 
-  // Consensus: the first tick (the cold start) left out.
+/// Consensus: the first tick (the cold start) left out.
+void summarize_consensus(const RunLog& run, RunSummary& s) {
   s.subsystems = run.solves.size();
   const std::vector<HorizonDisagreement> horizon = horizon_disagreement(run);
   std::vector<double> values;
@@ -340,6 +296,27 @@ RunSummary summarize(const RunLog& run) {
     }
   }
   s.horizon_disagreement = stats_of(std::move(values));
+}
+
+}  // namespace
+
+RunSummary summarize(const RunLog& run) {
+  RunSummary s;
+  s.path = run.index.path;
+  s.duration = run.index.duration();
+  s.events = run.index.events;
+  s.undecodable = run.index.undecodable;
+  s.unread_bytes = run.index.unread_bytes;
+  for (const auto& entry : run.index.channels) s.channels.emplace_back(entry);
+  std::set<std::int64_t> state_ticks;
+  const std::vector<const concord::robot_state_t*> states = summarize_ticks(run, s, state_ticks);
+  if (!states.empty()) {
+    summarize_walking(states, s);
+    summarize_falls(states, s);
+  }
+  summarize_timing(run, s);
+  summarize_admm(run, state_ticks, s);
+  summarize_consensus(run, s);
   return s;
 }
 
@@ -493,4 +470,4 @@ void print_json(std::ostream& out, const RunSummary& s) {
                static_cast<std::int64_t>(s.horizon_ticks_incomplete));
 }
 
-}  // namespace concord::tools
+}  // namespace concord::analysis

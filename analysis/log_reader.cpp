@@ -1,4 +1,4 @@
-#include "tools/log_reader.hpp"
+#include "analysis/log_reader.hpp"
 
 #include <lcm/lcm-cpp.hpp>
 
@@ -16,7 +16,7 @@
 #include "concord/lcm/channels.hpp"
 #include "concord/lcm/decode.hpp"
 
-namespace concord::tools {
+namespace concord::analysis {
 
 namespace {
 
@@ -271,4 +271,4 @@ RunLog load_run(const std::string& path, const LoadOptions& options) {
   return run;
 }
 
-}  // namespace concord::tools
+}  // namespace concord::analysis

@@ -1,0 +1,22 @@
+# Log analysis: reading lcm-logger logs offline, the run summary the launch script prints and the
+# run report it writes (docs/running.md), on one statistics type. The programs land in
+# ${CMAKE_BINARY_DIR}/tools, where tools/launch.sh and the tests look for them.
+add_library(concord_analysis statistics.cpp log_reader.cpp run_summary.cpp run_report.cpp)
+target_include_directories(concord_analysis PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(concord_analysis
+  PUBLIC concord::lcmtypes concord::lcm_util concord::lcm concord_rbd
+  PRIVATE concord_control concord_config)
+concord_warnings(concord_analysis)
+# The former name (tools/log_reader), until every user links concord_analysis.
+add_library(concord_log_reader ALIAS concord_analysis)
+
+add_executable(concord_log_summary log_summary_main.cpp)
+target_link_libraries(concord_log_summary PRIVATE concord_analysis concord_cli)
+concord_warnings(concord_log_summary)
+
+add_executable(concord_log_report log_report_main.cpp)
+target_link_libraries(concord_log_report PRIVATE concord_analysis concord_cli)
+concord_warnings(concord_log_report)
+
+set_target_properties(concord_log_summary concord_log_report PROPERTIES
+  RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools)

@@ -1,0 +1,49 @@
+// concord_log_report: the timing and tracking report of one run, read offline from its lcm-logger
+// log (issue 6): report.txt, and the CSV files tools/plot_run.py draws (docs/running.md).
+
+#include <exception>
+#include <iostream>
+#include <string>
+
+#include "analysis/log_reader.hpp"
+#include "analysis/run_report.hpp"
+#include "common/cli/cli.hpp"
+
+int main(int argc, char** argv) {
+  std::string path, out_dir, config_path;
+  double mpc_rate = 0;
+  concord::cli::Parser cli("concord_log_report", "LOG --out DIR [--mpc-rate HZ] [--config FILE]",
+                           concord::analysis::kReportFiles);
+  cli.positional("LOG", path, "the lcm-logger log")
+      .option("--out", out_dir, "DIR", "where to write (required)")
+      .option("--mpc-rate", mpc_rate, "HZ",
+              "the MPC rate whose period is the tick budget (default: from the log,\n"
+              "the median sim-time step between MPC ticks; 100 Hz under 2 ticks)")
+      .option("--config", config_path, "FILE",
+              "the run's robot config (e.g. config/aliengo_z1.yaml): with an end-effector\n"
+              "frame, the distance of that frame (in the trunk frame) to its target per\n"
+              "robot state, reported after the stand phase (from the first tick whose\n"
+              "forward velocity reference is not zero; every state if none is)")
+      .require("--out")
+      .epilog(
+          "Exit status: 0 report written, 1 the log cannot be read or DIR cannot be written,\n"
+          "2 bad usage.");
+  int code = 0;
+  if (!concord::cli::parse_or_exit(cli, argc, argv, code)) return code;
+  if (cli.given("--mpc-rate") && !(mpc_rate > 0)) {
+    std::cerr << "concord_log_report: --mpc-rate " << mpc_rate << ": must be a rate in Hz > 0\n";
+    return 2;
+  }
+
+  try {
+    concord::analysis::LoadOptions options;
+    options.keep_iterates = true;                    // the stage-0 references
+    concord::analysis::EndEffector ee(config_path);  // before the log: a bad config fails fast
+    const concord::analysis::RunLog run = concord::analysis::load_run(path, options);
+    concord::analysis::RunReport(run, mpc_rate, ee).write_files(out_dir);
+  } catch (const std::exception& e) {
+    std::cerr << "concord_log_report: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,40 @@
+// concord_log_summary: what a run did, read offline from its lcm-logger log (docs/running.md).
+
+#include <exception>
+#include <iostream>
+#include <string>
+
+#include "analysis/log_reader.hpp"
+#include "analysis/run_summary.hpp"
+#include "common/cli/cli.hpp"
+
+int main(int argc, char** argv) {
+  std::string path;
+  bool json = false;
+  concord::cli::Parser cli(
+      "concord_log_summary", "LOG [--json]",
+      "Reads an lcm-logger log of a concord run (e.g. runs/<run>/lcm.log), decodes every concord\n"
+      "channel, and prints: duration; message counts and rates per channel; ticks, commands and\n"
+      "ticks without a command (missed); distance walked and mean forward speed; falls (trunk\n"
+      "below 0.20 m or roll/pitch beyond 45 deg); tick time median/p90/max (MPC_TIMING); solve\n"
+      "time median/p90 per solver (SUBSYSTEM_SOLUTION_*); ADMM iterations, fallbacks and missing\n"
+      "answers (ADMM_STATUS); dropped messages. Events that do not decode are counted, not fatal.");
+  cli.positional("LOG", path, "the lcm-logger log")
+      .flag("--json", json, "print the same as one JSON object with flat keys (units in the keys)")
+      .epilog("Exit status: 0 summary printed, 1 the log cannot be read, 2 bad usage.");
+  int code = 0;
+  if (!concord::cli::parse_or_exit(cli, argc, argv, code)) return code;
+
+  try {
+    const auto summary = concord::analysis::summarize(concord::analysis::load_run(path));
+    if (json) {
+      concord::analysis::print_json(std::cout, summary);
+    } else {
+      concord::analysis::print_text(std::cout, summary);
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "concord_log_summary: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,157 @@
+#pragma once
+
+/// @file
+/// The timing and tracking report of one run (issue 6), computed from a RunLog (log_reader.hpp):
+/// report.txt, and the CSV files tools/plot_run.py draws (docs/running.md). Written by
+/// concord_log_report, which the launch script runs at the end of every run.
+
+#include <cmath>
+#include <cstdint>
+#include <iosfwd>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "analysis/log_reader.hpp"
+#include "analysis/run_summary.hpp"
+#include "common/rbd/algorithms.hpp"
+#include "common/rbd/model.hpp"
+
+namespace concord::analysis {
+
+/// What RunReport::write_files writes, file by file (concord_log_report's --help).
+extern const char* const kReportFiles;
+
+/// Forward velocity (m/s) in the heading frame: the base-frame linear velocity v_base rotated into
+/// the world by the base quaternion (w, x, y, z), projected on the heading (yaw) direction. NaN for
+/// a zero quaternion.
+double forward_velocity(const double quaternion_wxyz[4], const double v_base[3]);
+
+/// How the coordinator dispatched: per ADMM iteration answered by two or more solvers (from the
+/// logged utimes), whether one solver's iterate was published before another's answer. None
+/// overlapping: the coordinator's sequential dispatch (concord_coordinator --dispatch).
+struct DispatchOverlap {
+  long iterations = 0, overlapping = 0;
+};
+DispatchOverlap dispatch_overlap(const RunLog& run);
+
+/// The end-effector task of a robot config, evaluated on logged robot states.
+class EndEffector {
+ public:
+  /// Without a config (path empty) or an end-effector frame, enabled() is false. Throws what
+  /// config::load and rbd::build_model throw for a bad config.
+  explicit EndEffector(const std::string& config_path);
+
+  bool enabled() const { return enabled_; }
+  /// "n/a (...)" when not enabled().
+  const std::string& note() const { return note_; }
+  const std::string& frame() const { return frame_name_; }
+  /// m, in the trunk frame.
+  const concord::rbd::Vector3& target() const { return target_; }
+  /// States error() could not evaluate because their joints are not the model's.
+  std::uint64_t mismatched() const { return mismatched_; }
+
+  /// m: |R_base^T (p_ee - p_base) - target| at the state (solver/ocp.cpp's end_effector_in_trunk);
+  /// NaN (and counted) when the state's joints are not the model's.
+  double error(const concord::robot_state_t& s);
+
+ private:
+  bool enabled_ = false;
+  std::string note_;
+  concord::rbd::Model model_;
+  std::unique_ptr<concord::rbd::Data> data_;
+  int frame_ = -1;
+  std::string frame_name_;
+  concord::rbd::Vector3 target_ = concord::rbd::Vector3::Zero();
+  std::uint64_t mismatched_ = 0;
+};
+
+/// Everything the report prints, computed once. Keeps a reference to run.
+class RunReport {
+ public:
+  /// mpc_rate: Hz, the rate whose period is the tick budget; 0 or less: from the log (the median
+  /// sim-time step between MPC ticks; 100 Hz if the log has under 2 ticks). ee: the end-effector
+  /// task (EndEffector{""} for none).
+  RunReport(const RunLog& run, double mpc_rate, EndEffector& ee);
+
+  /// report.txt.
+  void write_text(std::ostream& out) const;
+  /// ticks.csv: one row per MPC_TIMING message.
+  void write_ticks_csv(std::ostream& out) const;
+  /// residuals.csv: one row per ADMM iteration (ADMM_STATUS).
+  void write_residuals_csv(std::ostream& out) const;
+  /// solves.csv: one row per solver answer (SUBSYSTEM_SOLUTION_*).
+  void write_solves_csv(std::ostream& out) const;
+  /// The four files into dir (made if missing). Throws std::runtime_error naming the path that
+  /// cannot be made or written.
+  void write_files(const std::string& dir) const;
+
+ private:
+  /// The stage-0 references of one tick (from its first ADMM iterate).
+  struct Reference {
+    double forward_velocity = std::nan("");  ///< m/s, heading frame
+    double height = std::nan("");            ///< m, base_position z
+  };
+  /// One row of ticks.csv: an MPC_TIMING message and what the other channels say of its tick.
+  struct TickRow {
+    const concord::mpc_timing_t* timing = nullptr;
+    const concord::admm_status_t* status = nullptr;
+    const concord::robot_state_t* state = nullptr;
+    Reference ref;
+    double forward = std::nan("");   ///< m/s, measured, heading frame
+    double horizon = std::nan("");   ///< m, end-of-horizon base position disagreement of the tick
+    double ee_error = std::nan("");  ///< m, end-effector distance to its target at the tick's state
+  };
+  /// Per tick (rows_), s: what the timing section summarizes.
+  struct TickTimes {
+    std::vector<double> tick, critical, critical_cpu, coordinator, round_trip, path;
+    std::size_t over = 0;   ///< ticks over the budget
+    double worst_over = 0;  ///< s, the longest of them
+  };
+
+  /// The first valid robot state of each tick.
+  using StateIndex = std::map<std::int64_t, const concord::robot_state_t*>;
+
+  void collect_subsystems();
+  void index_ticks(EndEffector& ee);
+  /// The end-effector error of every state (by tick); fills the ee_* members.
+  std::map<std::int64_t, double> evaluate_end_effector(EndEffector& ee, const StateIndex& states,
+                                                       std::int64_t first_moving);
+  void budget_from(double mpc_rate_option);
+  /// Index of subsystem name (upper case) in one MPC_TIMING message, -1 if absent.
+  static int find_subsystem(const concord::mpc_timing_t& m, const std::string& name);
+  double budget() const { return 1.0 / mpc_rate_; }
+  TickTimes tick_times() const;
+
+  // The sections of report.txt, in order.
+  void write_header(std::ostream& o) const;
+  void write_tick_time(std::ostream& o, const TickTimes& times) const;
+  void write_solve_times(std::ostream& o) const;
+  void write_critical_path(std::ostream& o, const TickTimes& times) const;
+  void write_dispatch(std::ostream& o) const;
+  void write_admm(std::ostream& o, const RunSummary& summary) const;
+  void write_residuals(std::ostream& o) const;
+  void write_tracking(std::ostream& o) const;
+  void write_horizon(std::ostream& o, const RunSummary& summary) const;
+  void write_end_effector(std::ostream& o) const;
+  void write_walked_and_falls(std::ostream& o, const RunSummary& summary) const;
+
+  const RunLog& run_;
+  std::vector<std::string> subsystems_;  ///< upper case, MPC_TIMING order then the channels'
+  std::vector<TickRow> rows_;
+  std::uint64_t status_several_ = 0;  ///< ticks with more than one ADMM_STATUS
+  std::uint64_t timing_without_status_ = 0, timing_without_state_ = 0, timing_without_ref_ = 0;
+  double mpc_rate_ = 100;
+  std::string mpc_rate_source_;
+  // End effector: per robot state (the first valid one of each tick) after the stand phase.
+  std::string ee_note_;  ///< "n/a (...)" when there is nothing to report
+  std::string ee_frame_;
+  concord::rbd::Vector3 ee_target_ = concord::rbd::Vector3::Zero();
+  std::vector<double> ee_errors_;    ///< m, the states from ee_from_ on
+  std::size_t ee_states_ = 0;        ///< states evaluated (all phases)
+  std::uint64_t ee_mismatched_ = 0;  ///< states whose joints are not the model's
+  double ee_from_ = std::nan("");    ///< s, sim time where the stand phase ends; NaN: all
+};
+
+}  // namespace concord::analysis

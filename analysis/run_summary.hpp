@@ -1,0 +1,108 @@
+#pragma once
+
+/// @file
+/// The figures a user checks after a run, computed from a RunLog (log_reader.hpp): what was logged,
+/// how far the robot walked, whether it fell, how long ticks and solves took, how ADMM went.
+/// Printed by concord_log_summary as text or as one flat JSON object. Falls are
+/// concord::control::fallen (common/control/fall.hpp), the rule the simulator counts by.
+
+#include <cstdint>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "analysis/log_reader.hpp"
+#include "analysis/statistics.hpp"
+
+namespace concord::analysis {
+
+/// One solver's answers (SUBSYSTEM_SOLUTION_<SUBSYSTEM>).
+struct SolverSummary {
+  std::string subsystem;  ///< as in the channel's suffix, e.g. "WHOLE"
+  Stats solve_time;       ///< s, per answer (one Ipopt call)
+  Stats ipopt_iterations;
+  std::uint64_t unusable = 0;  ///< answers flagged not usable
+};
+
+/// The end-of-horizon base position disagreement of one MPC tick (the paper's Fig. 3 right): the
+/// largest pairwise distance between the subsystems' last-stage base positions
+/// (SolveRecord::end_position) in their answers to the last ADMM iteration of the tick.
+struct HorizonDisagreement {
+  std::int64_t tick = 0;
+  std::int32_t iteration = 0;  ///< the tick's last ADMM iteration (0-based)
+  int answers = 0;             ///< usable answers to it with a finite end position
+  double value = 0;            ///< m; NaN with fewer than 2 such answers
+};
+
+/// Per tick with a solver answer, ascending. The last ADMM iteration of a tick is
+/// ADMM_STATUS.iteration - 1 (its last status of the tick), or without a status the highest
+/// iteration answered; each subsystem counts with its last logged answer to that iteration, if
+/// usable. Empty with fewer than 2 solver channels.
+std::vector<HorizonDisagreement> horizon_disagreement(const RunLog& run);
+
+/// Everything concord_log_summary reports. Sim times come from the robot states; wall times from
+/// the logger's timestamps.
+struct RunSummary {
+  std::string path;
+  double duration = 0;  ///< s, logger time from the first to the last event
+  std::uint64_t events = 0;
+  std::uint64_t undecodable = 0;   ///< concord events that did not decode
+  std::uint64_t unread_bytes = 0;  ///< bytes after the last whole event (LogIndex::unread_bytes)
+  std::vector<std::pair<std::string, ChannelStats>> channels;
+
+  // Ticks.
+  std::uint64_t robot_states = 0;
+  std::uint64_t invalid_robot_states = 0;  ///< failed lcmutil::validate (left out of what follows)
+  std::uint64_t joint_commands = 0;
+  std::uint64_t damping_commands = 0;           ///< commands in MODE_DAMPING
+  std::uint64_t ticks = 0;                      ///< distinct ticks of the robot states
+  std::uint64_t ticks_missed = 0;               ///< of those, ticks no joint command answered
+  double sim_time_start = 0, sim_time_end = 0;  ///< s, first and last robot state
+  double control_rate = 0;                      ///< Hz of the robot states in simulated time
+
+  // Walking (first -> last valid robot state).
+  double displacement_x = 0, displacement_y = 0;  ///< m, world
+  double distance = 0;                            ///< m, |(dx, dy)|
+  double forward_distance = 0;                    ///< m, (dx, dy) along the first state's heading
+  double mean_forward_speed = 0;                  ///< m/s, forward_distance over the sim time span
+
+  // Falls.
+  std::uint64_t falls = 0;       ///< times the robot went from upright to fallen
+  double first_fall_time = -1;   ///< s, sim time of the first fall, -1 if none
+  double min_height = 0;         ///< m, lowest trunk height
+  double max_abs_roll = 0;       ///< degrees
+  double max_abs_pitch = 0;      ///< degrees
+  double final_joint_speed = 0;  ///< rad/s, mean |v_joint| over the last 0.5 s of sim time
+
+  // Timing.
+  Stats tick_time;  ///< s, MPC_TIMING.tick_time
+  std::vector<SolverSummary> solvers;
+
+  // ADMM.
+  std::uint64_t admm_status = 0;
+  Stats admm_iterations;                            ///< per tick, ADMM_STATUS.iteration
+  std::uint64_t stop_reasons[5] = {0, 0, 0, 0, 0};  ///< count per admm_status_t::STOP_*
+  std::uint64_t stop_other = 0;                     ///< stop_reason outside STOP_*
+  std::uint64_t fallbacks = 0;                      ///< STOP_SOLVER_TIMEOUT + STOP_SOLVER_FAILED
+  std::uint64_t missing_answers = 0;                ///< sum of ADMM_STATUS.missing_answers
+  std::uint64_t ticks_without_status = 0;           ///< robot-state ticks with no ADMM_STATUS
+  std::uint64_t ticks_with_several_status = 0;      ///< ticks with more than one ADMM_STATUS
+  std::int64_t dropped_messages = 0;                ///< the coordinator's count (last ADMM_STATUS)
+
+  // Consensus (horizon_disagreement()), over the ticks after the first one (the cold start, tick
+  // 0 of a launched run); only with 2 or more solver channels.
+  std::size_t subsystems = 0;  ///< solver channels (SUBSYSTEM_SOLUTION_*) in the log
+  Stats horizon_disagreement;  ///< m, per tick with 2 or more usable answers
+  std::uint64_t horizon_ticks_incomplete = 0;  ///< ticks after the first with fewer than 2
+};
+
+/// Computes the summary of a loaded log.
+RunSummary summarize(const RunLog& run);
+
+/// Human-readable summary (about twenty lines).
+void print_text(std::ostream& out, const RunSummary& summary);
+
+/// The same as one JSON object with flat keys (one per line), units in the key names.
+void print_json(std::ostream& out, const RunSummary& summary);
+
+}  // namespace concord::analysis

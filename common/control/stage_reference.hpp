@@ -1,0 +1,22 @@
+#pragma once
+// What a subsystem tracks at one stage of the horizon: made by the coordinator's gait and
+// references, carried by the iterate, consumed by the solver's OCP.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <vector>
+
+namespace concord::control {
+
+/// The reference of stage k (k = 0..N; contact and forces for k < N).
+struct StageReference {
+  Eigen::Vector3d base_position = Eigen::Vector3d::Zero();  ///< m, world
+  Eigen::Quaterniond base_orientation = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d base_linear_velocity = Eigen::Vector3d::Zero();   ///< m/s, base frame
+  Eigen::Vector3d base_angular_velocity = Eigen::Vector3d::Zero();  ///< rad/s, base frame
+  std::vector<bool> contact;                   ///< per robot foot (config.robot.feet)
+  std::vector<Eigen::Vector3d> foot_position;  ///< m, world; the swing-foot target
+  double nominal_force = 0;  ///< N, m g / (number of stance feet of the whole robot)
+};
+
+}  // namespace concord::control

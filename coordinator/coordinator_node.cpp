@@ -1,0 +1,154 @@
+#include "coordinator/coordinator_node.hpp"
+
+#include <cstdio>
+
+#include "common/clock/clock.hpp"
+#include "common/messages/translate.hpp"
+#include "concord/lcm/channels.hpp"
+#include "concord/lcm/decode.hpp"
+
+namespace concord::coordinator {
+
+CoordinatorNode::CoordinatorNode(lcm::LCM& lcm, Coordinator& coordinator, Dispatch dispatch,
+                                 TickRunner::Output output)
+    : lcm_(lcm),
+      coordinator_(coordinator),
+      runner_(coordinator, *this, dispatch, output),
+      output_(std::move(output)) {
+  subscriptions_.push_back(lcm_.subscribe(channels::ROBOT_STATE, &CoordinatorNode::on_state, this));
+  for (const auto& s : coordinator_.solvers()) {
+    subscriptions_.push_back(
+        lcm_.subscribe(channels::subsystem_solution(s), &CoordinatorNode::on_answer, this));
+    iterate_channels_.push_back(channels::admm_iterate(s));
+  }
+  iterate_msgs_.resize(coordinator_.solvers().size());
+  iterate_seq_.assign(coordinator_.solvers().size(), 0);
+}
+
+CoordinatorNode::~CoordinatorNode() {
+  for (auto* s : subscriptions_) lcm_.unsubscribe(s);
+}
+
+void CoordinatorNode::on_state(const lcm::ReceiveBuffer* rbuf, const std::string&) {
+  // Only the newest state matters: an older one not yet handled is dropped.
+  state_bytes_.assign(static_cast<const char*>(rbuf->data), rbuf->data_size);
+  state_pending_ = true;
+}
+
+void CoordinatorNode::on_answer(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+  // Every answer counts: they must not overwrite each other.
+  answer_queue_.emplace_back(channel,
+                             std::string(static_cast<const char*>(rbuf->data), rbuf->data_size));
+}
+
+bool CoordinatorNode::stopping() const { return stop_ && stop_->load(); }
+
+void CoordinatorNode::send(int i, const control::SubsystemIterate& iterate) {
+  concord::admm_iterate_t& m = iterate_msgs_[i];
+  messages::to_message(iterate, m);
+  m.utime = clock::wall_utime();
+  m.seq = iterate_seq_[i]++;
+  lcm_.publish(iterate_channels_[i], &m);
+}
+
+void CoordinatorNode::receive(double max_wait_s) {
+  lcm_.handleTimeout(std::max(1, static_cast<int>(1000 * max_wait_s)));
+  take_answers();
+}
+
+void CoordinatorNode::take_answers() {
+  for (const auto& [channel, bytes] : answer_queue_) {
+    if (auto err = lcmutil::decode(bytes.data(), static_cast<int>(bytes.size()), answer_msg_)) {
+      filter_.reject(channel, *err);
+      continue;
+    }
+    if (filter_.check(channel, answer_msg_) != lcmutil::Verdict::kOk) {
+      if (output_.event)
+        output_.event("dropped a message on " + channel + ": " +
+                      filter_.counts(channel).last_error);
+      continue;
+    }
+    messages::from_message(answer_msg_, answer_);
+    coordinator_.accept(answer_);  // answers to other ticks or iterations are late: ignored
+  }
+  answer_queue_.clear();
+}
+
+bool CoordinatorNode::handle_state() {
+  state_pending_ = false;
+  if (auto err =
+          lcmutil::decode(state_bytes_.data(), static_cast<int>(state_bytes_.size()), state_msg_)) {
+    filter_.reject(channels::ROBOT_STATE, *err);
+    return false;
+  }
+  const int nj = coordinator_.robot().num_joints();
+  const int nf = static_cast<int>(coordinator_.scenario().config.robot.feet.size());
+  const auto verdict = filter_.check(channels::ROBOT_STATE, state_msg_, nj, nf);
+  if (verdict == lcmutil::Verdict::kInvalid && output_.event) {
+    output_.event("dropped a robot state: " + filter_.counts(channels::ROBOT_STATE).last_error);
+  }
+  if (verdict != lcmutil::Verdict::kOk) return false;
+  messages::from_message(state_msg_, state_);
+  switch (runner_.on_state(state_, state_msg_.tick)) {
+    case TickRunner::Outcome::kCommand:
+      publish_tick();
+      return true;
+    case TickRunner::Outcome::kRepeatCommand:
+      publish_command();
+      return true;
+    case TickRunner::Outcome::kStopped:
+      return false;
+  }
+  return false;
+}
+
+void CoordinatorNode::publish_command() {
+  command_msg_.utime = clock::wall_utime();
+  command_msg_.seq = seq_command_++;
+  lcm_.publish(channels::JOINT_COMMAND, &command_msg_);
+}
+
+void CoordinatorNode::publish_tick() {
+  const control::TickRecord& r = runner_.record();
+  messages::to_message(r.command, r.tick, command_msg_);
+  publish_command();
+  messages::to_message(r, static_cast<std::int64_t>(filter_.total_dropped()), status_msg_);
+  status_msg_.utime = clock::wall_utime();
+  status_msg_.seq = seq_status_++;
+  lcm_.publish(channels::ADMM_STATUS, &status_msg_);
+  messages::to_message(r, timing_msg_);
+  timing_msg_.utime = clock::wall_utime();
+  timing_msg_.seq = seq_timing_++;
+  lcm_.publish(channels::MPC_TIMING, &timing_msg_);
+  if (output_.info && runner_.ticks() % 100 == 0) {
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "tick %lld t %.2f s: %d ADMM iterations, tick %.2f ms, primal residual %.2e",
+                  static_cast<long long>(r.tick), r.sim_time, r.iterations, 1e3 * r.tick_time,
+                  r.primal_residual.empty() ? 0.0 : r.primal_residual.back());
+    output_.info(text);
+  }
+}
+
+bool CoordinatorNode::spin_once(int timeout_ms) {
+  if (!state_pending_) {
+    lcm_.handleTimeout(timeout_ms);
+    take_answers();  // late answers: offered, and ignored
+  }
+  return state_pending_ && !stopping() && handle_state();
+}
+
+void CoordinatorNode::run() {
+  while (!stopping()) spin_once(100);
+}
+
+std::string CoordinatorNode::summary() const {
+  char text[160];
+  std::snprintf(text, sizeof text, "%lld ticks, %lld with a solver fallback, dropped %llu messages",
+                static_cast<long long>(runner_.ticks()),
+                static_cast<long long>(runner_.fallbacks()),
+                static_cast<unsigned long long>(filter_.total_dropped()));
+  return text;
+}
+
+}  // namespace concord::coordinator

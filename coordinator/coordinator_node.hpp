@@ -1,0 +1,86 @@
+#pragma once
+// The coordinator process's LCM wiring around TickRunner: subscribes to ROBOT_STATE (the newest
+// state only) and to every solver's SUBSYSTEM_SOLUTION_<NAME> (all queued), sends the iterates on
+// ADMM_ITERATE_<NAME>, and publishes JOINT_COMMAND, ADMM_STATUS and MPC_TIMING. Messages are
+// decoded with lcmutil::decode and counted and dropped by a MessageFilter when undecodable,
+// invalid or stale. Runs on the caller's thread; works on any LCM URL (memq:// in tests).
+
+#include <atomic>
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <concord/admm_iterate_t.hpp>
+#include <concord/admm_status_t.hpp>
+#include <concord/joint_command_t.hpp>
+#include <concord/mpc_timing_t.hpp>
+#include <concord/robot_state_t.hpp>
+#include <concord/subsystem_solution_t.hpp>
+#include <lcm/lcm-cpp.hpp>
+
+#include "concord/lcm/message_filter.hpp"
+#include "coordinator/tick_runner.hpp"
+
+namespace concord::coordinator {
+
+class CoordinatorNode : private SolverLink {
+ public:
+  /// Subscribes on lcm (which must be good() and outlive the node).
+  CoordinatorNode(lcm::LCM& lcm, Coordinator& coordinator, Dispatch dispatch,
+                  TickRunner::Output output = {});
+  ~CoordinatorNode() override;
+  CoordinatorNode(const CoordinatorNode&) = delete;
+  CoordinatorNode& operator=(const CoordinatorNode&) = delete;
+
+  /// Once *stop is true, run() and spin_once() return at the next occasion.
+  void set_stop_flag(const std::atomic<bool>* stop) { stop_ = stop; }
+  /// Handles messages, and runs a tick for every new robot state, until the stop flag.
+  void run();
+  /// Waits at most timeout_ms for a message and, if a robot state is pending, handles it (a whole
+  /// tick). Returns true when a tick ran or a command was re-sent.
+  bool spin_once(int timeout_ms);
+
+  const TickRunner& runner() const { return runner_; }
+  const lcmutil::MessageFilter& filter() const { return filter_; }
+  /// "N ticks, M with a solver fallback, dropped K messages"
+  std::string summary() const;
+
+ private:
+  void send(int solver, const control::SubsystemIterate& iterate) override;
+  void receive(double max_wait_s) override;
+  bool stopping() const override;
+  void on_state(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
+  void on_answer(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
+  /// Offers the queued answers to the coordinator.
+  void take_answers();
+  /// Decodes and checks the pending robot state and runs the runner on it.
+  bool handle_state();
+  void publish_tick();
+  void publish_command();
+
+  lcm::LCM& lcm_;
+  Coordinator& coordinator_;
+  TickRunner runner_;
+  TickRunner::Output output_;
+  const std::atomic<bool>* stop_ = nullptr;
+  lcmutil::MessageFilter filter_;
+  std::vector<lcm::Subscription*> subscriptions_;
+  std::vector<std::string> iterate_channels_;
+  std::string state_bytes_;
+  bool state_pending_ = false;
+  std::vector<std::pair<std::string, std::string>> answer_queue_;  ///< channel, bytes
+  // Outgoing and incoming messages, kept so that their arrays keep their capacity.
+  std::vector<concord::admm_iterate_t> iterate_msgs_;
+  std::vector<std::int64_t> iterate_seq_;
+  concord::robot_state_t state_msg_;
+  concord::subsystem_solution_t answer_msg_;
+  concord::joint_command_t command_msg_;
+  concord::admm_status_t status_msg_;
+  concord::mpc_timing_t timing_msg_;
+  control::RobotState state_;
+  control::SubsystemAnswer answer_;
+  std::int64_t seq_command_ = 0, seq_status_ = 0, seq_timing_ = 0;
+};
+
+}  // namespace concord::coordinator

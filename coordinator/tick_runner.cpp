@@ -1,0 +1,104 @@
+#include "coordinator/tick_runner.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <stdexcept>
+
+#include "common/clock/clock.hpp"
+
+namespace concord::coordinator {
+
+Dispatch dispatch_from(const std::string& name) {
+  if (name == "parallel") return Dispatch::kParallel;
+  if (name == "sequential") return Dispatch::kSequential;
+  throw std::invalid_argument("dispatch " + name + ": must be parallel or sequential");
+}
+
+const char* to_string(Dispatch d) { return d == Dispatch::kParallel ? "parallel" : "sequential"; }
+
+TickRunner::TickRunner(Coordinator& coordinator, SolverLink& link, Dispatch dispatch, Output output)
+    : coordinator_(coordinator), link_(link), dispatch_(dispatch), output_(std::move(output)) {}
+
+TickRunner::Outcome TickRunner::on_state(const control::RobotState& state, std::int64_t tick) {
+  if (tick == last_tick_) return Outcome::kRepeatCommand;
+  if (tick < last_tick_) {
+    if (output_.info) {
+      output_.info("the robot state's tick went back (" + std::to_string(tick) + " after " +
+                   std::to_string(last_tick_) + "): starting cold");
+    }
+    coordinator_.reset();
+  }
+  const auto t_tick = clock::Steady::now();
+  coordinator_.begin_tick(state, tick);
+  const double timeout = coordinator_.first_tick() ? coordinator_.scenario().startup_timeout
+                                                   : coordinator_.scenario().solver_timeout;
+  while (iterate(timeout)) {
+  }
+  if (link_.stopping()) return Outcome::kStopped;  // no fallback reported for a wait cut short
+  record_ = &coordinator_.finish_tick(clock::seconds_since(t_tick));
+  last_tick_ = tick;
+  ++ticks_;
+  return Outcome::kCommand;
+}
+
+bool TickRunner::iterate(double timeout) {
+  const int n = coordinator_.num_solvers();
+  double round_trip = 0;
+  if (dispatch_ == Dispatch::kSequential) {
+    // One solver at a time, each with the whole timeout; the iteration's round trip is the
+    // longest single one. A solver that does not answer in time ends the iteration (the fallback
+    // below), so that no late answer is taken while the next solver computes.
+    for (int i = 0; i < n; ++i) {
+      const auto t_solver = clock::Steady::now();
+      send(i);
+      await(i, t_solver, timeout);
+      round_trip = std::max(round_trip, clock::seconds_since(t_solver));
+      if (link_.stopping() || !coordinator_.answered(i)) break;
+    }
+  } else {
+    const auto t_iteration = clock::Steady::now();
+    send(-1);
+    await(-1, t_iteration, timeout);
+    round_trip = clock::seconds_since(t_iteration);
+  }
+  if (link_.stopping()) return false;
+  if (!coordinator_.all_answered()) {
+    ++fallbacks_;
+    if (output_.event) {
+      std::string who;
+      for (const auto& m : coordinator_.missing()) who += " " + m;
+      char text[96];
+      std::snprintf(text, sizeof text, " within %.2f s: fallback", timeout);
+      output_.event("tick " + std::to_string(coordinator_.tick()) + " iteration " +
+                    std::to_string(coordinator_.iteration()) + ": no answer from" + who + text);
+    }
+  }
+  return coordinator_.end_iteration(round_trip);
+}
+
+bool TickRunner::pending(int only) const {
+  return only < 0 ? !coordinator_.all_answered() : !coordinator_.answered(only);
+}
+
+void TickRunner::send(int only) {
+  for (int i = 0; i < coordinator_.num_solvers(); ++i) {
+    if ((only < 0 || i == only) && !coordinator_.answered(i))
+      link_.send(i, coordinator_.iterate(i));
+  }
+}
+
+void TickRunner::await(int only, clock::Steady::time_point t0, double timeout) {
+  auto last_send = clock::Steady::now();
+  while (pending(only) && !link_.stopping()) {
+    const double left = timeout - clock::seconds_since(t0);
+    if (left <= 0) break;
+    link_.receive(std::min(0.1, left));
+    if (coordinator_.first_tick() && clock::seconds_since(last_send) > kResendPeriod &&
+        pending(only)) {
+      send(only);  // the solvers may still be starting
+      last_send = clock::Steady::now();
+    }
+  }
+}
+
+}  // namespace concord::coordinator

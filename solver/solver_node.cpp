@@ -1,0 +1,69 @@
+#include "solver/solver_node.hpp"
+
+#include "common/clock/clock.hpp"
+#include "common/messages/translate.hpp"
+#include "concord/lcm/channels.hpp"
+#include "concord/lcm/decode.hpp"
+
+namespace concord::solver {
+
+SolverNode::SolverNode(lcm::LCM& lcm, SolverCore& core, Output events)
+    : lcm_(lcm),
+      core_(core),
+      events_(std::move(events)),
+      in_channel_(channels::admm_iterate(core.subsystem())),
+      out_channel_(channels::subsystem_solution(core.subsystem())) {
+  subscription_ = lcm_.subscribe(in_channel_, &SolverNode::on_iterate, this);
+}
+
+SolverNode::~SolverNode() { lcm_.unsubscribe(subscription_); }
+
+void SolverNode::on_iterate(const lcm::ReceiveBuffer* rbuf, const std::string&) {
+  const auto received = clock::Steady::now();
+  const double received_cpu = clock::process_cpu_seconds();
+  auto event = [&](const std::string& line) {
+    if (events_) events_(line);
+  };
+  if (auto err = lcmutil::decode(rbuf->data, static_cast<int>(rbuf->data_size), in_msg_)) {
+    filter_.reject(in_channel_, *err);
+    event("dropped an undecodable iterate: " + *err);
+    return;
+  }
+  const int stages = core_.problem().num_stages() + 1;
+  const auto verdict = filter_.check(in_channel_, in_msg_, stages, core_.robot_nq(),
+                                     core_.robot_nv(), core_.robot_feet());
+  if (verdict != lcmutil::Verdict::kOk) {
+    event(std::string("dropped a ") + lcmutil::to_string(verdict) + " iterate (seq " +
+          std::to_string(in_msg_.seq) + "): " + filter_.counts(in_channel_).last_error);
+    return;
+  }
+  if (in_msg_.subsystem != core_.subsystem()) return;
+  messages::from_message(in_msg_, iterate_);
+  const control::SubsystemAnswer& answer = core_.answer(iterate_);
+  messages::to_message(answer, out_msg_);
+  out_msg_.utime = clock::wall_utime();
+  out_msg_.seq = seq_++;
+  // From receiving the iterate to publishing: decoding and encoding included.
+  out_msg_.receive_to_send = clock::seconds_since(received);
+  out_msg_.receive_to_send_cpu = std::max(0.0, clock::process_cpu_seconds() - received_cpu);
+  lcm_.publish(out_channel_, &out_msg_);
+  if (!answer.usable) {
+    event("tick " + std::to_string(answer.tick) + " iteration " + std::to_string(answer.iteration) +
+          ": Ipopt returned " + core_.last_result().status_text + " (unusable iterate)");
+  }
+}
+
+void SolverNode::spin_once(int timeout_ms) { lcm_.handleTimeout(timeout_ms); }
+
+void SolverNode::run(const std::atomic<bool>& stop) {
+  while (!stop.load()) spin_once(100);
+}
+
+std::string SolverNode::summary() const {
+  return "answered " + std::to_string(core_.answered()) + " iterates, dropped " +
+         std::to_string(filter_.total_dropped()) + " messages\n" +
+         core_.one_iteration_calls().summary() + "\n" +
+         kkt_summary(core_.solver().kkt_cache_stats());
+}
+
+}  // namespace concord::solver

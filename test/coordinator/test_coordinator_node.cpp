@@ -1,0 +1,159 @@
+// The coordinator and solver nodes on memq:// (LCM's in-process transport), with real Ipopt
+// solves: a tick's messages, a solver that dies (its joints keep their previous command, the tick
+// is reported, the next one starts cold) and rejoins, a repeated tick (the command re-sent), a tick
+// that goes back (a cold start), and hostile answers (counted and dropped).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "common/messages/translate.hpp"
+#include "concord/lcm/channels.hpp"
+#include "coordinator/coordinator_node.hpp"
+#include "solver/solver_node.hpp"
+
+namespace concord {
+namespace {
+
+class CoordinatorNodeTest : public ::testing::Test {
+ protected:
+  CoordinatorNodeTest()
+      : scenario_(load()),
+        coordinator_(scenario_),
+        node_(lcm_, coordinator_, coordinator::Dispatch::kParallel,
+              {{}, [this](const std::string& e) { events_.push_back(e); }}) {
+    for (const auto& name : scenario_.solvers)
+      cores_.push_back(std::make_unique<solver::SolverCore>(scenario_.config, name));
+    for (auto& core : cores_) solvers_.push_back(std::make_unique<solver::SolverNode>(lcm_, *core));
+    lcm_.subscribe(channels::JOINT_COMMAND, &CoordinatorNodeTest::on_command, this);
+    lcm_.subscribe(channels::ADMM_STATUS, &CoordinatorNodeTest::on_status, this);
+    // Standing at the nominal posture.
+    const rbd::Model& robot = coordinator_.robot();
+    state_.q = Eigen::VectorXd::Zero(robot.nq);
+    state_.q[2] = scenario_.config.gait.base_height;
+    state_.q[3] = 1.0;
+    for (int j = 0; j < robot.num_joints(); ++j)
+      state_.q[7 + j] = scenario_.config.robot.nominal_joints.at(robot.joint_names()[j]);
+    state_.v = Eigen::VectorXd::Zero(robot.nv);
+    state_.tau = Eigen::VectorXd::Zero(robot.num_joints());
+    state_.contact.assign(scenario_.config.robot.feet.size(), true);
+  }
+
+  static config::Scenario load() {
+    config::Scenario sc = config::load_scenario(std::string(CONCORD_CONFIG_DIR) +
+                                                "/scenarios/quadruped_trot_distributed.yaml");
+    sc.solver_timeout = 0.3;  // s: a silent solver costs this much of the test
+    return sc;
+  }
+
+  /// Publishes the state of tick n and lets the coordinator handle it (the solvers answer inside
+  /// its waits, on the same LCM instance).
+  void tick(std::int64_t n) {
+    state_.time = 0.01 * static_cast<double>(n);
+    concord::robot_state_t msg;
+    messages::to_message(state_, n, msg);
+    msg.seq = seq_++;
+    lcm_.publish(channels::ROBOT_STATE, &msg);
+    commands_.clear();
+    for (int i = 0; i < 20 && commands_.empty(); ++i) node_.spin_once(10);
+    // The command and status were published inside spin_once; deliver them to this test.
+    while (lcm_.handleTimeout(0) > 0) {
+    }
+  }
+
+  void on_command(const lcm::ReceiveBuffer*, const std::string&,
+                  const concord::joint_command_t* m) {
+    commands_.push_back(*m);
+  }
+  void on_status(const lcm::ReceiveBuffer*, const std::string&, const concord::admm_status_t* m) {
+    status_ = *m;
+  }
+
+  lcm::LCM lcm_{"memq://"};
+  config::Scenario scenario_;
+  coordinator::Coordinator coordinator_;
+  coordinator::CoordinatorNode node_;
+  std::vector<std::unique_ptr<solver::SolverCore>> cores_;
+  std::vector<std::unique_ptr<solver::SolverNode>> solvers_;
+  control::RobotState state_;
+  std::int64_t seq_ = 0;
+  std::vector<concord::joint_command_t> commands_;
+  concord::admm_status_t status_;
+  std::vector<std::string> events_;
+};
+
+TEST_F(CoordinatorNodeTest, SilentSolverKeepsItsJointsIsReportedAndRejoins) {
+  ASSERT_EQ(scenario_.solvers, (std::vector<std::string>{"front", "hind"}));
+  tick(0);
+  ASSERT_EQ(commands_.size(), 1u);
+  EXPECT_EQ(status_.stop_reason, concord::admm_status_t::STOP_ITERATION_CAP);
+  EXPECT_EQ(status_.num_iterations, scenario_.admm.first_tick_iterations);
+  tick(1);
+  ASSERT_EQ(commands_.size(), 1u);
+  const concord::joint_command_t before = commands_.back();
+  EXPECT_EQ(status_.num_iterations, 1);
+
+  // The hind solver dies; the front one answers a different state.
+  solvers_[1].reset();
+  state_.q[0] += 0.05;
+  tick(2);
+  ASSERT_EQ(commands_.size(), 1u);
+  const concord::joint_command_t& c = commands_.back();
+  EXPECT_EQ(status_.stop_reason, concord::admm_status_t::STOP_SOLVER_TIMEOUT);
+  EXPECT_EQ(status_.missing_answers, 1);
+  EXPECT_EQ(c.tick, 2);
+  EXPECT_EQ(c.mode, concord::joint_command_t::MODE_NORMAL);
+  ASSERT_EQ(events_.size(), 1u);
+  EXPECT_NE(events_[0].find("no answer from hind"), std::string::npos) << events_[0];
+  for (const int j : cores_[1]->problem().robot_joint_index()) {
+    EXPECT_EQ(c.tau_ff[j], before.tau_ff[j]) << j;
+    EXPECT_EQ(c.q_des[j], before.q_des[j]) << j;
+  }
+  double front_change = 0;
+  for (const int j : cores_[0]->problem().robot_joint_index())
+    front_change += std::abs(c.tau_ff[j] - before.tau_ff[j]);
+  EXPECT_GT(front_change, 0.0);  // the answering subsystem's joints did get their new command
+  EXPECT_EQ(node_.runner().fallbacks(), 1);
+
+  // It rejoins: the next tick runs ADMM again (cold duals) and finishes normally.
+  solvers_[1] = std::make_unique<solver::SolverNode>(lcm_, *cores_[1]);
+  tick(3);
+  EXPECT_EQ(status_.stop_reason, concord::admm_status_t::STOP_ITERATION_CAP);
+  EXPECT_EQ(status_.missing_answers, 0);
+  EXPECT_EQ(status_.num_iterations, 1);
+}
+
+TEST_F(CoordinatorNodeTest, RepeatedTickResendsTheCommandAndABackwardTickStartsCold) {
+  tick(0);
+  tick(1);
+  ASSERT_EQ(commands_.size(), 1u);
+  const concord::joint_command_t first = commands_.back();
+  const std::int64_t answered = cores_[0]->answered();
+  tick(1);  // the simulator did not get the command: the same one again, nothing solved
+  ASSERT_EQ(commands_.size(), 1u);
+  EXPECT_EQ(commands_.back().tau_ff, first.tau_ff);
+  EXPECT_GT(commands_.back().seq, first.seq);
+  EXPECT_EQ(cores_[0]->answered(), answered);
+  tick(0);  // a new run: the first tick's iterations again
+  EXPECT_EQ(status_.num_iterations, scenario_.admm.first_tick_iterations);
+  EXPECT_EQ(node_.runner().ticks(), 3);
+}
+
+TEST_F(CoordinatorNodeTest, HostileAnswersAreCountedAndDropped) {
+  tick(0);
+  concord::subsystem_solution_t bad{};  // well formed, but its cost is not a number: invalid
+  bad.seq = 1000;
+  bad.subsystem = "front";
+  bad.tick = 1;
+  bad.cost = std::nan("");
+  lcm_.publish(channels::subsystem_solution("front"), &bad);
+  const char garbage[5] = {1, 2, 3, 4, 5};
+  lcm_.publish(channels::subsystem_solution("hind"), garbage, sizeof garbage);
+  tick(1);
+  ASSERT_EQ(commands_.size(), 1u);
+  EXPECT_EQ(status_.missing_answers, 0);
+  EXPECT_EQ(node_.filter().total_dropped(), 2u);
+}
+
+}  // namespace
+}  // namespace concord
