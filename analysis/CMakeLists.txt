@@ -18,5 +18,17 @@ add_executable(concord_log_report log_report_main.cpp)
 target_link_libraries(concord_log_report PRIVATE concord_analysis concord_cli)
 concord_warnings(concord_log_report)
 
-set_target_properties(concord_log_summary concord_log_report PROPERTIES
+# The offline re-solve (docs/replay.md): a recorded run's states through a scenario's controller in
+# this process (in_process/, so it links the solvers).
+add_library(concord_log_resolver resolve.cpp)
+target_link_libraries(concord_log_resolver PUBLIC concord_analysis concord_in_process
+                      concord_messages)
+concord_warnings(concord_log_resolver)
+
+add_executable(concord_resolve resolve_main.cpp)
+target_link_libraries(concord_resolve PRIVATE concord_log_resolver concord_cli)
+target_compile_definitions(concord_resolve PRIVATE CONCORD_CONFIG_DIR="${CONCORD_CONFIG_DIR}")
+concord_warnings(concord_resolve)
+
+set_target_properties(concord_log_summary concord_log_report concord_resolve PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools)

@@ -91,7 +91,7 @@ void set_centralized_wrench(const config::Config& cfg, solver::OcpProblem& p) {
   o.max_iterations = 300;
   solver::SubsystemSolver s(whole, o);
   s.solve();
-  std::vector<coordinator::SubsystemAnswer> answers;
+  std::vector<coordinator::SubsystemSolution> answers;
   int self = -1;
   for (const auto& sub : cfg.subsystems) {
     if (sub.name == "whole") continue;
@@ -102,7 +102,7 @@ void set_centralized_wrench(const config::Config& cfg, solver::OcpProblem& p) {
     const VectorX x = h.restrict_from(whole, s.x());
     h.evaluate(x.data());
     answers.emplace_back();
-    solver::answer_terms(h, x, answers.back());
+    solver::solution_terms(h, x, answers.back());
     answers.back().usable = true;
   }
   config::AdmmConfig ac;

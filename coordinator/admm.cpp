@@ -11,7 +11,7 @@ namespace {
 /// increments (not the end velocities w_k) keeps each stage's wrench to its own stage: a mismatch
 /// already present at v_k is the consensus's business, and correcting it in every later stage's
 /// wrench as well overshoots by the number of stages (the iteration then diverges).
-Vector6 free_increment(const SubsystemAnswer& a, int k) {
+Vector6 free_increment(const SubsystemSolution& a, int k) {
   return a.free_twist[k] - a.base_twist[k];
 }
 }  // namespace
@@ -34,7 +34,7 @@ void Admm::reset() {
   converged_ = false;
 }
 
-void Admm::update(const std::vector<SubsystemAnswer>& answers) {
+void Admm::update(const std::vector<SubsystemSolution>& answers) {
   if (static_cast<int>(answers.size()) != n_)
     throw std::invalid_argument("Admm::update: one answer per subsystem");
   if (n_ == 1) {  // the centralized problem: nothing to agree on, no interface

@@ -17,7 +17,7 @@ namespace concord::coordinator {
 using rbd::Matrix6;
 using rbd::Vector6;
 
-using control::SubsystemAnswer;
+using control::SubsystemSolution;
 
 class Admm {
  public:
@@ -26,7 +26,7 @@ class Admm {
   /// Forgets everything (cold start): z, y, F zero, rho back to its configured value.
   void reset();
   /// The coordinator's step after every subsystem answered iteration n: z, y, F, residuals.
-  void update(const std::vector<SubsystemAnswer>& answers);
+  void update(const std::vector<SubsystemSolution>& answers);
   bool converged() const { return converged_; }
   double primal_residual() const { return primal_; }
   double dual_residual() const { return dual_; }

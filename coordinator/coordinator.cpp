@@ -50,9 +50,24 @@ void Coordinator::shift_consensus(const std::vector<control::StageReference>& re
 
 int Coordinator::begin_tick(const control::RobotState& s, std::int64_t tick) {
   const auto t0 = clock::Steady::now();
+  start_record(tick, s.time);
+  iteration_ = 0;
+  planned_ = first_ ? scenario_.admm.first_tick_iterations : scenario_.admm.max_iterations;
+  const int nj = robot_.num_joints();
+  if (!have_command_) record_.command.q_des = s.q.tail(nj);  // hold the posture until answered
+  references_->set_command({s.time >= scenario_.stand ? scenario_.speed : 0.0, 0, 0});
+  const std::vector<control::StageReference> ref = references_->make(s.time, s.q, s.v);
+  shift_consensus(ref);
+  set_tick_inputs(s, tick, ref);
+  fill_iterates();
+  record_.reference_time = clock::seconds_since(t0);
+  return planned_;
+}
+
+void Coordinator::start_record(std::int64_t tick, double sim_time) {
   control::TickRecord& r = record_;
   r.tick = tick;
-  r.sim_time = s.time;
+  r.sim_time = sim_time;
   r.iterations = 0;
   r.stop_reason = StopReason::kIterationCap;
   r.converged = false;
@@ -66,18 +81,12 @@ int Coordinator::begin_tick(const control::RobotState& s, std::int64_t tick) {
   r.solve_time.assign(num_solvers(), 0.0);
   r.solver_busy_time.assign(num_solvers(), 0.0);
   r.coordinator_time = 0;
-  iteration_ = 0;
-  planned_ = first_ ? scenario_.admm.first_tick_iterations : scenario_.admm.max_iterations;
+}
 
-  const int nj = robot_.num_joints();
-  if (!have_command_) r.command.q_des = s.q.tail(nj);  // hold the posture until a solver answers
-  references_->set_command({s.time >= scenario_.stand ? scenario_.speed : 0.0, 0, 0});
-  const std::vector<control::StageReference> ref = references_->make(s.time, s.q, s.v);
-  shift_consensus(ref);
-
-  // Everything but the ADMM terms is the same for every solver and the whole tick.
-  for (std::size_t i = 0; i < iterates_.size(); ++i) {
-    control::SubsystemIterate& it = iterates_[i];
+void Coordinator::set_tick_inputs(const control::RobotState& s, std::int64_t tick,
+                                  const std::vector<control::StageReference>& ref) {
+  // Everything but the ADMM terms is the same for every solver and for the whole tick.
+  for (control::AdmmIterate& it : iterates_) {
     it.tick = tick;
     it.sim_time = s.time;
     it.q = s.q;
@@ -89,9 +98,6 @@ int Coordinator::begin_tick(const control::RobotState& s, std::int64_t tick) {
     it.max_ipopt_iterations = first_ ? scenario_.admm.first_tick_ipopt_iterations : 1;
     it.time_budget = 0;
   }
-  fill_iterates();
-  r.reference_time = clock::seconds_since(t0);
-  return planned_;
 }
 
 void Coordinator::fill_iterates() {
@@ -112,7 +118,7 @@ void Coordinator::fill_iterates() {
   answered_.assign(answered_.size(), false);
 }
 
-bool Coordinator::accept(const control::SubsystemAnswer& a) {
+bool Coordinator::accept(const control::SubsystemSolution& a) {
   if (a.tick != record_.tick || a.iteration != iteration_) return false;
   const std::size_t S = static_cast<std::size_t>(admm_.num_stages()) + 1;
   if (a.base_twist.size() != S || a.free_twist.size() != S - 1 || a.mobility.size() != S - 1 ||
@@ -145,7 +151,7 @@ std::vector<std::string> Coordinator::missing() const {
   return m;
 }
 
-void Coordinator::stitch(const control::SubsystemAnswer& a) {
+void Coordinator::stitch(const control::SubsystemSolution& a) {
   control::JointCommand& c = record_.command;
   const int nj = robot_.num_joints();
   for (std::size_t j = 0; j < a.joint_index.size(); ++j) {
@@ -170,7 +176,7 @@ bool Coordinator::end_iteration(double round_trip_s) {
       ok = false;
       continue;
     }
-    const control::SubsystemAnswer& a = answers_[i];
+    const control::SubsystemSolution& a = answers_[i];
     r.solve_time[i] += a.solve_time;
     r.solver_busy_time[i] += a.receive_to_send;
     critical = std::max(critical, a.receive_to_send);

@@ -25,10 +25,10 @@ class Coordinator {
   /// tick) and the first iterate of every solver. Returns the number of ADMM iterations planned.
   int begin_tick(const control::RobotState& state, std::int64_t tick);
   /// The iterate of solver i in the current iteration.
-  const control::SubsystemIterate& iterate(int i) const { return iterates_[i]; }
+  const control::AdmmIterate& iterate(int i) const { return iterates_[i]; }
   /// Offers an answer; false (and ignored) when it is not for the current tick and iteration, is
   /// from no solver of the scenario, repeats one already taken, or has the wrong sizes.
-  bool accept(const control::SubsystemAnswer& answer);
+  bool accept(const control::SubsystemSolution& answer);
   bool all_answered() const;
   /// Whether solver i has answered the current iteration.
   bool answered(int i) const { return answered_[i]; }
@@ -57,17 +57,22 @@ class Coordinator {
   /// With admm.shift_consensus_with_reference: z_k += (this tick's twist reference of stage k) -
   /// (the last tick's).
   void shift_consensus(const std::vector<control::StageReference>& ref);
+  /// Clears the record for a new tick.
+  void start_record(std::int64_t tick, double sim_time);
+  /// The measured state, the references and the call settings of every iterate (once per tick).
+  void set_tick_inputs(const control::RobotState& state, std::int64_t tick,
+                       const std::vector<control::StageReference>& ref);
   /// Sets the ADMM terms of every iterate for the current iteration and clears the answers.
   void fill_iterates();
   /// Stitches answer i's joints into the command.
-  void stitch(const control::SubsystemAnswer& answer);
+  void stitch(const control::SubsystemSolution& answer);
 
   config::Scenario scenario_;
   rbd::Model robot_;
   std::unique_ptr<ReferenceGenerator> references_;
   Admm admm_;
-  std::vector<control::SubsystemIterate> iterates_;
-  std::vector<control::SubsystemAnswer> answers_;
+  std::vector<control::AdmmIterate> iterates_;
+  std::vector<control::SubsystemSolution> answers_;
   std::vector<bool> answered_;
   int iteration_ = 0, planned_ = 1;
   bool first_ = true;

@@ -43,7 +43,7 @@ void CoordinatorNode::on_answer(const lcm::ReceiveBuffer* rbuf, const std::strin
 
 bool CoordinatorNode::stopping() const { return stop_ && stop_->load(); }
 
-void CoordinatorNode::send(int i, const control::SubsystemIterate& iterate) {
+void CoordinatorNode::send(int i, const control::AdmmIterate& iterate) {
   concord::admm_iterate_t& m = iterate_msgs_[i];
   messages::to_message(iterate, m);
   m.utime = clock::wall_utime();

@@ -47,7 +47,7 @@ class CoordinatorNode : private SolverLink {
   std::string summary() const;
 
  private:
-  void send(int solver, const control::SubsystemIterate& iterate) override;
+  void send(int solver, const control::AdmmIterate& iterate) override;
   void receive(double max_wait_s) override;
   bool stopping() const override;
   void on_state(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
@@ -79,7 +79,7 @@ class CoordinatorNode : private SolverLink {
   concord::admm_status_t status_msg_;
   concord::mpc_timing_t timing_msg_;
   control::RobotState state_;
-  control::SubsystemAnswer answer_;
+  control::SubsystemSolution answer_;
   std::int64_t seq_command_ = 0, seq_status_ = 0, seq_timing_ = 0;
 };
 

@@ -19,7 +19,7 @@ class SolverLink {
  public:
   virtual ~SolverLink() = default;
   /// Sends solver i its iterate.
-  virtual void send(int solver, const control::SubsystemIterate& iterate) = 0;
+  virtual void send(int solver, const control::AdmmIterate& iterate) = 0;
   /// Waits at most max_wait_s for answers and offers each one to the coordinator
   /// (Coordinator::accept). May return earlier.
   virtual void receive(double max_wait_s) = 0;

@@ -15,18 +15,18 @@ class DirectLink : public coordinator::SolverLink {
  public:
   /// Called after every solver call with the solver's index, the iterate and the answer.
   using CallObserver =
-      std::function<void(int, const control::SubsystemIterate&, const control::SubsystemAnswer&)>;
+      std::function<void(int, const control::AdmmIterate&, const control::SubsystemSolution&)>;
   /// How many times solver i answers an iterate (default once). More than once is what a solver
   /// process does when a re-sent iterate reaches it after it answered the first copy: it solves
   /// again, warm-started from its first answer; the coordinator takes the first answer only.
-  using CallCount = std::function<int(int, const control::SubsystemIterate&)>;
+  using CallCount = std::function<int(int, const control::AdmmIterate&)>;
 
   /// solvers[i] answers the coordinator's solver i; all must outlive the link.
   DirectLink(coordinator::Coordinator& coordinator, std::vector<solver::SolverCore*> solvers);
   void set_observer(CallObserver observer) { observer_ = std::move(observer); }
   void set_call_count(CallCount calls) { calls_ = std::move(calls); }
 
-  void send(int solver, const control::SubsystemIterate& iterate) override;
+  void send(int solver, const control::AdmmIterate& iterate) override;
   void receive(double) override {}  // every answer came with its send
 
  private:

@@ -33,5 +33,5 @@ target_link_libraries(concord_simulator_process PUBLIC concord_simulator_node
 concord_warnings(concord_simulator_process)
 
 add_executable(concord_simulator simulator_main.cpp)
-target_link_libraries(concord_simulator PRIVATE concord_simulator_process)
+target_link_libraries(concord_simulator PRIVATE concord_simulator_process concord_cli)
 concord_warnings(concord_simulator)

@@ -48,7 +48,7 @@ SolverCore::SolverCore(const config::Config& config, const std::string& subsyste
 
 void SolverCore::reset() { solver_->reset(); }
 
-void SolverCore::apply(const control::SubsystemIterate& it) {
+void SolverCore::apply(const control::AdmmIterate& it) {
   OcpProblem& p = *problem_;
   p.state_from_robot(it.q.data(), it.v.data(), q_, v_);
   p.set_initial_state(q_, v_);
@@ -58,7 +58,7 @@ void SolverCore::apply(const control::SubsystemIterate& it) {
   if (solver_->has_solution() && solver_->x().size() == a.x_prev.size()) a.x_prev = solver_->x();
 }
 
-const control::SubsystemAnswer& SolverCore::answer(const control::SubsystemIterate& it) {
+const control::SubsystemSolution& SolverCore::solve(const control::AdmmIterate& it) {
   const auto t0 = clock::Steady::now();
   const double cpu0 = clock::process_cpu_seconds();
   if (it.tick < last_tick_) reset();  // a new coordinator (or a reset) starts its ticks again
@@ -70,7 +70,7 @@ const control::SubsystemAnswer& SolverCore::answer(const control::SubsystemItera
   const KktFactorCacheStats before = solver_->kkt_cache_stats();
   result_ = solver_->solve();
   if (iterations == 1) one_iteration_.add(result_, before, solver_->kkt_cache_stats());
-  fill_answer(it);
+  fill_solution(it);
   if (!result_.usable) reset();  // the answer says so; the next call starts cold
   ++answered_;
   answer_.receive_to_send = clock::seconds_since(t0);
@@ -78,7 +78,7 @@ const control::SubsystemAnswer& SolverCore::answer(const control::SubsystemItera
   return answer_;
 }
 
-void answer_terms(const OcpProblem& p, const VectorX& x, control::SubsystemAnswer& a) {
+void solution_terms(const OcpProblem& p, const VectorX& x, control::SubsystemSolution& a) {
   const int N = p.num_stages();
   a.base_twist.resize(N + 1);
   a.base_pose.resize(N + 1);
@@ -100,8 +100,8 @@ void answer_terms(const OcpProblem& p, const VectorX& x, control::SubsystemAnswe
   a.v_next = x.segment(p.idx_v(1) + 6, nj);
 }
 
-void SolverCore::fill_answer(const control::SubsystemIterate& it) {
-  control::SubsystemAnswer& a = answer_;
+void SolverCore::fill_solution(const control::AdmmIterate& it) {
+  control::SubsystemSolution& a = answer_;
   a.tick = it.tick;
   a.iteration = it.iteration;
   a.subsystem = it.subsystem;
@@ -112,7 +112,7 @@ void SolverCore::fill_answer(const control::SubsystemIterate& it) {
   a.max_dynamics_residual = result_.max_dynamics_residual;
   a.solve_time = result_.wall_time;
   a.eval_time = result_.eval_time;
-  answer_terms(*problem_, solver_->x(), a);
+  solution_terms(*problem_, solver_->x(), a);
 }
 
 }  // namespace concord::solver

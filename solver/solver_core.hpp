@@ -26,7 +26,7 @@ struct CallTotals {
 /// The parts of an answer that come from the problem at its point x: base twists and poses, the
 /// coupling terms (free twists, mobilities), the interface wrenches and the first-stage joints.
 /// The problem must have been evaluated last at x (its coupling terms come from that evaluation).
-void answer_terms(const OcpProblem& problem, const VectorX& x, control::SubsystemAnswer& answer);
+void solution_terms(const OcpProblem& problem, const VectorX& x, control::SubsystemSolution& answer);
 
 class SolverCore {
  public:
@@ -38,7 +38,7 @@ class SolverCore {
   /// last one starts cold (a new coordinator); the proximal target is the last iterate; the call
   /// gets the iterate's Ipopt iterations and time budget; after an unusable result the next call
   /// starts cold. receive_to_send (and its CPU time) is the time spent in here.
-  const control::SubsystemAnswer& answer(const control::SubsystemIterate& iterate);
+  const control::SubsystemSolution& solve(const control::AdmmIterate& iterate);
 
   /// Forgets the warm start.
   void reset();
@@ -56,9 +56,9 @@ class SolverCore {
  private:
   /// Sets the problem's inputs: this subsystem's part of the measured state, the references, the
   /// ADMM terms and the proximal target.
-  void apply(const control::SubsystemIterate& iterate);
-  /// The answer from the last iterate and the call's result.
-  void fill_answer(const control::SubsystemIterate& iterate);
+  void apply(const control::AdmmIterate& iterate);
+  /// The solution from the last iterate and the call's result.
+  void fill_solution(const control::AdmmIterate& iterate);
 
   std::string subsystem_;
   std::unique_ptr<OcpProblem> problem_;
@@ -66,7 +66,7 @@ class SolverCore {
   int robot_nq_ = 0, robot_nv_ = 0;
   std::int64_t last_tick_ = -1, answered_ = 0;
   SolveResult result_;
-  control::SubsystemAnswer answer_;
+  control::SubsystemSolution answer_;
   CallTotals one_iteration_;
   VectorX q_, v_;  ///< this subsystem's part of the measured state
 };

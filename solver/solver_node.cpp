@@ -39,7 +39,7 @@ void SolverNode::on_iterate(const lcm::ReceiveBuffer* rbuf, const std::string&) 
   }
   if (in_msg_.subsystem != core_.subsystem()) return;
   messages::from_message(in_msg_, iterate_);
-  const control::SubsystemAnswer& answer = core_.answer(iterate_);
+  const control::SubsystemSolution& answer = core_.solve(iterate_);
   messages::to_message(answer, out_msg_);
   out_msg_.utime = clock::wall_utime();
   out_msg_.seq = seq_++;

@@ -51,7 +51,7 @@ class SolverNode {
   lcmutil::MessageFilter filter_;
   concord::admm_iterate_t in_msg_;
   concord::subsystem_solution_t out_msg_;
-  control::SubsystemIterate iterate_;
+  control::AdmmIterate iterate_;
   std::int64_t seq_ = 0;
 };
 

@@ -31,7 +31,7 @@ struct AdmmInputs {
 };
 
 /// One iterate for one subsystem.
-struct SubsystemIterate {
+struct AdmmIterate {
   std::int64_t tick = 0;
   int iteration = 0;  ///< ADMM iteration within the tick, from 0
   std::string subsystem;
@@ -44,7 +44,7 @@ struct SubsystemIterate {
 };
 
 /// One subsystem's answer to one iterate.
-struct SubsystemAnswer {
+struct SubsystemSolution {
   std::int64_t tick = 0;
   int iteration = 0;
   std::string subsystem;

@@ -95,7 +95,7 @@ void from_message(const concord::joint_command_t& msg, control::JointCommand& c)
 
 // ---- iterate ----------------------------------------------------------------------------------
 
-void to_message(const control::SubsystemIterate& it, concord::admm_iterate_t& msg) {
+void to_message(const control::AdmmIterate& it, concord::admm_iterate_t& msg) {
   msg.tick = it.tick;
   msg.iteration = it.iteration;
   msg.subsystem = it.subsystem;
@@ -143,7 +143,7 @@ void to_message(const control::SubsystemIterate& it, concord::admm_iterate_t& ms
   msg.time_budget = it.time_budget;
 }
 
-void from_message(const concord::admm_iterate_t& msg, control::SubsystemIterate& it) {
+void from_message(const concord::admm_iterate_t& msg, control::AdmmIterate& it) {
   it.tick = msg.tick;
   it.iteration = msg.iteration;
   it.subsystem = msg.subsystem;
@@ -183,7 +183,7 @@ void from_message(const concord::admm_iterate_t& msg, control::SubsystemIterate&
 
 // ---- answer -----------------------------------------------------------------------------------
 
-void to_message(const control::SubsystemAnswer& a, concord::subsystem_solution_t& msg) {
+void to_message(const control::SubsystemSolution& a, concord::subsystem_solution_t& msg) {
   msg.tick = a.tick;
   msg.iteration = a.iteration;
   msg.subsystem = a.subsystem;
@@ -219,7 +219,7 @@ void to_message(const control::SubsystemAnswer& a, concord::subsystem_solution_t
   copy_to(a.v_next, msg.v_next);
 }
 
-void from_message(const concord::subsystem_solution_t& msg, control::SubsystemAnswer& a) {
+void from_message(const concord::subsystem_solution_t& msg, control::SubsystemSolution& a) {
   a.tick = msg.tick;
   a.iteration = msg.iteration;
   a.subsystem = msg.subsystem;

@@ -29,15 +29,15 @@ void to_message(const control::JointCommand& command, std::int64_t tick,
 void from_message(const concord::joint_command_t& msg, control::JointCommand& command);
 
 /// Into a message that may hold the previous iterate: its arrays keep their capacity.
-void to_message(const control::SubsystemIterate& iterate, concord::admm_iterate_t& msg);
-void from_message(const concord::admm_iterate_t& msg, control::SubsystemIterate& iterate);
+void to_message(const control::AdmmIterate& iterate, concord::admm_iterate_t& msg);
+void from_message(const concord::admm_iterate_t& msg, control::AdmmIterate& iterate);
 
 /// The mobility travels as its lower triangle (21 entries, row by row); from_message restores the
 /// symmetric matrix. The lower one because the coordinator only factorizes it (Eigen's LDLT reads
 /// the lower triangle), so its results do not change by a bit although the solver's A is
 /// symmetric only up to rounding.
-void to_message(const control::SubsystemAnswer& answer, concord::subsystem_solution_t& msg);
-void from_message(const concord::subsystem_solution_t& msg, control::SubsystemAnswer& answer);
+void to_message(const control::SubsystemSolution& answer, concord::subsystem_solution_t& msg);
+void from_message(const concord::subsystem_solution_t& msg, control::SubsystemSolution& answer);
 
 /// The tick's ADMM status and timing; dropped_messages is the node's count.
 void to_message(const control::TickRecord& record, std::int64_t dropped_messages,

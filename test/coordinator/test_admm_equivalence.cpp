@@ -39,7 +39,7 @@ AdmmRun run_admm(const config::Config& cfg, const VectorX& q, const VectorX& v,
   coordinator::Admm admm(ac, 2, cfg.ocp.stage_dt);
   AdmmRun run;
   run.tau.setZero(nj);
-  std::vector<coordinator::SubsystemAnswer> answers(2);
+  std::vector<coordinator::SubsystemSolution> answers(2);
   for (int it = 0; it < iterations; ++it) {
     for (int i = 0; i < 2; ++i) {
       auto& p = *probs[i];
@@ -60,7 +60,7 @@ AdmmRun run_admm(const config::Config& cfg, const VectorX& q, const VectorX& v,
       EXPECT_TRUE(r.usable) << r.status_text;
       const VectorX& x = solvers[i]->x();
       p.evaluate(x.data());
-      solver::answer_terms(p, x, answers[i]);
+      solver::solution_terms(p, x, answers[i]);
       answers[i].usable = true;
       for (std::size_t j = 0; j < p.robot_joint_index().size(); ++j) {
         run.tau[p.robot_joint_index()[j]] = x[p.idx_tau(0) + j];

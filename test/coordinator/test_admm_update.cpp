@@ -10,9 +10,9 @@
 namespace concord::coordinator {
 namespace {
 
-SubsystemAnswer random_answer(std::mt19937& rng, int N, double mobility_scale) {
+SubsystemSolution random_answer(std::mt19937& rng, int N, double mobility_scale) {
   std::uniform_real_distribution<double> u(-1, 1);
-  SubsystemAnswer a;
+  SubsystemSolution a;
   a.usable = true;
   for (int k = 0; k <= N; ++k) a.base_twist.push_back(Vector6::NullaryExpr([&] { return u(rng); }));
   for (int k = 0; k < N; ++k) {
@@ -32,7 +32,7 @@ TEST(AdmmUpdate, OverRelaxationAndTheConsensusShift) {
   c.rho = 1.0;
   c.over_relaxation = 1.6;
   Admm admm(c, 2, dt);
-  const std::vector<SubsystemAnswer> first = {random_answer(rng, 2, 1.0),
+  const std::vector<SubsystemSolution> first = {random_answer(rng, 2, 1.0),
                                               random_answer(rng, 2, 1.0)};
   admm.update(first);  // z_old = 0, y = 0: z = alpha mean(x)
   const Vector6 mean1 = (first[0].base_twist[1] + first[1].base_twist[1]) / 2;
@@ -41,7 +41,7 @@ TEST(AdmmUpdate, OverRelaxationAndTheConsensusShift) {
   admm.shift_z(1, delta);
   EXPECT_LT((admm.z(1) - (1.6 * mean1 + delta)).norm(), 1e-12);
   const Vector6 y0 = admm.y(0, 1), y1 = admm.y(1, 1), z_old = admm.z(1);
-  const std::vector<SubsystemAnswer> second = {random_answer(rng, 2, 1.0),
+  const std::vector<SubsystemSolution> second = {random_answer(rng, 2, 1.0),
                                                random_answer(rng, 2, 1.0)};
   admm.update(second);
   const Vector6 h0 = 1.6 * second[0].base_twist[1] - 0.6 * z_old;
@@ -57,7 +57,7 @@ TEST(AdmmUpdate, ConsensusDualsAndResiduals) {
   config::AdmmConfig c;
   c.rho = 2.0;
   Admm admm(c, 3, dt);
-  std::vector<SubsystemAnswer> answers = {random_answer(rng, 3, 1.0), random_answer(rng, 3, 0.5),
+  std::vector<SubsystemSolution> answers = {random_answer(rng, 3, 1.0), random_answer(rng, 3, 0.5),
                                           random_answer(rng, 3, 2.0)};
   admm.update(answers);
   double r2 = 0;
@@ -96,7 +96,7 @@ TEST(AdmmUpdate, WrenchesEqualizeTheFreeIncrementsAndCancel) {
   config::AdmmConfig c;
   c.rho = 1.0;
   Admm admm(c, 3, dt);
-  const std::vector<SubsystemAnswer> answers = {
+  const std::vector<SubsystemSolution> answers = {
       random_answer(rng, 2, 1.0), random_answer(rng, 2, 0.3), random_answer(rng, 2, 3.0)};
   admm.update(answers);
   for (int k = 0; k < 2; ++k) {
@@ -123,7 +123,7 @@ TEST(AdmmUpdate, AdaptiveRhoRescalesTheScaledDuals) {
   c.adaptive_rho = true;
   Admm adaptive(c, 2, dt);
   // Opposite twists: z stays 0 (dual residual 0) while the primal residual is large.
-  std::vector<SubsystemAnswer> answers = {random_answer(rng, 1, 1.0), random_answer(rng, 1, 1.0)};
+  std::vector<SubsystemSolution> answers = {random_answer(rng, 1, 1.0), random_answer(rng, 1, 1.0)};
   answers[1].base_twist[1] = -answers[0].base_twist[1];
   fixed.update(answers);
   adaptive.update(answers);

@@ -32,7 +32,7 @@ TEST(SplitExactness, SubsystemDynamicsVanishAtTheCentralizedOptimum) {
 
   std::vector<std::unique_ptr<solver::OcpProblem>> subs;
   std::vector<VectorX> xs;
-  std::vector<coordinator::SubsystemAnswer> answers;
+  std::vector<coordinator::SubsystemSolution> answers;
   for (const char* name : {"front", "hind"}) {
     subs.push_back(std::make_unique<solver::OcpProblem>(cfg, name));
     auto& p = *subs.back();
@@ -43,7 +43,7 @@ TEST(SplitExactness, SubsystemDynamicsVanishAtTheCentralizedOptimum) {
     xs.push_back(p.restrict_from(whole, xc));
     p.evaluate(xs.back().data());
     answers.emplace_back();
-    solver::answer_terms(p, xs.back(), answers.back());
+    solver::solution_terms(p, xs.back(), answers.back());
     answers.back().usable = true;
   }
   config::AdmmConfig ac;

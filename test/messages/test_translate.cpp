@@ -67,8 +67,8 @@ control::RobotState robot_state(Random& r, const Sizes& s) {
   return x;
 }
 
-control::SubsystemIterate iterate(Random& r, const Sizes& s) {
-  control::SubsystemIterate it;
+control::AdmmIterate iterate(Random& r, const Sizes& s) {
+  control::AdmmIterate it;
   it.tick = 42;
   it.iteration = 3;
   it.subsystem = "arm";
@@ -99,8 +99,8 @@ control::SubsystemIterate iterate(Random& r, const Sizes& s) {
   return it;
 }
 
-control::SubsystemAnswer answer(Random& r, const Sizes& s) {
-  control::SubsystemAnswer a;
+control::SubsystemSolution answer(Random& r, const Sizes& s) {
+  control::SubsystemSolution a;
   a.tick = 42;
   a.iteration = 3;
   a.subsystem = "arm";
@@ -165,10 +165,10 @@ TEST(Translate, JointCommandRoundTrip) {
 
 TEST(Translate, IterateRoundTrip) {
   Random r;
-  const control::SubsystemIterate it = iterate(r, sizes_of("aliengo_z1.yaml"));
+  const control::AdmmIterate it = iterate(r, sizes_of("aliengo_z1.yaml"));
   concord::admm_iterate_t m;
   messages::to_message(it, m);
-  control::SubsystemIterate back;
+  control::AdmmIterate back;
   messages::from_message(through_bytes(m), back);
   EXPECT_EQ(back.tick, it.tick);
   EXPECT_EQ(back.iteration, it.iteration);
@@ -206,13 +206,13 @@ TEST(Translate, IterateRoundTrip) {
 
 TEST(Translate, AnswerRoundTripKeepsTheSymmetricMobility) {
   Random r;
-  const control::SubsystemAnswer a = answer(r, sizes_of("aliengo_z1.yaml"));
+  const control::SubsystemSolution a = answer(r, sizes_of("aliengo_z1.yaml"));
   concord::subsystem_solution_t m;
   messages::to_message(a, m);
   ASSERT_EQ(m.num_intervals, static_cast<int>(a.free_twist.size()));
   ASSERT_EQ(m.mobility[0].size(), 21u);
   EXPECT_EQ(m.mobility[0][2], a.mobility[0](1, 1));  // A(0,0), A(1,0), A(1,1), ...
-  control::SubsystemAnswer b;
+  control::SubsystemSolution b;
   messages::from_message(through_bytes(m), b);
   EXPECT_EQ(b.tick, a.tick);
   EXPECT_EQ(b.iteration, a.iteration);

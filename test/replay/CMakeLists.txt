@@ -1,6 +1,6 @@
 # Replay and offline re-solve of recorded runs (docs/replay.md).
 # The library on synthetic logs.
-concord_add_test(test_resolve_lib SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_resolve_lib.cpp LIBS concord_resolve_lib
+concord_add_test(test_resolve_lib SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_resolve_lib.cpp LIBS concord_log_resolver
   LABELS component)
 
 # End to end: a short lockstep run through tools/launch.sh on a private LCM port, re-solved by

@@ -9,7 +9,7 @@
 
 #include "common/config/scenario.hpp"
 #include "in_process/in_process_controller.hpp"
-#include "tools/resolve_lib.hpp"
+#include "analysis/resolve.hpp"
 
 namespace concord {
 namespace {
@@ -44,9 +44,9 @@ robot_state_t standing(const config::Scenario& sc, const rbd::Model& robot, int6
 
 TEST(SelectTicks, TakesTheStatesTheCoordinatorWouldTake) {
   const config::Scenario sc = scenario("quadruped_trot_centralized");
-  tools::Resolver resolver(sc);
+  analysis::Resolver resolver(sc);
   const rbd::Model& robot = resolver.controller().coordinator().robot();
-  tools::RunLog log;
+  analysis::RunLog log;
   int64_t utime = 1000;
   auto add = [&](robot_state_t s) { log.robot_states.push_back({utime++, s}); };
   add(standing(sc, robot, 0, 0));
@@ -60,9 +60,9 @@ TEST(SelectTicks, TakesTheStatesTheCoordinatorWouldTake) {
   add(standing(sc, robot, 0, 5));  // the simulator was reset: the tick goes back
   add(standing(sc, robot, 1, 6));
 
-  tools::SelectCounts counts;
+  analysis::SelectCounts counts;
   const int nj = robot.num_joints(), nf = static_cast<int>(sc.config.robot.feet.size());
-  const auto ticks = tools::select_ticks(log, nj, nf, {}, &counts);
+  const auto ticks = analysis::select_ticks(log, nj, nf, {}, &counts);
   ASSERT_EQ(ticks.size(), 5u);
   EXPECT_EQ(ticks[0].state.tick, 0);
   EXPECT_EQ(ticks[0].state.seq, 0);  // the first state of a tick, not its repetition
@@ -82,38 +82,38 @@ TEST(SelectTicks, TakesTheStatesTheCoordinatorWouldTake) {
   joint_command_t c;
   c.tick = 1;
   log.joint_commands.push_back({utime++, c});
-  tools::SelectOptions only;
+  analysis::SelectOptions only;
   only.answered_only = true;
-  EXPECT_EQ(tools::select_ticks(log, nj, nf, only, &counts).size(), 2u);
+  EXPECT_EQ(analysis::select_ticks(log, nj, nf, only, &counts).size(), 2u);
   EXPECT_EQ(counts.unanswered, 3u);
-  EXPECT_EQ(tools::select_ticks(log, nj, nf, {}, &counts).size(), 5u);
+  EXPECT_EQ(analysis::select_ticks(log, nj, nf, {}, &counts).size(), 5u);
   EXPECT_EQ(counts.unanswered, 3u);  // counted, not left out
-  tools::SelectOptions capped;
+  analysis::SelectOptions capped;
   capped.max_ticks = 2;
-  EXPECT_EQ(tools::select_ticks(log, nj, nf, capped).size(), 2u);
+  EXPECT_EQ(analysis::select_ticks(log, nj, nf, capped).size(), 2u);
   // A robot with other sizes: every state invalid.
-  EXPECT_TRUE(tools::select_ticks(log, nj + 7, nf, {}, &counts).empty());
+  EXPECT_TRUE(analysis::select_ticks(log, nj + 7, nf, {}, &counts).empty());
   EXPECT_EQ(counts.invalid, 8u);
 }
 
 TEST(TorqueDifference, MaxAndRms) {
   double mx = 0, rms = 0;
-  tools::torque_difference({1, 2, 3, 4}, {1, 2, 3, 4}, mx, rms);
+  analysis::torque_difference({1, 2, 3, 4}, {1, 2, 3, 4}, mx, rms);
   EXPECT_EQ(mx, 0);
   EXPECT_EQ(rms, 0);
-  tools::torque_difference({1, 2, 3, 4}, {1, 0, 3, 2}, mx, rms);
+  analysis::torque_difference({1, 2, 3, 4}, {1, 0, 3, 2}, mx, rms);
   EXPECT_DOUBLE_EQ(mx, 2);
   EXPECT_DOUBLE_EQ(rms, std::sqrt(2.0));
-  tools::torque_difference({1, 2}, {1}, mx, rms);
+  analysis::torque_difference({1, 2}, {1}, mx, rms);
   EXPECT_TRUE(std::isnan(mx));
 }
 
 /// A "log" made by one Resolver pass over standing states: its commands, iterates and answers;
 /// calls_on_first: how many times the solver answers the first tick's iterate (a re-send).
-tools::RunLog make_log(const config::Scenario& sc, int ticks, int calls_on_first = 1) {
-  tools::RunLog log;
+analysis::RunLog make_log(const config::Scenario& sc, int ticks, int calls_on_first = 1) {
+  analysis::RunLog log;
   log.index.path = "synthetic";
-  tools::Resolver first(sc);
+  analysis::Resolver first(sc);
   int64_t utime = 1;
   for (int64_t k = 0; k < ticks; ++k) {
     const robot_state_t s = standing(sc, first.controller().coordinator().robot(), k, k);
@@ -123,7 +123,7 @@ tools::RunLog make_log(const config::Scenario& sc, int ticks, int calls_on_first
         [&](int, const admm_iterate_t& it, const subsystem_solution_t& a) {
           log.iterates["WHOLE"].push_back({utime++, it});
           log.solutions["WHOLE"].push_back({utime++, a});
-          tools::SolveRecord r;
+          analysis::SolveRecord r;
           r.log_utime = utime - 1;
           r.tick = a.tick;
           r.iteration = a.iteration;
@@ -141,8 +141,8 @@ TEST(ResolveLog, IdenticalToAnEarlierPassAndFindsDifferences) {
   // A fresh Resolver on the states of an earlier pass: in one process everything must be
   // bit-identical.
   const config::Scenario sc = scenario("quadruped_trot_centralized");
-  tools::RunLog log = make_log(sc, 4);
-  const tools::ResolveReport same = tools::resolve_log(log, sc);
+  analysis::RunLog log = make_log(sc, 4);
+  const analysis::ResolveReport same = analysis::resolve_log(log, sc);
   ASSERT_EQ(same.ticks.size(), 4u);
   EXPECT_EQ(same.ticks_with_command, 4u);
   EXPECT_EQ(same.tau_max_abs_diff, 0.0);
@@ -159,7 +159,7 @@ TEST(ResolveLog, IdenticalToAnEarlierPassAndFindsDifferences) {
   // A changed command and a changed answer are found, at their tick.
   log.joint_commands[2].msg.tau_ff[3] += 0.5;
   log.solutions["WHOLE"][1].msg.tau[0] += 1e-12;
-  const tools::ResolveReport changed = tools::resolve_log(log, sc);
+  const analysis::ResolveReport changed = analysis::resolve_log(log, sc);
   EXPECT_DOUBLE_EQ(changed.tau_max_abs_diff, 0.5);
   EXPECT_EQ(changed.tau_max_tick, 2);
   EXPECT_DOUBLE_EQ(changed.tau_rms_diff, std::sqrt(0.25 / (4.0 * 12.0)));
@@ -169,8 +169,8 @@ TEST(ResolveLog, IdenticalToAnEarlierPassAndFindsDifferences) {
 
   // The text and the CSV.
   std::ostringstream text, csv;
-  tools::print_report(text, changed);
-  tools::write_csv(csv, changed);
+  analysis::print_report(text, changed);
+  analysis::write_csv(csv, changed);
   EXPECT_NE(text.str().find("max |diff| 5.000e-01 N m (tick 2)"), std::string::npos) << text.str();
   int lines = 0;
   for (char ch : csv.str()) lines += ch == '\n';
@@ -181,17 +181,17 @@ TEST(ResolveLog, RepeatsTheCallsTheLogRepeated) {
   // The run's solver answered the first tick's iterate twice (the coordinator re-sent it): its warm
   // start for the next ticks is the second answer. The replay repeats the call by default.
   const config::Scenario sc = scenario("quadruped_trot_centralized");
-  const tools::RunLog log = make_log(sc, 3, 2);
+  const analysis::RunLog log = make_log(sc, 3, 2);
   ASSERT_EQ(log.solutions.at("WHOLE").size(), 4u);
-  const tools::ResolveReport with = tools::resolve_log(log, sc);
+  const analysis::ResolveReport with = analysis::resolve_log(log, sc);
   EXPECT_EQ(with.log_repeated_calls, 1u);
   EXPECT_EQ(with.repeated_calls, 1u);
   EXPECT_EQ(with.tau_max_abs_diff, 0.0);
   EXPECT_EQ(with.answers_compared, 4u);
   EXPECT_EQ(with.answers_identical, 4u);
-  tools::ResolveOptions no_repeat;
+  analysis::ResolveOptions no_repeat;
   no_repeat.repeat_logged_calls = false;
-  const tools::ResolveReport without = tools::resolve_log(log, sc, no_repeat);
+  const analysis::ResolveReport without = analysis::resolve_log(log, sc, no_repeat);
   EXPECT_EQ(without.repeated_calls, 0u);
   EXPECT_EQ(without.answers_compared, 3u);
   EXPECT_GT(without.tau_max_abs_diff, 0.0);  // the warm start of ticks 1 and 2 differs

@@ -1,4 +1,4 @@
-#include "tools/resolve_lib.hpp"
+#include "analysis/resolve.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -17,7 +17,7 @@
 #include "common/messages/translate.hpp"
 #include "in_process/in_process_controller.hpp"
 
-namespace concord::tools {
+namespace concord::analysis {
 namespace {
 
 std::string upper(const std::string& s) {
@@ -213,14 +213,14 @@ Resolver::Tick Resolver::tick(const concord::robot_state_t& state, const CallObs
   in_process::DirectLink& link = controller_->link();
   // Per ADMM iteration, the slowest solver's first call.
   std::vector<double> slowest;
-  link.set_call_count([&](int i, const control::SubsystemIterate& it) {
+  link.set_call_count([&](int i, const control::AdmmIterate& it) {
     if (!calls) return 1;
     messages::to_message(it, iterate_msg_);
     return calls(i, iterate_msg_);
   });
   int last_solver = -1, last_iteration = -1;
   link.set_observer(
-      [&](int i, const control::SubsystemIterate& it, const control::SubsystemAnswer& a) {
+      [&](int i, const control::AdmmIterate& it, const control::SubsystemSolution& a) {
         const bool first_call = i != last_solver || it.iteration != last_iteration;
         last_solver = i;
         last_iteration = it.iteration;
@@ -254,6 +254,180 @@ Resolver::Tick Resolver::tick(const concord::robot_state_t& state, const CallObs
 
 // ---- the comparison ----------------------------------------------------------------------
 
+namespace {
+
+/// The log's messages by tick (and by subsystem and iteration).
+struct MessageIndex {
+  explicit MessageIndex(const RunLog& log) {
+    for (std::size_t i = 0; i < log.joint_commands.size(); ++i)
+      commands.add(log.joint_commands[i].msg.tick, log.joint_commands[i].log_utime, i);
+    for (std::size_t i = 0; i < log.admm_status.size(); ++i)
+      status.add(log.admm_status[i].msg.tick, log.admm_status[i].log_utime, i);
+    for (std::size_t i = 0; i < log.mpc_timing.size(); ++i)
+      timing.add(log.mpc_timing[i].msg.tick, log.mpc_timing[i].log_utime, i);
+    for (const auto& [sub, v] : log.iterates) {
+      for (std::size_t i = 0; i < v.size(); ++i)
+        iterates.add({sub, v[i].msg.tick, v[i].msg.iteration}, v[i].log_utime, i);
+    }
+    for (const auto& [sub, v] : log.solutions) {
+      for (std::size_t i = 0; i < v.size(); ++i)
+        answers.add({sub, v[i].msg.tick, v[i].msg.iteration}, v[i].log_utime, i);
+    }
+    for (const auto& [sub, v] : log.solves) {
+      for (std::size_t i = 0; i < v.size(); ++i)
+        solves.add({sub, v[i].tick, v[i].iteration}, v[i].log_utime, i);
+    }
+  }
+  TimedIndex<std::int64_t> commands, status, timing;
+  TimedIndex<CallKey> iterates, answers, solves;
+};
+
+/// Per selected tick, the logger-time window [from, to) of its segment (the run between resets of
+/// the tick counter): lookups stay inside it.
+struct Segments {
+  explicit Segments(const std::vector<RecordedTick>& ticks) : from(ticks.size()), to(ticks.size()) {
+    std::int64_t start = std::numeric_limits<std::int64_t>::min();
+    for (std::size_t i = 0; i < ticks.size(); ++i) {
+      if (ticks[i].reset_before) start = ticks[i].log_utime;
+      from[i] = start;
+    }
+    std::int64_t end = std::numeric_limits<std::int64_t>::max();
+    for (std::size_t i = ticks.size(); i-- > 0;) {
+      to[i] = end;
+      if (ticks[i].reset_before) end = ticks[i].log_utime;
+    }
+  }
+  std::vector<std::int64_t> from, to;
+};
+
+/// The log's subsystems: its ADMM_STATUS, else the suffixes of its solution channels.
+std::vector<std::string> log_subsystems(const RunLog& log) {
+  std::vector<std::string> subs;
+  if (!log.admm_status.empty()) {
+    for (const auto& s : log.admm_status.front().msg.subsystems) subs.push_back(s);
+  } else {
+    for (const auto& [sub, records] : log.solves) subs.push_back(sub);
+  }
+  return subs;
+}
+
+/// One tick's replay against the log: the observer compares every call's iterate and answer with
+/// the logged ones, the call count repeats what the log shows repeated.
+class TickComparison {
+ public:
+  TickComparison(const RunLog& log, const MessageIndex& index, std::int64_t from, std::int64_t to,
+                 ResolvedTick& out)
+      : log_(log), index_(index), from_(from), to_(to), out_(out) {}
+
+  void observe(const concord::admm_iterate_t& it, const concord::subsystem_solution_t& answer) {
+    const CallKey key{upper(it.subsystem), it.tick, it.iteration};
+    call_index_ = key == current_ ? call_index_ + 1 : 0;  // repeated calls come one after another
+    current_ = key;
+    const auto li = log_.iterates.find(std::get<0>(key));
+    if (li != log_.iterates.end() && call_index_ == 0) {
+      if (const auto pos = index_.iterates.find(key, from_, to_); !pos.empty()) {
+        ++out_.iterates_compared;
+        if (comparable(li->second[pos.front()].msg) == comparable(it)) ++out_.iterates_identical;
+      }
+    }
+    const auto ls = log_.solutions.find(std::get<0>(key));
+    if (ls != log_.solutions.end()) {
+      const auto pos = index_.answers.find(key, from_, to_);
+      const auto n = static_cast<std::size_t>(call_index_);
+      if (n < pos.size()) {
+        ++out_.answers_compared;
+        if (comparable(ls->second[pos[n]].msg) == comparable(answer)) ++out_.answers_identical;
+      }
+    }
+  }
+
+  int calls(const concord::admm_iterate_t& it, bool repeat_logged_calls) {
+    if (!repeat_logged_calls) return 1;
+    const auto n =
+        index_.answers.find({upper(it.subsystem), it.tick, it.iteration}, from_, to_).size();
+    if (n > 1) out_.repeated_calls += static_cast<int>(n) - 1;
+    return std::max<int>(1, static_cast<int>(n));
+  }
+
+  /// What the log recorded for the tick: command (and the torque difference), status, timing,
+  /// and the solver calls of each ADMM iteration (the first answer per subsystem and iteration is
+  /// the one the coordinator took; more are answers to re-sent iterates).
+  void take_logged(std::int64_t tick) {
+    if (const auto pos = index_.commands.find(tick, from_, to_); !pos.empty()) {
+      const concord::joint_command_t& c = log_.joint_commands[pos.front()].msg;
+      out_.has_command = true;
+      torque_difference(out_.replay.command.tau_ff, c.tau_ff, out_.tau_max_abs_diff,
+                        out_.tau_rms_diff);
+    }
+    if (const auto pos = index_.status.find(tick, from_, to_); !pos.empty()) {
+      const concord::admm_status_t& s = log_.admm_status[pos.front()].msg;
+      out_.has_status = true;
+      out_.log_admm_iterations = s.iteration;
+      out_.log_stop_reason = s.stop_reason;
+    }
+    if (const auto pos = index_.timing.find(tick, from_, to_); !pos.empty()) {
+      const concord::mpc_timing_t& t = log_.mpc_timing[pos.front()].msg;
+      out_.has_timing = true;
+      for (double s : t.solve_time) out_.log_solve_sum += s;
+      out_.log_tick_time = t.tick_time;
+    }
+    const int log_iterations = out_.has_status ? out_.log_admm_iterations : 1;
+    for (int k = 0; k < std::max(1, log_iterations); ++k) {
+      double slowest = 0;
+      bool any = false;
+      for (const auto& [sub, v] : log_.solves) {
+        const auto pos = index_.solves.find({sub, tick, k}, from_, to_);
+        if (pos.empty()) continue;
+        any = true;
+        slowest = std::max(slowest, v[pos.front()].solve_time);
+        out_.log_ipopt_iterations += v[pos.front()].ipopt_iterations;
+        out_.log_repeated_calls += static_cast<int>(pos.size()) - 1;
+      }
+      if (any) out_.log_solve_critical += slowest;
+    }
+  }
+
+ private:
+  const RunLog& log_;
+  const MessageIndex& index_;
+  std::int64_t from_, to_;
+  ResolvedTick& out_;
+  CallKey current_;
+  int call_index_ = 0;
+};
+
+/// Adds one tick's comparison to the report's totals.
+void add_to_totals(const ResolvedTick& t, ResolveReport& rep, double& tau_sq,
+                   std::uint64_t& tau_n) {
+  const std::int64_t tick = t.replay.tick;
+  if (!t.replay.usable) ++rep.unusable_ticks;
+  if (t.has_command) {
+    if (!(t.tau_max_abs_diff <= rep.tau_max_abs_diff)) {  // NaN too
+      rep.tau_max_abs_diff = t.tau_max_abs_diff;
+      rep.tau_max_tick = tick;
+    }
+    const auto joints = static_cast<double>(t.replay.command.tau_ff.size());
+    tau_sq += t.tau_rms_diff * t.tau_rms_diff * joints;
+    tau_n += t.replay.command.tau_ff.size();
+    ++rep.ticks_with_command;
+  }
+  if (t.has_timing) rep.log_has_timing = true;
+  if (t.has_status && t.log_stop_reason >= concord::admm_status_t::STOP_SOLVER_TIMEOUT)
+    ++rep.log_fallback_ticks;
+  rep.iterates_compared += static_cast<std::uint64_t>(t.iterates_compared);
+  rep.iterates_identical += static_cast<std::uint64_t>(t.iterates_identical);
+  rep.answers_compared += static_cast<std::uint64_t>(t.answers_compared);
+  rep.answers_identical += static_cast<std::uint64_t>(t.answers_identical);
+  if (t.iterates_identical < t.iterates_compared && rep.first_iterate_difference < 0)
+    rep.first_iterate_difference = tick;
+  if (t.answers_identical < t.answers_compared && rep.first_answer_difference < 0)
+    rep.first_answer_difference = tick;
+  rep.log_repeated_calls += static_cast<std::uint64_t>(t.log_repeated_calls);
+  rep.repeated_calls += static_cast<std::uint64_t>(t.repeated_calls);
+}
+
+}  // namespace
+
 ResolveReport resolve_log(const RunLog& log, const config::Scenario& scenario,
                           const ResolveOptions& options) {
   ResolveReport rep;
@@ -261,7 +435,6 @@ ResolveReport resolve_log(const RunLog& log, const config::Scenario& scenario,
   rep.scenario = scenario.name;
   rep.solvers = scenario.solvers;
   rep.answered_only = options.select.answered_only;
-
   Resolver resolver(scenario);
   rep.horizon = resolver.horizon();
   const int nj = resolver.controller().coordinator().robot().num_joints();
@@ -273,149 +446,27 @@ ResolveReport resolve_log(const RunLog& log, const config::Scenario& scenario,
                              std::to_string(rep.counts.invalid) + " invalid for the scenario's " +
                              std::to_string(nj) + "-joint robot)");
   }
-
-  // The log's subsystems: its ADMM_STATUS, else the suffixes of its solution channels.
-  if (!log.admm_status.empty()) {
-    for (const auto& s : log.admm_status.front().msg.subsystems) rep.log_subsystems.push_back(s);
-  } else {
-    for (const auto& [sub, records] : log.solves) rep.log_subsystems.push_back(sub);
-  }
-
-  // Indices of the log by tick (and by subsystem and iteration).
-  TimedIndex<std::int64_t> commands, status, timing;
-  for (std::size_t i = 0; i < log.joint_commands.size(); ++i)
-    commands.add(log.joint_commands[i].msg.tick, log.joint_commands[i].log_utime, i);
-  for (std::size_t i = 0; i < log.admm_status.size(); ++i)
-    status.add(log.admm_status[i].msg.tick, log.admm_status[i].log_utime, i);
-  for (std::size_t i = 0; i < log.mpc_timing.size(); ++i)
-    timing.add(log.mpc_timing[i].msg.tick, log.mpc_timing[i].log_utime, i);
-  TimedIndex<CallKey> iterates, answers, solves;
-  for (const auto& [sub, v] : log.iterates) {
-    for (std::size_t i = 0; i < v.size(); ++i)
-      iterates.add({sub, v[i].msg.tick, v[i].msg.iteration}, v[i].log_utime, i);
-  }
-  for (const auto& [sub, v] : log.solutions) {
-    for (std::size_t i = 0; i < v.size(); ++i)
-      answers.add({sub, v[i].msg.tick, v[i].msg.iteration}, v[i].log_utime, i);
-  }
-  for (const auto& [sub, v] : log.solves) {
-    for (std::size_t i = 0; i < v.size(); ++i)
-      solves.add({sub, v[i].tick, v[i].iteration}, v[i].log_utime, i);
-  }
-
-  // Segments between resets: [start, end) in the logger's time; lookups stay inside.
-  std::vector<std::int64_t> segment_start(ticks.size()), segment_end(ticks.size());
-  {
-    std::int64_t start = std::numeric_limits<std::int64_t>::min();
-    for (std::size_t i = 0; i < ticks.size(); ++i) {
-      if (ticks[i].reset_before) start = ticks[i].log_utime;
-      segment_start[i] = start;
-    }
-    std::int64_t end = std::numeric_limits<std::int64_t>::max();
-    for (std::size_t i = ticks.size(); i-- > 0;) {
-      segment_end[i] = end;
-      if (ticks[i].reset_before) end = ticks[i].log_utime;
-    }
-  }
-
+  rep.log_subsystems = log_subsystems(log);
+  const MessageIndex index(log);
+  const Segments segments(ticks);
   double tau_sq = 0;
   std::uint64_t tau_n = 0;
-  for (std::size_t index = 0; index < ticks.size(); ++index) {
-    const RecordedTick& rec = ticks[index];
-    const std::int64_t from = segment_start[index], to = segment_end[index];
+  for (std::size_t i = 0; i < ticks.size(); ++i) {
     ResolvedTick rt;
-    rt.reset_before = rec.reset_before;
-
-    // Calls of the current iterate so far (the observer sees repeated calls too).
-    CallKey current;
-    int call_index = 0;
-    auto observer = [&](int, const concord::admm_iterate_t& it,
-                        const concord::subsystem_solution_t& answer) {
-      const CallKey key{upper(it.subsystem), it.tick, it.iteration};
-      call_index = key == current ? call_index + 1 : 0;
-      current = key;
-      const auto li = log.iterates.find(std::get<0>(key));
-      if (li != log.iterates.end() && call_index == 0) {
-        if (const auto pos = iterates.find(key, from, to); !pos.empty()) {
-          ++rt.iterates_compared;
-          if (comparable(li->second[pos.front()].msg) == comparable(it)) ++rt.iterates_identical;
-        }
-      }
-      const auto ls = log.solutions.find(std::get<0>(key));
-      if (ls != log.solutions.end()) {
-        const auto pos = answers.find(key, from, to);
-        const auto n = static_cast<std::size_t>(call_index);
-        if (n < pos.size()) {
-          ++rt.answers_compared;
-          if (comparable(ls->second[pos[n]].msg) == comparable(answer)) ++rt.answers_identical;
-        }
-      }
-    };
-    auto calls = [&](int, const concord::admm_iterate_t& it) {
-      if (!options.repeat_logged_calls) return 1;
-      const auto n = answers.find({upper(it.subsystem), it.tick, it.iteration}, from, to).size();
-      if (n > 1) rt.repeated_calls += static_cast<int>(n) - 1;
-      return std::max<int>(1, static_cast<int>(n));
-    };
-    rt.replay = resolver.tick(rec.state, observer, calls);
-    if (!rt.replay.usable) ++rep.unusable_ticks;
-    const std::int64_t tick = rec.state.tick;
-
-    if (const auto pos = commands.find(tick, from, to); !pos.empty()) {
-      const concord::joint_command_t& c = log.joint_commands[pos.front()].msg;
-      rt.has_command = true;
-      torque_difference(rt.replay.command.tau_ff, c.tau_ff, rt.tau_max_abs_diff, rt.tau_rms_diff);
-      if (!(rt.tau_max_abs_diff <= rep.tau_max_abs_diff)) {  // NaN too
-        rep.tau_max_abs_diff = rt.tau_max_abs_diff;
-        rep.tau_max_tick = tick;
-      }
-      tau_sq += rt.tau_rms_diff * rt.tau_rms_diff * static_cast<double>(c.tau_ff.size());
-      tau_n += c.tau_ff.size();
-      ++rep.ticks_with_command;
-    }
-    if (const auto pos = status.find(tick, from, to); !pos.empty()) {
-      const concord::admm_status_t& s = log.admm_status[pos.front()].msg;
-      rt.has_status = true;
-      rt.log_admm_iterations = s.iteration;
-      rt.log_stop_reason = s.stop_reason;
-      if (s.stop_reason >= concord::admm_status_t::STOP_SOLVER_TIMEOUT) ++rep.log_fallback_ticks;
-    }
-    if (const auto pos = timing.find(tick, from, to); !pos.empty()) {
-      const concord::mpc_timing_t& t = log.mpc_timing[pos.front()].msg;
-      rt.has_timing = true;
-      for (double s : t.solve_time) rt.log_solve_sum += s;
-      rt.log_tick_time = t.tick_time;
-      rep.log_has_timing = true;
-    }
-    // The logged calls of this tick: the first answer per subsystem and iteration is the one the
-    // coordinator took; more are answers to re-sent iterates.
-    const int log_iterations = rt.has_status ? rt.log_admm_iterations : 1;
-    for (int k = 0; k < std::max(1, log_iterations); ++k) {
-      double slowest = 0;
-      bool any = false;
-      for (const auto& [sub, v] : log.solves) {
-        const auto pos = solves.find({sub, tick, k}, from, to);
-        if (pos.empty()) continue;
-        any = true;
-        slowest = std::max(slowest, v[pos.front()].solve_time);
-        rt.log_ipopt_iterations += v[pos.front()].ipopt_iterations;
-        rt.log_repeated_calls += static_cast<int>(pos.size()) - 1;
-      }
-      if (any) rt.log_solve_critical += slowest;
-    }
-
-    rep.iterates_compared += static_cast<std::uint64_t>(rt.iterates_compared);
-    rep.iterates_identical += static_cast<std::uint64_t>(rt.iterates_identical);
-    rep.answers_compared += static_cast<std::uint64_t>(rt.answers_compared);
-    rep.answers_identical += static_cast<std::uint64_t>(rt.answers_identical);
-    if (rt.iterates_identical < rt.iterates_compared && rep.first_iterate_difference < 0)
-      rep.first_iterate_difference = tick;
-    if (rt.answers_identical < rt.answers_compared && rep.first_answer_difference < 0)
-      rep.first_answer_difference = tick;
-    rep.log_repeated_calls += static_cast<std::uint64_t>(rt.log_repeated_calls);
-    rep.repeated_calls += static_cast<std::uint64_t>(rt.repeated_calls);
+    rt.reset_before = ticks[i].reset_before;
+    TickComparison compare(log, index, segments.from[i], segments.to[i], rt);
+    rt.replay = resolver.tick(
+        ticks[i].state,
+        [&](int, const concord::admm_iterate_t& it, const concord::subsystem_solution_t& a) {
+          compare.observe(it, a);
+        },
+        [&](int, const concord::admm_iterate_t& it) {
+          return compare.calls(it, options.repeat_logged_calls);
+        });
+    compare.take_logged(ticks[i].state.tick);
+    add_to_totals(rt, rep, tau_sq, tau_n);
     rep.ticks.push_back(std::move(rt));
-    if (options.progress) options.progress(index, rep.ticks.back());
+    if (options.progress) options.progress(i, rep.ticks.back());
   }
   rep.tau_rms_diff = tau_n ? std::sqrt(tau_sq / static_cast<double>(tau_n)) : 0.0;
   rep.log = figures("log [" + join(rep.log_subsystems, ",") + "]", rep.ticks, true);
@@ -513,6 +564,25 @@ void print_report(std::ostream& out, const ResolveReport& r) {
   out << line;
 }
 
+void print_progress(std::size_t n, const ResolvedTick& t) {
+  if ((n + 1) % 100 != 0) return;
+  std::fprintf(
+      stderr,
+      "concord_resolve: %zu ticks (tick %lld, t %.2f s): solve %.2f ms, %d ADMM it, torque "
+      "diff %.2e N m\n",
+      n + 1, static_cast<long long>(t.replay.tick), t.replay.sim_time, 1e3 * t.replay.solve_sum,
+      t.replay.admm_iterations, t.tau_max_abs_diff);
+}
+
+bool within_tolerance(std::ostream& out, const ResolveReport& report, double tolerance) {
+  const bool all = report.ticks_with_command == report.ticks.size();
+  const bool ok = all && report.tau_max_abs_diff <= tolerance;
+  out << "tolerance   " << (ok ? "met" : "EXCEEDED") << ": max |diff| " << report.tau_max_abs_diff
+      << " N m against " << tolerance << " N m"
+      << (all ? "" : " (some ticks have no logged command)") << "\n";
+  return ok;
+}
+
 void write_csv(std::ostream& out, const ResolveReport& r) {
   out << "tick,sim_time_s,reset,admm_iterations,ipopt_iterations,stop_reason,primal_residual,"
          "solve_sum_s,solve_critical_s,tick_time_s,usable,log_admm_iterations,log_stop_reason,"
@@ -537,4 +607,4 @@ void write_csv(std::ostream& out, const ResolveReport& r) {
   }
 }
 
-}  // namespace concord::tools
+}  // namespace concord::analysis

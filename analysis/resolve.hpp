@@ -22,14 +22,14 @@
 #include <concord/subsystem_solution_t.hpp>
 
 #include "common/config/scenario.hpp"
-#include "tools/log_reader.hpp"
-#include "tools/run_summary.hpp"
+#include "analysis/log_reader.hpp"
+#include "analysis/statistics.hpp"
 
 namespace concord::in_process {
 class InProcessController;
 }
 
-namespace concord::tools {
+namespace concord::analysis {
 
 /// One state to re-solve.
 struct RecordedTick {
@@ -196,9 +196,16 @@ struct ResolveOptions {
 ResolveReport resolve_log(const RunLog& log, const config::Scenario& scenario,
                           const ResolveOptions& options = {});
 
+/// A progress line on stderr every 100 ticks (ResolveOptions::progress).
+void print_progress(std::size_t index, const ResolvedTick& tick);
+
+/// Whether every tick has a logged command and the largest torque difference is at most
+/// tolerance N m; prints the verdict line ("tolerance   met: ..." or "... EXCEEDED ...").
+bool within_tolerance(std::ostream& out, const ResolveReport& report, double tolerance);
+
 /// The report as text (what concord_resolve prints).
 void print_report(std::ostream& out, const ResolveReport& report);
 /// One line per tick, with a header line.
 void write_csv(std::ostream& out, const ResolveReport& report);
 
-}  // namespace concord::tools
+}  // namespace concord::analysis
