@@ -46,8 +46,9 @@ int main(int argc, char** argv) {
         result.fell ? "FELL" : (result.non_finite ? "NaN" : "no fall"), result.ticks,
         result.mean_speed, loop.window, sc.speed, result.mean_height, result.fallbacks);
     for (int i = 0; i < controller.num_solvers(); ++i)
-      std::printf("solver [%s]: %s\n", sc.solvers[i].c_str(),
-                  controller.solver(i).one_iteration_calls().summary().c_str());
+      std::printf("solver [%s]: %s; %s\n", sc.solvers[i].c_str(),
+                  controller.solver(i).one_iteration_calls().summary().c_str(),
+                  solver::kkt_summary(controller.solver(i).solver().kkt_cache_stats()).c_str());
     if (result.fell) std::printf("fell at t = %.2f s\n", result.fall_time);
     return result.fell || result.non_finite ? 1 : 0;
   } catch (const std::exception& e) {
