@@ -49,7 +49,7 @@ struct SelectOptions {
 /// What the selection did with the log's robot states.
 struct SelectCounts {
   std::uint64_t robot_states = 0;  ///< ROBOT_STATE messages in the log
-  std::uint64_t invalid = 0;       ///< failed lcmutil::validate for the scenario's robot
+  std::uint64_t invalid = 0;       ///< failed lcmutil::find_error for the scenario's robot
   std::uint64_t stale = 0;         ///< seq not newer than the last accepted one (MessageFilter)
   std::uint64_t repeated = 0;      ///< the same tick again (the simulator re-publishes a state)
   std::uint64_t unanswered = 0;    ///< distinct ticks without a JOINT_COMMAND in the log

@@ -248,7 +248,7 @@ void RunReport::index_ticks(EndEffector& ee) {
   // The first valid robot state of each tick (the simulator re-publishes a state it waits on).
   StateIndex states;
   for (const auto& logged : run_.robot_states) {
-    if (concord::lcmutil::validate(logged.msg, -1)) continue;
+    if (concord::lcmutil::find_error(logged.msg, -1)) continue;
     states.emplace(logged.msg.tick, &logged.msg);
   }
   std::map<std::int64_t, const concord::admm_status_t*> status;

@@ -168,7 +168,7 @@ std::vector<const concord::robot_state_t*> summarize_ticks(const RunLog& run, Ru
   std::vector<const concord::robot_state_t*> states;
   states.reserve(run.robot_states.size());
   for (const auto& logged : run.robot_states) {
-    if (lcmutil::validate(logged.msg, -1)) {
+    if (lcmutil::find_error(logged.msg, -1)) {
       ++s.invalid_robot_states;
     } else {
       states.push_back(&logged.msg);

@@ -52,7 +52,8 @@ struct RunSummary {
 
   // Ticks.
   std::uint64_t robot_states = 0;
-  std::uint64_t invalid_robot_states = 0;  ///< failed lcmutil::validate (left out of what follows)
+  std::uint64_t invalid_robot_states =
+      0;  ///< failed lcmutil::find_error (left out of what follows)
   std::uint64_t joint_commands = 0;
   std::uint64_t damping_commands = 0;           ///< commands in MODE_DAMPING
   std::uint64_t ticks = 0;                      ///< distinct ticks of the robot states

@@ -4,7 +4,7 @@
 // converted (both sides use the conventions of docs/conventions.md), only copied. utime and seq
 // are the sender's business (they stamp the message just before publishing).
 //
-// from_message() expects a message that passed lcmutil::validate for the receiver's sizes; it
+// from_message() expects a message that passed lcmutil::find_error for the receiver's sizes; it
 // checks nothing itself.
 
 #include <concord/admm_iterate_t.hpp>

@@ -1,4 +1,4 @@
-// validate(): every kind of fault is caught, with a message naming the field.
+// find_error(): every kind of fault is caught, with a message naming the field.
 
 #include <atomic>
 #include <cstdint>
@@ -16,7 +16,7 @@
 #include "concord/lcm/validate.hpp"
 #include "message_samples.hpp"
 
-// validate() runs on every message: it must allocate nothing when it accepts one. The program's
+// find_error() runs on every message: it must allocate nothing when it accepts one. The program's
 // operator new (common/lcm/src/decode_guard.cpp) counts allocations.
 namespace {
 long allocations() { return static_cast<long>(concord::lcmutil::allocation_count()); }
@@ -25,7 +25,7 @@ long allocations() { return static_cast<long>(concord::lcmutil::allocation_count
 namespace concord::test {
 namespace {
 
-using lcmutil::validate;
+using lcmutil::find_error;
 
 constexpr int kJoints = 12;
 constexpr int kFeet = 4;
@@ -48,48 +48,48 @@ class ValidateRobotState : public ::testing::Test {
 };
 
 TEST_F(ValidateRobotState, AcceptsAValidMessage) {
-  EXPECT_EQ(validate(msg_, kJoints), std::nullopt);
-  EXPECT_EQ(validate(msg_, kJoints, kFeet), std::nullopt);
-  EXPECT_EQ(validate(msg_, -1), std::nullopt);
+  EXPECT_EQ(find_error(msg_, kJoints), std::nullopt);
+  EXPECT_EQ(find_error(msg_, kJoints, kFeet), std::nullopt);
+  EXPECT_EQ(find_error(msg_, -1), std::nullopt);
 }
 
 TEST_F(ValidateRobotState, WrongJointCount) {
-  expect_error(validate(msg_, kJoints + 1), {"robot_state_t.num_joints", "12", "expected 13"});
+  expect_error(find_error(msg_, kJoints + 1), {"robot_state_t.num_joints", "12", "expected 13"});
 }
 
 TEST_F(ValidateRobotState, NegativeCount) {
   msg_.num_feet = -2;
   msg_.contact.clear();
-  expect_error(validate(msg_, kJoints), {"robot_state_t.num_feet", "-2"});
+  expect_error(find_error(msg_, kJoints), {"robot_state_t.num_feet", "-2"});
 }
 
 TEST_F(ValidateRobotState, WrongFootCount) {
-  expect_error(validate(msg_, kJoints, 2), {"robot_state_t.num_feet", "expected 2"});
+  expect_error(find_error(msg_, kJoints, 2), {"robot_state_t.num_feet", "expected 2"});
 }
 
 TEST_F(ValidateRobotState, ArraySizeDiffersFromCount) {
   msg_.v.pop_back();
-  expect_error(validate(msg_, kJoints), {"robot_state_t.v", "11 entries", "num_joints is 12"});
+  expect_error(find_error(msg_, kJoints), {"robot_state_t.v", "11 entries", "num_joints is 12"});
   msg_ = random_robot_state(rng_, kJoints, kFeet);
   msg_.contact.push_back(1);
-  expect_error(validate(msg_, kJoints), {"robot_state_t.contact", "5 entries", "num_feet is 4"});
+  expect_error(find_error(msg_, kJoints), {"robot_state_t.contact", "5 entries", "num_feet is 4"});
 }
 
 TEST_F(ValidateRobotState, NanAndInf) {
   msg_.q[3] = kNan;
-  expect_error(validate(msg_, kJoints), {"robot_state_t.q[3]", "nan"});
+  expect_error(find_error(msg_, kJoints), {"robot_state_t.q[3]", "nan"});
   msg_ = random_robot_state(rng_, kJoints, kFeet);
   msg_.tau[11] = -kInf;
-  expect_error(validate(msg_, kJoints), {"robot_state_t.tau[11]", "inf"});
+  expect_error(find_error(msg_, kJoints), {"robot_state_t.tau[11]", "inf"});
   msg_ = random_robot_state(rng_, kJoints, kFeet);
   msg_.base_angular_velocity[2] = kInf;
-  expect_error(validate(msg_, kJoints), {"robot_state_t.base_angular_velocity[2]", "inf"});
+  expect_error(find_error(msg_, kJoints), {"robot_state_t.base_angular_velocity[2]", "inf"});
   msg_ = random_robot_state(rng_, kJoints, kFeet);
   msg_.sim_time = kNan;
-  expect_error(validate(msg_, kJoints), {"robot_state_t.sim_time"});
+  expect_error(find_error(msg_, kJoints), {"robot_state_t.sim_time"});
   msg_ = random_robot_state(rng_, kJoints, kFeet);
   msg_.base_quaternion[0] = kNan;
-  expect_error(validate(msg_, kJoints), {"robot_state_t.base_quaternion[0]", "nan"});
+  expect_error(find_error(msg_, kJoints), {"robot_state_t.base_quaternion[0]", "nan"});
 }
 
 TEST_F(ValidateRobotState, NonUnitQuaternion) {
@@ -104,18 +104,18 @@ TEST_F(ValidateRobotState, NonUnitQuaternion) {
     msg_.base_quaternion[3] = s * z;
   };
   scale(1.0 + 0.5e-6);
-  EXPECT_EQ(validate(msg_, kJoints), std::nullopt);
+  EXPECT_EQ(find_error(msg_, kJoints), std::nullopt);
   scale(1.0 - 0.5e-6);
-  EXPECT_EQ(validate(msg_, kJoints), std::nullopt);
+  EXPECT_EQ(find_error(msg_, kJoints), std::nullopt);
   scale(1.0 + 2e-6);
-  expect_error(validate(msg_, kJoints), {"robot_state_t.base_quaternion", "norm"});
+  expect_error(find_error(msg_, kJoints), {"robot_state_t.base_quaternion", "norm"});
   scale(0.0);
-  expect_error(validate(msg_, kJoints), {"robot_state_t.base_quaternion", "norm 0"});
+  expect_error(find_error(msg_, kJoints), {"robot_state_t.base_quaternion", "norm 0"});
 }
 
 TEST_F(ValidateRobotState, ContactFlagNotBoolean) {
   msg_.contact[1] = 2;
-  expect_error(validate(msg_, kJoints), {"robot_state_t.contact[1]", "2"});
+  expect_error(find_error(msg_, kJoints), {"robot_state_t.contact[1]", "2"});
 }
 
 class ValidateJointCommand : public ::testing::Test {
@@ -125,42 +125,42 @@ class ValidateJointCommand : public ::testing::Test {
 };
 
 TEST_F(ValidateJointCommand, AcceptsAValidMessage) {
-  EXPECT_EQ(validate(msg_, kJoints), std::nullopt);
+  EXPECT_EQ(find_error(msg_, kJoints), std::nullopt);
   msg_.mode = concord::joint_command_t::MODE_DAMPING;
-  EXPECT_EQ(validate(msg_, kJoints), std::nullopt);
+  EXPECT_EQ(find_error(msg_, kJoints), std::nullopt);
 }
 
 TEST_F(ValidateJointCommand, WrongJointCount) {
-  expect_error(validate(msg_, 6), {"joint_command_t.num_joints", "12", "expected 6"});
+  expect_error(find_error(msg_, 6), {"joint_command_t.num_joints", "12", "expected 6"});
 }
 
 TEST_F(ValidateJointCommand, ArraySizeDiffersFromCount) {
   msg_.kd.resize(3);
-  expect_error(validate(msg_, kJoints), {"joint_command_t.kd", "3 entries", "num_joints is 12"});
+  expect_error(find_error(msg_, kJoints), {"joint_command_t.kd", "3 entries", "num_joints is 12"});
   msg_ = random_joint_command(rng_, kJoints);
   msg_.tau_ff.clear();
-  expect_error(validate(msg_, kJoints), {"joint_command_t.tau_ff", "0 entries"});
+  expect_error(find_error(msg_, kJoints), {"joint_command_t.tau_ff", "0 entries"});
 }
 
 TEST_F(ValidateJointCommand, NanAndInf) {
   msg_.q_des[5] = kNan;
-  expect_error(validate(msg_, kJoints), {"joint_command_t.q_des[5]", "nan"});
+  expect_error(find_error(msg_, kJoints), {"joint_command_t.q_des[5]", "nan"});
   msg_ = random_joint_command(rng_, kJoints);
   msg_.tau_ff[0] = kInf;
-  expect_error(validate(msg_, kJoints), {"joint_command_t.tau_ff[0]", "inf"});
+  expect_error(find_error(msg_, kJoints), {"joint_command_t.tau_ff[0]", "inf"});
   msg_ = random_joint_command(rng_, kJoints);
   msg_.kp[7] = kNan;
-  expect_error(validate(msg_, kJoints), {"joint_command_t.kp[7]", "nan"});
+  expect_error(find_error(msg_, kJoints), {"joint_command_t.kp[7]", "nan"});
 }
 
 TEST_F(ValidateJointCommand, NegativeGain) {
   msg_.kd[2] = -0.5;
-  expect_error(validate(msg_, kJoints), {"joint_command_t.kd[2]", "-0.5", "negative"});
+  expect_error(find_error(msg_, kJoints), {"joint_command_t.kd[2]", "-0.5", "negative"});
 }
 
 TEST_F(ValidateJointCommand, UnknownMode) {
   msg_.mode = 7;
-  expect_error(validate(msg_, kJoints), {"joint_command_t.mode", "7"});
+  expect_error(find_error(msg_, kJoints), {"joint_command_t.mode", "7"});
 }
 
 // Scales the 4 entries at quat by s (to make a quaternion slightly or grossly non-unit).
@@ -179,7 +179,7 @@ constexpr int kV = kSampleV;
 class ValidateAdmmIterate : public ::testing::Test {
  protected:
   void reset() { msg_ = random_admm_iterate(rng_); }
-  std::optional<std::string> check() { return validate(msg_, kStages, kQ, kV, kFeet); }
+  std::optional<std::string> check() { return find_error(msg_, kStages, kQ, kV, kFeet); }
 
   std::mt19937_64 rng_{9};
   concord::admm_iterate_t msg_ = random_admm_iterate(rng_);
@@ -187,14 +187,14 @@ class ValidateAdmmIterate : public ::testing::Test {
 
 TEST_F(ValidateAdmmIterate, AcceptsAValidMessage) {
   EXPECT_EQ(check(), std::nullopt);
-  EXPECT_EQ(validate(msg_), std::nullopt);
-  EXPECT_EQ(validate(msg_, kStages), std::nullopt);
-  EXPECT_EQ(validate(msg_, -1, -1, -1, kFeet), std::nullopt);
+  EXPECT_EQ(find_error(msg_), std::nullopt);
+  EXPECT_EQ(find_error(msg_, kStages), std::nullopt);
+  EXPECT_EQ(find_error(msg_, -1, -1, -1, kFeet), std::nullopt);
   // All counts zero: an empty but well-formed message.
-  EXPECT_EQ(validate(random_admm_iterate(rng_, 0, 0, 0, 0)), std::nullopt);
+  EXPECT_EQ(find_error(random_admm_iterate(rng_, 0, 0, 0, 0)), std::nullopt);
   // Feet without stages, stages without feet.
-  EXPECT_EQ(validate(random_admm_iterate(rng_, 0, kQ, kV, kFeet)), std::nullopt);
-  EXPECT_EQ(validate(random_admm_iterate(rng_, kStages, kQ, kV, 0)), std::nullopt);
+  EXPECT_EQ(find_error(random_admm_iterate(rng_, 0, kQ, kV, kFeet)), std::nullopt);
+  EXPECT_EQ(find_error(random_admm_iterate(rng_, kStages, kQ, kV, 0)), std::nullopt);
   // The centralized problem: no ADMM terms.
   msg_.rho = 0.0;
   msg_.sigma = 0.0;
@@ -203,12 +203,13 @@ TEST_F(ValidateAdmmIterate, AcceptsAValidMessage) {
 }
 
 TEST_F(ValidateAdmmIterate, WrongCounts) {
-  expect_error(validate(msg_, 21), {"admm_iterate_t.num_stages", "16", "expected 21"});
-  expect_error(validate(msg_, kStages, 25), {"admm_iterate_t.num_q", "19", "expected 25"});
-  expect_error(validate(msg_, kStages, kQ, 24), {"admm_iterate_t.num_v", "18", "expected 24"});
-  expect_error(validate(msg_, kStages, kQ, kV, 2), {"admm_iterate_t.num_feet", "4", "expected 2"});
+  expect_error(find_error(msg_, 21), {"admm_iterate_t.num_stages", "16", "expected 21"});
+  expect_error(find_error(msg_, kStages, 25), {"admm_iterate_t.num_q", "19", "expected 25"});
+  expect_error(find_error(msg_, kStages, kQ, 24), {"admm_iterate_t.num_v", "18", "expected 24"});
+  expect_error(find_error(msg_, kStages, kQ, kV, 2),
+               {"admm_iterate_t.num_feet", "4", "expected 2"});
   msg_.num_feet = -1;
-  expect_error(validate(msg_), {"admm_iterate_t.num_feet is -1"});
+  expect_error(find_error(msg_), {"admm_iterate_t.num_feet is -1"});
 }
 
 TEST_F(ValidateAdmmIterate, FlatArrayShorterThanItsCount) {
@@ -290,7 +291,7 @@ TEST_F(ValidateAdmmIterate, NonUnitQuaternions) {
   scale_quaternion(msg_.q.data() + 3, 0.0);
   expect_error(check(), {"admm_iterate_t.q[3..6] has norm 0"});
   // A q without a floating base part is not checked for one.
-  EXPECT_EQ(validate(random_admm_iterate(rng_, kStages, 6, 6, kFeet)), std::nullopt);
+  EXPECT_EQ(find_error(random_admm_iterate(rng_, kStages, 6, 6, kFeet)), std::nullopt);
 }
 
 TEST_F(ValidateAdmmIterate, ContactNotBoolean) {
@@ -334,17 +335,17 @@ TEST_F(ValidateAdmmIterate, StructureIsReportedBeforeValues) {
 }
 
 // LCM 1.3.1's decode keeps the old rows of contact when num_feet decodes as 0 (see decode.hpp):
-// a message reused for decoding is caught by validate().
+// a message reused for decoding is caught by find_error().
 TEST_F(ValidateAdmmIterate, CatchesRowsLeftOverByDecode) {
   const concord::admm_iterate_t no_feet = random_admm_iterate(rng_, kStages, kQ, kV, 0);
   std::vector<std::uint8_t> buffer(static_cast<std::size_t>(no_feet.getEncodedSize()));
   ASSERT_EQ(no_feet.encode(buffer.data(), 0, static_cast<int>(buffer.size())),
             static_cast<int>(buffer.size()));
   ASSERT_EQ(lcmutil::decode(buffer.data(), static_cast<int>(buffer.size()), msg_), std::nullopt);
-  expect_error(validate(msg_), {"admm_iterate_t.contact[0] has 4 entries but num_feet is 0"});
+  expect_error(find_error(msg_), {"admm_iterate_t.contact[0] has 4 entries but num_feet is 0"});
   concord::admm_iterate_t fresh;
   ASSERT_EQ(lcmutil::decode(buffer.data(), static_cast<int>(buffer.size()), fresh), std::nullopt);
-  EXPECT_EQ(validate(fresh), std::nullopt);
+  EXPECT_EQ(find_error(fresh), std::nullopt);
 }
 
 // --- subsystem_solution_t ---
@@ -352,7 +353,7 @@ TEST_F(ValidateAdmmIterate, CatchesRowsLeftOverByDecode) {
 class ValidateSubsystemSolution : public ::testing::Test {
  protected:
   void reset() { msg_ = random_subsystem_solution(rng_); }
-  std::optional<std::string> check() { return validate(msg_, kStages, kJoints); }
+  std::optional<std::string> check() { return find_error(msg_, kStages, kJoints); }
 
   std::mt19937_64 rng_{10};
   concord::subsystem_solution_t msg_ = random_subsystem_solution(rng_);
@@ -360,19 +361,19 @@ class ValidateSubsystemSolution : public ::testing::Test {
 
 TEST_F(ValidateSubsystemSolution, AcceptsAValidMessage) {
   EXPECT_EQ(check(), std::nullopt);
-  EXPECT_EQ(validate(msg_), std::nullopt);
-  EXPECT_EQ(validate(msg_, kStages), std::nullopt);
-  EXPECT_EQ(validate(random_subsystem_solution(rng_, 0, 0)), std::nullopt);
+  EXPECT_EQ(find_error(msg_), std::nullopt);
+  EXPECT_EQ(find_error(msg_, kStages), std::nullopt);
+  EXPECT_EQ(find_error(random_subsystem_solution(rng_, 0, 0)), std::nullopt);
   msg_.usable = 0;
   msg_.status = -199;  // any Ipopt status
   EXPECT_EQ(check(), std::nullopt);
 }
 
 TEST_F(ValidateSubsystemSolution, WrongCounts) {
-  expect_error(validate(msg_, 11), {"subsystem_solution_t.num_stages", "16", "expected 11"});
-  expect_error(validate(msg_, kStages, 6), {"subsystem_solution_t.num_joints", "expected 6"});
+  expect_error(find_error(msg_, 11), {"subsystem_solution_t.num_stages", "16", "expected 11"});
+  expect_error(find_error(msg_, kStages, 6), {"subsystem_solution_t.num_joints", "expected 6"});
   msg_.num_joints = -12;
-  expect_error(validate(msg_), {"subsystem_solution_t.num_joints is -12"});
+  expect_error(find_error(msg_), {"subsystem_solution_t.num_joints is -12"});
 }
 
 TEST_F(ValidateSubsystemSolution, IntervalsOneFewerThanStages) {
@@ -479,48 +480,49 @@ class ValidateAdmmStatus : public ::testing::Test {
 };
 
 TEST_F(ValidateAdmmStatus, AcceptsAValidMessage) {
-  EXPECT_EQ(validate(msg_), std::nullopt);
-  EXPECT_EQ(validate(random_admm_status(rng_, 0, 0)), std::nullopt);
+  EXPECT_EQ(find_error(msg_), std::nullopt);
+  EXPECT_EQ(find_error(random_admm_status(rng_, 0, 0)), std::nullopt);
   for (std::int8_t reason = 0; reason <= 4; ++reason) {
     msg_.stop_reason = reason;
-    EXPECT_EQ(validate(msg_), std::nullopt) << int(reason);
+    EXPECT_EQ(find_error(msg_), std::nullopt) << int(reason);
   }
 }
 
 TEST_F(ValidateAdmmStatus, Sizes) {
   msg_.dual_residual.pop_back();
-  expect_error(validate(msg_), {"admm_status_t.dual_residual", "4 entries", "num_iterations is 5"});
+  expect_error(find_error(msg_),
+               {"admm_status_t.dual_residual", "4 entries", "num_iterations is 5"});
   reset();
   msg_.subsystems.emplace_back("arm");
-  expect_error(validate(msg_), {"admm_status_t.subsystems", "3 entries", "num_subsystems is 2"});
+  expect_error(find_error(msg_), {"admm_status_t.subsystems", "3 entries", "num_subsystems is 2"});
   reset();
   msg_.num_iterations = -1;
-  expect_error(validate(msg_), {"admm_status_t.num_iterations is -1"});
+  expect_error(find_error(msg_), {"admm_status_t.num_iterations is -1"});
 }
 
 TEST_F(ValidateAdmmStatus, Values) {
   msg_.rho[2] = kNan;
-  expect_error(validate(msg_), {"admm_status_t.rho[2] is nan"});
+  expect_error(find_error(msg_), {"admm_status_t.rho[2] is nan"});
   reset();
   msg_.primal_residual[0] = -1.0;
-  expect_error(validate(msg_), {"admm_status_t.primal_residual[0] is -1"});
+  expect_error(find_error(msg_), {"admm_status_t.primal_residual[0] is -1"});
   reset();
   msg_.converged = 3;
-  expect_error(validate(msg_), {"admm_status_t.converged is 3"});
+  expect_error(find_error(msg_), {"admm_status_t.converged is 3"});
   reset();
   msg_.stop_reason = 5;
-  expect_error(validate(msg_), {"admm_status_t.stop_reason is 5"});
+  expect_error(find_error(msg_), {"admm_status_t.stop_reason is 5"});
   msg_.stop_reason = -1;
-  expect_error(validate(msg_), {"admm_status_t.stop_reason is -1"});
+  expect_error(find_error(msg_), {"admm_status_t.stop_reason is -1"});
   reset();
   msg_.missing_answers = -1;
-  expect_error(validate(msg_), {"admm_status_t.missing_answers is -1"});
+  expect_error(find_error(msg_), {"admm_status_t.missing_answers is -1"});
   reset();
   msg_.dropped_messages = -7;
-  expect_error(validate(msg_), {"admm_status_t.dropped_messages is -7"});
+  expect_error(find_error(msg_), {"admm_status_t.dropped_messages is -7"});
   reset();
   msg_.iteration = -2;
-  expect_error(validate(msg_), {"admm_status_t.iteration is -2"});
+  expect_error(find_error(msg_), {"admm_status_t.iteration is -2"});
 }
 
 // --- mpc_timing_t ---
@@ -534,40 +536,40 @@ class ValidateMpcTiming : public ::testing::Test {
 };
 
 TEST_F(ValidateMpcTiming, AcceptsAValidMessage) {
-  EXPECT_EQ(validate(msg_), std::nullopt);
-  EXPECT_EQ(validate(random_mpc_timing(rng_, 0, 0)), std::nullopt);
+  EXPECT_EQ(find_error(msg_), std::nullopt);
+  EXPECT_EQ(find_error(random_mpc_timing(rng_, 0, 0)), std::nullopt);
 }
 
 TEST_F(ValidateMpcTiming, Sizes) {
   msg_.solver_busy_time.pop_back();
-  expect_error(validate(msg_),
+  expect_error(find_error(msg_),
                {"mpc_timing_t.solver_busy_time", "1 entries", "num_subsystems is 2"});
   reset();
   msg_.round_trip.resize(9);
-  expect_error(validate(msg_), {"mpc_timing_t.round_trip", "9 entries", "num_iterations is 5"});
+  expect_error(find_error(msg_), {"mpc_timing_t.round_trip", "9 entries", "num_iterations is 5"});
 }
 
 TEST_F(ValidateMpcTiming, Durations) {
   msg_.sim_time = kNan;
-  expect_error(validate(msg_), {"mpc_timing_t.sim_time is nan"});
+  expect_error(find_error(msg_), {"mpc_timing_t.sim_time is nan"});
   reset();
   msg_.tick_time = -1e-6;
-  expect_error(validate(msg_), {"mpc_timing_t.tick_time", "negative"});
+  expect_error(find_error(msg_), {"mpc_timing_t.tick_time", "negative"});
   reset();
   msg_.reference_time = kInf;
-  expect_error(validate(msg_), {"mpc_timing_t.reference_time is inf"});
+  expect_error(find_error(msg_), {"mpc_timing_t.reference_time is inf"});
   reset();
   msg_.coordinator_time = -1.0;
-  expect_error(validate(msg_), {"mpc_timing_t.coordinator_time is -1"});
+  expect_error(find_error(msg_), {"mpc_timing_t.coordinator_time is -1"});
   reset();
   msg_.solve_time[1] = -0.5;
-  expect_error(validate(msg_), {"mpc_timing_t.solve_time[1] is -0.5"});
+  expect_error(find_error(msg_), {"mpc_timing_t.solve_time[1] is -0.5"});
   reset();
   msg_.critical_compute[3] = kNan;
-  expect_error(validate(msg_), {"mpc_timing_t.critical_compute[3] is nan"});
+  expect_error(find_error(msg_), {"mpc_timing_t.critical_compute[3] is nan"});
   reset();
   msg_.round_trip[4] = -1.0;
-  expect_error(validate(msg_), {"mpc_timing_t.round_trip[4] is -1"});
+  expect_error(find_error(msg_), {"mpc_timing_t.round_trip[4] is -1"});
 }
 
 // --- all types ---
@@ -583,13 +585,13 @@ TEST(Validate, AcceptingAllocatesNothing) {
   const concord::sim_control_t control = random_sim_control(rng);
   const long before = allocations();
   bool all_valid = true;
-  all_valid = all_valid && !validate(state, kJoints, kFeet);
-  all_valid = all_valid && !validate(command, kJoints);
-  all_valid = all_valid && !validate(iterate, kStages, kQ, kV, kFeet);
-  all_valid = all_valid && !validate(solution, kStages, kJoints);
-  all_valid = all_valid && !validate(status);
-  all_valid = all_valid && !validate(timing);
-  all_valid = all_valid && !validate(control);
+  all_valid = all_valid && !find_error(state, kJoints, kFeet);
+  all_valid = all_valid && !find_error(command, kJoints);
+  all_valid = all_valid && !find_error(iterate, kStages, kQ, kV, kFeet);
+  all_valid = all_valid && !find_error(solution, kStages, kJoints);
+  all_valid = all_valid && !find_error(status);
+  all_valid = all_valid && !find_error(timing);
+  all_valid = all_valid && !find_error(control);
   const long after = allocations();
   EXPECT_TRUE(all_valid);
   EXPECT_EQ(after - before, 0);
@@ -597,7 +599,7 @@ TEST(Validate, AcceptingAllocatesNothing) {
   concord::admm_iterate_t bad = iterate;
   bad.rho = kNan;
   const long before_bad = allocations();
-  EXPECT_TRUE(validate(bad).has_value());
+  EXPECT_TRUE(find_error(bad).has_value());
   EXPECT_GT(allocations() - before_bad, 0);
 }
 
@@ -607,13 +609,13 @@ TEST(ValidateSimControl, Actions) {
   std::mt19937_64 rng(14);
   concord::sim_control_t msg = random_sim_control(rng);
   msg.action = concord::sim_control_t::ACTION_PUSH;
-  EXPECT_EQ(validate(msg), std::nullopt);
+  EXPECT_EQ(find_error(msg), std::nullopt);
   msg.action = concord::sim_control_t::ACTION_RESET;
-  EXPECT_EQ(validate(msg), std::nullopt);
+  EXPECT_EQ(find_error(msg), std::nullopt);
   msg.keyframe.clear();
-  EXPECT_EQ(validate(msg), std::nullopt);
+  EXPECT_EQ(find_error(msg), std::nullopt);
   msg.action = 2;
-  expect_error(validate(msg), {"sim_control_t.action is 2"});
+  expect_error(find_error(msg), {"sim_control_t.action is 2"});
 }
 
 TEST(ValidateSimControl, PushDurationAndForce) {
@@ -621,14 +623,14 @@ TEST(ValidateSimControl, PushDurationAndForce) {
   concord::sim_control_t msg = random_sim_control(rng);
   msg.action = concord::sim_control_t::ACTION_PUSH;
   msg.duration = -0.1;
-  expect_error(validate(msg), {"sim_control_t.duration is -0.1", "negative"});
+  expect_error(find_error(msg), {"sim_control_t.duration is -0.1", "negative"});
   msg.action = concord::sim_control_t::ACTION_RESET;  // a reset ignores the duration
-  EXPECT_EQ(validate(msg), std::nullopt);
+  EXPECT_EQ(find_error(msg), std::nullopt);
   msg.duration = kNan;
-  expect_error(validate(msg), {"sim_control_t.duration is nan"});
+  expect_error(find_error(msg), {"sim_control_t.duration is nan"});
   msg.duration = 0.0;
   msg.force[1] = kNan;
-  expect_error(validate(msg), {"sim_control_t.force[1] is nan"});
+  expect_error(find_error(msg), {"sim_control_t.force[1] is nan"});
 }
 
 }  // namespace

@@ -11,5 +11,6 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 [[ -x $coordinator && -x $solver ]] || fail "executables missing in $build"
 libs=$(ldd "$coordinator")
 if grep -Ei 'ipopt|mumps|gomp|libomp' <<<"$libs"; then fail "concord_coordinator links the above"; fi
-ldd "$solver" | grep -qi ipopt || fail "concord_solver does not link Ipopt: is ldd working?"
+solver_libs=$(ldd "$solver")  # captured first: grep -q would cut the pipe (pipefail)
+grep -qi ipopt <<<"$solver_libs" || fail "concord_solver does not link Ipopt: is ldd working?"
 echo "concord_coordinator links no Ipopt, MUMPS or OpenMP; concord_solver links Ipopt"

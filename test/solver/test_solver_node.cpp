@@ -66,7 +66,7 @@ TEST_F(SolverNodeTest, AnswersAnIterateWithAValidSolution) {
   EXPECT_EQ(a.iteration, 0);
   EXPECT_EQ(a.subsystem, "front");
   EXPECT_TRUE(a.usable);
-  EXPECT_EQ(lcmutil::validate(a, iterate_.num_stages, 6), std::nullopt);
+  EXPECT_EQ(lcmutil::find_error(a, iterate_.num_stages, 6), std::nullopt);
   EXPECT_GE(a.receive_to_send, a.solve_time);
   EXPECT_EQ(core_.answered(), 1);
   EXPECT_TRUE(events_.empty());

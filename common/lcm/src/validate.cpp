@@ -248,8 +248,8 @@ std::optional<std::string> check_unit_quaternions(const char* type, const char* 
 
 }  // namespace
 
-std::optional<std::string> validate(const concord::robot_state_t& msg, int expected_joints,
-                                    int expected_feet) {
+std::optional<std::string> find_error(const concord::robot_state_t& msg, int expected_joints,
+                                      int expected_feet) {
   constexpr const char* type = "robot_state_t";
   CONCORD_RETURN_IF_ERROR(check_count(type, "num_joints", msg.num_joints, expected_joints));
   CONCORD_RETURN_IF_ERROR(check_size(type, "q", msg.q, "num_joints", msg.num_joints));
@@ -274,7 +274,7 @@ std::optional<std::string> validate(const concord::robot_state_t& msg, int expec
   return std::nullopt;
 }
 
-std::optional<std::string> validate(const concord::joint_command_t& msg, int expected_joints) {
+std::optional<std::string> find_error(const concord::joint_command_t& msg, int expected_joints) {
   constexpr const char* type = "joint_command_t";
   CONCORD_RETURN_IF_ERROR(check_count(type, "num_joints", msg.num_joints, expected_joints));
   CONCORD_RETURN_IF_ERROR(check_size(type, "tau_ff", msg.tau_ff, "num_joints", msg.num_joints));
@@ -297,8 +297,8 @@ std::optional<std::string> validate(const concord::joint_command_t& msg, int exp
   return std::nullopt;
 }
 
-std::optional<std::string> validate(const concord::admm_iterate_t& msg, int expected_stages,
-                                    int expected_q, int expected_v, int expected_feet) {
+std::optional<std::string> find_error(const concord::admm_iterate_t& msg, int expected_stages,
+                                      int expected_q, int expected_v, int expected_feet) {
   constexpr const char* type = "admm_iterate_t";
   const int n = msg.num_stages;
   const int nf = msg.num_feet;
@@ -364,8 +364,8 @@ std::optional<std::string> validate(const concord::admm_iterate_t& msg, int expe
   return std::nullopt;
 }
 
-std::optional<std::string> validate(const concord::subsystem_solution_t& msg, int expected_stages,
-                                    int expected_joints) {
+std::optional<std::string> find_error(const concord::subsystem_solution_t& msg, int expected_stages,
+                                      int expected_joints) {
   constexpr const char* type = "subsystem_solution_t";
   const int n = msg.num_stages;
   const int nj = msg.num_joints;
@@ -426,7 +426,7 @@ std::optional<std::string> validate(const concord::subsystem_solution_t& msg, in
   return std::nullopt;
 }
 
-std::optional<std::string> validate(const concord::admm_status_t& msg) {
+std::optional<std::string> find_error(const concord::admm_status_t& msg) {
   constexpr const char* type = "admm_status_t";
   const int ni = msg.num_iterations;
   CONCORD_RETURN_IF_ERROR(check_count(type, "num_subsystems", msg.num_subsystems, -1));
@@ -456,7 +456,7 @@ std::optional<std::string> validate(const concord::admm_status_t& msg) {
   return std::nullopt;
 }
 
-std::optional<std::string> validate(const concord::mpc_timing_t& msg) {
+std::optional<std::string> find_error(const concord::mpc_timing_t& msg) {
   constexpr const char* type = "mpc_timing_t";
   const int ns = msg.num_subsystems;
   const int ni = msg.num_iterations;
@@ -488,7 +488,7 @@ std::optional<std::string> validate(const concord::mpc_timing_t& msg) {
   return std::nullopt;
 }
 
-std::optional<std::string> validate(const concord::sim_control_t& msg) {
+std::optional<std::string> find_error(const concord::sim_control_t& msg) {
   constexpr const char* type = "sim_control_t";
   const bool push = msg.action == concord::sim_control_t::ACTION_PUSH;
   if (!push && msg.action != concord::sim_control_t::ACTION_RESET) {

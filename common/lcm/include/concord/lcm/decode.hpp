@@ -29,8 +29,8 @@ std::uint64_t allocation_count();
 /// LCM's typed subscriptions, which print a decode error to stderr and drop the message uncounted,
 /// and which let the std::length_error of a negative array count escape through LCM's C callback.
 /// msg is unspecified after a failure. Quirks of the code lcm-gen 1.3.1 generates: an array whose
-/// count decodes as 0 keeps its previous contents (validate() then reports the size mismatch), and
-/// a corrupt but positive count is allocated before the buffer is found too short.
+/// count decodes as 0 keeps its previous contents (find_error() then reports the size mismatch),
+/// and a corrupt but positive count is allocated before the buffer is found too short.
 template <class Msg>
 std::optional<std::string> decode(const void* data, int size, Msg& msg) {
   int decoded = 0;

@@ -47,11 +47,11 @@ class MessageFilter {
   Verdict classify(std::string_view key, std::int64_t seq,
                    const std::optional<std::string>& validation_error);
 
-  /// Validates msg (see validate()) and classifies it: the usual call in a handler,
+  /// Validates msg (see find_error()) and classifies it: the usual call in a handler,
   ///   if (filter.check(channels::ROBOT_STATE, msg, nj) != Verdict::kOk) return;
   template <class Msg, class... Expected>
   Verdict check(std::string_view key, const Msg& msg, Expected... expected) {
-    return classify(key, msg.seq, validate(msg, expected...));
+    return classify(key, msg.seq, find_error(msg, expected...));
   }
 
   /// Counts a message of stream `key` that could not be decoded (error: what decode() returned).

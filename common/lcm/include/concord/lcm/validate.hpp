@@ -2,7 +2,7 @@
 
 /// @file
 /// Checks of received (or about to be published) concord messages: counts against array sizes,
-/// finite values, unit quaternions, booleans and constants. Each validate() returns std::nullopt
+/// finite values, unit quaternions, booleans and constants. Each find_error() returns std::nullopt
 /// when the message is usable, otherwise one message naming the first faulty field and its value,
 /// e.g. "admm_iterate_t.base_position[5] has 2 entries, must have 3" or "robot_state_t.q[3] is
 /// nan". Structure (counts and array sizes, at every nesting level) is checked before values, so a
@@ -34,14 +34,14 @@ inline constexpr double QUATERNION_NORM_TOLERANCE = 1e-6;
 /// expected_feet (any when < 0); counts not negative; q, v, tau have num_joints entries and contact
 /// has num_feet; every double finite; contact entries 0 or 1; base_quaternion of unit norm to
 /// QUATERNION_NORM_TOLERANCE.
-std::optional<std::string> validate(const concord::robot_state_t& msg, int expected_joints,
-                                    int expected_feet = -1);
+std::optional<std::string> find_error(const concord::robot_state_t& msg, int expected_joints,
+                                      int expected_feet = -1);
 
 /// Checks a joint command before it is used or published.
 ///
 /// Checked: num_joints == expected_joints (any count when < 0); tau_ff, q_des, v_des, kp, kd have
 /// num_joints entries; every value finite; kp, kd not negative; mode MODE_*.
-std::optional<std::string> validate(const concord::joint_command_t& msg, int expected_joints);
+std::optional<std::string> find_error(const concord::joint_command_t& msg, int expected_joints);
 
 /// Checks an ADMM iterate (coordinator -> solver) before it is used or published.
 ///
@@ -56,9 +56,9 @@ std::optional<std::string> validate(const concord::joint_command_t& msg, int exp
 /// nominal_force, rho, sigma, twist_weight and time_budget not negative; contact entries 0 or 1;
 /// every base_quaternion[k] of unit norm, and so is q[3..6] (q = [p, quat, joints]) when num_q
 /// >= 7.
-std::optional<std::string> validate(const concord::admm_iterate_t& msg, int expected_stages = -1,
-                                    int expected_q = -1, int expected_v = -1,
-                                    int expected_feet = -1);
+std::optional<std::string> find_error(const concord::admm_iterate_t& msg, int expected_stages = -1,
+                                      int expected_q = -1, int expected_v = -1,
+                                      int expected_feet = -1);
 
 /// Checks a subsystem's solution (solver -> coordinator) before it is used or published.
 ///
@@ -71,8 +71,8 @@ std::optional<std::string> validate(const concord::admm_iterate_t& msg, int expe
 /// negative; usable 0 or 1; max_dynamics_residual, solve_time, eval_time, receive_to_send not
 /// negative; the quaternion base_pose[k][3..6] of unit norm; joint_index entries not negative and
 /// all different. status is not checked (any Ipopt ApplicationReturnStatus).
-std::optional<std::string> validate(const concord::subsystem_solution_t& msg,
-                                    int expected_stages = -1, int expected_joints = -1);
+std::optional<std::string> find_error(const concord::subsystem_solution_t& msg,
+                                      int expected_stages = -1, int expected_joints = -1);
 
 /// Checks an ADMM status (coordinator -> log).
 ///
@@ -80,7 +80,7 @@ std::optional<std::string> validate(const concord::subsystem_solution_t& msg,
 /// primal_residual, dual_residual, rho have num_iterations. Values: iteration, missing_answers,
 /// dropped_messages not negative; residuals and rho finite and not negative; converged 0 or 1;
 /// stop_reason one of STOP_*.
-std::optional<std::string> validate(const concord::admm_status_t& msg);
+std::optional<std::string> find_error(const concord::admm_status_t& msg);
 
 /// Checks the timings of an MPC tick (coordinator -> log).
 ///
@@ -88,12 +88,12 @@ std::optional<std::string> validate(const concord::admm_status_t& msg);
 /// solver_busy_time have num_subsystems entries; critical_compute and round_trip num_iterations.
 /// Values: iteration not negative; sim_time finite; every duration (tick_time, reference_time,
 /// coordinator_time and the four arrays) finite and not negative.
-std::optional<std::string> validate(const concord::mpc_timing_t& msg);
+std::optional<std::string> find_error(const concord::mpc_timing_t& msg);
 
 /// Checks a simulator control message.
 ///
 /// Checked: action one of ACTION_*; force and duration finite; duration not negative for
 /// ACTION_PUSH (a reset ignores it). keyframe is not checked (empty means "stand").
-std::optional<std::string> validate(const concord::sim_control_t& msg);
+std::optional<std::string> find_error(const concord::sim_control_t& msg);
 
 }  // namespace concord::lcmutil
