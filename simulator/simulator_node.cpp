@@ -50,9 +50,7 @@ bool SimulatorNode::stopping() const {
   return frame_stop_ || (stop_ && stop_->load(std::memory_order_relaxed));
 }
 
-double SimulatorNode::wall_now() const {
-  return std::chrono::duration<double>(SteadyClock::now() - start_).count();
-}
+double SimulatorNode::wall_now() const { return clock::seconds_since(start_); }
 
 void SimulatorNode::on_command(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
   concord::joint_command_t msg;

@@ -4,8 +4,8 @@
 add_library(concord_ocp ocp.cpp ipopt_solver.cpp kkt_factor_cache.cpp riccati_kkt.cpp
             solver_core.cpp)
 target_include_directories(concord_ocp PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(concord_ocp PUBLIC concord_control concord_rbd concord_config concord::ipopt
-                      PRIVATE concord_clock concord::mumps OpenMP::OpenMP_CXX)
+target_link_libraries(concord_ocp PUBLIC concord_control concord_rbd concord_config concord_clock
+                      concord::ipopt PRIVATE concord::mumps OpenMP::OpenMP_CXX)
 concord_warnings(concord_ocp)
 
 add_library(concord_solver_node solver_node.cpp)

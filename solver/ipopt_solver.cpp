@@ -1,17 +1,16 @@
 #include "solver/ipopt_solver.hpp"
 
 #include <IpTNLP.hpp>
-#include <chrono>
 #include <algorithm>
 #include <cstdlib>
 #include <stdexcept>
 
+#include "common/clock/clock.hpp"
+
 namespace concord::solver {
 namespace {
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
+using Clock = clock::Steady;
+using clock::seconds_since;
 }  // namespace
 
 /// The TNLP: sparsity once, values per point, evaluation once per new x.

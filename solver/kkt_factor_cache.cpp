@@ -12,6 +12,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/clock/clock.hpp"
+
 namespace concord::solver {
 
 namespace {
@@ -25,12 +27,12 @@ constexpr int kUseCommWorld = -987654;  // MUMPS's "sequential / MPI_COMM_WORLD"
 constexpr int kMemoryPercent = 100;
 constexpr int kMaxMemoryRetries = 8;
 
-using Clock = std::chrono::steady_clock;
+using Clock = clock::Steady;
 // Adds the wall time of its scope to *total.
 class ScopedTimer {
  public:
   explicit ScopedTimer(double* total) : total_(total), start_(Clock::now()) {}
-  ~ScopedTimer() { *total_ += std::chrono::duration<double>(Clock::now() - start_).count(); }
+  ~ScopedTimer() { *total_ += clock::seconds_since(start_); }
   ScopedTimer(const ScopedTimer&) = delete;
   ScopedTimer& operator=(const ScopedTimer&) = delete;
 
