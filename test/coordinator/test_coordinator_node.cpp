@@ -7,6 +7,7 @@
 #include <cmath>
 #include <memory>
 
+#include "../fixtures/standing_state.hpp"
 #include "common/messages/translate.hpp"
 #include "concord/lcm/channels.hpp"
 #include "coordinator/coordinator_node.hpp"
@@ -27,16 +28,7 @@ class CoordinatorNodeTest : public ::testing::Test {
     for (auto& core : cores_) solvers_.push_back(std::make_unique<solver::SolverNode>(lcm_, *core));
     lcm_.subscribe(channels::JOINT_COMMAND, &CoordinatorNodeTest::on_command, this);
     lcm_.subscribe(channels::ADMM_STATUS, &CoordinatorNodeTest::on_status, this);
-    // Standing at the nominal posture.
-    const rbd::Model& robot = coordinator_.robot();
-    state_.q = Eigen::VectorXd::Zero(robot.nq);
-    state_.q[2] = scenario_.config.gait.base_height;
-    state_.q[3] = 1.0;
-    for (int j = 0; j < robot.num_joints(); ++j)
-      state_.q[7 + j] = scenario_.config.robot.nominal_joints.at(robot.joint_names()[j]);
-    state_.v = Eigen::VectorXd::Zero(robot.nv);
-    state_.tau = Eigen::VectorXd::Zero(robot.num_joints());
-    state_.contact.assign(scenario_.config.robot.feet.size(), true);
+    state_ = test::standing_state(scenario_, coordinator_.robot());
   }
 
   static config::Scenario load() {

@@ -3,6 +3,7 @@
 // iterates of the wrong size, stale ones and undecodable bytes are counted and dropped unanswered.
 #include <gtest/gtest.h>
 
+#include "../fixtures/standing_state.hpp"
 #include "common/clock/clock.hpp"
 #include "common/messages/translate.hpp"
 #include "concord/lcm/channels.hpp"
@@ -22,16 +23,7 @@ class SolverNodeTest : public ::testing::Test {
         node_(lcm_, core_, [this](const std::string& e) { events_.push_back(e); }) {
     lcm_.subscribe(channels::subsystem_solution("front"), &SolverNodeTest::on_answer, this);
     coordinator::Coordinator coordinator(scenario_);
-    const rbd::Model& robot = coordinator.robot();
-    control::RobotState s;
-    s.q = Eigen::VectorXd::Zero(robot.nq);
-    s.q[2] = scenario_.config.gait.base_height;
-    s.q[3] = 1.0;
-    for (int j = 0; j < robot.num_joints(); ++j)
-      s.q[7 + j] = scenario_.config.robot.nominal_joints.at(robot.joint_names()[j]);
-    s.v = Eigen::VectorXd::Zero(robot.nv);
-    s.tau = Eigen::VectorXd::Zero(robot.num_joints());
-    s.contact.assign(4, true);
+    const control::RobotState s = test::standing_state(scenario_, coordinator.robot());
     coordinator.begin_tick(s, 3);
     messages::to_message(coordinator.iterate(0), iterate_);
     iterate_.utime = clock::wall_utime();
