@@ -7,8 +7,6 @@ target_link_libraries(concord_analysis
   PUBLIC concord::lcmtypes concord::lcm_util concord::lcm concord_rbd
   PRIVATE concord_control concord_config)
 concord_warnings(concord_analysis)
-# The former name (tools/log_reader), until every user links concord_analysis.
-add_library(concord_log_reader ALIAS concord_analysis)
 
 add_executable(concord_log_summary log_summary_main.cpp)
 target_link_libraries(concord_log_summary PRIVATE concord_analysis concord_cli)

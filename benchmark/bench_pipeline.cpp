@@ -17,7 +17,7 @@
 #include "common/cli/cli.hpp"
 #include "common/config/scenario.hpp"
 #include "in_process/closed_loop.hpp"
-#include "tools/log_reader.hpp"
+#include "analysis/log_reader.hpp"
 
 namespace {
 using namespace concord;
@@ -99,7 +99,7 @@ int main(int argc, char** argv) {
     if (e.is_directory() && std::filesystem::exists(e.path() / "lcm.log"))
       log = (e.path() / "lcm.log").string();
   }
-  const tools::RunLog run = tools::load_run(log);
+  const analysis::RunLog run = analysis::load_run(log);
   std::vector<double> tick_mp, solve_mp;
   for (std::size_t i = 1; i < run.mpc_timing.size(); ++i) {
     const auto& t = run.mpc_timing[i].msg;

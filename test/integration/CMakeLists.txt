@@ -1,7 +1,7 @@
 # Integration tests: the real processes launched by tools/launch.sh, each test on its own LCM port
 # (docs/running.md). They run alone (RUN_SERIAL): the realtime one needs the CPU it asks for.
 add_executable(integration_log_probe log_probe.cpp)
-target_link_libraries(integration_log_probe PRIVATE concord_log_reader)
+target_link_libraries(integration_log_probe PRIVATE concord_analysis)
 concord_warnings(integration_log_probe)
 
 foreach(script test_launch_lockstep test_launch_realtime_solver_death
@@ -22,4 +22,4 @@ foreach(script test_launch_distributed test_launch_arm_distributed)
 endforeach()
 
 # The log reader and summary behind concord_log_summary, on a synthetic log (a unit test).
-concord_add_test(test_log_summary SOURCES test_log_summary.cpp LIBS concord_log_reader LABELS unit)
+concord_add_test(test_log_summary SOURCES test_log_summary.cpp LIBS concord_analysis LABELS unit)

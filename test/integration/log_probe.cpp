@@ -38,11 +38,11 @@
 #include <utility>
 #include <vector>
 
-#include "tools/log_reader.hpp"
+#include "analysis/log_reader.hpp"
 
 namespace {
 
-class JointSpeed : public concord::tools::LogVisitor {
+class JointSpeed : public concord::analysis::LogVisitor {
  public:
   JointSpeed(double t0, double t1) : t0_(t0), t1_(t1) {}
   void on_robot_state(std::int64_t, const concord::robot_state_t& m) override {
@@ -60,7 +60,7 @@ class JointSpeed : public concord::tools::LogVisitor {
   double t0_, t1_;
 };
 
-class SimTime : public concord::tools::LogVisitor {
+class SimTime : public concord::analysis::LogVisitor {
  public:
   void on_robot_state(std::int64_t, const concord::robot_state_t& m) override {
     if (states == 0) first = m.sim_time;
@@ -71,7 +71,7 @@ class SimTime : public concord::tools::LogVisitor {
   long states = 0;
 };
 
-class ForwardSpeed : public concord::tools::LogVisitor {
+class ForwardSpeed : public concord::analysis::LogVisitor {
  public:
   ForwardSpeed(double t0, double t1) : t0_(t0), t1_(t1) {}
   void on_robot_state(std::int64_t, const concord::robot_state_t& m) override {
@@ -96,7 +96,7 @@ class ForwardSpeed : public concord::tools::LogVisitor {
   double t0_, t1_;
 };
 
-class Disagreement : public concord::tools::LogVisitor {
+class Disagreement : public concord::analysis::LogVisitor {
  public:
   void on_subsystem_solution(std::int64_t, const std::string& subsystem,
                              const concord::subsystem_solution_t& m) override {
@@ -116,7 +116,7 @@ class Disagreement : public concord::tools::LogVisitor {
   std::map<long, int> last_iteration;
 };
 
-class Overlap : public concord::tools::LogVisitor {
+class Overlap : public concord::analysis::LogVisitor {
  public:
   void on_admm_iterate(std::int64_t, const std::string& subsystem,
                        const concord::admm_iterate_t& m) override {
@@ -169,7 +169,7 @@ int main(int argc, char** argv) {
       double t0 = 0, t1 = 0;
       if (!number(argv[3], t0) || !number(argv[4], t1)) return usage();
       JointSpeed probe(t0, t1);
-      concord::tools::read_log(log, probe);
+      concord::analysis::read_log(log, probe);
       if (probe.values == 0) {
         std::fprintf(stderr, "integration_log_probe: no robot state with %g <= t <= %g s in %s\n",
                      t0, t1, log.c_str());
@@ -182,7 +182,7 @@ int main(int argc, char** argv) {
       double t0 = 0, t1 = 0;
       if (!number(argv[3], t0) || !number(argv[4], t1)) return usage();
       ForwardSpeed probe(t0, t1);
-      concord::tools::read_log(log, probe);
+      concord::analysis::read_log(log, probe);
       if (probe.states < 2) {
         std::fprintf(stderr,
                      "integration_log_probe: under 2 robot states with %g <= t <= %g s in %s\n", t0,
@@ -194,7 +194,7 @@ int main(int argc, char** argv) {
     }
     if (what == "solver-overlap" && argc == 3) {
       Overlap probe;
-      concord::tools::read_log(log, probe);
+      concord::analysis::read_log(log, probe);
       long iterations = 0, overlapping = 0;
       for (const auto& [key, per_solver] : probe.spans) {
         std::vector<std::pair<std::int64_t, std::int64_t>> answered;
@@ -221,7 +221,7 @@ int main(int argc, char** argv) {
     }
     if (what == "horizon-disagreement" && argc == 3) {
       Disagreement probe;
-      concord::tools::read_log(log, probe);
+      concord::analysis::read_log(log, probe);
       // The ticks in order; the first one (the cold start) left out.
       std::map<long, int> highest;
       for (const auto& [key, per_subsystem] : probe.answers) {
@@ -259,7 +259,7 @@ int main(int argc, char** argv) {
     }
     if (what == "sim-time" && argc == 3) {
       SimTime probe;
-      concord::tools::read_log(log, probe);
+      concord::analysis::read_log(log, probe);
       if (probe.states == 0) {
         std::fprintf(stderr, "integration_log_probe: no robot state in %s\n", log.c_str());
         return 1;
