@@ -476,7 +476,10 @@ ResolveReport resolve_log(const RunLog& log, const config::Scenario& scenario,
 
 // ---- output ------------------------------------------------------------------------------
 
-void print_report(std::ostream& out, const ResolveReport& r) {
+namespace {
+
+/// The log and the states re-solved.
+void print_selection(std::ostream& out, const ResolveReport& r) {
   char line[512];
   const SelectCounts& c = r.counts;
   out << "log         " << r.log_path << "\n";
@@ -498,6 +501,11 @@ void print_report(std::ostream& out, const ResolveReport& r) {
       << "\n";
   out << "replay      scenario " << r.scenario << ", solvers " << join(r.solvers) << ", horizon "
       << r.horizon << " stages; solvers run one after another in this process\n";
+}
+
+/// Solve and tick times per configuration, and the first tick.
+void print_timing(std::ostream& out, const ResolveReport& r) {
+  char line[512];
   out << "\nper tick (the first tick, a cold start, left out; critical = per ADMM iteration the "
          "slowest solver)\n";
   std::snprintf(line, sizeof line, "  %-40s %21s %21s %21s %14s %8s\n", "configuration",
@@ -523,6 +531,11 @@ void print_report(std::ostream& out, const ResolveReport& r) {
                 1e3 * r.log.first_tick_solve_sum, r.log.first_tick_admm_iterations,
                 1e3 * r.replay.first_tick_solve_sum, r.replay.first_tick_admm_iterations);
   out << "\n" << line;
+}
+
+/// The torques against the log's JOINT_COMMAND.
+void print_torques(std::ostream& out, const ResolveReport& r) {
+  char line[512];
   if (r.ticks_with_command > 0) {
     const std::string at =
         r.tau_max_abs_diff == 0 ? "" : " (tick " + std::to_string(r.tau_max_tick) + ")";
@@ -535,6 +548,11 @@ void print_report(std::ostream& out, const ResolveReport& r) {
     std::snprintf(line, sizeof line, "torques     the log has no JOINT_COMMAND for these ticks\n");
   }
   out << line;
+}
+
+/// Bit-identity of the iterates and answers with the logged ones.
+void print_identity(std::ostream& out, const ResolveReport& r) {
+  char line[512];
   if (r.iterates_compared + r.answers_compared > 0) {
     std::snprintf(line, sizeof line,
                   "messages    bit-identical to the log's: iterates %llu of %llu, answers %llu of "
@@ -553,6 +571,11 @@ void print_report(std::ostream& out, const ResolveReport& r) {
     out << "messages    not compared (the log has no iterates or answers of the replay's "
            "subsystems)\n";
   }
+}
+
+/// Fallbacks, repeated calls, unusable answers.
+void print_notes(std::ostream& out, const ResolveReport& r) {
+  char line[512];
   std::snprintf(line, sizeof line,
                 "notes       log: %llu tick(s) with a solver fallback, %llu repeated solver "
                 "call(s) (answers to re-sent iterates; %llu repeated in the replay); replay: %llu "
@@ -562,6 +585,16 @@ void print_report(std::ostream& out, const ResolveReport& r) {
                 static_cast<unsigned long long>(r.repeated_calls),
                 static_cast<unsigned long long>(r.unusable_ticks));
   out << line;
+}
+
+}  // namespace
+
+void print_report(std::ostream& out, const ResolveReport& r) {
+  print_selection(out, r);
+  print_timing(out, r);
+  print_torques(out, r);
+  print_identity(out, r);
+  print_notes(out, r);
 }
 
 void print_progress(std::size_t n, const ResolvedTick& t) {
