@@ -26,7 +26,8 @@ struct CallTotals {
 /// The parts of an answer that come from the problem at its point x: base twists and poses, the
 /// coupling terms (free twists, mobilities), the interface wrenches and the first-stage joints.
 /// The problem must have been evaluated last at x (its coupling terms come from that evaluation).
-void solution_terms(const OcpProblem& problem, const VectorX& x, control::SubsystemSolution& answer);
+void solution_terms(const OcpProblem& problem, const VectorX& x,
+                    control::SubsystemSolution& answer);
 
 class SolverCore {
  public:

@@ -33,7 +33,7 @@ TEST(AdmmUpdate, OverRelaxationAndTheConsensusShift) {
   c.over_relaxation = 1.6;
   Admm admm(c, 2, dt);
   const std::vector<SubsystemSolution> first = {random_answer(rng, 2, 1.0),
-                                              random_answer(rng, 2, 1.0)};
+                                                random_answer(rng, 2, 1.0)};
   admm.update(first);  // z_old = 0, y = 0: z = alpha mean(x)
   const Vector6 mean1 = (first[0].base_twist[1] + first[1].base_twist[1]) / 2;
   EXPECT_LT((admm.z(1) - 1.6 * mean1).norm(), 1e-12);
@@ -42,7 +42,7 @@ TEST(AdmmUpdate, OverRelaxationAndTheConsensusShift) {
   EXPECT_LT((admm.z(1) - (1.6 * mean1 + delta)).norm(), 1e-12);
   const Vector6 y0 = admm.y(0, 1), y1 = admm.y(1, 1), z_old = admm.z(1);
   const std::vector<SubsystemSolution> second = {random_answer(rng, 2, 1.0),
-                                               random_answer(rng, 2, 1.0)};
+                                                 random_answer(rng, 2, 1.0)};
   admm.update(second);
   const Vector6 h0 = 1.6 * second[0].base_twist[1] - 0.6 * z_old;
   const Vector6 h1 = 1.6 * second[1].base_twist[1] - 0.6 * z_old;
@@ -58,7 +58,7 @@ TEST(AdmmUpdate, ConsensusDualsAndResiduals) {
   c.rho = 2.0;
   Admm admm(c, 3, dt);
   std::vector<SubsystemSolution> answers = {random_answer(rng, 3, 1.0), random_answer(rng, 3, 0.5),
-                                          random_answer(rng, 3, 2.0)};
+                                            random_answer(rng, 3, 2.0)};
   admm.update(answers);
   double r2 = 0;
   for (int k = 1; k <= 3; ++k) {
