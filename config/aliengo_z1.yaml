@@ -59,7 +59,7 @@ ocp:
   weights:                                 # each stage term is multiplied by its stage's dt
     base_height: 500
     base_xy: 50
-    base_orientation: 500                  # on the quaternion's vector part (valid near upright)
+    base_orientation: 125                  # on Log(R_ref^T R) (rad): 500 / 4 (the former vector part ~ angle / 2)
     base_linear_velocity: 20
     base_angular_velocity: 5
     joint_posture: 5

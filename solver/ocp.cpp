@@ -542,11 +542,12 @@ void OcpProblem::add_costs(const double* xp) {
       c.Hq(d, d) += w;
     }
     {
-      const Eigen::Quaterniond a = ref.base_orientation.conjugate();
-      Eigen::Matrix<double, 3, 4> Jo;
-      Jo.col(0) = a.vec();
-      Jo.rightCols<3>() = a.w() * rbd::Matrix3::Identity() + rbd::skew(a.vec());
-      const Vector3 r = Jo * x.segment<4>(iq + 3);
+      // The rotation error r = Log(R_ref^T R) (rad, body frame), valid at any attitude; its
+      // Jacobian in the quaternion's coordinates is Jr^-1(r) times the tangent chain rule.
+      const Eigen::Quaterniond qk(c.q[3], c.q[4], c.q[5], c.q[6]);
+      const Vector3 r = rbd::log_quaternion(ref.base_orientation.conjugate() * qk);
+      const Eigen::Matrix<double, 3, 4> Jo =
+          rbd::right_jacobian_inverse_so3(r) * c.T.block<3, 4>(3, 3);
       const double w = W.base_orientation * wk * share;
       cost_ += 0.5 * w * r.squaredNorm();
       grad_.segment<4>(iq + 3) += w * Jo.transpose() * r;

@@ -33,6 +33,29 @@ Matrix3 right_jacobian_so3(const Vector3& w) {
          (t - std::sin(t)) / (t * t * t) * W * W;
 }
 
+Vector3 log_quaternion(const Eigen::Quaterniond& q) {
+  // q and -q are the same rotation: take the one with w >= 0, whose angle is in [0, pi].
+  const double sign = q.w() < 0 ? -1.0 : 1.0;
+  const double w = sign * q.w();
+  const Vector3 v = sign * q.vec();
+  const double s = v.norm();
+  const double angle = 2.0 * std::atan2(s, w);
+  // angle / s = 2 atan2(s, w) / s, its series 2 / w (1 - s^2 / (3 w^2)) for small s.
+  const double scale = s < 1e-8 ? 2.0 / w * (1.0 - s * s / (3.0 * w * w)) : angle / s;
+  return scale * v;
+}
+
+Matrix3 right_jacobian_inverse_so3(const Vector3& w) {
+  const double t = w.norm();
+  const Matrix3 W = skew(w);
+  // I + W / 2 + (1 / t^2 - cot(t / 2) / (2 t)) W^2 (cot(t / 2) = (1 + cos t) / sin t, without
+  // the cancellation near pi, where it goes to 0); the coefficient's series near 0 is
+  // 1 / 12 + t^2 / 720.
+  const double c = t < 1e-4 ? 1.0 / 12.0 + t * t / 720.0
+                            : 1.0 / (t * t) - std::cos(0.5 * t) / (2.0 * t * std::sin(0.5 * t));
+  return Matrix3::Identity() + 0.5 * W + c * W * W;
+}
+
 Vector3 log_so3(const Matrix3& R) {
   const Eigen::AngleAxisd aa(R);
   return aa.angle() * aa.axis();

@@ -15,6 +15,12 @@ Eigen::Quaterniond quaternion_exp(const Vector3& w);
 Matrix3 right_jacobian_so3(const Vector3& w);
 /// Log of a rotation matrix, angle in [0, pi].
 Vector3 log_so3(const Matrix3& R);
+/// Log of a unit quaternion's rotation (w, x, y, z; the shorter of q and -q), angle in [0, pi],
+/// accurate at any angle: near 0 (series) and near pi (the angle from atan2, not from a cosine).
+Vector3 log_quaternion(const Eigen::Quaterniond& q);
+/// Inverse of the right Jacobian of SO(3) at w = Log(R): Log(R Exp(d)) = w + Jr^-1(w) d to first
+/// order, for |w| < pi (it grows without bound as |w| -> 2 pi; at pi it is finite).
+Matrix3 right_jacobian_inverse_so3(const Vector3& w);
 
 /// q (+) v dt. q: nq, v: nv. The result's quaternion is normalized.
 VectorX integrate(const Model& model, const VectorX& q, const VectorX& v, double dt);

@@ -102,10 +102,52 @@ TEST_P(OcpDerivatives, JacobianAndGradientMatchFiniteDifferences) {
   EXPECT_LT(outside, 1e-7) << "a derivative outside the declared sparsity";
 }
 
-TEST_P(OcpDerivatives, GaussNewtonHessianIsExactWhenResidualsAreLinear) {
-  // With every foot in stance all cost residuals are linear in the variables, so the
-  // Gauss-Newton Hessian must equal the exact Hessian of the cost.
+TEST_P(OcpDerivatives, OrientationErrorGradientAtAnyAttitude) {
+  // The trunk's rotation error Log(R_ref^T R) is a proper one at any attitude: its gradient in
+  // the quaternion coordinates against central differences, with the reference turned 0.3 rad,
+  // 2 rad and pi - 0.05 rad away from the trunk (about a tilted axis). (The gradient w J^T r does
+  // not depend on the Jr^-1 in J, since Jr^-T(r) r = r; Jr^-1, which enters the Gauss-Newton
+  // Hessian J^T J, is checked against finite differences in test_rbd_lie.)
   const auto config = load(GetParam());
+  OcpProblem p(config, GetParam().subsystem);
+  VectorX q, v;
+  standing_state(p, q, v);
+  p.set_initial_state(q, v);
+  std::mt19937 rng(3);
+  const VectorX x = random_point(p, rng);
+  for (double angle : {0.3, 2.0, M_PI - 0.05}) {
+    std::vector<StageReference> ref = standing_reference(p);
+    const Eigen::Quaterniond turn(Eigen::AngleAxisd(angle, Vector3(0.3, -0.5, 0.8).normalized()));
+    for (auto& r : ref) r.base_orientation = turn * r.base_orientation;
+    p.set_reference(ref);
+    p.evaluate(x.data());
+    const VectorX grad = p.gradient();
+    double worst = 0, scale = 1;
+    const double h = 1e-5;  // the cost is O(1e3): smaller steps drown in its rounding
+    for (int k = 0; k <= p.num_stages(); ++k) {
+      for (int c = 3; c < 7; ++c) {
+        const int i = p.idx_q(k) + c;
+        VectorX xp = x, xm = x;
+        xp[i] += h;
+        xm[i] -= h;
+        p.evaluate(xp.data());
+        const double fp = p.cost();
+        p.evaluate(xm.data());
+        const double fd = (fp - p.cost()) / (2 * h);
+        worst = std::max(worst, std::abs(grad[i] - fd));
+        scale = std::max(scale, std::abs(fd));
+      }
+    }
+    EXPECT_LT(worst / scale, 1e-6) << "reference turned by " << angle << " rad";
+  }
+}
+
+TEST_P(OcpDerivatives, GaussNewtonHessianIsExactWhenResidualsAreLinear) {
+  // With every foot in stance the cost residuals are linear in the variables but the rotation
+  // error (Log(R_ref^T R), checked by the gradient tests and test_rbd_lie), whose weight is set
+  // to 0 here, so the Gauss-Newton Hessian must equal the exact Hessian of the cost.
+  auto config = load(GetParam());
+  config.ocp.weights.base_orientation = 0;
   if (!config.robot.end_effector_frame.empty()) {
     GTEST_SKIP()
         << "the end-effector residual is nonlinear: Gauss-Newton is not the exact Hessian there";
