@@ -20,6 +20,65 @@ double number(const YAML::Node& n, const std::string& file, const std::string& k
   }
 }
 
+namespace fs = std::filesystem;
+
+/// Merges `over` into `base`: maps key by key (recursively), anything else replaced.
+void merge_into(YAML::Node base, const YAML::Node& over) {
+  for (const auto& kv : over) {
+    const std::string key = kv.first.as<std::string>();
+    const YAML::Node& existing = static_cast<const YAML::Node&>(base)[key];
+    if (existing && existing.IsMap() && kv.second.IsMap()) {
+      merge_into(base[key], kv.second);
+    } else {
+      base[key] = YAML::Clone(kv.second);
+    }
+  }
+}
+
+/// A scenario file with its includes: `include: FILE` or a list of files, each merged in order
+/// before the including file's own keys (which win). Paths (`config`, `include`) are relative to
+/// the file that writes them; `config` comes back resolved. chain: the files being read (cycles).
+YAML::Node load_with_includes(const std::string& path, std::vector<std::string>& chain) {
+  if (!fs::is_regular_file(path)) throw std::runtime_error(path + ": scenario file not found");
+  const std::string canonical = fs::weakly_canonical(path).string();
+  if (std::find(chain.begin(), chain.end(), canonical) != chain.end())
+    throw std::runtime_error(path + ": includes itself (through " + chain.back() + ")");
+  YAML::Node node;
+  try {
+    node = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error(path + ": malformed YAML: " + e.what());
+  }
+  if (!node.IsMap()) throw std::runtime_error(path + ": expected a map of scenario keys");
+  const fs::path dir = fs::path(path).parent_path();
+  if (node["config"]) {
+    const fs::path cfg(node["config"].as<std::string>());
+    node["config"] = cfg.is_absolute() ? cfg.string() : (dir / cfg).lexically_normal().string();
+  }
+  YAML::Node merged(YAML::NodeType::Map);
+  if (const YAML::Node inc = node["include"]) {
+    if (!inc.IsScalar() && !inc.IsSequence())
+      throw std::runtime_error(path + ": include: expected a file or a list of files");
+    std::vector<std::string> files;
+    if (inc.IsScalar()) files.push_back(inc.as<std::string>());
+    for (const auto& f : inc) {
+      if (inc.IsSequence()) files.push_back(f.as<std::string>());
+    }
+    chain.push_back(canonical);
+    for (const auto& f : files) {
+      const fs::path file(f);
+      const std::string p = file.is_absolute() ? f : (dir / file).lexically_normal().string();
+      if (!fs::is_regular_file(p))
+        throw std::runtime_error(path + ": include: " + f + ": no such file (" + p + ")");
+      merge_into(merged, load_with_includes(p, chain));
+    }
+    chain.pop_back();
+    node.remove("include");
+  }
+  merge_into(merged, node);
+  return merged;
+}
+
 }  // namespace
 
 double AdmmConfig::wrench_weight_of(const std::string& subsystem) const {
@@ -28,23 +87,13 @@ double AdmmConfig::wrench_weight_of(const std::string& subsystem) const {
 }
 
 Scenario load_scenario(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path))
-    throw std::runtime_error(path + ": scenario file not found");
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error(path + ": malformed YAML: " + e.what());
-  }
+  std::vector<std::string> chain;
+  const YAML::Node root = load_with_includes(path, chain);
   Scenario s;
   s.source = path;
   s.name = std::filesystem::path(path).stem().string();
   if (!root["config"]) throw std::runtime_error(path + ": config: missing (the robot config file)");
-  const std::filesystem::path cfg(root["config"].as<std::string>());
-  s.config_path =
-      cfg.is_absolute()
-          ? cfg.string()
-          : (std::filesystem::path(path).parent_path() / cfg).lexically_normal().string();
+  s.config_path = root["config"].as<std::string>();
   s.config = load(s.config_path);
   if (!root["solvers"] || !root["solvers"].IsSequence() || root["solvers"].size() == 0) {
     throw std::runtime_error(path + ": solvers: expected a non-empty list of subsystem names");

@@ -1,23 +1,3 @@
-# The distributed MPC of the quadruped with the Z1 arm: front, hind and arm solvers, one process
-# each, coupled by consensus ADMM on the base twist and sharing ADMM on the interface wrenches
-# (docs/admm.md). The arm holds its end effector at robot.end_effector_target (trunk frame).
-config: ../aliengo_z1.yaml
-solvers: [front, hind, arm]
-stand: 1.0
-speed: 0.3
-mpc_rate: 100
-solver_timeout: 2.0
-startup_timeout: 60
-admm:
-  coupling: sharing               # each subsystem's interface wrench is its variable; sum F = 0 by ADMM
-  wrench_weight: 1.0e-3           # rho_F: pull of F_i toward F_i - mean F - u (docs/admm.md)
-  subsystem_wrench_weight:        # the light arm's base follows the trunk almost freely: with
-    arm: 1.0e-5                   #   1e-3 its end effector is off by 15-18 mm, with 1e-5 by 1.3 mm
-  max_iterations: 1
-  first_tick_iterations: 20
-  first_tick_ipopt_iterations: 5
-  rho: 5                          # consensus penalty on the base twists (10 swings the arm more)
-  sigma: 0.0
-  eps_abs: 1.0e-5
-  eps_rel: 1.0e-4
-  shift_consensus_with_reference: true  # z follows each change of the twist reference (docs/admm.md)
+# The motion motions/arm_trot.yaml under the controller controllers/arm_distributed.yaml: the motion is
+# written once and every controller's scenario includes it (a key here would override theirs).
+include: [../motions/arm_trot.yaml, ../controllers/arm_distributed.yaml]

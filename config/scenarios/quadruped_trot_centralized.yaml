@@ -1,15 +1,3 @@
-# The centralized whole-body MPC of the quadruped: one solver for the whole robot.
-# Stand for `stand` seconds, then trot at `speed` m/s (tools/launch.sh --duration sets the end).
-config: ../aliengo.yaml
-solvers: [whole]
-stand: 1.0            # s
-speed: 0.3            # m/s
-mpc_rate: 100         # Hz
-solver_timeout: 2.0   # s per ADMM iteration before the fallback (after the first tick)
-startup_timeout: 60   # s for the first tick (solver processes starting)
-admm:
-  max_iterations: 1              # the centralized problem needs no consensus: one call per tick
-  first_tick_iterations: 1
-  first_tick_ipopt_iterations: 50
-  rho: 0
-  sigma: 0
+# The motion motions/quadruped_trot.yaml under the controller controllers/centralized.yaml: the motion is
+# written once and every controller's scenario includes it (a key here would override theirs).
+include: [../motions/quadruped_trot.yaml, ../controllers/centralized.yaml]

@@ -97,20 +97,73 @@ TEST(ConfigErrors, UnknownGaitAndMalformedFile) {
                {"/nonexistent/concord.yaml", "not found"});
 }
 
-/// A scenario that is config/scenarios/quadruped_trot_distributed.yaml with its admm block's
-/// `key: ...` line replaced by `line`, its robot config path made absolute.
+/// A scenario that is the quadruped on config/controllers/quadruped_distributed.yaml with its admm
+/// block's `key: ...` line replaced by `line`.
 std::string scenario_variant(const std::string& name, const std::string& key,
                              const std::string& line) {
-  std::ifstream in(std::string(CONCORD_CONFIG_DIR) + "/scenarios/quadruped_trot_distributed.yaml");
+  std::ifstream in(std::string(CONCORD_CONFIG_DIR) + "/controllers/quadruped_distributed.yaml");
   std::stringstream s;
-  s << in.rdbuf();
-  std::string text =
-      std::regex_replace(s.str(), std::regex("config: \\.\\./aliengo.yaml"),
-                         "config: " + std::string(CONCORD_CONFIG_DIR) + "/aliengo.yaml");
-  text = std::regex_replace(text, std::regex("\n  " + key + ":[^\n]*"), "\n  " + line);
+  s << "config: " << CONCORD_CONFIG_DIR << "/aliengo.yaml\n" << in.rdbuf();
+  const std::string text =
+      std::regex_replace(s.str(), std::regex("\n  " + key + ":[^\n]*"), "\n  " + line);
   const std::string path = ::testing::TempDir() + "concord_scenario_" + name + ".yaml";
   std::ofstream(path) << text;
   return path;
+}
+
+/// Writes text to a file in a temporary folder of the tests (dir/name), returns its path.
+std::string write_file(const std::string& dir, const std::string& name, const std::string& text) {
+  std::filesystem::create_directories(dir);
+  const std::string path = dir + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(ScenarioIncludes, AMotionUnderEitherControllerAndOverrides) {
+  // The shipped pairs: the same motion, the controller's solvers and first-tick settings.
+  const std::string dir = std::string(CONCORD_CONFIG_DIR) + "/scenarios/";
+  const auto central = config::load_scenario(dir + "quadruped_trot_centralized.yaml");
+  const auto distributed = config::load_scenario(dir + "quadruped_trot_distributed.yaml");
+  EXPECT_EQ(central.config_path, distributed.config_path);
+  EXPECT_EQ(central.stand, distributed.stand);
+  EXPECT_EQ(central.speed, distributed.speed);
+  EXPECT_EQ(central.solvers, std::vector<std::string>{"whole"});
+  EXPECT_EQ(distributed.solvers, (std::vector<std::string>{"front", "hind"}));
+  EXPECT_EQ(distributed.admm.rho, 10);
+  EXPECT_EQ(central.name, "quadruped_trot_centralized");
+  // A key of the including file wins, nested maps merge key by key, and `config` is relative to
+  // the file that writes it.
+  const std::string tmp = ::testing::TempDir() + "concord_includes";
+  write_file(tmp + "/motions", "walk.yaml",
+             "config: " + std::string(CONCORD_CONFIG_DIR) + "/aliengo.yaml\nspeed: 0.2\n");
+  const auto p = write_file(tmp + "/scenarios", "walk_fast.yaml",
+                            "include: [../motions/walk.yaml, " + std::string(CONCORD_CONFIG_DIR) +
+                                "/controllers/quadruped_distributed.yaml]\nspeed: 0.5\n"
+                                "admm:\n  rho: 3\n");
+  const auto s = config::load_scenario(p);
+  EXPECT_EQ(s.speed, 0.5);
+  EXPECT_EQ(s.admm.rho, 3);
+  EXPECT_EQ(s.admm.first_tick_iterations, 20);  // the rest of the controller's admm block
+  EXPECT_EQ(s.solvers, (std::vector<std::string>{"front", "hind"}));
+  EXPECT_EQ(s.name, "walk_fast");
+  write_file(tmp + "/motions", "walk_relative.yaml", "config: ../../x.yaml\n");
+  const auto r = write_file(tmp + "/scenarios", "rel.yaml",
+                            "include: ../motions/walk_relative.yaml\nsolvers: [whole]\n");
+  expect_error([&] { config::load_scenario(r); },
+               {std::filesystem::path(tmp).parent_path().string() + "/x.yaml"});
+  std::filesystem::remove_all(tmp);
+}
+
+TEST(ScenarioIncludes, MissingAndCyclicIncludesAreNamed) {
+  const std::string tmp = ::testing::TempDir() + "concord_includes_bad";
+  const auto missing = write_file(tmp, "missing.yaml", "include: nowhere.yaml\n");
+  expect_error([&] { config::load_scenario(missing); }, {missing, "include", "nowhere.yaml"});
+  const auto a = write_file(tmp, "a.yaml", "include: b.yaml\n");
+  write_file(tmp, "b.yaml", "include: a.yaml\n");
+  expect_error([&] { config::load_scenario(a); }, {"includes itself"});
+  const auto bad = write_file(tmp, "bad.yaml", "include: {x: 1}\n");
+  expect_error([&] { config::load_scenario(bad); }, {bad, "include", "list of files"});
+  std::filesystem::remove_all(tmp);
 }
 
 TEST(ScenarioErrors, UnknownCouplingAndBadWrenchWeight) {
