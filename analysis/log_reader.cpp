@@ -59,6 +59,8 @@ const char* type_name(MessageKind kind) {
       return concord::admm_status_t::getTypeName();
     case MessageKind::kMpcTiming:
       return concord::mpc_timing_t::getTypeName();
+    case MessageKind::kMotionCommand:
+      return concord::motion_command_t::getTypeName();
     case MessageKind::kOther:
       break;
   }
@@ -79,6 +81,8 @@ ChannelInfo classify_channel(const std::string& channel) {
     info.kind = MessageKind::kAdmmStatus;
   } else if (channel == channels::MPC_TIMING) {
     info.kind = MessageKind::kMpcTiming;
+  } else if (channel == channels::MOTION_COMMAND || channel == channels::MOTION_COMMAND_ACTIVE) {
+    info.kind = MessageKind::kMotionCommand;
   } else if (starts_with(channel, iterate_prefix)) {
     info.kind = MessageKind::kAdmmIterate;
     info.subsystem = channel.substr(iterate_prefix.size());
@@ -107,6 +111,7 @@ void LogVisitor::on_subsystem_solution(std::int64_t, const std::string&,
 void LogVisitor::on_sim_control(std::int64_t, const concord::sim_control_t&) {}
 void LogVisitor::on_admm_status(std::int64_t, const concord::admm_status_t&) {}
 void LogVisitor::on_mpc_timing(std::int64_t, const concord::mpc_timing_t&) {}
+void LogVisitor::on_motion_command(std::int64_t, bool, const concord::motion_command_t&) {}
 void LogVisitor::on_undecodable(std::int64_t, const std::string&, const std::string&) {}
 void LogVisitor::on_other(std::int64_t, const std::string&, int) {}
 
@@ -180,6 +185,13 @@ LogIndex read_log(const std::string& path, LogVisitor& visitor) {
         decode_and<concord::mpc_timing_t>(*event, stats, index, visitor,
                                           [&](const auto& m) { visitor.on_mpc_timing(t, m); });
         break;
+      case MessageKind::kMotionCommand: {
+        const bool active = event->channel == channels::MOTION_COMMAND_ACTIVE;
+        decode_and<concord::motion_command_t>(*event, stats, index, visitor, [&](const auto& m) {
+          visitor.on_motion_command(t, active, m);
+        });
+        break;
+      }
       case MessageKind::kOther:
         visitor.on_other(t, event->channel, event->datalen);
         break;
@@ -236,6 +248,9 @@ class Loader : public LogVisitor {
     }
     run_.solves[sub].push_back(r);
     if (options_.keep_solutions) run_.solutions[sub].push_back({t, m});
+  }
+  void on_motion_command(std::int64_t t, bool active, const concord::motion_command_t& m) override {
+    (active ? run_.active_commands : run_.live_commands).push_back({t, m});
   }
   void on_sim_control(std::int64_t t, const concord::sim_control_t& m) override {
     run_.sim_control.push_back({t, m});

@@ -22,6 +22,7 @@
 #include <concord/admm_status_t.hpp>
 #include <concord/joint_command_t.hpp>
 #include <concord/mpc_timing_t.hpp>
+#include <concord/motion_command_t.hpp>
 #include <concord/robot_state_t.hpp>
 #include <concord/sim_control_t.hpp>
 #include <concord/subsystem_solution_t.hpp>
@@ -37,6 +38,7 @@ enum class MessageKind {
   kSimControl,         ///< SIM_CONTROL, sim_control_t
   kAdmmStatus,         ///< ADMM_STATUS, admm_status_t
   kMpcTiming,          ///< MPC_TIMING, mpc_timing_t
+  kMotionCommand,      ///< MOTION_COMMAND (live) and MOTION_COMMAND_ACTIVE, motion_command_t
   kOther,              ///< not a concord channel: counted, not decoded
 };
 
@@ -99,6 +101,9 @@ class LogVisitor {
   virtual void on_sim_control(std::int64_t log_utime, const concord::sim_control_t& msg);
   virtual void on_admm_status(std::int64_t log_utime, const concord::admm_status_t& msg);
   virtual void on_mpc_timing(std::int64_t log_utime, const concord::mpc_timing_t& msg);
+  /// active: on MOTION_COMMAND_ACTIVE (the command the coordinator follows), else a live one.
+  virtual void on_motion_command(std::int64_t log_utime, bool active,
+                                 const concord::motion_command_t& msg);
   /// A concord channel whose payload did not decode (error: lcmutil::decode's message).
   virtual void on_undecodable(std::int64_t log_utime, const std::string& channel,
                               const std::string& error);
@@ -160,6 +165,8 @@ struct RunLog {
   std::vector<Logged<concord::admm_status_t>> admm_status;
   std::vector<Logged<concord::mpc_timing_t>> mpc_timing;
   std::vector<Logged<concord::sim_control_t>> sim_control;
+  std::vector<Logged<concord::motion_command_t>> live_commands;    ///< MOTION_COMMAND
+  std::vector<Logged<concord::motion_command_t>> active_commands;  ///< MOTION_COMMAND_ACTIVE
   std::map<std::string, std::vector<SolveRecord>> solves;
   std::map<std::string, std::vector<Logged<concord::subsystem_solution_t>>> solutions;
   std::map<std::string, std::vector<Logged<concord::admm_iterate_t>>> iterates;

@@ -1,5 +1,7 @@
 #include "analysis/run_summary.hpp"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -236,6 +238,54 @@ void summarize_falls(const std::vector<const concord::robot_state_t*>& states, R
   if (speed_count > 0) s.final_joint_speed = speed_sum / static_cast<double>(speed_count);
 }
 
+/// Command tracking: the heading-frame velocities of the robot states against the last command
+/// the coordinator followed, from kTrackingDelay s after it to the end.
+void summarize_tracking(const RunLog& run, const std::vector<const concord::robot_state_t*>& states,
+                        RunSummary& s) {
+  if (run.active_commands.empty()) return;
+  const concord::motion_command_t& c = run.active_commands.back().msg;
+  s.has_command = true;
+  s.command_time = c.sim_time;
+  s.command_stop = c.stop;
+  s.command_forward = c.stop ? 0 : c.forward;
+  s.command_lateral = c.stop ? 0 : c.lateral;
+  s.command_yaw_rate = c.stop ? 0 : c.yaw_rate;
+  double e_f = 0, e_l = 0, e_y = 0, m_f = 0, m_l = 0, m_y = 0, t0 = -1, t1 = 0;
+  int n = 0;
+  for (const auto* st : states) {
+    if (st->sim_time < s.command_time + kTrackingDelay) continue;
+    const Eigen::Quaterniond r(st->base_quaternion[0], st->base_quaternion[1],
+                               st->base_quaternion[2], st->base_quaternion[3]);
+    const Eigen::Vector3d v_world =
+        r.normalized() * Eigen::Vector3d(st->base_linear_velocity[0], st->base_linear_velocity[1],
+                                         st->base_linear_velocity[2]);
+    const double yaw = yaw_of(*st);
+    const double forward = std::cos(yaw) * v_world.x() + std::sin(yaw) * v_world.y();
+    const double lateral = -std::sin(yaw) * v_world.x() + std::cos(yaw) * v_world.y();
+    const double yaw_rate = (r.normalized() * Eigen::Vector3d(st->base_angular_velocity[0],
+                                                              st->base_angular_velocity[1],
+                                                              st->base_angular_velocity[2]))
+                                .z();
+    e_f += (forward - s.command_forward) * (forward - s.command_forward);
+    e_l += (lateral - s.command_lateral) * (lateral - s.command_lateral);
+    e_y += (yaw_rate - s.command_yaw_rate) * (yaw_rate - s.command_yaw_rate);
+    m_f += forward;
+    m_l += lateral;
+    m_y += yaw_rate;
+    if (t0 < 0) t0 = st->sim_time;
+    t1 = st->sim_time;
+    ++n;
+  }
+  if (n < 2) return;
+  s.tracking_window = t1 - t0;
+  s.forward_rms_error = std::sqrt(e_f / n);
+  s.lateral_rms_error = std::sqrt(e_l / n);
+  s.yaw_rate_rms_error = std::sqrt(e_y / n);
+  s.mean_forward = m_f / n;
+  s.mean_lateral = m_l / n;
+  s.mean_yaw_rate = m_y / n;
+}
+
 /// Timing: tick time (MPC_TIMING) and every solver's answers.
 void summarize_timing(const RunLog& run, RunSummary& s) {
   std::vector<double> tick_times;
@@ -313,6 +363,7 @@ RunSummary summarize(const RunLog& run) {
   if (!states.empty()) {
     summarize_walking(states, s);
     summarize_falls(states, s);
+    summarize_tracking(run, states, s);
   }
   summarize_timing(run, s);
   summarize_admm(run, state_ticks, s);
@@ -356,6 +407,24 @@ void print_text(std::ostream& out, const RunSummary& s) {
   o << "; lowest trunk " << fmt("%.3f", s.min_height) << " m, max |roll| "
     << fmt("%.1f", s.max_abs_roll) << " deg, max |pitch| " << fmt("%.1f", s.max_abs_pitch)
     << " deg\n";
+  if (s.has_command) {
+    o << "command     " << (s.command_stop ? "stop: " : "") << "forward "
+      << fmt("%.2f", s.command_forward) << " m/s, lateral " << fmt("%.2f", s.command_lateral)
+      << " m/s, yaw rate " << fmt("%.2f", s.command_yaw_rate)
+      << " rad/s from t = " << fmt("%.2f", s.command_time)
+      << " s (the last MOTION_COMMAND_ACTIVE)\n";
+    o << "tracking    ";
+    if (s.tracking_window <= 0) {
+      o << "n/a (the log ends within " << fmt("%.0f", kTrackingDelay) << " s of the command)\n";
+    } else {
+      o << "RMS error forward " << fmt("%.3f", s.forward_rms_error) << " m/s, lateral "
+        << fmt("%.3f", s.lateral_rms_error) << " m/s, yaw rate "
+        << fmt("%.3f", s.yaw_rate_rms_error) << " rad/s; mean " << fmt("%.3f", s.mean_forward)
+        << ", " << fmt("%.3f", s.mean_lateral) << ", " << fmt("%.3f", s.mean_yaw_rate) << " over "
+        << fmt("%.2f", s.tracking_window)
+        << " s from t = " << fmt("%.2f", s.command_time + kTrackingDelay) << " s\n";
+    }
+  }
   o << "tick time   ";
   if (s.tick_time.count == 0) {
     o << "none logged (no MPC_TIMING)\n";
@@ -461,6 +530,18 @@ void print_json(std::ostream& out, const RunSummary& s) {
   }
   const bool none = s.subsystems < 2 || s.horizon_disagreement.count == 0;
   const double nan = std::nan("");
+  json.boolean("has_command", s.has_command);
+  json.number("command_time_s", s.command_time);
+  json.number("command_forward_mps", s.command_forward);
+  json.number("command_lateral_mps", s.command_lateral);
+  json.number("command_yaw_rate_radps", s.command_yaw_rate);
+  json.number("tracking_window_s", s.tracking_window);
+  json.number("forward_rms_error_mps", s.forward_rms_error);
+  json.number("lateral_rms_error_mps", s.lateral_rms_error);
+  json.number("yaw_rate_rms_error_radps", s.yaw_rate_rms_error);
+  json.number("tracking_mean_forward_mps", s.mean_forward);
+  json.number("tracking_mean_lateral_mps", s.mean_lateral);
+  json.number("tracking_mean_yaw_rate_radps", s.mean_yaw_rate);
   json.integer("horizon_disagreement_count",
                static_cast<std::int64_t>(s.horizon_disagreement.count));
   json.number("horizon_disagreement_median_m", none ? nan : s.horizon_disagreement.median);

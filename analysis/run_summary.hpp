@@ -42,6 +42,9 @@ std::vector<HorizonDisagreement> horizon_disagreement(const RunLog& run);
 
 /// Everything concord_log_summary reports. Sim times come from the robot states; wall times from
 /// the logger's timestamps.
+/// s after a command takes effect before its tracking is scored (DESIGN.md section 8).
+inline constexpr double kTrackingDelay = 2.0;
+
 struct RunSummary {
   std::string path;
   double duration = 0;  ///< s, logger time from the first to the last event
@@ -74,6 +77,18 @@ struct RunSummary {
   double max_abs_roll = 0;       ///< degrees
   double max_abs_pitch = 0;      ///< degrees
   double final_joint_speed = 0;  ///< rad/s, mean |v_joint| over the last 0.5 s of sim time
+
+  // Command tracking (DESIGN.md section 8): the last command the coordinator followed
+  // (MOTION_COMMAND_ACTIVE), scored against the instantaneous heading-frame velocities from
+  // kTrackingDelay s after it took effect to the end of the log.
+  bool has_command = false;
+  double command_time = 0;  ///< s, sim time it took effect
+  double command_forward = 0, command_lateral = 0, command_yaw_rate = 0;  ///< m/s, rad/s
+  bool command_stop = false;
+  double tracking_window = 0;                           ///< s scored (0: the log ends too early)
+  double forward_rms_error = 0, lateral_rms_error = 0;  ///< m/s
+  double yaw_rate_rms_error = 0;                        ///< rad/s
+  double mean_forward = 0, mean_lateral = 0, mean_yaw_rate = 0;  ///< over the window
 
   // Timing.
   Stats tick_time;  ///< s, MPC_TIMING.tick_time

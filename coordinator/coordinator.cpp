@@ -9,8 +9,8 @@ using control::StopReason;
 Coordinator::Coordinator(const config::Scenario& scenario)
     : scenario_(scenario),
       robot_(rbd::build_model(scenario.config.robot.urdf, {{}, 1.0, scenario.config.robot.feet})),
-      admm_(scenario.admm, static_cast<int>(scenario.solvers.size()),
-            scenario.config.ocp.stage_dt) {
+      admm_(scenario.admm, static_cast<int>(scenario.solvers.size()), scenario.config.ocp.stage_dt),
+      commands_(scenario) {
   references_ = std::make_unique<ReferenceGenerator>(scenario_.config, robot_);
   references_->scheduler().start(scenario_.stand);
   const int n = num_solvers();
@@ -31,6 +31,7 @@ Coordinator::Coordinator(const config::Scenario& scenario)
 
 void Coordinator::reset() {
   admm_.reset();
+  commands_.reset();
   first_ = true;
   have_command_ = false;
   last_ref_twist_.clear();
@@ -55,7 +56,9 @@ int Coordinator::begin_tick(const control::RobotState& s, std::int64_t tick) {
   planned_ = first_ ? scenario_.admm.first_tick_iterations : scenario_.admm.max_iterations;
   const int nj = robot_.num_joints();
   if (!have_command_) record_.command.q_des = s.q.tail(nj);  // hold the posture until answered
-  references_->set_command({s.time >= scenario_.stand ? scenario_.speed : 0.0, 0, 0});
+  const control::MotionCommand& c = commands_.update(s.time);
+  references_->set_command({c.forward, c.lateral, c.yaw_rate});
+  references_->set_pose(c.trunk_height, c.roll, c.pitch);
   const std::vector<control::StageReference> ref = references_->make(s.time, s.q, s.v);
   shift_consensus(ref);
   set_tick_inputs(s, tick, ref);
@@ -116,6 +119,10 @@ void Coordinator::fill_iterates() {
     }
   }
   answered_.assign(answered_.size(), false);
+}
+
+void Coordinator::set_live_command(const control::MotionCommand& command) {
+  commands_.set_live(command, record_.sim_time);
 }
 
 bool Coordinator::accept(const control::SubsystemSolution& a) {

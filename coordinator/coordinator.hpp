@@ -13,6 +13,7 @@
 #include "common/control/subsystem_io.hpp"
 #include "common/control/tick_record.hpp"
 #include "coordinator/admm.hpp"
+#include "coordinator/command_follower.hpp"
 #include "coordinator/gait.hpp"
 
 namespace concord::coordinator {
@@ -52,6 +53,11 @@ class Coordinator {
   const config::Scenario& scenario() const { return scenario_; }
   /// Forgets all warm starts (the robot state's tick went back: a new run).
   void reset();
+  /// A live motion command (MOTION_COMMAND); it takes effect at the next tick.
+  void set_live_command(const control::MotionCommand& command);
+  /// The motion command followed in the current tick (raw), and whether it changed in this tick.
+  const control::MotionCommand& active_command() const { return commands_.active(); }
+  bool command_changed() const { return commands_.changed(); }
 
  private:
   /// With admm.shift_consensus_with_reference: z_k += (this tick's twist reference of stage k) -
@@ -71,6 +77,7 @@ class Coordinator {
   rbd::Model robot_;
   std::unique_ptr<ReferenceGenerator> references_;
   Admm admm_;
+  CommandFollower commands_;
   std::vector<control::AdmmIterate> iterates_;
   std::vector<control::SubsystemSolution> answers_;
   std::vector<bool> answered_;

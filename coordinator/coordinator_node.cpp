@@ -16,6 +16,8 @@ CoordinatorNode::CoordinatorNode(lcm::LCM& lcm, Coordinator& coordinator, Dispat
       runner_(coordinator, *this, dispatch, output),
       output_(std::move(output)) {
   subscriptions_.push_back(lcm_.subscribe(channels::ROBOT_STATE, &CoordinatorNode::on_state, this));
+  subscriptions_.push_back(
+      lcm_.subscribe(channels::MOTION_COMMAND, &CoordinatorNode::on_motion_command, this));
   for (const auto& s : coordinator_.solvers()) {
     subscriptions_.push_back(
         lcm_.subscribe(channels::subsystem_solution(s), &CoordinatorNode::on_answer, this));
@@ -39,6 +41,22 @@ void CoordinatorNode::on_answer(const lcm::ReceiveBuffer* rbuf, const std::strin
   // Every answer counts: they must not overwrite each other.
   answer_queue_.emplace_back(channel,
                              std::string(static_cast<const char*>(rbuf->data), rbuf->data_size));
+}
+
+void CoordinatorNode::on_motion_command(const lcm::ReceiveBuffer* rbuf,
+                                        const std::string& channel) {
+  if (auto err = lcmutil::decode(rbuf->data, static_cast<int>(rbuf->data_size), motion_msg_)) {
+    filter_.reject(channel, *err);
+    return;
+  }
+  if (filter_.check(channel, motion_msg_) != lcmutil::Verdict::kOk) {
+    if (output_.event)
+      output_.event("dropped a motion command: " + filter_.counts(channel).last_error);
+    return;
+  }
+  control::MotionCommand c;
+  messages::from_message(motion_msg_, c);
+  coordinator_.set_live_command(c);
 }
 
 bool CoordinatorNode::stopping() const { return stop_ && stop_->load(); }
@@ -116,6 +134,12 @@ void CoordinatorNode::publish_tick() {
   status_msg_.utime = clock::wall_utime();
   status_msg_.seq = seq_status_++;
   lcm_.publish(channels::ADMM_STATUS, &status_msg_);
+  if (coordinator_.command_changed()) {
+    messages::to_message(coordinator_.active_command(), r.sim_time, active_msg_);
+    active_msg_.utime = clock::wall_utime();
+    active_msg_.seq = seq_active_++;
+    lcm_.publish(channels::MOTION_COMMAND_ACTIVE, &active_msg_);
+  }
   messages::to_message(r, timing_msg_);
   timing_msg_.utime = clock::wall_utime();
   timing_msg_.seq = seq_timing_++;

@@ -1,7 +1,9 @@
 #pragma once
 // The coordinator process's LCM wiring around TickRunner: subscribes to ROBOT_STATE (the newest
 // state only) and to every solver's SUBSYSTEM_SOLUTION_<NAME> (all queued), sends the iterates on
-// ADMM_ITERATE_<NAME>, and publishes JOINT_COMMAND, ADMM_STATUS and MPC_TIMING. Messages are
+// ADMM_ITERATE_<NAME>, and publishes JOINT_COMMAND, ADMM_STATUS and MPC_TIMING; takes live motion
+// commands on MOTION_COMMAND and publishes the one it follows on MOTION_COMMAND_ACTIVE whenever
+// that changes. Messages are
 // decoded with lcmutil::decode and counted and dropped by a MessageFilter when undecodable,
 // invalid or stale. Runs on the caller's thread; works on any LCM URL (memq:// in tests).
 
@@ -13,6 +15,7 @@
 
 #include <concord/admm_iterate_t.hpp>
 #include <concord/admm_status_t.hpp>
+#include <concord/motion_command_t.hpp>
 #include <concord/joint_command_t.hpp>
 #include <concord/mpc_timing_t.hpp>
 #include <concord/robot_state_t.hpp>
@@ -52,6 +55,8 @@ class CoordinatorNode : private SolverLink {
   bool stopping() const override;
   void on_state(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
   void on_answer(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
+  /// A live motion command: checked, then handed to the coordinator for its next tick.
+  void on_motion_command(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
   /// Offers the queued answers to the coordinator.
   void take_answers();
   /// Decodes and checks the pending robot state and runs the runner on it.
@@ -78,6 +83,8 @@ class CoordinatorNode : private SolverLink {
   concord::joint_command_t command_msg_;
   concord::admm_status_t status_msg_;
   concord::mpc_timing_t timing_msg_;
+  concord::motion_command_t motion_msg_, active_msg_;
+  std::int64_t seq_active_ = 0;
   control::RobotState state_;
   control::SubsystemSolution answer_;
   std::int64_t seq_command_ = 0, seq_status_ = 0, seq_timing_ = 0;

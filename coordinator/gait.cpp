@@ -65,7 +65,10 @@ double ContactScheduler::next_touchdown(int foot, double t) const {
 }
 
 ReferenceGenerator::ReferenceGenerator(const config::Config& config, const rbd::Model& robot)
-    : config_(config), robot_(robot), scheduler_(config.gait, config.robot.feet) {
+    : config_(config),
+      robot_(robot),
+      scheduler_(config.gait, config.robot.feet),
+      height_(config.gait.base_height) {
   rbd::Data data(robot);
   VectorX q = robot.neutral();
   const auto names = robot.joint_names();
@@ -124,7 +127,7 @@ std::vector<control::StageReference> ReferenceGenerator::make(double t, const Ve
     const double h = tk - t;
     yaw = yaw0 + command_.yaw_rate * h;
     p = p0 + yaw_rotation(yaw0 + 0.5 * command_.yaw_rate * h) * v_cmd * h;
-    p.z() = config_.gait.base_height;
+    p.z() = height_;
   };
 
   std::vector<control::StageReference> ref(N + 1);
@@ -134,6 +137,10 @@ std::vector<control::StageReference> ReferenceGenerator::make(double t, const Ve
     double yaw;
     base_at(tk, s.base_position, yaw);
     s.base_orientation = yaw_rotation(yaw);
+    if (roll_ != 0 || pitch_ != 0) {
+      s.base_orientation = s.base_orientation * Eigen::AngleAxisd(pitch_, Vector3::UnitY()) *
+                           Eigen::AngleAxisd(roll_, Vector3::UnitX());
+    }
     s.base_linear_velocity = v_cmd;
     s.base_angular_velocity = Vector3(0, 0, command_.yaw_rate);
     s.contact.resize(nf);

@@ -51,6 +51,12 @@ class ReferenceGenerator {
   ReferenceGenerator(const config::Config& config, const rbd::Model& robot);
   ContactScheduler& scheduler() { return scheduler_; }
   void set_command(const VelocityCommand& c) { command_ = c; }
+  /// The trunk's height (m) and its roll and pitch offsets (rad) in the references.
+  void set_pose(double height, double roll, double pitch) {
+    height_ = height;
+    roll_ = roll;
+    pitch_ = pitch;
+  }
   const VelocityCommand& command() const { return command_; }
   /// References for stages starting at t, t + dt_0, ... (q, v: the whole robot, measured).
   std::vector<control::StageReference> make(double t, const VectorX& q, const VectorX& v);
@@ -68,6 +74,7 @@ class ReferenceGenerator {
   std::vector<Vector3> liftoff_;  ///< where each foot last left the ground
   std::vector<bool> was_stance_;
   double weight_;  ///< N
+  double height_, roll_ = 0, pitch_ = 0;
 };
 
 }  // namespace concord::coordinator

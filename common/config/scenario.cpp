@@ -79,6 +79,50 @@ YAML::Node load_with_includes(const std::string& path, std::vector<std::string>&
   return merged;
 }
 
+/// The `commands` timeline (see Scenario::commands), or the stand-then-trot default.
+std::vector<control::TimedCommand> command_timeline(const YAML::Node& root, const std::string& path,
+                                                    double stand, double speed) {
+  std::vector<control::TimedCommand> out;
+  const YAML::Node list = root["commands"];
+  if (!list) {
+    out.push_back({0.0, {}});
+    out.back().command.source = "scenario";
+    out.push_back(out.back());
+    out.back().t = stand;
+    out.back().command.forward = speed;
+    return out;
+  }
+  if (!list.IsSequence() || list.size() == 0)
+    throw std::runtime_error(path + ": commands: expected a non-empty list of {t: s, ...}");
+  control::MotionCommand c;
+  c.source = "scenario";
+  double last_t = -1;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const YAML::Node e = list[i];
+    const std::string f = path + ": commands[" + std::to_string(i) + "]";
+    if (!e.IsMap() || !e["t"]) throw std::runtime_error(f + ": expected a map with t");
+    for (const auto& kv : e) {
+      static const char* const known[] = {"t",    "forward", "lateral", "yaw_rate", "trunk_height",
+                                          "roll", "pitch",   "stop"};
+      const std::string key = kv.first.as<std::string>();
+      if (std::find(std::begin(known), std::end(known), key) == std::end(known))
+        throw std::runtime_error(f + ": unknown key '" + key + "'");
+    }
+    const double t = number(e, f, "t", 0);
+    if (!(t > last_t)) throw std::runtime_error(f + ".t: times must increase from 0");
+    last_t = t;
+    c.forward = number(e, f, "forward", c.forward);
+    c.lateral = number(e, f, "lateral", c.lateral);
+    c.yaw_rate = number(e, f, "yaw_rate", c.yaw_rate);
+    c.trunk_height = number(e, f, "trunk_height", c.trunk_height);
+    c.roll = number(e, f, "roll", c.roll);
+    c.pitch = number(e, f, "pitch", c.pitch);
+    if (e["stop"]) c.stop = e["stop"].as<bool>();
+    out.push_back({t, c});
+  }
+  return out;
+}
+
 }  // namespace
 
 double AdmmConfig::wrench_weight_of(const std::string& subsystem) const {
@@ -104,6 +148,18 @@ Scenario load_scenario(const std::string& path) {
   }
   s.stand = number(root, path, "stand", s.stand);
   s.speed = number(root, path, "speed", s.speed);
+  s.commands = command_timeline(root, path, s.stand, s.speed);
+  if (const YAML::Node l = root["command_limits"]) {
+    const std::string f = path + ": command_limits";
+    CommandLimits& c = s.command_limits;
+    c.linear_acceleration = number(l, f, "linear_acceleration", 0);
+    c.yaw_acceleration = number(l, f, "yaw_acceleration", 0);
+    c.height_rate = number(l, f, "height_rate", 0);
+    c.angle_rate = number(l, f, "angle_rate", 0);
+    if (c.linear_acceleration < 0 || c.yaw_acceleration < 0 || c.height_rate < 0 ||
+        c.angle_rate < 0)
+      throw std::runtime_error(f + ": limits must be >= 0 (0: a step)");
+  }
   s.mpc_rate = number(root, path, "mpc_rate", s.mpc_rate);
   s.solver_timeout = number(root, path, "solver_timeout", s.solver_timeout);
   s.startup_timeout = number(root, path, "startup_timeout", s.startup_timeout);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "common/config/config.hpp"
+#include "common/control/motion_command.hpp"
 
 namespace concord::config {
 
@@ -40,6 +41,14 @@ struct AdmmConfig {
   std::array<double, 6> twist_weight{1, 1, 1, 1, 1, 1};  ///< diagonal weight of the base twist
 };
 
+/// How fast the references may follow a change of the command (0 = at once, a step).
+struct CommandLimits {
+  double linear_acceleration = 0;  ///< m/s^2, forward and lateral
+  double yaw_acceleration = 0;     ///< rad/s^2
+  double height_rate = 0;          ///< m/s, trunk height
+  double angle_rate = 0;           ///< rad/s, roll and pitch offsets
+};
+
 struct Scenario {
   std::string source;       ///< the scenario file
   std::string name;         ///< file stem
@@ -47,8 +56,13 @@ struct Scenario {
   Config config;
   std::vector<std::string> solvers;  ///< subsystems with a solver process each
   double stand = 1.0;                ///< s standing before the gait starts
-  double speed = 0.3;                ///< m/s forward command
-  double mpc_rate = 100;             ///< Hz (the simulator's control rate must match)
+  double speed = 0.3;                ///< m/s forward command (without a `commands` timeline)
+  /// The motion's commands in time order, each from its t on (key `commands`: a list of maps with
+  /// t and the fields that change; each entry starts from the one before). Without the key: stand
+  /// still until `stand`, then forward at `speed`.
+  std::vector<control::TimedCommand> commands;
+  CommandLimits command_limits;  ///< key `command_limits`
+  double mpc_rate = 100;         ///< Hz (the simulator's control rate must match)
   double solver_timeout =
       2.0;  ///< s to wait for an answer per ADMM iteration, after the first tick
   double startup_timeout = 60;  ///< s to wait for the first answers (solvers starting)

@@ -253,6 +253,33 @@ void from_message(const concord::subsystem_solution_t& msg, control::SubsystemSo
   a.v_next = vector_of(msg.v_next);
 }
 
+// ---- motion command ---------------------------------------------------------------------------
+
+void to_message(const control::MotionCommand& c, double sim_time, concord::motion_command_t& msg) {
+  msg.sim_time = sim_time;
+  msg.forward = c.forward;
+  msg.lateral = c.lateral;
+  msg.yaw_rate = c.yaw_rate;
+  msg.trunk_height = c.trunk_height;
+  msg.roll = c.roll;
+  msg.pitch = c.pitch;
+  msg.stop = c.stop;
+  msg.deadman_timeout = c.deadman_timeout;
+  msg.source = c.source;
+}
+
+void from_message(const concord::motion_command_t& msg, control::MotionCommand& c) {
+  c.forward = msg.forward;
+  c.lateral = msg.lateral;
+  c.yaw_rate = msg.yaw_rate;
+  c.trunk_height = msg.trunk_height;
+  c.roll = msg.roll;
+  c.pitch = msg.pitch;
+  c.stop = msg.stop;
+  c.deadman_timeout = msg.deadman_timeout;
+  c.source = msg.source;
+}
+
 // ---- status and timing ------------------------------------------------------------------------
 
 void to_message(const control::TickRecord& r, std::int64_t dropped_messages,

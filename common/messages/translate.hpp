@@ -10,11 +10,13 @@
 #include <concord/admm_iterate_t.hpp>
 #include <concord/admm_status_t.hpp>
 #include <concord/joint_command_t.hpp>
+#include <concord/motion_command_t.hpp>
 #include <concord/mpc_timing_t.hpp>
 #include <concord/robot_state_t.hpp>
 #include <concord/subsystem_solution_t.hpp>
 #include <cstdint>
 
+#include "common/control/motion_command.hpp"
 #include "common/control/robot_state.hpp"
 #include "common/control/subsystem_io.hpp"
 #include "common/control/tick_record.hpp"
@@ -38,6 +40,11 @@ void from_message(const concord::admm_iterate_t& msg, control::AdmmIterate& iter
 /// symmetric only up to rounding.
 void to_message(const control::SubsystemSolution& answer, concord::subsystem_solution_t& msg);
 void from_message(const concord::subsystem_solution_t& msg, control::SubsystemSolution& answer);
+
+/// sim_time: when it took effect (MOTION_COMMAND_ACTIVE), else 0.
+void to_message(const control::MotionCommand& command, double sim_time,
+                concord::motion_command_t& msg);
+void from_message(const concord::motion_command_t& msg, control::MotionCommand& command);
 
 /// The tick's ADMM status and timing; dropped_messages is the node's count.
 void to_message(const control::TickRecord& record, std::int64_t dropped_messages,

@@ -154,6 +154,36 @@ TEST(ScenarioIncludes, AMotionUnderEitherControllerAndOverrides) {
   std::filesystem::remove_all(tmp);
 }
 
+TEST(ScenarioCommands, TimelineDefaultsErrorsAndCarriedFields) {
+  const std::string dir = std::string(CONCORD_CONFIG_DIR) + "/scenarios/";
+  // Without `commands`: stand, then forward at `speed` from `stand` on.
+  const auto trot = config::load_scenario(dir + "quadruped_trot_distributed.yaml");
+  ASSERT_EQ(trot.commands.size(), 2u);
+  EXPECT_EQ(trot.commands[1].t, trot.stand);
+  EXPECT_EQ(trot.commands[1].command.forward, trot.speed);
+  const auto turn = config::load_scenario(dir + "quadruped_turn_in_place_distributed.yaml");
+  ASSERT_EQ(turn.commands.size(), 2u);
+  EXPECT_EQ(turn.commands[1].command.yaw_rate, 0.5);
+  EXPECT_EQ(turn.command_limits.yaw_acceleration, 1.0);
+  const std::string tmp = ::testing::TempDir() + "concord_commands";
+  const std::string head =
+      "config: " + std::string(CONCORD_CONFIG_DIR) + "/aliengo.yaml\nsolvers: [whole]\ncommands:\n";
+  // Each entry starts from the one before.
+  const auto carried = write_file(tmp, "carried.yaml",
+                                  head + "  - {t: 0, forward: 0.2}\n  - {t: 1, lateral: 0.1}\n");
+  const auto c = config::load_scenario(carried).commands;
+  EXPECT_EQ(c[1].command.forward, 0.2);
+  EXPECT_EQ(c[1].command.lateral, 0.1);
+  const auto unknown = write_file(tmp, "unknown.yaml", head + "  - {t: 0, fast: 1}\n");
+  expect_error([&] { config::load_scenario(unknown); }, {unknown, "commands[0]", "fast"});
+  const auto order = write_file(tmp, "order.yaml", head + "  - {t: 1}\n  - {t: 1}\n");
+  expect_error([&] { config::load_scenario(order); }, {order, "commands[1].t", "increase"});
+  const auto limit =
+      write_file(tmp, "limit.yaml", head + "  - {t: 0}\ncommand_limits: {height_rate: -1}\n");
+  expect_error([&] { config::load_scenario(limit); }, {limit, "command_limits"});
+  std::filesystem::remove_all(tmp);
+}
+
 TEST(ScenarioIncludes, MissingAndCyclicIncludesAreNamed) {
   const std::string tmp = ::testing::TempDir() + "concord_includes_bad";
   const auto missing = write_file(tmp, "missing.yaml", "include: nowhere.yaml\n");

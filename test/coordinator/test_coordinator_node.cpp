@@ -28,6 +28,7 @@ class CoordinatorNodeTest : public ::testing::Test {
     for (auto& core : cores_) solvers_.push_back(std::make_unique<solver::SolverNode>(lcm_, *core));
     lcm_.subscribe(channels::JOINT_COMMAND, &CoordinatorNodeTest::on_command, this);
     lcm_.subscribe(channels::ADMM_STATUS, &CoordinatorNodeTest::on_status, this);
+    lcm_.subscribe(channels::MOTION_COMMAND_ACTIVE, &CoordinatorNodeTest::on_active, this);
     state_ = test::standing_state(scenario_, coordinator_.robot());
   }
 
@@ -60,6 +61,10 @@ class CoordinatorNodeTest : public ::testing::Test {
   void on_status(const lcm::ReceiveBuffer*, const std::string&, const concord::admm_status_t* m) {
     status_ = *m;
   }
+  void on_active(const lcm::ReceiveBuffer*, const std::string&,
+                 const concord::motion_command_t* m) {
+    active_.push_back(*m);
+  }
 
   lcm::LCM lcm_{"memq://"};
   config::Scenario scenario_;
@@ -72,6 +77,7 @@ class CoordinatorNodeTest : public ::testing::Test {
   std::vector<concord::joint_command_t> commands_;
   concord::admm_status_t status_;
   std::vector<std::string> events_;
+  std::vector<concord::motion_command_t> active_;
 };
 
 TEST_F(CoordinatorNodeTest, SilentSolverKeepsItsJointsIsReportedAndRejoins) {
@@ -129,6 +135,32 @@ TEST_F(CoordinatorNodeTest, RepeatedTickResendsTheCommandAndABackwardTickStartsC
   tick(0);  // a new run: the first tick's iterations again
   EXPECT_EQ(status_.num_iterations, scenario_.admm.first_tick_iterations);
   EXPECT_EQ(node_.runner().ticks(), 3);
+}
+
+TEST_F(CoordinatorNodeTest, FollowsALiveMotionCommandAndLogsTheOneItFollows) {
+  tick(0);
+  ASSERT_EQ(active_.size(), 1u);  // the timeline's first command
+  EXPECT_EQ(active_[0].source, "scenario");
+  control::MotionCommand live;
+  live.lateral = 0.2;
+  live.source = "teleop";
+  concord::motion_command_t m;
+  messages::to_message(live, 0, m);
+  m.seq = 0;
+  lcm_.publish(channels::MOTION_COMMAND, &m);
+  concord::motion_command_t bad = m;  // out of range: dropped, counted
+  bad.seq = 1;
+  bad.forward = 30;
+  lcm_.publish(channels::MOTION_COMMAND, &bad);
+  tick(1);
+  ASSERT_EQ(active_.size(), 2u);
+  EXPECT_EQ(active_[1].lateral, 0.2);
+  EXPECT_EQ(active_[1].source, "teleop");
+  EXPECT_DOUBLE_EQ(active_[1].sim_time, 0.01);
+  EXPECT_EQ(coordinator_.iterate(0).reference[0].base_linear_velocity.y(), 0.2);
+  EXPECT_EQ(node_.filter().total_dropped(), 1u);
+  tick(2);
+  EXPECT_EQ(active_.size(), 2u);  // published only when it changes
 }
 
 TEST_F(CoordinatorNodeTest, HostileAnswersAreCountedAndDropped) {

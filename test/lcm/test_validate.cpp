@@ -633,5 +633,27 @@ TEST(ValidateSimControl, PushDurationAndForce) {
   expect_error(find_error(msg), {"sim_control_t.force[1] is nan"});
 }
 
+TEST(ValidateMotionCommand, FiniteAndWithinWhatCanBeAsked) {
+  concord::motion_command_t msg{};
+  msg.forward = 0.5;
+  msg.yaw_rate = -0.5;
+  msg.trunk_height = 0.35;
+  msg.source = "teleop";
+  EXPECT_EQ(find_error(msg), std::nullopt);
+  msg.forward = std::nan("");
+  expect_error(find_error(msg), {"motion_command_t.forward is nan"});
+  msg.forward = 25.0;
+  expect_error(find_error(msg), {"motion_command_t.forward is 25", "beyond"});
+  msg.forward = 0;
+  msg.trunk_height = -0.1;
+  expect_error(find_error(msg), {"motion_command_t.trunk_height"});
+  msg.trunk_height = 0;
+  msg.stop = 3;
+  expect_error(find_error(msg), {"motion_command_t.stop"});
+  msg.stop = 0;
+  msg.deadman_timeout = -1;
+  expect_error(find_error(msg), {"motion_command_t.deadman_timeout"});
+}
+
 }  // namespace
 }  // namespace concord::test

@@ -237,6 +237,27 @@ TEST(Translate, AnswerRoundTripKeepsTheSymmetricMobility) {
   EXPECT_EQ(b.v_next, a.v_next);
 }
 
+TEST(Translate, MotionCommandRoundTrip) {
+  control::MotionCommand c;
+  c.forward = 0.5;
+  c.lateral = -0.2;
+  c.yaw_rate = 0.3;
+  c.trunk_height = 0.33;
+  c.roll = 0.05;
+  c.pitch = -0.1;
+  c.stop = true;
+  c.deadman_timeout = 0.5;
+  c.source = "teleop";
+  concord::motion_command_t m;
+  messages::to_message(c, 2.5, m);
+  EXPECT_EQ(m.sim_time, 2.5);
+  control::MotionCommand d;
+  messages::from_message(through_bytes(m), d);
+  EXPECT_TRUE(d.same_request(c));
+  EXPECT_EQ(d.deadman_timeout, c.deadman_timeout);
+  EXPECT_EQ(d.source, c.source);
+}
+
 TEST(Translate, TickRecordIntoStatusAndTiming) {
   control::TickRecord t;
   t.tick = 5;

@@ -501,6 +501,30 @@ std::optional<std::string> find_error(const concord::sim_control_t& msg) {
   return std::nullopt;
 }
 
+std::optional<std::string> find_error(const concord::motion_command_t& msg) {
+  constexpr const char* type = "motion_command_t";
+  CONCORD_RETURN_IF_ERROR(check_scalar(type, "sim_time", msg.sim_time, Sign::kNotNegative));
+  // Finite and within what the robot could be asked at all (a guard, not the robot's limits).
+  const struct {
+    const char* field;
+    double value, limit;
+  } bounded[] = {{"forward", msg.forward, 2.0},   {"lateral", msg.lateral, 2.0},
+                 {"yaw_rate", msg.yaw_rate, 3.0}, {"roll", msg.roll, 0.8},
+                 {"pitch", msg.pitch, 0.8},       {"trunk_height", msg.trunk_height, 1.0}};
+  for (const auto& b : bounded) {
+    CONCORD_RETURN_IF_ERROR(check_scalar(type, b.field, b.value));
+    if (std::abs(b.value) > b.limit) {
+      return std::string(type) + "." + b.field + " is " + format(b.value) + ", beyond +-" +
+             format(b.limit);
+    }
+  }
+  CONCORD_RETURN_IF_ERROR(check_scalar(type, "trunk_height", msg.trunk_height, Sign::kNotNegative));
+  CONCORD_RETURN_IF_ERROR(check_boolean(type, "stop", msg.stop));
+  CONCORD_RETURN_IF_ERROR(
+      check_scalar(type, "deadman_timeout", msg.deadman_timeout, Sign::kNotNegative));
+  return std::nullopt;
+}
+
 }  // namespace concord::lcmutil
 
 #undef CONCORD_RETURN_IF_ERROR

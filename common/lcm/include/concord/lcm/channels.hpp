@@ -19,6 +19,10 @@ inline constexpr const char* ADMM_ITERATE = "ADMM_ITERATE";
 inline constexpr const char* SUBSYSTEM_SOLUTION = "SUBSYSTEM_SOLUTION";
 /// sim_control_t, anyone -> simulator: reset and push.
 inline constexpr const char* SIM_CONTROL = "SIM_CONTROL";
+/// motion_command_t, a user or tool -> coordinator: what the robot is asked to do.
+inline constexpr const char* MOTION_COMMAND = "MOTION_COMMAND";
+/// motion_command_t, coordinator -> log: the command it follows, each time that changes.
+inline constexpr const char* MOTION_COMMAND_ACTIVE = "MOTION_COMMAND_ACTIVE";
 /// ADMM residuals and penalties, coordinator -> log.
 inline constexpr const char* ADMM_STATUS = "ADMM_STATUS";
 /// Timings of the MPC tick and of each solve, coordinator and solvers -> log.

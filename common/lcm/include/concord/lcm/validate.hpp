@@ -18,6 +18,7 @@
 #include <concord/admm_iterate_t.hpp>
 #include <concord/admm_status_t.hpp>
 #include <concord/joint_command_t.hpp>
+#include <concord/motion_command_t.hpp>
 #include <concord/mpc_timing_t.hpp>
 #include <concord/robot_state_t.hpp>
 #include <concord/sim_control_t.hpp>
@@ -95,5 +96,12 @@ std::optional<std::string> find_error(const concord::mpc_timing_t& msg);
 /// Checked: action one of ACTION_*; force and duration finite; duration not negative for
 /// ACTION_PUSH (a reset ignores it). keyframe is not checked (empty means "stand").
 std::optional<std::string> find_error(const concord::sim_control_t& msg);
+
+/// Checks a motion command.
+///
+/// Checked: every double finite; |forward|, |lateral| <= 2 m/s, |yaw_rate| <= 3 rad/s, |roll|,
+/// |pitch| <= 0.8 rad, 0 <= trunk_height <= 1 m; stop 0 or 1; sim_time and deadman_timeout not
+/// negative.
+std::optional<std::string> find_error(const concord::motion_command_t& msg);
 
 }  // namespace concord::lcmutil

@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# Integration: the everyday motions of DESIGN.md section 8 that concord has so far, each once under
+# the distributed controller through tools/launch.sh (lockstep, on a private LCM port), for the
+# shortest time that scores it (the command at 1 s, scored from 3 s on), judged from the log by
+# concord_log_summary's tracking line (summary.json):
+# - turning in place at 0.5 rad/s: yaw-rate RMS error below 0.1 rad/s (section 8's condition);
+# - lateral walk at 0.2 m/s and trot at 0.5 m/s: no fall, moving the commanded way at over 60 % of
+#   the command. Section 8 asks for an RMS error below 0.05 m/s, which the distributed controller
+#   does not reach yet (docs/motions.md has the measured figures); this guards against regressions.
+set -uo pipefail
+test_name=test_launch_motions
+url='udpm://239.255.76.67:7716?ttl=0'
+# shellcheck source=test/integration/common.sh
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+require_build
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/concord_$test_name.XXXXXX")
+
+summary_of() {  # scenario duration: launches and leaves summary.json's path in $json
+  launch_lockstep "$1" "$2" 240
+  json=$run_dir/summary.json
+  [[ -f $json ]] || fail "$1: no summary.json in $run_dir"
+  check "$1: no fall" "falls == 0" -v falls="$(json_get "$json" falls)"
+  check "$1: a command was logged and scored over at least 2 s" "w >= 2" \
+    -v w="$(json_get "$json" tracking_window_s)"
+}
+
+summary_of quadruped_turn_in_place_distributed 5.5
+e=$(json_get "$json" yaw_rate_rms_error_radps)
+check "turn in place: yaw-rate RMS error $e rad/s below 0.1" "e < 0.1" -v e="$e"
+
+summary_of quadruped_lateral_walk_distributed 5.5
+distance=$(json_get "$json" distance_m)
+dy=$(json_get "$json" displacement_y_m)
+check "lateral walk: moved left (dy $dy m, commanded 0.2 m/s from 1 s)" "dy > 0.6 * 0.2 * 4.5 * 0.8" -v dy="$dy"
+check "lateral walk: little forward drift (distance $distance m, dy $dy m)" "distance - dy < 0.3" \
+  -v distance="$distance" -v dy="$dy"
+
+summary_of quadruped_trot_fast_distributed 5.5
+forward=$(json_get "$json" forward_rms_error_mps)
+speed=$(json_get "$json" mean_forward_speed_mps)
+check "trot at 0.5 m/s: forward RMS error $forward m/s below 0.2" "f < 0.2" -v f="$forward"
+check "trot at 0.5 m/s: mean forward speed $speed m/s over the run above 0.6 x 0.5 x 4.5 / 5.5" \
+  "s > 0.6 * 0.5 * 4.5 / 5.5" -v s="$speed"
+finish

@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# Runs every motion of config/motions/ that has a scenario pair (config/scenarios/<motion>_centralized
+# and _distributed) under both controllers, lockstep, at full length, and writes the table of
+# DESIGN.md section 8's figures (falls, command tracking, tick time, ADMM iterations) into
+# docs/motions_table.md. Usage: tools/motion_table.sh [--duration S] [--out FILE]
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+duration=10
+out=$root/docs/motions_table.md
+while (($# > 0)); do
+  case $1 in
+    --duration) duration=$2; shift 2 ;;
+    --out) out=$2; shift 2 ;;
+    --help|-h) sed -n '2,5p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) echo "motion_table.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
+  esac
+done
+runs=$(mktemp -d "${TMPDIR:-/tmp}/concord_motions.XXXXXX")
+url='udpm://239.255.76.67:7719?ttl=0'
+rows=()
+for motion_file in "$root"/config/motions/*.yaml; do
+  motion=$(basename "$motion_file" .yaml)
+  for controller in centralized distributed; do
+    scenario=${motion}_$controller
+    [[ -f $root/config/scenarios/$scenario.yaml ]] || continue
+    echo "motion_table.sh: $scenario, $duration s" >&2
+    "$root/tools/launch.sh" --scenario "$scenario" --duration "$duration" --lcm-url "$url" \
+      --log-dir "$runs" >"$runs/$scenario.out" 2>&1 || echo "motion_table.sh: $scenario: launch failed" >&2
+    rows+=("$scenario $(find "$runs" -maxdepth 2 -path "*_$scenario/summary.json" | head -n 1)")
+  done
+done
+python3 - "$out" "$duration" "${rows[@]}" <<'PY'
+import json, sys
+out, duration, rows = sys.argv[1], sys.argv[2], sys.argv[3:]
+lines = [f"# Motions: measured ({duration} s each, lockstep; `tools/motion_table.sh`)", "",
+         "Tracking: RMS error of the instantaneous heading-frame velocity against the last command,",
+         "from 2 s after it to the end (DESIGN.md section 8; `concord_log_summary`'s tracking line).", "",
+         "| scenario | falls | command (fwd, lat m/s; yaw rad/s) | RMS error fwd / lat / yaw | mean fwd / lat / yaw | tick median ms | ADMM it/tick |",
+         "|---|---|---|---|---|---|---|"]
+for row in rows:
+    name, _, path = row.partition(" ")
+    try:
+        d = json.load(open(path))
+    except Exception:
+        lines.append(f"| {name} | run failed | | | | | |")
+        continue
+    cmd = f"{d['command_forward_mps']:.2f}, {d['command_lateral_mps']:.2f}; {d['command_yaw_rate_radps']:.2f}"
+    err = f"{d['forward_rms_error_mps']:.3f} / {d['lateral_rms_error_mps']:.3f} / {d['yaw_rate_rms_error_radps']:.3f}"
+    mean = f"{d.get('tracking_mean_forward_mps', float('nan')):.3f} / {d.get('tracking_mean_lateral_mps', float('nan')):.3f} / {d.get('tracking_mean_yaw_rate_radps', float('nan')):.3f}"
+    tick = 1e3 * d.get('tick_time_median_s', float('nan'))
+    admm = d.get('admm_iterations_mean', float('nan'))
+    lines.append(f"| {name} | {d['falls']} | {cmd} | {err} | {mean} | {tick:.2f} | {admm:.2f} |")
+open(out, "w").write("\n".join(lines) + "\n")
+print("\n".join(lines))
+PY
+rm -rf "$runs"
