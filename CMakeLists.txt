@@ -38,6 +38,7 @@ add_subdirectory(simulator)
 add_subdirectory(coordinator)
 add_subdirectory(in_process)
 add_subdirectory(analysis)
+add_subdirectory(teleop)
 add_subdirectory(tools)
 
 if(CONCORD_BUILD_TESTS)

@@ -149,7 +149,8 @@ int usage() {
                "       integration_log_probe LOG sim-time\n"
                "       integration_log_probe LOG forward-speed T0 T1\n"
                "       integration_log_probe LOG horizon-disagreement\n"
-               "       integration_log_probe LOG solver-overlap\n");
+               "       integration_log_probe LOG solver-overlap\n"
+               "       integration_log_probe LOG motion-commands\n");
   return 2;
 }
 
@@ -255,6 +256,18 @@ int main(int argc, char** argv) {
       }
       std::sort(values.begin(), values.end());
       std::printf("%.9g %.9g %zu\n", percentile(values, 50), percentile(values, 90), values.size());
+      return 0;
+    }
+    if (what == "motion-commands" && argc == 3) {
+      // One line per live command (MOTION_COMMAND): forward lateral yaw_rate trunk_height stop
+      // deadman_timeout source.
+      concord::analysis::LoadOptions options;
+      const concord::analysis::RunLog run = concord::analysis::load_run(log, options);
+      for (const auto& c : run.live_commands) {
+        const auto& m = c.msg;
+        std::printf("%.3f %.3f %.3f %.3f %d %.3f %s\n", m.forward, m.lateral, m.yaw_rate,
+                    m.trunk_height, m.stop ? 1 : 0, m.deadman_timeout, m.source.c_str());
+      }
       return 0;
     }
     if (what == "sim-time" && argc == 3) {
