@@ -13,12 +13,13 @@ double gait_offset(const std::string& type, const std::string& foot) {
   const std::string leg = foot.substr(0, 2);
   const std::vector<std::string> legs = {"FL", "FR", "RL", "RR"};
   double trot[] = {0.0, 0.5, 0.5, 0.0}, pace[] = {0.0, 0.5, 0.0, 0.5},
-         crawl[] = {0.0, 0.5, 0.75, 0.25};
+         crawl[] = {0.0, 0.5, 0.75, 0.25}, bound[] = {0.0, 0.0, 0.5, 0.5};
   for (int i = 0; i < 4; ++i) {
     if (legs[i] != leg) continue;
     if (type == "trot") return trot[i];
     if (type == "pace") return pace[i];
     if (type == "crawl") return crawl[i];
+    if (type == "bound") return bound[i];
     return 0.0;
   }
   throw std::runtime_error("gait: cannot place foot '" + foot +

@@ -183,9 +183,8 @@ Config load(const std::string& path) {
 
   const YAML::Node gait = r.child(root, "", "gait");
   c.gait.type = r.text(gait, "gait", "type");
-  if (c.gait.type != "stand" && c.gait.type != "trot" && c.gait.type != "pace" &&
-      c.gait.type != "crawl") {
-    r.fail("gait.type", "unknown gait '" + c.gait.type + "' (stand, trot, pace, crawl)");
+  if (!known_gait(c.gait.type)) {
+    r.fail("gait.type", "unknown gait '" + c.gait.type + "' (stand, trot, pace, crawl, bound)");
   }
   c.gait.frequency = r.positive(gait, "gait", "frequency");
   c.gait.duty = r.positive(gait, "gait", "duty");
@@ -215,6 +214,10 @@ void check_subsystem(const Config& config, const SubsystemConfig& sub,
       throw std::runtime_error(config.source + ": robot.nominal_joints: missing joint '" + j + "'");
     }
   }
+}
+
+bool known_gait(const std::string& type) {
+  return type == "stand" || type == "trot" || type == "pace" || type == "crawl" || type == "bound";
 }
 
 }  // namespace concord::config

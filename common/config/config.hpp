@@ -40,7 +40,7 @@ struct SubsystemConfig {
 };
 
 struct GaitConfig {
-  std::string type = "trot";   ///< stand | trot | pace | crawl
+  std::string type = "trot";   ///< stand | trot | pace | crawl | bound
   double frequency = 1.4;      ///< Hz
   double duty = 0.65;          ///< stance fraction
   double step_height = 0.08;   ///< m
@@ -83,5 +83,8 @@ Config load(const std::string& path);
 /// it.
 void check_subsystem(const Config& config, const SubsystemConfig& sub,
                      const std::vector<std::string>& robot_joints);
+
+/// Whether the gait type is one concord has (GaitConfig::type).
+bool known_gait(const std::string& type);
 
 }  // namespace concord::config

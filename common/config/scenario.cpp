@@ -139,6 +139,18 @@ Scenario load_scenario(const std::string& path) {
   if (!root["config"]) throw std::runtime_error(path + ": config: missing (the robot config file)");
   s.config_path = root["config"].as<std::string>();
   s.config = load(s.config_path);
+  if (const YAML::Node g = root["gait"]) {  // a motion's own gait over the robot config's
+    const std::string f = path + ": gait";
+    GaitConfig& gait = s.config.gait;
+    if (g["type"]) gait.type = g["type"].as<std::string>();
+    if (!known_gait(gait.type))
+      throw std::runtime_error(f + ".type: unknown gait '" + gait.type + "'");
+    gait.frequency = number(g, f, "frequency", gait.frequency);
+    gait.duty = number(g, f, "duty", gait.duty);
+    gait.step_height = number(g, f, "step_height", gait.step_height);
+    if (!(gait.frequency > 0) || !(gait.duty > 0 && gait.duty <= 1) || gait.step_height < 0)
+      throw std::runtime_error(f + ": frequency > 0, duty in (0, 1], step_height >= 0");
+  }
   if (!root["solvers"] || !root["solvers"].IsSequence() || root["solvers"].size() == 0) {
     throw std::runtime_error(path + ": solvers: expected a non-empty list of subsystem names");
   }

@@ -180,6 +180,12 @@ TEST(ScenarioCommands, TimelineDefaultsErrorsAndCarriedFields) {
   expect_error([&] { config::load_scenario(order); }, {order, "commands[1].t", "increase"});
   const auto limit =
       write_file(tmp, "limit.yaml", head + "  - {t: 0}\ncommand_limits: {height_rate: -1}\n");
+  // A motion's own gait over the robot config's.
+  const auto bound = config::load_scenario(dir + "quadruped_bound_distributed.yaml");
+  EXPECT_EQ(bound.config.gait.type, "bound");
+  EXPECT_EQ(bound.config.gait.frequency, trot.config.gait.frequency);  // the rest: the config's
+  const auto gallop = write_file(tmp, "gallop.yaml", head + "  - {t: 0}\ngait: {type: gallop}\n");
+  expect_error([&] { config::load_scenario(gallop); }, {gallop, "gait.type", "gallop"});
   expect_error([&] { config::load_scenario(limit); }, {limit, "command_limits"});
   std::filesystem::remove_all(tmp);
 }

@@ -4,9 +4,11 @@
 # shortest time that scores it (the command at 1 s, scored from 3 s on), judged from the log by
 # concord_log_summary's tracking line (summary.json):
 # - turning in place at 0.5 rad/s: yaw-rate RMS error below 0.1 rad/s (section 8's condition);
-# - lateral walk at 0.2 m/s and trot at 0.5 m/s: no fall, moving the commanded way at over 60 % of
-#   the command. Section 8 asks for an RMS error below 0.05 m/s, which the distributed controller
-#   does not reach yet (docs/motions.md has the measured figures); this guards against regressions.
+# - pacing at 0.3 m/s: mean forward speed within 15 % of the command (section 8's condition);
+# - crawl at 0.3 m/s, lateral walk at 0.2 m/s and trot at 0.5 m/s: no fall, moving the commanded
+#   way at over 60 % of the command. Section 8 asks for more (crawl within 15 %, the others an RMS
+#   error below 0.05 m/s), which the distributed controller does not reach yet (docs/motions.md has
+#   the measured figures); these guard against regressions.
 set -uo pipefail
 test_name=test_launch_motions
 url='udpm://239.255.76.67:7716?ttl=0'
@@ -34,6 +36,14 @@ dy=$(json_get "$json" displacement_y_m)
 check "lateral walk: moved left (dy $dy m, commanded 0.2 m/s from 1 s)" "dy > 0.6 * 0.2 * 4.5 * 0.8" -v dy="$dy"
 check "lateral walk: little forward drift (distance $distance m, dy $dy m)" "distance - dy < 0.3" \
   -v distance="$distance" -v dy="$dy"
+
+summary_of quadruped_pace_distributed 5.5
+mean=$(json_get "$json" tracking_mean_forward_mps)
+check "pace at 0.3 m/s: mean forward speed $mean m/s within 15 %" "m > 0.255 && m < 0.345" -v m="$mean"
+
+summary_of quadruped_crawl_distributed 5.5
+mean=$(json_get "$json" tracking_mean_forward_mps)
+check "crawl at 0.3 m/s: mean forward speed $mean m/s over 60 % of the command" "m > 0.18" -v m="$mean"
 
 summary_of quadruped_trot_fast_distributed 5.5
 forward=$(json_get "$json" forward_rms_error_mps)
