@@ -286,6 +286,36 @@ void summarize_tracking(const RunLog& run, const std::vector<const concord::robo
   s.mean_yaw_rate = m_y / n;
 }
 
+/// Pose holds: every command in force for at least kHoldMinimum s that sets a trunk height, roll or
+/// pitch, against the trunk over the last kHoldScore s it was in force.
+void summarize_holds(const RunLog& run, const std::vector<const concord::robot_state_t*>& states,
+                     RunSummary& s) {
+  const auto& cmds = run.active_commands;
+  const double end = states.back()->sim_time;
+  for (std::size_t i = 0; i < cmds.size(); ++i) {
+    const concord::motion_command_t& c = cmds[i].msg;
+    RunSummary::Hold h;
+    h.from = c.sim_time;
+    h.to = i + 1 < cmds.size() ? cmds[i + 1].msg.sim_time : end;
+    h.height = c.trunk_height;
+    h.roll = c.roll;
+    h.pitch = c.pitch;
+    if (h.to - h.from < kHoldMinimum || (h.height == 0 && h.roll == 0 && h.pitch == 0)) continue;
+    for (const auto* st : states) {
+      if (st->sim_time < h.to - kHoldScore || st->sim_time >= h.to) continue;
+      double roll = 0, pitch = 0;
+      const double* q = st->base_quaternion;
+      control::roll_pitch(q[0], q[1], q[2], q[3], roll, pitch);
+      if (h.height > 0)
+        h.max_height_error =
+            std::max(h.max_height_error, std::abs(st->base_position[2] - h.height));
+      h.max_angle_error =
+          std::max({h.max_angle_error, std::abs(roll - h.roll), std::abs(pitch - h.pitch)});
+    }
+    s.holds.push_back(h);
+  }
+}
+
 /// Timing: tick time (MPC_TIMING) and every solver's answers.
 void summarize_timing(const RunLog& run, RunSummary& s) {
   std::vector<double> tick_times;
@@ -364,6 +394,7 @@ RunSummary summarize(const RunLog& run) {
     summarize_walking(states, s);
     summarize_falls(states, s);
     summarize_tracking(run, states, s);
+    summarize_holds(run, states, s);
   }
   summarize_timing(run, s);
   summarize_admm(run, state_ticks, s);
@@ -424,6 +455,18 @@ void print_text(std::ostream& out, const RunSummary& s) {
         << fmt("%.2f", s.tracking_window)
         << " s from t = " << fmt("%.2f", s.command_time + kTrackingDelay) << " s\n";
     }
+  }
+  for (const auto& h : s.holds) {
+    o << "hold        t " << fmt("%.2f", h.from) << " .. " << fmt("%.2f", h.to) << " s: height ";
+    if (h.height > 0) {
+      o << fmt("%.3f", h.height) << " m (max error " << fmt("%.1f", 100 * h.max_height_error)
+        << " cm)";
+    } else {
+      o << "the config's";
+    }
+    o << ", roll " << fmt("%.1f", h.roll * kDeg) << ", pitch " << fmt("%.1f", h.pitch * kDeg)
+      << " deg (max error " << fmt("%.1f", h.max_angle_error * kDeg) << " deg) over its last "
+      << fmt("%.0f", kHoldScore) << " s\n";
   }
   o << "tick time   ";
   if (s.tick_time.count == 0) {
@@ -542,6 +585,16 @@ void print_json(std::ostream& out, const RunSummary& s) {
   json.number("tracking_mean_forward_mps", s.mean_forward);
   json.number("tracking_mean_lateral_mps", s.mean_lateral);
   json.number("tracking_mean_yaw_rate_radps", s.mean_yaw_rate);
+  {
+    double height = 0, angle = 0;
+    for (const auto& h : s.holds) {
+      height = std::max(height, h.max_height_error);
+      angle = std::max(angle, h.max_angle_error);
+    }
+    json.integer("holds", static_cast<std::int64_t>(s.holds.size()));
+    json.number("hold_max_height_error_m", height);
+    json.number("hold_max_angle_error_deg", angle * kDeg);
+  }
   json.integer("horizon_disagreement_count",
                static_cast<std::int64_t>(s.horizon_disagreement.count));
   json.number("horizon_disagreement_median_m", none ? nan : s.horizon_disagreement.median);

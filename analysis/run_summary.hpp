@@ -44,6 +44,9 @@ std::vector<HorizonDisagreement> horizon_disagreement(const RunLog& run);
 /// the logger's timestamps.
 /// s after a command takes effect before its tracking is scored (DESIGN.md section 8).
 inline constexpr double kTrackingDelay = 2.0;
+/// s at the end of a pose hold over which it is scored, and the shortest hold that is scored.
+inline constexpr double kHoldScore = 1.0;
+inline constexpr double kHoldMinimum = 2.0;
 
 struct RunSummary {
   std::string path;
@@ -89,6 +92,18 @@ struct RunSummary {
   double forward_rms_error = 0, lateral_rms_error = 0;  ///< m/s
   double yaw_rate_rms_error = 0;                        ///< rad/s
   double mean_forward = 0, mean_lateral = 0, mean_yaw_rate = 0;  ///< over the window
+
+  /// A pose hold: a command in force for at least kHoldMinimum s that sets the trunk height or a
+  /// roll or pitch offset, scored over its last kHoldScore s (DESIGN.md section 8's standing
+  /// motion: height and pitch changes, each held).
+  struct Hold {
+    double from = 0, to = 0;      ///< s, sim time the command was in force
+    double height = 0;            ///< m commanded (0: the config's, not scored)
+    double roll = 0, pitch = 0;   ///< rad commanded
+    double max_height_error = 0;  ///< m, over the last kHoldScore s
+    double max_angle_error = 0;   ///< rad, roll or pitch, over the same
+  };
+  std::vector<Hold> holds;
 
   // Timing.
   Stats tick_time;  ///< s, MPC_TIMING.tick_time

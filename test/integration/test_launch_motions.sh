@@ -8,7 +8,10 @@
 # - crawl at 0.3 m/s, lateral walk at 0.2 m/s and trot at 0.5 m/s: no fall, moving the commanded
 #   way at over 60 % of the command. Section 8 asks for more (crawl within 15 %, the others an RMS
 #   error below 0.05 m/s), which the distributed controller does not reach yet (docs/motions.md has
-#   the measured figures); these guard against regressions.
+#   the measured figures); these guard against regressions;
+# - the standing pose changes (height 0.30 and 0.42 m, pitch +15 and -15 degrees): no fall, four
+#   holds scored, their errors under 8 cm and 8 degrees (section 8 asks for 1 cm and 2 degrees:
+#   not reached yet, docs/motions.md).
 set -uo pipefail
 test_name=test_launch_motions
 url='udpm://239.255.76.67:7716?ttl=0'
@@ -44,6 +47,16 @@ check "pace at 0.3 m/s: mean forward speed $mean m/s within 15 %" "m > 0.255 && 
 summary_of quadruped_crawl_distributed 5.5
 mean=$(json_get "$json" tracking_mean_forward_mps)
 check "crawl at 0.3 m/s: mean forward speed $mean m/s over 60 % of the command" "m > 0.18" -v m="$mean"
+
+launch_lockstep quadruped_pose_distributed 13 240
+json=$run_dir/summary.json
+holds=$(json_get "$json" holds)
+height=$(json_get "$json" hold_max_height_error_m)
+angle=$(json_get "$json" hold_max_angle_error_deg)
+check "pose: four holds scored ($holds)" "h == 4" -v h="$holds"
+check "pose: no fall" "f == 0" -v f="$(json_get "$json" falls)"
+check "pose: height error $height m and angle error $angle deg under 8 cm and 8 deg" \
+  "h < 0.08 && a < 8" -v h="$height" -v a="$angle"
 
 summary_of quadruped_trot_fast_distributed 5.5
 forward=$(json_get "$json" forward_rms_error_mps)
