@@ -65,6 +65,7 @@ const control::MotionCommand& CommandFollower::update(double t) {
     smoothed_.roll = approach(smoothed_.roll, target.roll, l.angle_rate, dt);
     smoothed_.pitch = approach(smoothed_.pitch, target.pitch, l.angle_rate, dt);
     smoothed_.stop = target.stop;
+    smoothed_.gait = target.gait;
   }
   last_t_ = t;
   return smoothed_;

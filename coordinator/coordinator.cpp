@@ -32,6 +32,9 @@ Coordinator::Coordinator(const config::Scenario& scenario)
 void Coordinator::reset() {
   admm_.reset();
   commands_.reset();
+  // A new run: the gait as configured again, the feet's lift-off points forgotten.
+  references_ = std::make_unique<ReferenceGenerator>(scenario_.config, robot_);
+  references_->scheduler().start(scenario_.stand);
   first_ = true;
   have_command_ = false;
   last_ref_twist_.clear();
@@ -59,6 +62,7 @@ int Coordinator::begin_tick(const control::RobotState& s, std::int64_t tick) {
   const control::MotionCommand& c = commands_.update(s.time);
   references_->set_command({c.forward, c.lateral, c.yaw_rate});
   references_->set_pose(c.trunk_height, c.roll, c.pitch);
+  if (!c.gait.empty()) references_->set_gait(c.gait, s.time);
   const std::vector<control::StageReference> ref = references_->make(s.time, s.q, s.v);
   shift_consensus(ref);
   set_tick_inputs(s, tick, ref);

@@ -68,6 +68,7 @@ double ContactScheduler::next_touchdown(int foot, double t) const {
 ReferenceGenerator::ReferenceGenerator(const config::Config& config, const rbd::Model& robot)
     : config_(config),
       robot_(robot),
+      gait_(config.gait),
       scheduler_(config.gait, config.robot.feet),
       height_(config.gait.base_height) {
   rbd::Data data(robot);
@@ -86,6 +87,13 @@ ReferenceGenerator::ReferenceGenerator(const config::Config& config, const rbd::
   liftoff_.assign(foot_frames_.size(), Vector3::Zero());
   was_stance_.assign(foot_frames_.size(), true);
   weight_ = robot.total_mass() * 9.81;
+}
+
+void ReferenceGenerator::set_gait(const std::string& type, double t) {
+  if (type == gait_.type) return;
+  gait_.type = type;
+  scheduler_ = ContactScheduler(gait_, config_.robot.feet);
+  scheduler_.start(t);
 }
 
 std::vector<Vector3> ReferenceGenerator::foot_positions(const VectorX& q) const {

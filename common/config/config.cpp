@@ -1,5 +1,7 @@
 #include "common/config/config.hpp"
 
+#include "common/control/motion_command.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -216,8 +218,6 @@ void check_subsystem(const Config& config, const SubsystemConfig& sub,
   }
 }
 
-bool known_gait(const std::string& type) {
-  return type == "stand" || type == "trot" || type == "pace" || type == "crawl" || type == "bound";
-}
+bool known_gait(const std::string& type) { return control::is_gait(type); }
 
 }  // namespace concord::config

@@ -103,7 +103,7 @@ std::vector<control::TimedCommand> command_timeline(const YAML::Node& root, cons
     if (!e.IsMap() || !e["t"]) throw std::runtime_error(f + ": expected a map with t");
     for (const auto& kv : e) {
       static const char* const known[] = {"t",    "forward", "lateral", "yaw_rate", "trunk_height",
-                                          "roll", "pitch",   "stop"};
+                                          "roll", "pitch",   "stop",    "gait"};
       const std::string key = kv.first.as<std::string>();
       if (std::find(std::begin(known), std::end(known), key) == std::end(known))
         throw std::runtime_error(f + ": unknown key '" + key + "'");
@@ -118,6 +118,11 @@ std::vector<control::TimedCommand> command_timeline(const YAML::Node& root, cons
     c.roll = number(e, f, "roll", c.roll);
     c.pitch = number(e, f, "pitch", c.pitch);
     if (e["stop"]) c.stop = e["stop"].as<bool>();
+    if (e["gait"]) {
+      c.gait = e["gait"].as<std::string>();
+      if (!control::is_gait(c.gait))
+        throw std::runtime_error(f + ".gait: unknown gait '" + c.gait + "'");
+    }
     out.push_back({t, c});
   }
   return out;

@@ -264,6 +264,7 @@ void to_message(const control::MotionCommand& c, double sim_time, concord::motio
   msg.roll = c.roll;
   msg.pitch = c.pitch;
   msg.stop = c.stop;
+  msg.gait = c.gait;
   msg.deadman_timeout = c.deadman_timeout;
   msg.source = c.source;
 }
@@ -276,6 +277,7 @@ void from_message(const concord::motion_command_t& msg, control::MotionCommand& 
   c.roll = msg.roll;
   c.pitch = msg.pitch;
   c.stop = msg.stop;
+  c.gait = msg.gait;
   c.deadman_timeout = msg.deadman_timeout;
   c.source = msg.source;
 }

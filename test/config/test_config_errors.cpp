@@ -180,6 +180,14 @@ TEST(ScenarioCommands, TimelineDefaultsErrorsAndCarriedFields) {
   expect_error([&] { config::load_scenario(order); }, {order, "commands[1].t", "increase"});
   const auto limit =
       write_file(tmp, "limit.yaml", head + "  - {t: 0}\ncommand_limits: {height_rate: -1}\n");
+  // A gait switch in the timeline.
+  const auto sw = config::load_scenario(dir + "quadruped_gait_switch_distributed.yaml");
+  ASSERT_EQ(sw.commands.size(), 4u);
+  EXPECT_EQ(sw.commands[2].command.gait, "crawl");
+  EXPECT_EQ(sw.commands[2].command.forward, 0.3);  // carried over
+  EXPECT_EQ(sw.commands[3].command.gait, "trot");
+  const auto hop = write_file(tmp, "hop.yaml", head + "  - {t: 0, gait: hop}\n");
+  expect_error([&] { config::load_scenario(hop); }, {hop, "commands[0].gait", "hop"});
   // A motion's own gait over the robot config's.
   const auto bound = config::load_scenario(dir + "quadruped_bound_distributed.yaml");
   EXPECT_EQ(bound.config.gait.type, "bound");

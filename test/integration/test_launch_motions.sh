@@ -9,6 +9,8 @@
 #   way at over 60 % of the command. Section 8 asks for more (crawl within 15 %, the others an RMS
 #   error below 0.05 m/s), which the distributed controller does not reach yet (docs/motions.md has
 #   the measured figures); these guard against regressions;
+# - a switch trot -> crawl -> trot while moving at 0.3 m/s: no fall, over 60 % of the speed after
+#   each switch (section 8: within 15 %; not reached yet by the crawl, docs/motions.md);
 # - the standing pose changes (height 0.30 and 0.42 m, pitch +15 and -15 degrees): no fall, four
 #   holds scored, their errors under 8 cm and 8 degrees (section 8 asks for 1 cm and 2 degrees:
 #   not reached yet, docs/motions.md).
@@ -57,6 +59,14 @@ check "pose: four holds scored ($holds)" "h == 4" -v h="$holds"
 check "pose: no fall" "f == 0" -v f="$(json_get "$json" falls)"
 check "pose: height error $height m and angle error $angle deg under 8 cm and 8 deg" \
   "h < 0.08 && a < 8" -v h="$height" -v a="$angle"
+
+launch_lockstep quadruped_gait_switch_distributed 12 240
+json=$run_dir/summary.json
+check "gait switch: no fall" "f == 0" -v f="$(json_get "$json" falls)"
+read -r crawl _ < <("$probe" "$run_dir/lcm.log" forward-speed 6 8)
+read -r trot _ < <("$probe" "$run_dir/lcm.log" forward-speed 10 12)
+check "gait switch: crawling at $crawl m/s after trot -> crawl, trotting at $trot m/s after crawl -> trot (over 60 % of 0.3)" \
+  "c > 0.18 && t > 0.18" -v c="${crawl:-0}" -v t="${trot:-0}"
 
 summary_of quadruped_trot_fast_distributed 5.5
 forward=$(json_get "$json" forward_rms_error_mps)

@@ -651,6 +651,10 @@ TEST(ValidateMotionCommand, FiniteAndWithinWhatCanBeAsked) {
   msg.stop = 3;
   expect_error(find_error(msg), {"motion_command_t.stop"});
   msg.stop = 0;
+  msg.gait = "gallop";
+  expect_error(find_error(msg), {"motion_command_t.gait", "gallop"});
+  msg.gait = "crawl";
+  EXPECT_EQ(find_error(msg), std::nullopt);
   msg.deadman_timeout = -1;
   expect_error(find_error(msg), {"motion_command_t.deadman_timeout"});
 }

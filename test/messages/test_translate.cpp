@@ -246,6 +246,7 @@ TEST(Translate, MotionCommandRoundTrip) {
   c.roll = 0.05;
   c.pitch = -0.1;
   c.stop = true;
+  c.gait = "crawl";
   c.deadman_timeout = 0.5;
   c.source = "teleop";
   concord::motion_command_t m;

@@ -1,6 +1,8 @@
 #include <algorithm>
 #include "concord/lcm/validate.hpp"
 
+#include "common/control/motion_command.hpp"
+
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -520,6 +522,8 @@ std::optional<std::string> find_error(const concord::motion_command_t& msg) {
   }
   CONCORD_RETURN_IF_ERROR(check_scalar(type, "trunk_height", msg.trunk_height, Sign::kNotNegative));
   CONCORD_RETURN_IF_ERROR(check_boolean(type, "stop", msg.stop));
+  if (!msg.gait.empty() && !control::is_gait(msg.gait))
+    return std::string(type) + ".gait is '" + msg.gait + "', not a gait concord has";
   CONCORD_RETURN_IF_ERROR(
       check_scalar(type, "deadman_timeout", msg.deadman_timeout, Sign::kNotNegative));
   return std::nullopt;
