@@ -34,7 +34,8 @@ import json, sys
 out, duration, rows = sys.argv[1], sys.argv[2], sys.argv[3:]
 lines = [f"# Motions: measured ({duration} s each, lockstep; `tools/motion_table.sh`)", "",
          "Tracking: RMS error of the instantaneous heading-frame velocity against the last command,",
-         "from 2 s after it to the end (DESIGN.md section 8; `concord_log_summary`'s tracking line).", "",
+         "from 2 s after it to the end (DESIGN.md section 8; `concord_log_summary`'s tracking line).",
+         "The gait switch and the pose are scored per segment instead: docs/motions.md.", "",
          "| scenario | falls | command (fwd, lat m/s; yaw rad/s) | RMS error fwd / lat / yaw | mean fwd / lat / yaw | tick median ms | ADMM it/tick |",
          "|---|---|---|---|---|---|---|"]
 for row in rows:
@@ -45,8 +46,11 @@ for row in rows:
         lines.append(f"| {name} | run failed | | | | | |")
         continue
     cmd = f"{d['command_forward_mps']:.2f}, {d['command_lateral_mps']:.2f}; {d['command_yaw_rate_radps']:.2f}"
-    err = f"{d['forward_rms_error_mps']:.3f} / {d['lateral_rms_error_mps']:.3f} / {d['yaw_rate_rms_error_radps']:.3f}"
-    mean = f"{d.get('tracking_mean_forward_mps', float('nan')):.3f} / {d.get('tracking_mean_lateral_mps', float('nan')):.3f} / {d.get('tracking_mean_yaw_rate_radps', float('nan')):.3f}"
+    if d.get('tracking_window_s', 0) < 1:  # the last command came within 3 s of the end
+        err = mean = "n/a (the last command too close to the end)"
+    else:
+        err = f"{d['forward_rms_error_mps']:.3f} / {d['lateral_rms_error_mps']:.3f} / {d['yaw_rate_rms_error_radps']:.3f}"
+        mean = f"{d.get('tracking_mean_forward_mps', float('nan')):.3f} / {d.get('tracking_mean_lateral_mps', float('nan')):.3f} / {d.get('tracking_mean_yaw_rate_radps', float('nan')):.3f}"
     tick = 1e3 * d.get('tick_time_median_s', float('nan'))
     admm = d.get('admm_iterations_mean', float('nan'))
     lines.append(f"| {name} | {d['falls']} | {cmd} | {err} | {mean} | {tick:.2f} | {admm:.2f} |")
