@@ -201,7 +201,7 @@ EndEffector::EndEffector(const std::string& config_path) {
   enabled_ = true;
 }
 
-double EndEffector::error(const concord::robot_state_t& s) {
+double EndEffector::error(const concord::robot_state_t& s, const concord::rbd::Vector3* target) {
   if (s.num_joints != model_.num_joints() || s.q.size() != static_cast<std::size_t>(s.num_joints)) {
     ++mismatched_;
     return kNan;
@@ -216,7 +216,9 @@ double EndEffector::error(const concord::robot_state_t& s) {
   for (int i = 0; i < s.num_joints; ++i) q[7 + i] = s.q[static_cast<std::size_t>(i)];
   if (!q.allFinite()) return kNan;
   concord::rbd::forward_kinematics(model_, *data_, q);
-  return (concord::rbd::frame_position_in_base(model_, *data_, frame_) - target_).norm();
+  return (concord::rbd::frame_position_in_base(model_, *data_, frame_) -
+          (target ? *target : target_))
+      .norm();
 }
 
 RunReport::RunReport(const RunLog& run, double mpc_rate, EndEffector& ee) : run_(run) {
@@ -263,7 +265,7 @@ void RunReport::index_ticks(EndEffector& ee) {
   std::map<std::int64_t, double> horizon;
   for (const auto& d : horizon_disagreement(run_)) horizon[d.tick] = d.value;
   const std::map<std::int64_t, double> ee_error =
-      evaluate_end_effector(ee, states, first_moving_tick(iterates));
+      evaluate_end_effector(ee, states, iterates, first_moving_tick(iterates));
 
   rows_.reserve(run_.mpc_timing.size());
   for (const auto& logged : run_.mpc_timing) {
@@ -297,6 +299,7 @@ void RunReport::index_ticks(EndEffector& ee) {
 
 std::map<std::int64_t, double> RunReport::evaluate_end_effector(EndEffector& ee,
                                                                 const StateIndex& states,
+                                                                const IterateIndex& iterates,
                                                                 std::int64_t first_moving) {
   std::map<std::int64_t, double> ee_error;
   if (!ee.enabled()) {
@@ -308,8 +311,22 @@ std::map<std::int64_t, double> RunReport::evaluate_end_effector(EndEffector& ee,
   if (first_moving >= 0) {
     if (auto it = states.find(first_moving); it != states.end()) ee_from_ = it->second->sim_time;
   }
+  if (!run_.active_commands.empty()) {  // a timeline: scored from 2 s after its last command
+    const double from = run_.active_commands.back().msg.sim_time + kTrackingDelay;
+    ee_from_ = std::isnan(ee_from_) ? from : std::max(ee_from_, from);
+  }
   for (const auto& [tick, state] : states) {
-    const double e = ee.error(*state);
+    // Against the tick's own reference (stage 0 of its iterate) when the iterate carries one.
+    concord::rbd::Vector3 target;
+    const concord::rbd::Vector3* ref = nullptr;
+    if (auto it = iterates.find(tick); it != iterates.end()) {
+      const auto& p = it->second->end_effector_position;
+      if (!p.empty() && (p[0][0] != 0 || p[0][1] != 0 || p[0][2] != 0)) {
+        target = concord::rbd::Vector3(p[0][0], p[0][1], p[0][2]);
+        ref = &target;
+      }
+    }
+    const double e = ee.error(*state, ref);
     ee_error[tick] = e;
     ++ee_states_;
     if (!(state->sim_time < ee_from_)) ee_errors_.push_back(e);  // all states if ee_from_ is NaN
@@ -603,17 +620,24 @@ void RunReport::write_end_effector(std::ostream& o) const {
     return;
   }
   const Stats e = stats_of(ee_errors_);
-  o << ee_frame_ << " to its target (" << fmt("%.3f", ee_target_[0]) << ", "
-    << fmt("%.3f", ee_target_[1]) << ", " << fmt("%.3f", ee_target_[2])
-    << ") m in the trunk frame: ";
+  o << ee_frame_ << " to its reference (each tick's, trunk frame; the config's ("
+    << fmt("%.3f", ee_target_[0]) << ", " << fmt("%.3f", ee_target_[1]) << ", "
+    << fmt("%.3f", ee_target_[2]) << ") m): ";
   if (e.count == 0) {
     o << "none (no robot state";
   } else {
-    o << "median " << fmt("%.4f", e.median) << " m, p90 " << fmt("%.4f", e.p90) << " m, max "
-      << fmt("%.4f", e.max) << " m (" << e.count << " robot states";
+    double sum = 0;
+    std::size_t n = 0;
+    for (double x : ee_errors_) {
+      if (std::isfinite(x)) sum += x * x, ++n;
+    }
+    o << "median " << fmt("%.4f", e.median) << " m, RMS " << fmt("%.4f", std::sqrt(sum / n))
+      << " m, p90 " << fmt("%.4f", e.p90) << " m, max " << fmt("%.4f", e.max) << " m (" << e.count
+      << " robot states";
   }
   if (std::isfinite(ee_from_)) {
-    o << " from sim time " << fmt("%.3f", ee_from_) << " s, after the stand phase";
+    o << " from sim time " << fmt("%.3f", ee_from_)
+      << " s: after the stand phase and 2 s after the last command";
   } else {
     o << ", every phase: no stand phase seen";
   }

@@ -52,9 +52,10 @@ class EndEffector {
   /// States error() could not evaluate because their joints are not the model's.
   std::uint64_t mismatched() const { return mismatched_; }
 
-  /// m: |R_base^T (p_ee - p_base) - target| at the state (solver/ocp.cpp's end_effector_in_trunk);
+  /// m: |R_base^T (p_ee - p_base) - target| at the state (the end_effector cost term of
+  /// solver/cost_terms.cpp), against `target` (trunk frame) or, without one, the config's;
   /// NaN (and counted) when the state's joints are not the model's.
-  double error(const concord::robot_state_t& s);
+  double error(const concord::robot_state_t& s, const concord::rbd::Vector3* target = nullptr);
 
  private:
   bool enabled_ = false;
@@ -112,11 +113,13 @@ class RunReport {
 
   /// The first valid robot state of each tick.
   using StateIndex = std::map<std::int64_t, const concord::robot_state_t*>;
+  using IterateIndex = std::map<std::int64_t, const concord::admm_iterate_t*>;
 
   void collect_subsystems();
   void index_ticks(EndEffector& ee);
   /// The end-effector error of every state (by tick); fills the ee_* members.
   std::map<std::int64_t, double> evaluate_end_effector(EndEffector& ee, const StateIndex& states,
+                                                       const IterateIndex& iterates,
                                                        std::int64_t first_moving);
   void budget_from(double mpc_rate_option);
   /// Index of subsystem name (upper case) in one MPC_TIMING message, -1 if absent.

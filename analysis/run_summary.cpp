@@ -316,6 +316,63 @@ void summarize_holds(const RunLog& run, const std::vector<const concord::robot_s
   }
 }
 
+/// Pushes: each SIM_CONTROL push, its lateral drift and recovery time (RunSummary::Push).
+void summarize_pushes(const RunLog& run, const std::vector<const concord::robot_state_t*>& states,
+                      RunSummary& s) {
+  std::vector<const concord::sim_control_t*> pushes;
+  for (const auto& logged : run.sim_control) {
+    if (logged.msg.action == concord::sim_control_t::ACTION_PUSH) pushes.push_back(&logged.msg);
+  }
+  for (std::size_t i = 0; i < pushes.size(); ++i) {
+    const concord::sim_control_t& m = *pushes[i];
+    const std::int64_t until = i + 1 < pushes.size() ? pushes[i + 1]->utime : INT64_MAX;
+    std::vector<const concord::robot_state_t*> span;  // from the push to the next one
+    for (const auto* st : states) {
+      if (st->utime >= m.utime && st->utime < until) span.push_back(st);
+    }
+    if (span.empty()) continue;
+    RunSummary::Push p;
+    p.time = span.front()->sim_time;
+    for (int d = 0; d < 3; ++d) p.force[d] = m.force[d];
+    p.duration = m.duration;
+    const double* q0 = span.front()->base_quaternion;
+    const double yaw =
+        std::atan2(2 * (q0[0] * q0[3] + q0[1] * q0[2]), 1 - 2 * (q0[2] * q0[2] + q0[3] * q0[3]));
+    const Eigen::Vector3d lateral(-std::sin(yaw), std::cos(yaw), 0);
+    const Eigen::Vector3d p0(span.front()->base_position[0], span.front()->base_position[1], 0);
+    std::vector<std::pair<double, double>> velocity;  // (sim time, lateral velocity)
+    for (const auto* st : span) {
+      const Eigen::Vector3d pos(st->base_position[0], st->base_position[1], 0);
+      p.max_lateral_drift = std::max(p.max_lateral_drift, std::abs((pos - p0).dot(lateral)));
+      const double* q = st->base_quaternion;
+      const Eigen::Quaterniond r(q[0], q[1], q[2], q[3]);
+      const Eigen::Vector3d v_world =
+          r.normalized() * Eigen::Vector3d(st->base_linear_velocity[0], st->base_linear_velocity[1],
+                                           st->base_linear_velocity[2]);
+      velocity.emplace_back(st->sim_time, v_world.dot(lateral));
+    }
+    // The trailing one-cycle mean at each state from the push's end; recovered from the last
+    // state after which every mean is within the bound.
+    const double end = p.time + p.duration;
+    double recovered = std::nan("");
+    std::size_t from = 0;
+    double sum = 0;
+    for (std::size_t j = 0; j < velocity.size(); ++j) {
+      sum += velocity[j].second;
+      while (velocity[j].first - velocity[from].first > kPushCycle) sum -= velocity[from++].second;
+      if (velocity[j].first < end + kPushCycle) continue;  // a full cycle after the push's end
+      const bool settled = std::abs(sum / static_cast<double>(j - from + 1)) <= kPushSettled;
+      if (!settled) {
+        recovered = std::nan("");
+      } else if (std::isnan(recovered)) {
+        recovered = velocity[j].first;
+      }
+    }
+    p.recovery_time = recovered - end;
+    s.pushes.push_back(p);
+  }
+}
+
 /// Timing: tick time (MPC_TIMING) and every solver's answers.
 void summarize_timing(const RunLog& run, RunSummary& s) {
   std::vector<double> tick_times;
@@ -395,6 +452,7 @@ RunSummary summarize(const RunLog& run) {
     summarize_falls(states, s);
     summarize_tracking(run, states, s);
     summarize_holds(run, states, s);
+    summarize_pushes(run, states, s);
   }
   summarize_timing(run, s);
   summarize_admm(run, state_ticks, s);
@@ -467,6 +525,18 @@ void print_text(std::ostream& out, const RunSummary& s) {
     o << ", roll " << fmt("%.1f", h.roll * kDeg) << ", pitch " << fmt("%.1f", h.pitch * kDeg)
       << " deg (max error " << fmt("%.1f", h.max_angle_error * kDeg) << " deg) over its last "
       << fmt("%.0f", kHoldScore) << " s\n";
+  }
+  for (const auto& p : s.pushes) {
+    o << "push        t " << fmt("%.2f", p.time) << " s: (" << fmt("%.0f", p.force[0]) << ", "
+      << fmt("%.0f", p.force[1]) << ", " << fmt("%.0f", p.force[2]) << ") N for "
+      << fmt("%.2f", p.duration) << " s: largest lateral drift " << fmt("%.3f", p.max_lateral_drift)
+      << " m, recovered ";
+    if (std::isnan(p.recovery_time)) {
+      o << "never (one-cycle mean lateral velocity beyond " << fmt("%.2f", kPushSettled)
+        << " m/s to the end)\n";
+    } else {
+      o << fmt("%.2f", p.recovery_time) << " s after its end\n";
+    }
   }
   o << "tick time   ";
   if (s.tick_time.count == 0) {
@@ -594,6 +664,17 @@ void print_json(std::ostream& out, const RunSummary& s) {
     json.integer("holds", static_cast<std::int64_t>(s.holds.size()));
     json.number("hold_max_height_error_m", height);
     json.number("hold_max_angle_error_deg", angle * kDeg);
+  }
+  {
+    double drift = 0, recovery = 0;  // the worst push; recovery NaN if any never recovered
+    for (const auto& p : s.pushes) {
+      drift = std::max(drift, p.max_lateral_drift);
+      recovery = std::isnan(p.recovery_time) ? nan : std::max(recovery, p.recovery_time);
+      if (std::isnan(recovery)) break;
+    }
+    json.integer("pushes", static_cast<std::int64_t>(s.pushes.size()));
+    json.number("push_max_lateral_drift_m", drift);
+    json.number("push_recovery_time_s", recovery);
   }
   json.integer("horizon_disagreement_count",
                static_cast<std::int64_t>(s.horizon_disagreement.count));

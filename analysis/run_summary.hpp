@@ -6,6 +6,7 @@
 /// Printed by concord_log_summary as text or as one flat JSON object. Falls are
 /// concord::control::fallen (common/control/fall.hpp), the rule the simulator counts by.
 
+#include <cmath>
 #include <cstdint>
 #include <iosfwd>
 #include <string>
@@ -47,6 +48,9 @@ inline constexpr double kTrackingDelay = 2.0;
 /// s at the end of a pose hold over which it is scored, and the shortest hold that is scored.
 inline constexpr double kHoldScore = 1.0;
 inline constexpr double kHoldMinimum = 2.0;
+/// Push recovery: the averaging window (one trot cycle at 1.4 Hz) and the settled bound (m/s).
+inline constexpr double kPushCycle = 1.0 / 1.4;
+inline constexpr double kPushSettled = 0.05;
 
 struct RunSummary {
   std::string path;
@@ -104,6 +108,20 @@ struct RunSummary {
     double max_angle_error = 0;   ///< rad, roll or pitch, over the same
   };
   std::vector<Hold> holds;
+
+  /// A push on the trunk (SIM_CONTROL ACTION_PUSH, DESIGN.md section 8), against the robot from
+  /// the push to the next one or the end of the log: lateral is along the heading frame's y axis
+  /// at the push.
+  struct Push {
+    double time = 0;               ///< s, sim time of the first robot state after it
+    double force[3] = {0, 0, 0};   ///< N, world
+    double duration = 0;           ///< s
+    double max_lateral_drift = 0;  ///< m, largest lateral displacement from where it began
+    /// s from the push's end until the lateral velocity, averaged over the last kPushCycle s,
+    /// stays within kPushSettled of zero; NaN if it never does.
+    double recovery_time = std::nan("");
+  };
+  std::vector<Push> pushes;
 
   // Timing.
   Stats tick_time;  ///< s, MPC_TIMING.tick_time

@@ -99,7 +99,7 @@ void set_centralized_wrench(const config::Config& cfg, solver::OcpProblem& p) {
     if (p.subsystem().name == half) self = static_cast<int>(answers.size());
     solver::OcpProblem h(cfg, half);
     standing(h);
-    const VectorX x = h.restrict_from(whole, s.x());
+    const VectorX x = solver::restrict_from(h, whole, s.x(), {});
     h.evaluate(x.data());
     answers.emplace_back();
     solver::solution_terms(h, x, answers.back());
@@ -109,7 +109,8 @@ void set_centralized_wrench(const config::Config& cfg, solver::OcpProblem& p) {
   ac.rho = 1;
   coordinator::Admm admm(ac, static_cast<int>(answers.size()), cfg.ocp.stage_dt);
   admm.update(answers);
-  for (int k = 0; k < p.num_stages(); ++k) p.admm().wrench[k] = admm.wrench(self, k);
+  solver::AdmmTerms& terms = solver::add_admm_terms(p);
+  for (int k = 0; k < p.num_stages(); ++k) terms.wrench[k] = admm.wrench(self, k);
 }
 
 void run(const config::Config& cfg, const std::string& name, int calls, int threads) {
@@ -148,7 +149,7 @@ void run(const config::Config& cfg, const std::string& name, int calls, int thre
     problems.push_back(std::make_unique<solver::OcpProblem>(cfg, name, threads));
     solver::OcpProblem& copy = *problems.back();
     standing(copy);
-    copy.admm() = p.admm();
+    solver::add_admm_terms(copy) = solver::add_admm_terms(p);
     solver::SolverOptions rti;
     rti.extra = g_extra;
     set_linear_solver(ls, rti);

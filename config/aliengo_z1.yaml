@@ -56,20 +56,21 @@ ocp:
     - {count: 12, dt: 0.03}
   friction_mu: 0.5                         # linear pyramid; the simulator has 0.8 on purpose
   max_normal_force: 400                    # N per foot
-  weights:                                 # each stage term is multiplied by its stage's dt
-    base_height: 500
-    base_xy: 50
-    base_orientation: 125                  # on Log(R_ref^T R) (rad): 500 / 4 (the former vector part ~ angle / 2)
-    base_linear_velocity: 20
-    base_angular_velocity: 5
-    joint_posture: 5
-    joint_velocity: 0.05
-    swing_foot_height: 2000
-    swing_foot_xy: 0
-    torque: 1.0e-3
-    force: 1.0e-2                          # toward m g / n_stance on each stance foot
-    end_effector: 1000                     # position of the end effector in the trunk frame
-    terminal_factor: 5                     # terminal cost = factor x stage cost (last stage's dt)
+  terminal_factor: 5                       # terminal stage weight = 5 x the last stage's dt
+  # The cost: a list of terms (solver/cost_terms.hpp, docs/ocp.md), each 1/2 w |r|^2 per stage
+  # times the stage's dt; `weight` is one number or one per component ([x, y, z]); `stages` is
+  # all (default), running (k < N) or terminal (k = N). Base terms scale with the base_share.
+  costs:
+    - {term: base_position, weight: [50, 50, 500]}       # toward the reference (m)
+    - {term: base_orientation, weight: 125}              # Log(R_ref^T R) (rad)
+    - {term: base_linear_velocity, weight: 20}           # base frame (m/s)
+    - {term: base_angular_velocity, weight: 5}           # base frame (rad/s)
+    - {term: joint_posture, weight: 5}                   # toward robot.nominal_joints (rad)
+    - {term: joint_velocity, weight: 0.05}               # toward 0 (rad/s)
+    - {term: swing_foot, weight: [0, 0, 2000]}           # swing feet toward their trajectory (m)
+    - {term: end_effector, weight: 1000}                 # in the trunk frame, toward its target (m)
+    - {term: torque, weight: 1.0e-3, stages: running}   # toward 0 (N m)
+    - {term: contact_force, weight: 1.0e-2, stages: running}  # toward m g / n_stance (N)
 
 gait:
   type: trot                               # stand | trot | pace | crawl

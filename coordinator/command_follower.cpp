@@ -66,6 +66,11 @@ const control::MotionCommand& CommandFollower::update(double t) {
     smoothed_.pitch = approach(smoothed_.pitch, target.pitch, l.angle_rate, dt);
     smoothed_.stop = target.stop;
     smoothed_.gait = target.gait;
+    // The end effector's own path is smooth (a circle's radius ramps in): taken as it is.
+    smoothed_.end_effector = target.end_effector;
+    smoothed_.end_effector_trajectory = target.end_effector_trajectory;
+    smoothed_.end_effector_radius = target.end_effector_radius;
+    smoothed_.end_effector_frequency = target.end_effector_frequency;
   }
   last_t_ = t;
   return smoothed_;

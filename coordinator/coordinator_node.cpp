@@ -128,6 +128,24 @@ void CoordinatorNode::publish_command() {
 
 void CoordinatorNode::publish_tick() {
   const control::TickRecord& r = runner_.record();
+  // The scenario's pushes, before this tick's command: a lockstep simulator reads them before it
+  // steps on the command.
+  for (const config::Push& p :
+       config::take_due_pushes(coordinator_.scenario().pushes, r.sim_time, next_push_)) {
+    concord::sim_control_t m{};
+    m.utime = clock::wall_utime();
+    m.seq = seq_push_++;
+    m.action = concord::sim_control_t::ACTION_PUSH;
+    for (int d = 0; d < 3; ++d) m.force[d] = p.force[d];
+    m.duration = p.duration;
+    lcm_.publish(channels::SIM_CONTROL, &m);
+    if (output_.event) {
+      char text[160];
+      std::snprintf(text, sizeof text, "push (%.0f, %.0f, %.0f) N for %.2f s at t = %.2f s",
+                    p.force[0], p.force[1], p.force[2], p.duration, r.sim_time);
+      output_.event(text);
+    }
+  }
   messages::to_message(r.command, r.tick, command_msg_);
   publish_command();
   messages::to_message(r, static_cast<std::int64_t>(filter_.total_dropped()), status_msg_);

@@ -18,6 +18,7 @@
 #include <concord/motion_command_t.hpp>
 #include <concord/joint_command_t.hpp>
 #include <concord/mpc_timing_t.hpp>
+#include <concord/sim_control_t.hpp>
 #include <concord/robot_state_t.hpp>
 #include <concord/subsystem_solution_t.hpp>
 #include <lcm/lcm-cpp.hpp>
@@ -85,6 +86,8 @@ class CoordinatorNode : private SolverLink {
   concord::mpc_timing_t timing_msg_;
   concord::motion_command_t motion_msg_, active_msg_;
   std::int64_t seq_active_ = 0;
+  std::int64_t seq_push_ = 0;
+  std::size_t next_push_ = 0;  ///< the scenario's next push (config::take_due_pushes)
   control::RobotState state_;
   control::SubsystemSolution answer_;
   std::int64_t seq_command_ = 0, seq_status_ = 0, seq_timing_ = 0;

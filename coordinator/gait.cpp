@@ -111,6 +111,31 @@ std::vector<Vector3> ReferenceGenerator::foot_positions(const VectorX& q) const 
   return out;
 }
 
+void ReferenceGenerator::set_end_effector(const control::MotionCommand& c, double t) {
+  const control::MotionCommand& e = end_effector_;
+  if (c.end_effector == e.end_effector && c.end_effector_trajectory == e.end_effector_trajectory &&
+      c.end_effector_radius == e.end_effector_radius &&
+      c.end_effector_frequency == e.end_effector_frequency) {
+    return;
+  }
+  end_effector_ = c;
+  end_effector_start_ = t;
+}
+
+Vector3 ReferenceGenerator::end_effector_at(double t) const {
+  const control::MotionCommand& e = end_effector_;
+  const bool set = e.end_effector[0] != 0 || e.end_effector[1] != 0 || e.end_effector[2] != 0;
+  const auto& target = set ? e.end_effector : config_.robot.end_effector_target;
+  Vector3 p(target[0], target[1], target[2]);
+  if (e.end_effector_trajectory == "circle") {
+    const double tau = std::max(0.0, t - end_effector_start_);
+    const double r = e.end_effector_radius * std::min(1.0, tau);  // grows over the first 1 s
+    const double phase = 2 * kPi * e.end_effector_frequency * tau;
+    p += r * Vector3(0, std::sin(phase), std::cos(phase));
+  }
+  return p;
+}
+
 std::vector<control::StageReference> ReferenceGenerator::make(double t, const VectorX& q,
                                                               const VectorX& v) {
   const auto& dt = config_.ocp.stage_dt;
@@ -178,6 +203,7 @@ std::vector<control::StageReference> ReferenceGenerator::make(double t, const Ve
           radius + config_.gait.step_height * 0.5 * (1 - std::cos(2 * kPi * s_phase));
     }
     s.nominal_force = weight_ / std::max(1, stance);
+    s.end_effector_position = end_effector_at(tk);
     if (k < N) tk += dt[k];
   }
   return ref;

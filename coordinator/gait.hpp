@@ -7,6 +7,7 @@
 
 #include "common/config/config.hpp"
 #include "common/rbd/model.hpp"
+#include "common/control/motion_command.hpp"
 #include "common/control/stage_reference.hpp"
 
 namespace concord::coordinator {
@@ -62,6 +63,9 @@ class ReferenceGenerator {
     pitch_ = pitch;
   }
   const VelocityCommand& command() const { return command_; }
+  /// The end-effector part of command c (control::MotionCommand), in force from time t; the
+  /// same request as before keeps its start time (a circle goes on).
+  void set_end_effector(const control::MotionCommand& c, double t);
   /// References for stages starting at t, t + dt_0, ... (q, v: the whole robot, measured).
   std::vector<control::StageReference> make(double t, const VectorX& q, const VectorX& v);
   /// World positions of the feet at q (robot foot order).
@@ -75,8 +79,12 @@ class ReferenceGenerator {
   VelocityCommand command_;
   std::vector<int> foot_frames_;
   std::vector<Vector3>
-      nominal_foot_base_;         ///< foot under its hip, base frame, at the nominal posture
-  std::vector<Vector3> liftoff_;  ///< where each foot last left the ground
+      nominal_foot_base_;                ///< foot under its hip, base frame, at the nominal posture
+  std::vector<Vector3> liftoff_;         ///< where each foot last left the ground
+  control::MotionCommand end_effector_;  ///< its end-effector fields, from end_effector_start_
+  double end_effector_start_ = 0;
+  /// The end-effector target at time t (trunk frame).
+  Vector3 end_effector_at(double t) const;
   std::vector<bool> was_stance_;
   double weight_;  ///< N
   double height_, roll_ = 0, pitch_ = 0;

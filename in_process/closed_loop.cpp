@@ -17,6 +17,7 @@ LoopResult run_closed_loop(InProcessController& controller, simulator::MujocoPla
   double x_start = 0, t_start = -1, height_sum = 0;
   int height_n = 0;
   std::int64_t tick = 0;
+  std::size_t next_push = 0;
   while (plant.time() < settings.duration - 1e-9) {
     const control::RobotState s = plant.state();
     if (!s.q.allFinite() || !s.v.allFinite()) {
@@ -39,6 +40,8 @@ LoopResult run_closed_loop(InProcessController& controller, simulator::MujocoPla
     if (result.ticks > 0) result.solve_times.push_back(r.tick_time);
     ++result.ticks;
     plant.set_command(command);
+    for (const config::Push& p : config::take_due_pushes(sc.pushes, s.time, next_push))
+      plant.push(Eigen::Vector3d(p.force[0], p.force[1], p.force[2]), p.duration);
     if (s.time >= t_window) {
       if (t_start < 0) {
         t_start = s.time;

@@ -1,5 +1,7 @@
 #include "solver/ipopt_solver.hpp"
 
+#include "solver/warm_start.hpp"
+
 #include <IpTNLP.hpp>
 #include <algorithm>
 #include <cstdlib>
@@ -49,18 +51,18 @@ class IpoptTnlp : public Ipopt::TNLP {
     return true;
   }
   bool eval_f(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ipopt::Number& f) override {
-    update(x, new_x);
+    update(x, new_x, false);
     f = p_.cost();
     return std::isfinite(f);
   }
   bool eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Number* g) override {
-    update(x, new_x);
+    update(x, new_x, true);
     std::copy(p_.gradient().data(), p_.gradient().data() + n, g);
     return true;
   }
   bool eval_g(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ipopt::Index m,
               Ipopt::Number* g) override {
-    update(x, new_x);
+    update(x, new_x, false);
     std::copy(p_.constraints().data(), p_.constraints().data() + m, g);
     return p_.constraints().allFinite();
   }
@@ -70,7 +72,7 @@ class IpoptTnlp : public Ipopt::TNLP {
       p_.jacobian_structure(rows, cols);
       return true;
     }
-    update(x, new_x);
+    update(x, new_x, true);
     std::copy(p_.jacobian_values().data(), p_.jacobian_values().data() + nele, values);
     return true;
   }
@@ -81,7 +83,7 @@ class IpoptTnlp : public Ipopt::TNLP {
       p_.hessian_structure(rows, cols);
       return true;
     }
-    update(x, new_x);
+    update(x, new_x, true);
     // Gauss-Newton: the cost's J^T W J, without the constraints' curvature.
     const auto& h = p_.hessian_values();
     for (Ipopt::Index i = 0; i < nele; ++i) values[i] = obj_factor * h[i];
@@ -116,10 +118,10 @@ class IpoptTnlp : public Ipopt::TNLP {
     evaluations_ = 0;
     iterations_ = 0;
     finite_ = false;
-    evaluated_ = false;  // the problem's inputs may have changed since the last call
+    level_ = 0;  // the problem's inputs may have changed since the last call
   }
-  /// The problem's caches hold the evaluation at x (the last point Ipopt asked for).
-  bool evaluated_at(const VectorX& x) const { return evaluated_ && x == last_x_; }
+  /// The problem's caches hold the full evaluation at x (the last point Ipopt asked for).
+  bool evaluated_at(const VectorX& x) const { return level_ == 2 && x == last_x_; }
 
   OcpProblem& p_;
   VectorX x_, z_l_, z_u_, lambda_;
@@ -129,21 +131,33 @@ class IpoptTnlp : public Ipopt::TNLP {
   Clock::time_point call_start_;
 
  private:
-  void update(const Ipopt::Number* x, bool new_x) {
-    if (!new_x && evaluated_) return;
+  /// Evaluates at x what Ipopt asks for: the values alone (eval_f, eval_g: a line-search trial
+  /// point needs no more), or with the derivatives (an accepted point).
+  void update(const Ipopt::Number* x, bool new_x, bool derivatives) {
+    if (new_x || level_ == 0) {
+      level_ = 0;
+      last_x_ = Eigen::Map<const VectorX>(x, p_.num_variables());
+      ++evaluations_;
+    }
+    const int need = derivatives ? 2 : 1;
+    if (level_ >= need) return;
     const auto t0 = Clock::now();
-    p_.evaluate(x);
-    last_x_ = Eigen::Map<const VectorX>(x, p_.num_variables());
-    evaluated_ = true;
-    ++evaluations_;
+    if (derivatives) {
+      p_.evaluate(x);
+    } else {
+      p_.evaluate_values(x);
+    }
+    level_ = need;
     eval_time_ += seconds_since(t0);
   }
-  bool evaluated_ = false;
+  int level_ = 0;  // at last_x_: 0 nothing, 1 values, 2 values and derivatives
   VectorX last_x_;
 };
 
 SubsystemSolver::SubsystemSolver(OcpProblem& problem, const SolverOptions& options)
     : problem_(problem),
+      admm_(add_admm_terms(problem)),
+      warm_start_(problem),
       options_(options),
       app_(IpoptApplicationFactory()),
       tnlp_(new IpoptTnlp(problem)),
@@ -231,12 +245,12 @@ SolveResult SubsystemSolver::solve() {
   IpoptTnlp& t = *tnlp_;
   const bool cold = !t.has_solution_;
   if (cold) {
-    t.x_ = problem_.initial_guess();
+    t.x_ = initial_guess(problem_, admm_.wrench);
     t.z_l_.setZero();
     t.z_u_.setZero();
     t.lambda_.setZero();
   }
-  problem_.prepare_warm_start(t.x_, t.z_l_, t.z_u_, t.lambda_);
+  warm_start_.prepare(t.x_, t.z_l_, t.z_u_, t.lambda_);
   app_->Options()->SetStringValue("warm_start_init_point", cold ? "no" : "yes");
   t.begin_call(options_.time_budget);
   const auto t0 = Clock::now();

@@ -8,8 +8,10 @@
 #include <utility>
 #include <vector>
 
+#include "solver/admm_terms.hpp"
 #include "solver/kkt_factor_cache.hpp"
 #include "solver/ocp.hpp"
+#include "solver/warm_start.hpp"
 
 namespace concord::solver {
 
@@ -51,13 +53,14 @@ class IpoptTnlp;
 
 class SubsystemSolver {
  public:
+  /// Adds the ADMM terms to problem's cost (admm(): zero until set).
   SubsystemSolver(OcpProblem& problem, const SolverOptions& options);
   ~SubsystemSolver();
   SubsystemSolver(const SubsystemSolver&) = delete;
   SubsystemSolver& operator=(const SubsystemSolver&) = delete;
 
   /// One call of Ipopt on the problem's current inputs. The first call (or after reset()) starts
-  /// from problem.initial_guess(); later ones from the last iterate via prepare_warm_start.
+  /// from initial_guess(); later ones from the last iterate (WarmStart, warm_start.hpp).
   SolveResult solve();
   /// Changes the iterations per call (e.g. many on the first tick, then one).
   void set_max_iterations(int n);
@@ -72,11 +75,15 @@ class SubsystemSolver {
   const VectorX& constraint_multipliers() const;
   bool has_solution() const;
   const SolverOptions& options() const { return options_; }
+  /// The ADMM inputs of the next call (solver/admm_terms.hpp).
+  AdmmTerms& admm() { return admm_; }
   /// The KKT pattern cache's counters (all zero with linear_solver "mumps").
   const KktFactorCacheStats& kkt_cache_stats() const { return kkt_cache_.stats(); }
 
  private:
   OcpProblem& problem_;
+  AdmmTerms& admm_;
+  WarmStart warm_start_;
   SolverOptions options_;
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app_;
   Ipopt::SmartPtr<IpoptTnlp> tnlp_;

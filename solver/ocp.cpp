@@ -50,17 +50,6 @@ void quat_exp_with_derivative(const Vector3& w, Eigen::Vector4d& e,
   de.bottomRows<3>() = s * rbd::Matrix3::Identity() + c2 * w * w.transpose();
 }
 
-/// r = R^T (p_ee - p_base) and dr/dq (tangent): R^T J_ee - [I 0 ..] on the base's linear part,
-/// + [r]x on its angular part (both base tangent parts are in the base frame).
-void end_effector_in_trunk(const rbd::Model& m, const rbd::Data& d, int frame, rbd::Matrix6X& J6,
-                           Vector3& r, MatrixX& dr) {
-  const rbd::Matrix3& R = d.R[0];
-  r = rbd::frame_position_in_base(m, d, frame);
-  rbd::frame_jacobian(m, d, frame, rbd::ReferenceFrame::kLocalWorldAligned, J6);
-  dr = R.transpose() * J6.topRows<3>();
-  dr.block<3, 3>(0, 0) -= rbd::Matrix3::Identity();
-  dr.block<3, 3>(0, 3) += rbd::skew(r);
-}
 }  // namespace
 
 struct OcpProblem::StageCache {
@@ -115,13 +104,12 @@ struct OcpProblem::StageCache {
   VectorX a;  // (v_{k+1} - v_k) / dt
   rbd::Matrix6X J6;
   rbd::Matrix3X dvdq, dvdv;
-  MatrixX Hq;                        // dense q-block of the cost Hessian
-  Vector3 ee_rel = Vector3::Zero();  // end effector in the trunk frame
-  MatrixX ee_rel_qc;                 // 3 x nq, its derivative in q's coordinates
-  MatrixX ee_dr;                     // 3 x nv, its derivative in the tangent space
-  // The stage's own variables at the last evaluation (see evaluate_stage).
+  MatrixX Hq;  // dense q-block of the cost Hessian
+  // The stage's own variables at the last evaluation, and what was computed there: 0 nothing,
+  // 1 values, 2 values and derivatives (see evaluate_stage).
   VectorX input;
   bool input_valid = false;
+  int level = 0;
 };
 
 OcpProblem::OcpProblem(const config::Config& config, const std::string& name, int threads)
@@ -193,8 +181,6 @@ OcpProblem::OcpProblem(const config::Config& config, const std::string& name, in
       model_.has_frame(config.robot.end_effector_frame) &&
       model_.frames[model_.frame_id(config.robot.end_effector_frame)].body != 0) {
     ee_frame_ = model_.frame_id(config.robot.end_effector_frame);
-    ee_target_ = Vector3(config.robot.end_effector_target[0], config.robot.end_effector_target[1],
-                         config.robot.end_effector_target[2]);
   }
   for (int k = 0; k <= N_; ++k) {
     cache_.push_back(std::make_unique<StageCache>(model_, nf_));
@@ -224,11 +210,33 @@ OcpProblem::OcpProblem(const config::Config& config, const std::string& name, in
     r.contact.assign(config.robot.feet.size(), true);
     r.foot_position.assign(config.robot.feet.size(), Vector3::Zero());
     r.nominal_force = weight;
+    for (int d = 0; d < 3; ++d) r.end_effector_position[d] = config.robot.end_effector_target[d];
   }
-  admm_.z.assign(N_ + 1, Vector6::Zero());
-  admm_.y.assign(N_ + 1, Vector6::Zero());
-  admm_.wrench.assign(N_, Vector6::Zero());
-  admm_.x_prev.setZero(n_);
+  for (auto& term : make_cost_terms(*this)) add_cost(std::move(term));
+}
+
+CostTerm& OcpProblem::add_cost(std::unique_ptr<CostTerm> term) {
+  std::vector<Residual> stages(N_ + 1);
+  for (int k = 0; k <= N_; ++k) {
+    const int d = term->dimension(*this, k);
+    stages[k].r.setZero(d);
+    stages[k].selection = term->selection();
+    if (stages[k].selection) {
+      stages[k].index.assign(d, 0);
+    } else {
+      stages[k].dq.setZero(d, nq_);
+    }
+  }
+  // A selection's indices are known only after its first residual; the Hessian's structure
+  // does not depend on them (the v, q and u diagonals are all in it).
+  residuals_.push_back(std::move(stages));
+  costs_.push_back(std::move(term));
+  term_cost_.setZero(static_cast<int>(costs_.size()));
+  return *costs_.back();
+}
+
+double OcpProblem::stage_weight(int k) const {
+  return k < N_ ? dt_[k] : config_.ocp.terminal_factor * dt_[N_ - 1];
 }
 
 OcpProblem::~OcpProblem() = default;
@@ -451,17 +459,24 @@ bool OcpProblem::stage_inputs_unchanged(int k, const double* x) {
   return same;
 }
 
-void OcpProblem::evaluate_stage(int k, const double* x) {
-  // A stage's dynamics, integration, foot and end-effector terms depend only on its own
-  // variables; a warm-started call starts where the last one ended, so most stages are unchanged
-  // at its first evaluation (the initial state and the ADMM terms change costs and stage 0 only).
-  if (stage_inputs_unchanged(k, x)) return;
+void OcpProblem::evaluate_stage(int k, const double* x, bool derivatives) {
+  // A stage's dynamics, integration and kinematics depend only on its own variables; a
+  // warm-started call starts where the last one ended, so most stages are unchanged at its first
+  // evaluation (the initial state and the ADMM terms change costs and stage 0 only).
   StageCache& c = *cache_[k];
+  if (!stage_inputs_unchanged(k, x)) c.level = 0;
+  const int level = derivatives ? 2 : 1;
+  if (c.level >= level) return;
+  c.level = level;
   const Eigen::Map<const VectorX> q(x + idx_q(k), nq_);
   c.q = q;
   c.q.segment<4>(3).normalize();
-  rbd::tangent_from_coordinates(model_, q, c.T);
   const bool terminal = k == N_;
+  if (!derivatives) {
+    evaluate_stage_values(k, x);
+    return;
+  }
+  rbd::tangent_from_coordinates(model_, q, c.T);
   if (terminal) {
     rbd::forward_kinematics(model_, c.data, c.q);
   } else {
@@ -494,10 +509,6 @@ void OcpProblem::evaluate_stage(int k, const double* x) {
     c.dquat_dquat = quat_right(e) * (Eigen::Matrix4d::Identity() - r * r.transpose()) / norm;
     c.dquat_dw = quat_left(r) * de * dt;
   }
-  if (ee_frame_ >= 0) {
-    end_effector_in_trunk(model_, c.data, ee_frame_, c.J6, c.ee_rel, c.ee_dr);
-    c.ee_rel_qc.noalias() = c.ee_dr * c.T;
-  }
   for (int i = 0; i < nf_; ++i) {
     rbd::frame_jacobian(model_, c.data, foot_frame_[i], rbd::ReferenceFrame::kLocalWorldAligned,
                         c.J6);
@@ -514,112 +525,82 @@ void OcpProblem::evaluate_stage(int k, const double* x) {
   }
 }
 
-void OcpProblem::add_costs(const double* xp) {
-  const Eigen::Map<const VectorX> x(xp, n_);
-  const config::CostWeights& W = config_.ocp.weights;
-  const double share = sub_.base_share;
-  cost_ = 0;
-  grad_.setZero();
-  VectorX& hd = hess_diag_;
-  hd.setZero(n_);
-  auto diag_term = [&](int i, double w, double r) {
-    cost_ += 0.5 * w * r * r;
-    grad_[i] += w * r;
-    hd[i] += w;
-  };
-  for (int k = 0; k <= N_; ++k) {
-    StageCache& c = *cache_[k];
-    c.Hq.setZero();
-    const StageReference& ref = ref_[k];
-    const double wk = k < N_ ? dt_[k] : W.terminal_factor * dt_[N_ - 1];
-    const int iq = idx_q(k), iv = idx_v(k);
-    // Base position and orientation (the subsystem's share of them).
-    for (int d = 0; d < 3; ++d) {
-      const double w = (d < 2 ? W.base_xy : W.base_height) * wk * share;
-      const double r = x[iq + d] - ref.base_position[d];
-      cost_ += 0.5 * w * r * r;
-      grad_[iq + d] += w * r;
-      c.Hq(d, d) += w;
-    }
-    {
-      // The rotation error r = Log(R_ref^T R) (rad, body frame), valid at any attitude; its
-      // Jacobian in the quaternion's coordinates is Jr^-1(r) times the tangent chain rule.
-      const Eigen::Quaterniond qk(c.q[3], c.q[4], c.q[5], c.q[6]);
-      const Vector3 r = rbd::log_quaternion(ref.base_orientation.conjugate() * qk);
-      const Eigen::Matrix<double, 3, 4> Jo =
-          rbd::right_jacobian_inverse_so3(r) * c.T.block<3, 4>(3, 3);
-      const double w = W.base_orientation * wk * share;
-      cost_ += 0.5 * w * r.squaredNorm();
-      grad_.segment<4>(iq + 3) += w * Jo.transpose() * r;
-      c.Hq.block<4, 4>(3, 3) += w * Jo.transpose() * Jo;
-    }
-    for (int d = 0; d < 3; ++d) {
-      diag_term(iv + d, W.base_linear_velocity * wk * share,
-                x[iv + d] - ref.base_linear_velocity[d]);
-      diag_term(iv + 3 + d, W.base_angular_velocity * wk * share,
-                x[iv + 3 + d] - ref.base_angular_velocity[d]);
-    }
-    for (int j = 0; j < nj_; ++j) {
-      const double w = W.joint_posture * wk, r = x[iq + 7 + j] - posture_[j];
-      cost_ += 0.5 * w * r * r;
-      grad_[iq + 7 + j] += w * r;
-      c.Hq(7 + j, 7 + j) += w;
-      diag_term(iv + 6 + j, W.joint_velocity * wk, x[iv + 6 + j]);
-    }
-    // Swing feet follow their trajectories (Gauss-Newton: J^T W J).
-    const StageReference& contact_ref = ref_[std::min(k, N_ - 1)];
-    for (int i = 0; i < nf_; ++i) {
-      if (contact_ref.contact[foot_robot_index_[i]]) continue;
-      const Vector3 target = ref.foot_position[foot_robot_index_[i]];
-      for (int d = 0; d < 3; ++d) {
-        const double w = (d == 2 ? W.swing_foot_height : W.swing_foot_xy) * wk;
-        if (w == 0) continue;
-        const double r = c.foot_pos[i][d] - target[d];
-        const auto J = c.foot_pos_qc[i].row(d);
-        cost_ += 0.5 * w * r * r;
-        grad_.segment(iq, nq_) += w * r * J.transpose();
-        c.Hq.noalias() += w * J.transpose() * J;
-      }
-    }
-    // The arm holds its end effector at a target in the trunk frame.
-    if (ee_frame_ >= 0 && W.end_effector > 0) {
-      const double w = W.end_effector * wk;
-      const Vector3 r = c.ee_rel - ee_target_;
-      cost_ += 0.5 * w * r.squaredNorm();
-      grad_.segment(iq, nq_) += w * c.ee_rel_qc.transpose() * r;
-      c.Hq.noalias() += w * c.ee_rel_qc.transpose() * c.ee_rel_qc;
-    }
-    if (k < N_) {
-      for (int j = 0; j < nj_; ++j) diag_term(idx_tau(k) + j, W.torque * wk, x[idx_tau(k) + j]);
-      for (int i = 0; i < nf_; ++i) {
-        const bool stance = ref.contact[foot_robot_index_[i]];
-        for (int d = 0; d < 3; ++d) {
-          const double target = (stance && d == 2) ? ref.nominal_force : 0.0;
-          diag_term(idx_lambda(k) + 3 * i + d, W.force * wk, x[idx_lambda(k) + 3 * i + d] - target);
-        }
-      }
-      for (int d = 0; d < nw_; ++d) {
-        diag_term(idx_wrench(k) + d, admm_.wrench_weight,
-                  x[idx_wrench(k) + d] - admm_.wrench[k][d]);
-      }
-    }
-    // ADMM consensus on the base twist of stages 1..N.
-    if (k >= 1 && admm_.rho > 0) {
-      for (int d = 0; d < 6; ++d) {
-        diag_term(iv + d, admm_.rho * admm_.twist_weight[d],
-                  x[iv + d] - admm_.z[k][d] + admm_.y[k][d]);
-      }
-    }
+void OcpProblem::evaluate_stage_values(int k, const double* x) {
+  // The same quantities as evaluate_stage without any derivative: RNEA's value, the integration
+  // residual, the feet's positions and velocities. c.q is set.
+  StageCache& c = *cache_[k];
+  if (k == N_) {
+    rbd::forward_kinematics(model_, c.data, c.q);
+  } else {
+    const double dt = dt_[k];
+    const Eigen::Map<const VectorX> q(x + idx_q(k), nq_);
+    const Eigen::Map<const VectorX> v(x + idx_v(k), nv_), vn(x + idx_v(k + 1), nv_);
+    const Eigen::Map<const VectorX> tau(x + idx_tau(k), nj_), lambda(x + idx_lambda(k), 3 * nf_);
+    for (int i = 0; i < nf_; ++i) c.forces[i] = {foot_frame_[i], lambda.segment<3>(3 * i)};
+    c.a = (vn - v) / dt;
+    rbd::rnea(model_, c.data, c.q, v, c.a, c.forces);
+    c.dyn = dt * c.data.tau;
+    c.dyn.tail(nj_) -= dt * tau;
+    if (nw_ > 0) c.dyn.head<6>() -= dt * Eigen::Map<const Vector6>(x + idx_wrench(k));
+    const Eigen::Map<const VectorX> qn(x + idx_q(k + 1), nq_);
+    const Eigen::Vector4d r = q.segment<4>(3) / q.segment<4>(3).norm();
+    c.R = Eigen::Quaterniond(r[0], r[1], r[2], r[3]).toRotationMatrix();
+    Eigen::Vector4d e;
+    Eigen::Matrix<double, 4, 3> de;
+    quat_exp_with_derivative(vn.segment<3>(3) * dt, e, de);
+    c.integ.head<3>() = qn.head<3>() - (q.head<3>() + c.R * vn.head<3>() * dt);
+    c.integ.segment<4>(3) = qn.segment<4>(3) - quat_left(r) * e;
+    c.integ.tail(nj_) = qn.tail(nj_) - (q.tail(nj_) + vn.tail(nj_) * dt);
+    for (int i = 0; i < nf_; ++i)
+      c.slip[i] = rbd::frame_velocity(model_, c.data, foot_frame_[i], vn).head<3>();
   }
-  if (admm_.sigma > 0) {
-    for (int i = 0; i < n_; ++i) diag_term(i, admm_.sigma, x[i] - admm_.x_prev[i]);
+  for (int i = 0; i < nf_; ++i) {
+    rbd::Matrix3 Rf;
+    rbd::frame_placement(model_, c.data, foot_frame_[i], Rf, c.foot_pos[i]);
   }
 }
 
-void OcpProblem::evaluate(const double* x) {
-#pragma omp parallel for num_threads(threads_) schedule(static)
-  for (int k = 0; k <= N_; ++k) evaluate_stage(k, x);
-  add_costs(x);
+void OcpProblem::add_costs(const double* x, bool derivatives) {
+  cost_ = 0;
+  term_cost_.setZero();
+  if (derivatives) {
+    grad_.setZero();
+    hess_diag_.setZero();
+  }
+  for (int k = 0; k <= N_; ++k) {
+    StageCache& c = *cache_[k];
+    if (derivatives) c.Hq.setZero();
+    const StagePoint s{*this, k,      x,   ref_[k],    ref_[std::min(k, N_ - 1)],
+                       c.q,   c.data, c.T, c.foot_pos, c.foot_pos_qc};
+    const int iq = idx_q(k);
+    for (std::size_t t = 0; t < costs_.size(); ++t) {
+      Residual& res = residuals_[t][k];
+      const int d = static_cast<int>(res.r.size());
+      if (d == 0) continue;
+      costs_[t]->residual(s, res, derivatives);
+      const bool with_derivatives = derivatives && (only_term_ < 0 || only_term_ == int(t));
+      for (int i = 0; i < d; ++i) {
+        const double w = costs_[t]->weight(*this, k, i);
+        if (w == 0) continue;
+        const double r = res.r[i];
+        term_cost_[t] += 0.5 * w * r * r;
+        if (!with_derivatives) continue;
+        if (res.selection) {
+          grad_[res.index[i]] += w * r;
+          hess_diag_[res.index[i]] += w;
+        } else {
+          const auto J = res.dq.row(i);
+          grad_.segment(iq, nq_).noalias() += (w * r) * J.transpose();
+          c.Hq.noalias() += w * J.transpose() * J;
+        }
+      }
+    }
+  }
+  cost_ = term_cost_.sum();
+}
+
+void OcpProblem::fill_constraints(const double* x) {
+  const double mu = config_.ocp.friction_mu;
   for (int k = 0; k < N_; ++k) {
     const StageCache& c = *cache_[k];
     const int off = constraint_offset(k);
@@ -627,7 +608,6 @@ void OcpProblem::evaluate(const double* x) {
     g_.segment(off + nv_, nq_) = c.integ;
     for (int i = 0; i < nf_; ++i) {
       const Eigen::Map<const Vector3> l(x + idx_lambda(k) + 3 * i);
-      const double mu = config_.ocp.friction_mu;
       const int of = off + nv_ + nq_ + 4 * i;
       g_[of + 0] = l.x() - mu * l.z();
       g_[of + 1] = -l.x() - mu * l.z();
@@ -636,10 +616,27 @@ void OcpProblem::evaluate(const double* x) {
       g_.segment<3>(off + nv_ + nq_ + 4 * nf_ + 3 * i) = c.slip[i];
     }
   }
+}
+
+void OcpProblem::evaluate_stages(const double* x, bool derivatives) {
+#pragma omp parallel for num_threads(threads_) schedule(static)
+  for (int k = 0; k <= N_; ++k) evaluate_stage(k, x, derivatives);
+}
+
+void OcpProblem::evaluate(const double* x) {
+  evaluate_stages(x, true);
+  add_costs(x, true);
+  fill_constraints(x);
   int n = 0;
   emit_jacobian([&](int, int, double v) { jac_[n++] = v; });
   n = 0;
   emit_hessian([&](int, int, double v) { hess_[n++] = v; });
+}
+
+void OcpProblem::evaluate_values(const double* x) {
+  evaluate_stages(x, false);
+  add_costs(x, false);
+  fill_constraints(x);
 }
 
 void OcpProblem::interface_terms(const double* x, int k, Vector6& free_twist,
@@ -661,65 +658,6 @@ double OcpProblem::max_dynamics_residual() const {
     worst = std::max(worst, g_.segment(constraint_offset(k), nv_ + nq_).cwiseAbs().maxCoeff());
   }
   return worst;
-}
-
-VectorX OcpProblem::restrict_from(const OcpProblem& whole, const VectorX& xc) const {
-  VectorX x = VectorX::Zero(n_);
-  const auto& joints = joint_robot_index_;
-  for (int k = 0; k <= N_; ++k) {
-    x.segment(idx_v(k), 6) = xc.segment(whole.idx_v(k), 6);
-    x.segment(idx_q(k), 7) = xc.segment(whole.idx_q(k), 7);
-    for (std::size_t j = 0; j < joints.size(); ++j) {
-      x[idx_v(k) + 6 + j] = xc[whole.idx_v(k) + 6 + joints[j]];
-      x[idx_q(k) + 7 + j] = xc[whole.idx_q(k) + 7 + joints[j]];
-    }
-    if (k == N_) break;
-    for (std::size_t j = 0; j < joints.size(); ++j)
-      x[idx_tau(k) + j] = xc[whole.idx_tau(k) + joints[j]];
-    for (int f = 0; f < nf_; ++f) {
-      x.segment<3>(idx_lambda(k) + 3 * f) =
-          xc.segment<3>(whole.idx_lambda(k) + 3 * foot_robot_index_[f]);
-    }
-    if (nw_ > 0) x.segment<6>(idx_wrench(k)) = admm_.wrench[k];
-  }
-  return x;
-}
-
-VectorX OcpProblem::initial_guess() const {
-  VectorX x = VectorX::Zero(n_);
-  for (int k = 0; k <= N_; ++k) {
-    x.segment(idx_v(k), nv_) = k == 0 ? v0_ : VectorX::Zero(nv_);
-    x.segment(idx_q(k), nq_) = q0_;
-    if (k == N_) break;
-    for (int i = 0; i < nf_; ++i) {
-      if (ref_[k].contact[foot_robot_index_[i]])
-        x[idx_lambda(k) + 3 * i + 2] = ref_[k].nominal_force;
-    }
-    if (nw_ > 0) x.segment<6>(idx_wrench(k)) = admm_.wrench[k];
-  }
-  return x;
-}
-
-void OcpProblem::prepare_warm_start(VectorX& x, VectorX& z_l, VectorX& z_u, VectorX& lambda) const {
-  x.segment(idx_v(0), nv_) = v0_;
-  x.segment(idx_q(0), nq_) = q0_;
-  for (int k = 0; k < N_; ++k) {
-    for (int i = 0; i < nf_; ++i) {
-      const int il = idx_lambda(k) + 3 * i;
-      if (!ref_[k].contact[foot_robot_index_[i]] || x[il + 2] >= 1.0) continue;
-      // A foot that just became a stance foot: away from the pyramid's apex (docs/ocp.md).
-      x.segment<3>(il) = Vector3(0, 0, ref_[k].nominal_force);
-      z_l.segment<3>(il).setZero();
-      z_u.segment<3>(il).setZero();
-      lambda.segment<4>(constraint_offset(k) + nv_ + nq_ + 4 * i).setZero();
-    }
-  }
-  warm_l_.resize(n_);
-  warm_u_.resize(n_);
-  warm_gl_.resize(m_);
-  warm_gu_.resize(m_);
-  bounds(warm_l_.data(), warm_u_.data(), warm_gl_.data(), warm_gu_.data());
-  x = x.cwiseMax(warm_l_).cwiseMin(warm_u_);
 }
 
 }  // namespace concord::solver

@@ -6,7 +6,8 @@
 // subsystem with an interface F_k (6, the interface wrench)], then the terminal [v_N, q_N].
 // Constraints per stage: implicit dynamics (nv rows), integration (nq rows), friction pyramid (4
 // per foot), no-slip (3 per foot). The contact schedule acts through bounds only, so the structure
-// never changes. The cost Hessian is Gauss-Newton (docs/ocp.md says why).
+// never changes. The cost is a list of terms (solver/cost_terms.hpp, listed in ocp.costs; the
+// solver side adds the ADMM terms); its Hessian is Gauss-Newton (docs/ocp.md says why).
 
 #include <memory>
 #include <string>
@@ -15,6 +16,7 @@
 #include "common/config/config.hpp"
 #include "common/control/subsystem_io.hpp"
 #include "common/rbd/algorithms.hpp"
+#include "solver/cost_terms.hpp"
 
 namespace concord::solver {
 
@@ -24,12 +26,6 @@ using rbd::Vector6;
 using rbd::VectorX;
 
 using control::StageReference;
-
-/// The ADMM terms of the subsystem's cost (section 2 of the design; all zero for the centralized
-/// problem), and the proximal target: the solver's own last iterate.
-struct AdmmTerms : control::AdmmInputs {
-  VectorX x_prev;  ///< proximal target (the last iterate), all variables
-};
 
 class OcpProblem {
  public:
@@ -66,6 +62,26 @@ class OcpProblem {
   int num_feet() const { return nf_; }
   /// Indices of this subsystem's joints in the whole robot's joint order.
   const std::vector<int>& robot_joint_index() const { return joint_robot_index_; }
+  /// The joint posture reference (robot.nominal_joints), own joints.
+  const VectorX& posture() const { return posture_; }
+  /// The end-effector frame, -1 when the subsystem has none.
+  int end_effector_frame() const { return ee_frame_; }
+  /// Stage k's cost weight: dt_k, and terminal_factor x dt_{N-1} at k = N.
+  double stage_weight(int k) const;
+  /// Measured state (set_initial_state).
+  const VectorX& initial_q() const { return q0_; }
+  const VectorX& initial_v() const { return v0_; }
+
+  // The cost terms: those of ocp.costs, then any the solver side adds (the ADMM terms).
+  CostTerm& add_cost(std::unique_ptr<CostTerm> term);
+  int num_cost_terms() const { return static_cast<int>(costs_.size()); }
+  const CostTerm& cost_term(int t) const { return *costs_[t]; }
+  CostTerm& cost_term(int t) { return *costs_[t]; }
+  /// Each term's cost at the last evaluation.
+  const VectorX& term_costs() const { return term_cost_; }
+  /// Derivatives (gradient, Hessian) of term t alone, or of all terms with -1; for the
+  /// finite-difference tests of each term. The cost value is always the total.
+  void derivatives_of_term(int t) { only_term_ = t; }
 
   // Inputs that change between calls (nothing is rebuilt).
   /// Measured state of this subsystem: q (nq), v (nv).
@@ -74,7 +90,6 @@ class OcpProblem {
   void state_from_robot(const double* q_robot, const double* v_robot, VectorX& q, VectorX& v) const;
   /// One reference per stage, N + 1 of them.
   void set_reference(const std::vector<StageReference>& reference);
-  AdmmTerms& admm() { return admm_; }
   const std::vector<StageReference>& reference() const { return ref_; }
 
   // Ipopt's view.
@@ -83,6 +98,9 @@ class OcpProblem {
   void hessian_structure(int* rows, int* cols) const;
   /// Evaluates everything at x (cost, gradient, constraints, Jacobian and Hessian values).
   void evaluate(const double* x);
+  /// Evaluates the cost and the constraints alone at x (Ipopt's trial points): no derivatives.
+  /// gradient(), jacobian_values() and hessian_values() keep their last values.
+  void evaluate_values(const double* x);
   double cost() const { return cost_; }
   const VectorX& gradient() const { return grad_; }
   const VectorX& constraints() const { return g_; }
@@ -96,26 +114,19 @@ class OcpProblem {
   /// Largest absolute dynamics (and integration) residual at the last evaluated point.
   double max_dynamics_residual() const;
 
-  /// This subsystem's variables taken out of those of `whole` (a problem over the whole robot with
-  /// the same horizon), e.g. to start a subsystem from the centralized solution.
-  VectorX restrict_from(const OcpProblem& whole, const VectorX& x_whole) const;
-  /// A feasible-looking start: every stage at the measured state, stance forces at their share.
-  VectorX initial_guess() const;
-  /// The receding-horizon warm start: keep the last solution unshifted, overwrite the initial
-  /// state, give feet that became stance a nominal force (and zero their multipliers), clip into
-  /// the bounds. x: n, z_l/z_u: n bound multipliers, lambda: m constraint multipliers.
-  void prepare_warm_start(VectorX& x, VectorX& z_l, VectorX& z_u, VectorX& lambda) const;
-
  private:
   struct StageCache;
   template <typename Emit>
   void emit_jacobian(Emit&& emit) const;
   template <typename Emit>
   void emit_hessian(Emit&& emit) const;
-  void evaluate_stage(int k, const double* x);
+  void evaluate_stage(int k, const double* x, bool derivatives);
+  void evaluate_stage_values(int k, const double* x);
   /// True when stage k's variables equal those of its last evaluation (and records them).
   bool stage_inputs_unchanged(int k, const double* x);
-  void add_costs(const double* x);
+  void evaluate_stages(const double* x, bool derivatives);
+  void add_costs(const double* x, bool derivatives);
+  void fill_constraints(const double* x);
   bool related(int r, int c) const { return related_(r, c) != 0; }
 
   config::Config config_;
@@ -127,17 +138,18 @@ class OcpProblem {
   std::vector<double> dt_;
   std::vector<int> foot_frame_, foot_body_, foot_robot_index_, joint_robot_index_;
   std::vector<std::vector<int>> foot_chain_v_;  ///< tangent indices on each foot's chain
-  int ee_frame_ = -1;                    ///< end-effector frame, -1 when not in this subsystem
-  Vector3 ee_target_ = Vector3::Zero();  ///< m, trunk frame
-  Eigen::MatrixXi related_;              ///< tangent index pairs that can couple
-  VectorX posture_;                      ///< joint posture reference
+  int ee_frame_ = -1;        ///< end-effector frame, -1 when not in this subsystem
+  Eigen::MatrixXi related_;  ///< tangent index pairs that can couple
+  VectorX posture_;          ///< joint posture reference
   VectorX q0_, v0_;
   std::vector<StageReference> ref_;
-  AdmmTerms admm_;
   std::vector<std::unique_ptr<StageCache>> cache_;
+  std::vector<std::unique_ptr<CostTerm>> costs_;
+  std::vector<std::vector<Residual>> residuals_;  ///< [term][stage], sized by add_cost
+  VectorX term_cost_;
+  int only_term_ = -1;
   double cost_ = 0;
   VectorX grad_, g_, jac_, hess_, hess_diag_;
-  mutable VectorX warm_l_, warm_u_, warm_gl_, warm_gu_;  // bounds buffers of prepare_warm_start
 };
 
 }  // namespace concord::solver

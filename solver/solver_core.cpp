@@ -53,7 +53,7 @@ void SolverCore::apply(const control::AdmmIterate& it) {
   p.state_from_robot(it.q.data(), it.v.data(), q_, v_);
   p.set_initial_state(q_, v_);
   p.set_reference(it.reference);
-  AdmmTerms& a = p.admm();
+  AdmmTerms& a = solver_->admm();
   static_cast<control::AdmmInputs&>(a) = it.admm;
   if (solver_->has_solution() && solver_->x().size() == a.x_prev.size()) a.x_prev = solver_->x();
 }

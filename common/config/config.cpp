@@ -29,8 +29,11 @@ class Reader {
   }
 
   double number(const YAML::Node& node, const std::string& path, const std::string& key) const {
-    const YAML::Node c = child(node, path, key);
-    const std::string full = path + "." + key;
+    return number(child(node, path, key), path + "." + key);
+  }
+
+  /// The number held by c (named `full` in errors).
+  double number(const YAML::Node& c, const std::string& full) const {
     double value = 0;
     try {
       value = c.as<double>();
@@ -81,22 +84,35 @@ class Reader {
   std::string file_;
 };
 
-CostWeights read_weights(const Reader& r, const YAML::Node& node) {
-  const std::string p = "ocp.weights";
-  CostWeights w;
-  w.base_height = r.non_negative(node, p, "base_height");
-  w.base_xy = r.non_negative(node, p, "base_xy");
-  w.base_orientation = r.non_negative(node, p, "base_orientation");
-  w.base_linear_velocity = r.non_negative(node, p, "base_linear_velocity");
-  w.base_angular_velocity = r.non_negative(node, p, "base_angular_velocity");
-  w.joint_posture = r.non_negative(node, p, "joint_posture");
-  w.joint_velocity = r.non_negative(node, p, "joint_velocity");
-  w.swing_foot_height = r.non_negative(node, p, "swing_foot_height");
-  w.swing_foot_xy = r.non_negative(node, p, "swing_foot_xy");
-  w.torque = r.non_negative(node, p, "torque");
-  w.force = r.non_negative(node, p, "force");
-  w.terminal_factor = r.non_negative(node, p, "terminal_factor");
-  return w;
+std::vector<CostTermConfig> read_costs(const Reader& r, const YAML::Node& node) {
+  if (!node.IsSequence() || node.size() == 0) {
+    r.fail("ocp.costs", "expected a list of {term, weight, stages}");
+  }
+  std::vector<CostTermConfig> costs;
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    CostTermConfig c;
+    c.where = "ocp.costs[" + std::to_string(i) + "]";
+    c.term = r.text(node[i], c.where, "term");
+    const YAML::Node w = r.child(node[i], c.where, "weight");
+    if (w.IsSequence()) {
+      for (std::size_t j = 0; j < w.size(); ++j) {
+        const std::string at = c.where + ".weight[" + std::to_string(j) + "]";
+        c.weight.push_back(r.number(w[j], at));
+        if (c.weight.back() < 0) r.fail(at, "must be >= 0");
+      }
+      if (c.weight.empty()) r.fail(c.where + ".weight", "expected a number or a list of numbers");
+    } else {
+      c.weight.push_back(r.non_negative(node[i], c.where, "weight"));
+    }
+    if (node[i]["stages"]) {
+      c.stages = r.text(node[i], c.where, "stages");
+      if (c.stages != "all" && c.stages != "running" && c.stages != "terminal") {
+        r.fail(c.where + ".stages", "expected all, running or terminal, got '" + c.stages + "'");
+      }
+    }
+    costs.push_back(c);
+  }
+  return costs;
 }
 
 }  // namespace
@@ -177,11 +193,8 @@ Config load(const std::string& path) {
   }
   c.ocp.friction_mu = r.positive(ocp, "ocp", "friction_mu");
   c.ocp.max_normal_force = r.positive(ocp, "ocp", "max_normal_force");
-  c.ocp.weights = read_weights(r, r.child(ocp, "ocp", "weights"));
-  if (!c.robot.end_effector_frame.empty()) {
-    c.ocp.weights.end_effector =
-        r.non_negative(r.child(ocp, "ocp", "weights"), "ocp.weights", "end_effector");
-  }
+  c.ocp.costs = read_costs(r, r.child(ocp, "ocp", "costs"));
+  c.ocp.terminal_factor = r.non_negative(ocp, "ocp", "terminal_factor");
 
   const YAML::Node gait = r.child(root, "", "gait");
   c.gait.type = r.text(gait, "gait", "type");

@@ -14,22 +14,21 @@ struct HorizonSegment {
   double dt = 0.0;  ///< s, duration of each
 };
 
-/// Weights of the OCP cost terms; every stage term is multiplied by its stage's dt.
-struct CostWeights {
-  double base_height = 0, base_xy = 0, base_orientation = 0;
-  double base_linear_velocity = 0, base_angular_velocity = 0;
-  double joint_posture = 0, joint_velocity = 0;
-  double swing_foot_height = 0, swing_foot_xy = 0;
-  double torque = 0, force = 0;
-  double end_effector = 0;  ///< end-effector position in the trunk frame (robots with an arm)
-  double terminal_factor = 0;
+/// One entry of `ocp.costs`: a cost term of solver/cost_terms.hpp by name, its weight (one value,
+/// or one per component of the term's period, e.g. [x, y, z]) and the stages it acts on.
+struct CostTermConfig {
+  std::string term;            ///< e.g. base_position, swing_foot (docs/ocp.md lists them)
+  std::vector<double> weight;  ///< multiplied by each stage's dt
+  std::string stages = "all";  ///< all | running (k < N) | terminal (k = N)
+  std::string where;           ///< "ocp.costs[i]", for errors
 };
 
 struct OcpConfig {
   std::vector<double> stage_dt;  ///< s, one per stage (expanded from the horizon segments)
   double friction_mu = 0.5;
   double max_normal_force = 400;  ///< N
-  CostWeights weights;
+  std::vector<CostTermConfig> costs;
+  double terminal_factor = 1;  ///< terminal stage weight = factor x the last stage's dt
 };
 
 struct SubsystemConfig {

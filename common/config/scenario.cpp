@@ -103,7 +103,7 @@ std::vector<control::TimedCommand> command_timeline(const YAML::Node& root, cons
     if (!e.IsMap() || !e["t"]) throw std::runtime_error(f + ": expected a map with t");
     for (const auto& kv : e) {
       static const char* const known[] = {"t",    "forward", "lateral", "yaw_rate", "trunk_height",
-                                          "roll", "pitch",   "stop",    "gait"};
+                                          "roll", "pitch",   "stop",    "gait",     "end_effector"};
       const std::string key = kv.first.as<std::string>();
       if (std::find(std::begin(known), std::end(known), key) == std::end(known))
         throw std::runtime_error(f + ": unknown key '" + key + "'");
@@ -122,6 +122,24 @@ std::vector<control::TimedCommand> command_timeline(const YAML::Node& root, cons
       c.gait = e["gait"].as<std::string>();
       if (!control::is_gait(c.gait))
         throw std::runtime_error(f + ".gait: unknown gait '" + c.gait + "'");
+    }
+    if (const YAML::Node ee = e["end_effector"]) {  // {target: [x, y, z], trajectory, radius, ..}
+      const std::string g = f + ".end_effector";
+      if (!ee.IsMap()) throw std::runtime_error(g + ": expected {target, trajectory, ...}");
+      if (const YAML::Node t3 = ee["target"]) {
+        if (!t3.IsSequence() || t3.size() != 3)
+          throw std::runtime_error(g + ".target: expected [x, y, z] in m (trunk frame)");
+        for (int d = 0; d < 3; ++d) c.end_effector[d] = t3[d].as<double>();
+      }
+      c.end_effector_trajectory =
+          ee["trajectory"] ? ee["trajectory"].as<std::string>() : std::string();
+      if (!control::is_end_effector_trajectory(c.end_effector_trajectory))
+        throw std::runtime_error(g + ".trajectory: unknown trajectory '" +
+                                 c.end_effector_trajectory + "' (circle)");
+      c.end_effector_radius = number(ee, g, "radius", 0);
+      c.end_effector_frequency = number(ee, g, "frequency", 0);
+      if (c.end_effector_radius < 0 || c.end_effector_frequency < 0)
+        throw std::runtime_error(g + ": radius and frequency must be >= 0");
     }
     out.push_back({t, c});
   }
@@ -166,6 +184,22 @@ Scenario load_scenario(const std::string& path) {
   s.stand = number(root, path, "stand", s.stand);
   s.speed = number(root, path, "speed", s.speed);
   s.commands = command_timeline(root, path, s.stand, s.speed);
+  if (const YAML::Node list = root["pushes"]) {
+    if (!list.IsSequence()) throw std::runtime_error(path + ": pushes: expected a list");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string f = path + ": pushes[" + std::to_string(i) + "]";
+      Push p;
+      p.t = number(list[i], f, "t", -1);
+      p.duration = number(list[i], f, "duration", 0);
+      const YAML::Node force = list[i]["force"];
+      if (!force || !force.IsSequence() || force.size() != 3)
+        throw std::runtime_error(f + ".force: expected [x, y, z] in N (world frame)");
+      for (int d = 0; d < 3; ++d) p.force[d] = force[d].as<double>();
+      if (!(p.t >= 0) || !(p.duration > 0) || (!s.pushes.empty() && p.t <= s.pushes.back().t))
+        throw std::runtime_error(f + ": t >= 0 (increasing) and duration > 0 expected");
+      s.pushes.push_back(p);
+    }
+  }
   if (const YAML::Node l = root["command_limits"]) {
     const std::string f = path + ": command_limits";
     CommandLimits& c = s.command_limits;

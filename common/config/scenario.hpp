@@ -49,6 +49,23 @@ struct CommandLimits {
   double angle_rate = 0;           ///< rad/s, roll and pitch offsets
 };
 
+/// A push on the trunk (DESIGN.md section 8): `force` (N, world frame, at the trunk's centre of
+/// mass) for `duration` s from simulated time `t`; the coordinator asks the simulator for it.
+struct Push {
+  double t = 0;
+  std::array<double, 3> force{0, 0, 0};
+  double duration = 0;
+};
+
+/// The pushes due by simulated time t, from index `next` on (then advanced past them): what the
+/// coordinator asks the simulator for, once each.
+inline std::vector<Push> take_due_pushes(const std::vector<Push>& pushes, double t,
+                                         std::size_t& next) {
+  std::vector<Push> due;
+  while (next < pushes.size() && pushes[next].t <= t + 1e-9) due.push_back(pushes[next++]);
+  return due;
+}
+
 struct Scenario {
   std::string source;       ///< the scenario file
   std::string name;         ///< file stem
@@ -61,6 +78,8 @@ struct Scenario {
   /// t and the fields that change; each entry starts from the one before). Without the key: stand
   /// still until `stand`, then forward at `speed`.
   std::vector<control::TimedCommand> commands;
+  /// Pushes in time order (key `pushes`: a list of {t, force: [x, y, z], duration}).
+  std::vector<Push> pushes;
   CommandLimits command_limits;  ///< key `command_limits`
   double mpc_rate = 100;         ///< Hz (the simulator's control rate must match)
   double solver_timeout =

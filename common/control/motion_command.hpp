@@ -2,19 +2,28 @@
 // What the robot is asked to do (DESIGN.md section 8): a user's live command or an entry of a
 // scenario's timeline. Travels as motion_command_t (common/messages).
 
+#include <array>
 #include <string>
 
 namespace concord::control {
 
 struct MotionCommand {
-  double forward = 0;          ///< m/s, heading frame
-  double lateral = 0;          ///< m/s, heading frame (left positive)
-  double yaw_rate = 0;         ///< rad/s
-  double trunk_height = 0;     ///< m above the floor; 0 = the robot config's gait.base_height
-  double roll = 0;             ///< rad, trunk roll offset
-  double pitch = 0;            ///< rad, trunk pitch offset
-  bool stop = false;           ///< come to a stand (velocities zero)
-  std::string gait;            ///< switch to this gait (is_gait); "" = keep the one in use
+  double forward = 0;       ///< m/s, heading frame
+  double lateral = 0;       ///< m/s, heading frame (left positive)
+  double yaw_rate = 0;      ///< rad/s
+  double trunk_height = 0;  ///< m above the floor; 0 = the robot config's gait.base_height
+  double roll = 0;          ///< rad, trunk roll offset
+  double pitch = 0;         ///< rad, trunk pitch offset
+  bool stop = false;        ///< come to a stand (velocities zero)
+  std::string gait;         ///< switch to this gait (is_gait); "" = keep the one in use
+  /// The end effector's target (m, trunk frame; all zero = the robot config's
+  /// robot.end_effector.target) and the path it follows from the command's start: "" holds the
+  /// target, "circle" goes round it in the trunk's y-z plane (radius, frequency), its radius
+  /// growing from 0 over the first second.
+  std::array<double, 3> end_effector{0, 0, 0};
+  std::string end_effector_trajectory;
+  double end_effector_radius = 0;     ///< m
+  double end_effector_frequency = 0;  ///< Hz
   double deadman_timeout = 0;  ///< s: a live stream silent this long brings a stand; 0 = none
   std::string source;          ///< "scenario", "teleop", ...
 
@@ -22,13 +31,21 @@ struct MotionCommand {
   bool same_request(const MotionCommand& o) const {
     return forward == o.forward && lateral == o.lateral && yaw_rate == o.yaw_rate &&
            trunk_height == o.trunk_height && roll == o.roll && pitch == o.pitch && stop == o.stop &&
-           gait == o.gait;
+           gait == o.gait && end_effector == o.end_effector &&
+           end_effector_trajectory == o.end_effector_trajectory &&
+           end_effector_radius == o.end_effector_radius &&
+           end_effector_frequency == o.end_effector_frequency;
   }
 };
 
 /// Whether concord has this gait: stand, trot, pace, crawl (one foot at a time), bound.
 inline bool is_gait(const std::string& type) {
   return type == "stand" || type == "trot" || type == "pace" || type == "crawl" || type == "bound";
+}
+
+/// Whether concord has this end-effector trajectory ("" = hold the target).
+inline bool is_end_effector_trajectory(const std::string& name) {
+  return name.empty() || name == "circle";
 }
 
 /// A timeline entry: the command from time t (s, simulated) on.

@@ -17,6 +17,7 @@ struct StageReference {
   std::vector<bool> contact;                   ///< per robot foot (config.robot.feet)
   std::vector<Eigen::Vector3d> foot_position;  ///< m, world; the swing-foot target
   double nominal_force = 0;  ///< N, m g / (number of stance feet of the whole robot)
+  Eigen::Vector3d end_effector_position = Eigen::Vector3d::Zero();  ///< m, trunk frame (an arm's)
 };
 
 }  // namespace concord::control

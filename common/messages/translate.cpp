@@ -115,6 +115,7 @@ void to_message(const control::AdmmIterate& it, concord::admm_iterate_t& msg) {
   msg.nominal_force.resize(S);
   msg.contact.resize(S);
   msg.foot_position.resize(S);
+  msg.end_effector_position.resize(S);
   for (int k = 0; k < S; ++k) {
     const control::StageReference& r = it.reference[k];
     copy_to(r.base_position, msg.base_position[k]);
@@ -123,6 +124,7 @@ void to_message(const control::AdmmIterate& it, concord::admm_iterate_t& msg) {
     copy_to(r.base_linear_velocity, msg.base_linear_velocity[k]);
     copy_to(r.base_angular_velocity, msg.base_angular_velocity[k]);
     msg.nominal_force[k] = r.nominal_force;
+    copy_to(r.end_effector_position, msg.end_effector_position[k]);
     msg.contact[k].resize(nf);
     msg.foot_position[k].resize(nf);
     for (int f = 0; f < nf; ++f) {
@@ -162,6 +164,8 @@ void from_message(const concord::admm_iterate_t& msg, control::AdmmIterate& it) 
     r.base_angular_velocity =
         Eigen::Map<const Eigen::Vector3d>(msg.base_angular_velocity[k].data());
     r.nominal_force = msg.nominal_force[k];
+    r.end_effector_position =
+        Eigen::Map<const Eigen::Vector3d>(msg.end_effector_position[k].data());
     r.contact.resize(nf);
     r.foot_position.resize(nf);
     for (int f = 0; f < nf; ++f) {
@@ -265,6 +269,10 @@ void to_message(const control::MotionCommand& c, double sim_time, concord::motio
   msg.pitch = c.pitch;
   msg.stop = c.stop;
   msg.gait = c.gait;
+  for (int i = 0; i < 3; ++i) msg.end_effector[i] = c.end_effector[i];
+  msg.end_effector_trajectory = c.end_effector_trajectory;
+  msg.end_effector_radius = c.end_effector_radius;
+  msg.end_effector_frequency = c.end_effector_frequency;
   msg.deadman_timeout = c.deadman_timeout;
   msg.source = c.source;
 }
@@ -278,6 +286,10 @@ void from_message(const concord::motion_command_t& msg, control::MotionCommand& 
   c.pitch = msg.pitch;
   c.stop = msg.stop;
   c.gait = msg.gait;
+  for (int i = 0; i < 3; ++i) c.end_effector[i] = msg.end_effector[i];
+  c.end_effector_trajectory = msg.end_effector_trajectory;
+  c.end_effector_radius = msg.end_effector_radius;
+  c.end_effector_frequency = msg.end_effector_frequency;
   c.deadman_timeout = msg.deadman_timeout;
   c.source = msg.source;
 }

@@ -56,15 +56,31 @@ TEST(ConfigErrors, NegativeStageDuration) {
 }
 
 TEST(ConfigErrors, MissingWeight) {
-  const auto p = variant("missing_weight", "    joint_velocity: 0.05\n", "");
-  expect_error([&] { config::load(p); }, {p, "ocp.weights.joint_velocity", "missing"});
+  const auto p =
+      variant("missing_weight", "{term: joint_velocity, weight: 0.05}", "{term: joint_velocity}");
+  expect_error([&] { config::load(p); }, {p, "ocp.costs[5].weight", "missing"});
   std::filesystem::remove(p);
 }
 
 TEST(ConfigErrors, NonNumericWeight) {
-  const auto p = variant("bad_weight", "base_height: 500", "base_height: lots");
-  expect_error([&] { config::load(p); }, {p, "ocp.weights.base_height", "lots"});
+  const auto p = variant("bad_weight", "weight: [50, 50, 500]", "weight: [50, 50, lots]");
+  expect_error([&] { config::load(p); }, {p, "ocp.costs[0].weight[2]", "lots"});
   std::filesystem::remove(p);
+}
+
+// A term the solver does not have, or a weight list of the wrong length: the problem says which
+// entry, and lists the terms it knows.
+TEST(ConfigErrors, UnknownCostTermAndWrongWeightLength) {
+  const auto unknown = variant("unknown_term", "{term: torque,", "{term: torques,");
+  const config::Config c = config::load(unknown);
+  expect_error([&] { solver::OcpProblem(c, "whole"); },
+               {unknown, "ocp.costs[7].term", "torques", "swing_foot"});
+  std::filesystem::remove(unknown);
+  const auto length = variant("weight_length", "weight: [0, 0, 2000]", "weight: [0, 2000]");
+  const config::Config d = config::load(length);
+  expect_error([&] { solver::OcpProblem(d, "whole"); },
+               {length, "ocp.costs[6].weight", "one weight or 3, got 2"});
+  std::filesystem::remove(length);
 }
 
 TEST(ConfigErrors, UnknownJointInSubsystem) {

@@ -34,7 +34,7 @@ AdmmRun run_admm(const config::Config& cfg, const VectorX& q, const VectorX& v,
     p.set_initial_state(qs, vs);
     p.set_reference(ref);
     solvers.push_back(std::make_unique<solver::SubsystemSolver>(p, solver::SolverOptions{}));
-    if (xc) solvers.back()->warm_start_from(p.restrict_from(*whole, *xc));
+    if (xc) solvers.back()->warm_start_from(solver::restrict_from(p, *whole, *xc, {}));
   }
   coordinator::Admm admm(ac, 2, cfg.ocp.stage_dt);
   AdmmRun run;
@@ -43,7 +43,7 @@ AdmmRun run_admm(const config::Config& cfg, const VectorX& q, const VectorX& v,
   for (int it = 0; it < iterations; ++it) {
     for (int i = 0; i < 2; ++i) {
       auto& p = *probs[i];
-      auto& a = p.admm();
+      auto& a = solvers[i]->admm();
       a.rho = admm.rho();
       a.sigma = ac.sigma;
       a.wrench_weight = ac.wrench_weight_of(p.subsystem().name);

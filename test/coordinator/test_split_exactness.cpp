@@ -40,7 +40,7 @@ TEST(SplitExactness, SubsystemDynamicsVanishAtTheCentralizedOptimum) {
     p.state_from_robot(q.data(), v.data(), qs, vs);
     p.set_initial_state(qs, vs);
     p.set_reference(ref);
-    xs.push_back(p.restrict_from(whole, xc));
+    xs.push_back(solver::restrict_from(p, whole, xc, {}));
     p.evaluate(xs.back().data());
     answers.emplace_back();
     solver::solution_terms(p, xs.back(), answers.back());

@@ -79,11 +79,12 @@ run_distributed() {
     "m != \"\" && m != \"null\" && m < l" -v m="${median:-}" -v l="$disagreement_limit"
 
   if [[ -n $ee_limit ]]; then
-    local line ee ee_p90 ee_csv
+    local line ee ee_rms ee_p90 ee_csv
     line=$(grep '^end effector' "$run_dir/report.txt")
-    ee=$(sed -n 's/.*: median \([0-9.]*\) m, p90.*/\1/p' <<<"$line")
+    ee=$(sed -n 's/.*: median \([0-9.]*\) m, RMS.*/\1/p' <<<"$line")
+    ee_rms=$(sed -n 's/.*, RMS \([0-9.]*\) m, p90.*/\1/p' <<<"$line")
     ee_p90=$(sed -n 's/.*, p90 \([0-9.]*\) m, max.*/\1/p' <<<"$line")
-    note "figure: end-effector error after the stand phase: median ${ee:-?} m, p90 ${ee_p90:-?} m ($line)"
+    note "figure: end-effector error after the stand phase: median ${ee:-?} m, RMS ${ee_rms:-?} m, p90 ${ee_p90:-?} m ($line)"
     ee_csv=$(csv_median "$run_dir/ticks.csv" ee_error)
     check "ticks.csv has the ee_error column (median over all ticks $ee_csv m)" "c != \"none\"" -v c="$ee_csv"
     check "end-effector error median below $ee_limit m ($ee m)" "e != \"\" && e < l" -v e="${ee:-}" -v l="$ee_limit"

@@ -13,7 +13,12 @@
 #   each switch (section 8: within 15 %; not reached yet by the crawl, docs/motions.md);
 # - the standing pose changes (height 0.30 and 0.42 m, pitch +15 and -15 degrees): no fall, four
 #   holds scored, their errors under 8 cm and 8 degrees (section 8 asks for 1 cm and 2 degrees:
-#   not reached yet, docs/motions.md).
+#   not reached yet, docs/motions.md);
+# - trotting at 0.3 m/s, pushed sideways by 50 N and then 100 N for 0.2 s: no fall, both pushes
+#   scored and recovered (section 8 asks for no fall, and the drift and recovery time reported);
+# - the arm robot trotting at 0.3 m/s while its end-effector target goes round a 0.10 m circle at
+#   0.25 Hz: end-effector RMS error below 1 cm (section 8's condition; report.txt, from 2 s after
+#   the circle's command).
 set -uo pipefail
 test_name=test_launch_motions
 url='udpm://239.255.76.67:7716?ttl=0'
@@ -74,4 +79,21 @@ speed=$(json_get "$json" mean_forward_speed_mps)
 check "trot at 0.5 m/s: forward RMS error $forward m/s below 0.2" "f < 0.2" -v f="$forward"
 check "trot at 0.5 m/s: mean forward speed $speed m/s over the run above 0.6 x 0.5 x 4.5 / 5.5" \
   "s > 0.6 * 0.5 * 4.5 / 5.5" -v s="$speed"
+
+launch_lockstep quadruped_push_distributed 12 240
+json=$run_dir/summary.json
+check "push: no fall" "f == 0" -v f="$(json_get "$json" falls)"
+check "push: both pushes scored" "n == 2" -v n="$(json_get "$json" pushes)"
+drift=$(json_get "$json" push_max_lateral_drift_m)
+recovery=$(json_get "$json" push_recovery_time_s)
+note "figure: pushes of 50 and 100 N: largest lateral drift $drift m, longest recovery $recovery s"
+check "push: both recovered (longest $recovery s after the push's end)" \
+  "r != \"\" && r != \"null\" && r >= 0" -v r="$recovery"
+
+launch_lockstep arm_circle_distributed 7 240
+line=$(grep '^end effector' "$run_dir/report.txt")
+rms=$(sed -n 's/.*, RMS \([0-9.]*\) m, p90.*/\1/p' <<<"$line")
+check "arm circle: no fall" "f == 0" -v f="$(json_get "$run_dir/summary.json" falls)"
+check "arm circle: end-effector RMS error ${rms:-?} m below 0.01 ($line)" "e != \"\" && e < 0.01" \
+  -v e="${rms:-}"
 finish

@@ -69,6 +69,7 @@ inline void expect_same(const concord::admm_iterate_t& a, const concord::admm_it
   EXPECT_EQ(a.num_feet, b.num_feet);
   EXPECT_EQ(a.contact, b.contact);
   EXPECT_EQ(a.foot_position, b.foot_position);
+  EXPECT_EQ(a.end_effector_position, b.end_effector_position);
   EXPECT_EQ(a.rho, b.rho);
   EXPECT_EQ(a.sigma, b.sigma);
   for (int i = 0; i < 6; ++i) {

@@ -168,6 +168,7 @@ inline concord::admm_iterate_t random_admm_iterate(std::mt19937_64& rng,
     }
     msg.foot_position[k] = random_rows(rng, num_feet, 3, -10.0, 10.0);
   }
+  msg.end_effector_position = random_rows(rng, num_stages, 3, -1.0, 1.0);
   msg.rho = uniform(rng, 0.0, 100.0);
   msg.sigma = uniform(rng, 0.0, 1.0);
   for (double& w : msg.twist_weight) {

@@ -269,6 +269,9 @@ TEST_F(ValidateAdmmIterate, NanAndInf) {
   msg_.foot_position[3][1][2] = -kInf;
   expect_error(check(), {"admm_iterate_t.foot_position[3][1][2] is -inf"});
   reset();
+  msg_.end_effector_position[5][0] = kNan;
+  expect_error(check(), {"admm_iterate_t.end_effector_position[5][0] is nan"});
+  reset();
   msg_.twist_weight[4] = kNan;
   expect_error(check(), {"admm_iterate_t.twist_weight[4] is nan"});
   reset();

@@ -86,6 +86,7 @@ control::AdmmIterate iterate(Random& r, const Sizes& s) {
       ref.foot_position.push_back(r.vector(3));
     }
     ref.nominal_force = 100 + r();
+    ref.end_effector_position = r.vector(3);
   }
   it.admm.rho = 2;
   it.admm.sigma = 0.1;
@@ -186,6 +187,7 @@ TEST(Translate, IterateRoundTrip) {
     EXPECT_EQ(b.contact, a.contact);
     EXPECT_EQ(b.foot_position, a.foot_position);
     EXPECT_EQ(b.nominal_force, a.nominal_force);
+    EXPECT_EQ(b.end_effector_position, a.end_effector_position);
   }
   EXPECT_EQ(back.admm.rho, it.admm.rho);
   EXPECT_EQ(back.admm.sigma, it.admm.sigma);

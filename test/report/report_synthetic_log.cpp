@@ -169,6 +169,7 @@ int main(int argc, char** argv) {
         m.num_feet = 0;
         m.contact = std::vector<std::vector<std::int8_t>>(1);
         m.foot_position = std::vector<std::vector<std::vector<double>>>(1);
+        m.end_effector_position = rows(1, 3);
         m.z = rows(1, 6);
         m.y = rows(1, 6);
         m.wrench = rows(1, 6);

@@ -48,6 +48,8 @@ inline std::vector<StageReference> standing_reference(const OcpProblem& p,
     int stance = 0;
     for (bool c : r.contact) stance += c;
     r.nominal_force = mass * 9.81 / std::max(1, stance);
+    const auto& ee = p.config().robot.end_effector_target;
+    r.end_effector_position = Vector3(ee[0], ee[1], ee[2]);
   }
   return ref;
 }

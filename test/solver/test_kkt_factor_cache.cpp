@@ -145,10 +145,11 @@ void expect_riccati_matches_mumps(const config::Config& config, const std::strin
   VectorX q, v;
   testing::standing_state(problem, q, v);
   problem.set_initial_state(q, v);
-  if (problem.has_interface()) {  // the ADMM terms of a subsystem
-    problem.admm().rho = 10;
-    problem.admm().sigma = 1e-2;
-    for (auto& z : problem.admm().z) z << 0.2, 0, 0, 0, 0, 0;
+  if (problem.has_interface()) {                // the ADMM terms of a subsystem
+    AdmmTerms& admm = add_admm_terms(problem);  // the solvers below share them
+    admm.rho = 10;
+    admm.sigma = 1e-2;
+    for (auto& z : admm.z) z << 0.2, 0, 0, 0, 0, 0;
   }
   SolverOptions riccati_options, mumps_options;
   riccati_options.linear_solver = "riccati";

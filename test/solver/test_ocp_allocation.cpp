@@ -8,6 +8,8 @@
 #include <new>
 
 #include "ocp_fixtures.hpp"
+#include "solver/admm_terms.hpp"
+#include "solver/warm_start.hpp"
 
 namespace {
 std::atomic<long> g_allocations{0};
@@ -34,13 +36,18 @@ TEST(OcpAllocation, EvaluateAllocatesNothingAfterTheFirstCall) {
       testing::standing_state(p, q, v);
       p.set_initial_state(q, v);
       p.set_reference(testing::standing_reference(p, {0, 3}, 2, 9));
-      p.admm().rho = 1.0;
-      VectorX x = p.initial_guess();
+      add_admm_terms(p).rho = 1.0;
+      VectorX x = initial_guess(p, {});
       p.evaluate(x.data());
+      p.evaluate_values(x.data());
       x.array() += 0.01;
-      const long before = g_allocations.load();
+      long before = g_allocations.load();
       p.evaluate(x.data());
       EXPECT_EQ(g_allocations.load() - before, 0) << file << " " << name;
+      x.array() += 0.01;  // a trial point: values alone
+      before = g_allocations.load();
+      p.evaluate_values(x.data());
+      EXPECT_EQ(g_allocations.load() - before, 0) << file << " " << name << " (values)";
     }
   }
 }

@@ -1,11 +1,16 @@
 // The NLP's constraint Jacobian, cost gradient and Gauss-Newton Hessian against central finite
-// differences, for the whole quadruped and for its front half with the ADMM terms switched on; and
-// a re-evaluation (which skips unchanged stages) against an evaluation from scratch.
+// differences, for the whole quadruped and for its front half with the ADMM terms switched on;
+// every cost term's gradient alone (a new term in ocp.costs is tested by being listed); the
+// value-only evaluation against the full one; and a re-evaluation (which skips unchanged stages)
+// against an evaluation from scratch.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "ocp_fixtures.hpp"
+#include "solver/admm_terms.hpp"
+#include "solver/warm_start.hpp"
 
 namespace concord::solver {
 namespace {
@@ -24,7 +29,7 @@ MatrixX dense(int rows, int cols, const std::vector<int>& r, const std::vector<i
 /// A random point near the standing guess, with forces, velocities and torques perturbed.
 VectorX random_point(OcpProblem& p, std::mt19937& rng) {
   std::uniform_real_distribution<double> u(-1, 1);
-  VectorX x = p.initial_guess();
+  VectorX x = initial_guess(p, {});
   for (int i = 0; i < x.size(); ++i) x[i] += 0.05 * u(rng);
   for (int k = 0; k < p.num_stages(); ++k) {
     for (int i = 0; i < p.num_feet(); ++i) x[p.idx_lambda(k) + 3 * i + 2] += 20 * u(rng);
@@ -42,6 +47,21 @@ config::Config load(const Case& c) {
   return config::load(std::string(CONCORD_CONFIG_DIR) + "/" + c.config);
 }
 
+/// The ADMM terms, as the solver adds them, with random inputs in the `admm` cases (else their
+/// defaults: the interface wrench pinned, nothing else).
+void add_admm(OcpProblem& p, bool random, std::mt19937& rng) {
+  AdmmTerms& a = add_admm_terms(p);
+  if (!random) return;
+  std::uniform_real_distribution<double> u(-1, 1);
+  a.rho = 3.0;
+  a.sigma = 0.2;
+  for (auto& z : a.z) z = Vector6::NullaryExpr([&] { return u(rng); });
+  for (auto& y : a.y) y = Vector6::NullaryExpr([&] { return 0.1 * u(rng); });
+  for (auto& f : a.wrench) f = Vector6::NullaryExpr([&] { return 20 * u(rng); });
+  a.wrench_weight = 0.7;  // a value the finite differences can see
+  a.x_prev = random_point(p, rng);
+}
+
 class OcpDerivatives : public ::testing::TestWithParam<Case> {};
 
 TEST_P(OcpDerivatives, JacobianAndGradientMatchFiniteDifferences) {
@@ -52,17 +72,7 @@ TEST_P(OcpDerivatives, JacobianAndGradientMatchFiniteDifferences) {
   p.set_initial_state(q, v);
   p.set_reference(standing_reference(p, {0, 3}, 2, 9));  // FL and RR swing in stages 2..8
   std::mt19937 rng(11);
-  if (GetParam().admm) {
-    std::uniform_real_distribution<double> u(-1, 1);
-    auto& a = p.admm();
-    a.rho = 3.0;
-    a.sigma = 0.2;
-    for (auto& z : a.z) z = Vector6::NullaryExpr([&] { return u(rng); });
-    for (auto& y : a.y) y = Vector6::NullaryExpr([&] { return 0.1 * u(rng); });
-    for (auto& f : a.wrench) f = Vector6::NullaryExpr([&] { return 20 * u(rng); });
-    a.wrench_weight = 0.7;  // a value the finite differences can see
-    a.x_prev = random_point(p, rng);
-  }
+  add_admm(p, GetParam().admm, rng);
   const int n = p.num_variables(), m = p.num_constraints();
   std::vector<int> jr(p.nnz_jacobian()), jc(p.nnz_jacobian());
   p.jacobian_structure(jr.data(), jc.data());
@@ -146,22 +156,21 @@ TEST_P(OcpDerivatives, GaussNewtonHessianIsExactWhenResidualsAreLinear) {
   // With every foot in stance the cost residuals are linear in the variables but the rotation
   // error (Log(R_ref^T R), checked by the gradient tests and test_rbd_lie), whose weight is set
   // to 0 here, so the Gauss-Newton Hessian must equal the exact Hessian of the cost.
+  // The end-effector residual is nonlinear too: it is left out of the list.
   auto config = load(GetParam());
-  config.ocp.weights.base_orientation = 0;
-  if (!config.robot.end_effector_frame.empty()) {
-    GTEST_SKIP()
-        << "the end-effector residual is nonlinear: Gauss-Newton is not the exact Hessian there";
-  }
+  auto& costs = config.ocp.costs;
+  costs.erase(std::remove_if(costs.begin(), costs.end(),
+                             [](const config::CostTermConfig& c) {
+                               return c.term == "base_orientation" || c.term == "end_effector";
+                             }),
+              costs.end());
   OcpProblem p(config, GetParam().subsystem);
   VectorX q, v;
   standing_state(p, q, v);
   p.set_initial_state(q, v);
   p.set_reference(standing_reference(p));
-  if (GetParam().admm) {
-    p.admm().rho = 2.0;
-    p.admm().sigma = 0.5;
-  }
   std::mt19937 rng(5);
+  add_admm(p, GetParam().admm, rng);
   const VectorX x = random_point(p, rng);
   const int n = p.num_variables();
   std::vector<int> hr(p.nnz_hessian()), hc(p.nnz_hessian());
@@ -185,6 +194,77 @@ TEST_P(OcpDerivatives, GaussNewtonHessianIsExactWhenResidualsAreLinear) {
   EXPECT_LT(err, 1e-6);
 }
 
+// Each cost term's gradient alone against central differences of its own value, at a point with
+// swing feet and, in the admm cases, every ADMM term on; each listed term costs something there.
+TEST_P(OcpDerivatives, EveryCostTermMatchesFiniteDifferences) {
+  const auto config = load(GetParam());
+  OcpProblem p(config, GetParam().subsystem);
+  VectorX q, v;
+  standing_state(p, q, v);
+  p.set_initial_state(q, v);
+  auto ref = standing_reference(p, {0, 3}, 2, 9);
+  for (auto& r : ref) r.end_effector_position += Vector3(0.05, -0.03, 0.02);
+  p.set_reference(ref);
+  std::mt19937 rng(17);
+  add_admm(p, GetParam().admm, rng);
+  const VectorX x = random_point(p, rng);
+  const int n = p.num_variables();
+  ASSERT_GE(p.num_cost_terms(), static_cast<int>(config.ocp.costs.size()));
+  for (int t = 0; t < p.num_cost_terms(); ++t) {
+    const std::string name = p.cost_term(t).name();
+    p.derivatives_of_term(t);
+    p.evaluate(x.data());
+    const VectorX grad = p.gradient();
+    const double value = p.term_costs()[t];
+    int components = 0;  // e.g. no feet in the arm, no end effector in a half
+    for (int k = 0; k <= p.num_stages(); ++k) components += p.cost_term(t).dimension(p, k);
+    if (components > 0 && !(name == "admm" && !GetParam().admm)) {
+      EXPECT_GT(value, 0) << name;
+    }
+    VectorX fd(n);
+    const double h = 1e-6;
+    for (int i = 0; i < n; ++i) {
+      VectorX xp = x, xm = x;
+      xp[i] += h;
+      xm[i] -= h;
+      p.evaluate_values(xp.data());
+      const double fp = p.term_costs()[t];
+      p.evaluate_values(xm.data());
+      fd[i] = (fp - p.term_costs()[t]) / (2 * h);
+    }
+    const double err = (grad - fd).cwiseAbs().maxCoeff() / std::max(1.0, fd.cwiseAbs().maxCoeff());
+    EXPECT_LT(err, 1e-6) << "term " << name << ": gradient off by " << err << " (relative)";
+  }
+}
+
+// The value-only evaluation (Ipopt's trial points) gives the full evaluation's cost and
+// constraints, from scratch and after a full evaluation at another point.
+TEST_P(OcpDerivatives, ValuesAloneMatchTheFullEvaluation) {
+  const auto config = load(GetParam());
+  OcpProblem full(config, GetParam().subsystem), values(config, GetParam().subsystem);
+  VectorX q, v;
+  standing_state(full, q, v);
+  const auto ref = standing_reference(full, {0, 3}, 2, 9);
+  std::mt19937 rng(23);
+  for (OcpProblem* p : {&full, &values}) {
+    p->set_initial_state(q, v);
+    p->set_reference(ref);
+    std::mt19937 same(29);
+    add_admm(*p, GetParam().admm, same);
+  }
+  for (int trial = 0; trial < 3; ++trial) {
+    const VectorX x = random_point(full, rng);
+    full.evaluate(x.data());
+    values.evaluate_values(x.data());
+    const double scale = std::max(1.0, full.constraints().cwiseAbs().maxCoeff());
+    EXPECT_NEAR(values.cost(), full.cost(), 1e-12 * std::max(1.0, std::abs(full.cost())));
+    EXPECT_LT((values.constraints() - full.constraints()).cwiseAbs().maxCoeff() / scale, 1e-12);
+    values.evaluate(x.data());  // and the derivatives after values at the same point
+    EXPECT_EQ(values.jacobian_values(), full.jacobian_values());
+    EXPECT_EQ(values.gradient(), full.gradient());
+  }
+}
+
 // evaluate() recomputes only the stages whose variables changed since the last evaluation: after
 // changing one stage's variables, every output equals that of a problem evaluated from scratch.
 TEST_P(OcpDerivatives, ReevaluationMatchesAFreshEvaluation) {
@@ -195,7 +275,8 @@ TEST_P(OcpDerivatives, ReevaluationMatchesAFreshEvaluation) {
   const auto ref = standing_reference(p, {0, 3}, 2, 9);
   p.set_initial_state(q, v);
   p.set_reference(ref);
-  std::mt19937 rng(5);
+  std::mt19937 rng(5), admm_rng(7);
+  add_admm(p, GetParam().admm, admm_rng);
   VectorX x = random_point(p, rng);
   p.evaluate(x.data());
   for (int k : {0, 4, p.num_stages()}) {  // first, middle and terminal stage
@@ -205,6 +286,8 @@ TEST_P(OcpDerivatives, ReevaluationMatchesAFreshEvaluation) {
     OcpProblem fresh(config, GetParam().subsystem);
     fresh.set_initial_state(q, v);
     fresh.set_reference(ref);
+    std::mt19937 fresh_rng(7);
+    add_admm(fresh, GetParam().admm, fresh_rng);
     fresh.evaluate(x.data());
     EXPECT_EQ(p.cost(), fresh.cost()) << "stage " << k;
     EXPECT_EQ(p.gradient(), fresh.gradient()) << "stage " << k;

@@ -324,6 +324,8 @@ std::optional<std::string> find_error(const concord::admm_iterate_t& msg, int ex
       check_rows(type, "contact", msg.contact, "num_stages", n, "num_feet", nf));
   CONCORD_RETURN_IF_ERROR(
       check_rows(type, "foot_position", msg.foot_position, "num_stages", n, "num_feet", nf, 3));
+  CONCORD_RETURN_IF_ERROR(check_rows(type, "end_effector_position", msg.end_effector_position,
+                                     "num_stages", n, nullptr, 3));
   CONCORD_RETURN_IF_ERROR(check_rows(type, "z", msg.z, "num_stages", n, nullptr, 6));
   CONCORD_RETURN_IF_ERROR(check_rows(type, "y", msg.y, "num_stages", n, nullptr, 6));
   CONCORD_RETURN_IF_ERROR(
@@ -351,6 +353,7 @@ std::optional<std::string> find_error(const concord::admm_iterate_t& msg, int ex
       check_values(type, "nominal_force", msg.nominal_force, Sign::kNotNegative));
   CONCORD_RETURN_IF_ERROR(check_booleans(type, "contact", msg.contact));
   CONCORD_RETURN_IF_ERROR(check_values(type, "foot_position", msg.foot_position));
+  CONCORD_RETURN_IF_ERROR(check_values(type, "end_effector_position", msg.end_effector_position));
   CONCORD_RETURN_IF_ERROR(check_scalar(type, "rho", msg.rho, Sign::kNotNegative));
   CONCORD_RETURN_IF_ERROR(check_scalar(type, "sigma", msg.sigma, Sign::kNotNegative));
   CONCORD_RETURN_IF_ERROR(
@@ -524,6 +527,17 @@ std::optional<std::string> find_error(const concord::motion_command_t& msg) {
   CONCORD_RETURN_IF_ERROR(check_boolean(type, "stop", msg.stop));
   if (!msg.gait.empty() && !control::is_gait(msg.gait))
     return std::string(type) + ".gait is '" + msg.gait + "', not a gait concord has";
+  CONCORD_RETURN_IF_ERROR(check_values(type, "end_effector", msg.end_effector, 3));
+  for (double p : msg.end_effector) {
+    if (std::abs(p) > 2.0) return std::string(type) + ".end_effector is beyond 2 m of the trunk";
+  }
+  if (!control::is_end_effector_trajectory(msg.end_effector_trajectory))
+    return std::string(type) + ".end_effector_trajectory is '" + msg.end_effector_trajectory +
+           "', not a trajectory concord has (\"\" or circle)";
+  CONCORD_RETURN_IF_ERROR(
+      check_scalar(type, "end_effector_radius", msg.end_effector_radius, Sign::kNotNegative));
+  CONCORD_RETURN_IF_ERROR(
+      check_scalar(type, "end_effector_frequency", msg.end_effector_frequency, Sign::kNotNegative));
   CONCORD_RETURN_IF_ERROR(
       check_scalar(type, "deadman_timeout", msg.deadman_timeout, Sign::kNotNegative));
   return std::nullopt;

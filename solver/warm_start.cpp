@@ -1,0 +1,72 @@
+#include "solver/warm_start.hpp"
+
+namespace concord::solver {
+
+VectorX initial_guess(const OcpProblem& p, const std::vector<Vector6>& wrench) {
+  const int N = p.num_stages(), nv = p.model().nv, nq = p.model().nq;
+  VectorX x = VectorX::Zero(p.num_variables());
+  for (int k = 0; k <= N; ++k) {
+    x.segment(p.idx_v(k), nv) = k == 0 ? p.initial_v() : VectorX::Zero(nv);
+    x.segment(p.idx_q(k), nq) = p.initial_q();
+    if (k == N) break;
+    for (int i = 0; i < p.num_feet(); ++i) {
+      if (p.reference()[k].contact[p.robot_foot(i)])
+        x[p.idx_lambda(k) + 3 * i + 2] = p.reference()[k].nominal_force;
+    }
+    if (p.has_interface() && !wrench.empty()) x.segment<6>(p.idx_wrench(k)) = wrench[k];
+  }
+  return x;
+}
+
+VectorX restrict_from(const OcpProblem& sub, const OcpProblem& whole, const VectorX& xc,
+                      const std::vector<Vector6>& wrench) {
+  VectorX x = VectorX::Zero(sub.num_variables());
+  const auto& joints = sub.robot_joint_index();
+  const int N = sub.num_stages();
+  for (int k = 0; k <= N; ++k) {
+    x.segment(sub.idx_v(k), 6) = xc.segment(whole.idx_v(k), 6);
+    x.segment(sub.idx_q(k), 7) = xc.segment(whole.idx_q(k), 7);
+    for (std::size_t j = 0; j < joints.size(); ++j) {
+      x[sub.idx_v(k) + 6 + j] = xc[whole.idx_v(k) + 6 + joints[j]];
+      x[sub.idx_q(k) + 7 + j] = xc[whole.idx_q(k) + 7 + joints[j]];
+    }
+    if (k == N) break;
+    for (std::size_t j = 0; j < joints.size(); ++j)
+      x[sub.idx_tau(k) + j] = xc[whole.idx_tau(k) + joints[j]];
+    for (int f = 0; f < sub.num_feet(); ++f) {
+      x.segment<3>(sub.idx_lambda(k) + 3 * f) =
+          xc.segment<3>(whole.idx_lambda(k) + 3 * sub.robot_foot(f));
+    }
+    if (sub.has_interface() && !wrench.empty()) x.segment<6>(sub.idx_wrench(k)) = wrench[k];
+  }
+  return x;
+}
+
+WarmStart::WarmStart(const OcpProblem& p)
+    : p_(p),
+      lower_(p.num_variables()),
+      upper_(p.num_variables()),
+      g_lower_(p.num_constraints()),
+      g_upper_(p.num_constraints()) {}
+
+void WarmStart::prepare(VectorX& x, VectorX& z_l, VectorX& z_u, VectorX& lambda) {
+  const int nv = p_.model().nv, nq = p_.model().nq;
+  x.segment(p_.idx_v(0), nv) = p_.initial_v();
+  x.segment(p_.idx_q(0), nq) = p_.initial_q();
+  for (int k = 0; k < p_.num_stages(); ++k) {
+    const auto& ref = p_.reference()[k];
+    for (int i = 0; i < p_.num_feet(); ++i) {
+      const int il = p_.idx_lambda(k) + 3 * i;
+      if (!ref.contact[p_.robot_foot(i)] || x[il + 2] >= 1.0) continue;
+      // A foot that just became a stance foot: away from the pyramid's apex (docs/ocp.md).
+      x.segment<3>(il) = Vector3(0, 0, ref.nominal_force);
+      z_l.segment<3>(il).setZero();
+      z_u.segment<3>(il).setZero();
+      lambda.segment<4>(p_.constraint_offset(k) + nv + nq + 4 * i).setZero();
+    }
+  }
+  p_.bounds(lower_.data(), upper_.data(), g_lower_.data(), g_upper_.data());
+  x = x.cwiseMax(lower_).cwiseMin(upper_);
+}
+
+}  // namespace concord::solver
