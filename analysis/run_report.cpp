@@ -636,8 +636,8 @@ void RunReport::write_end_effector(std::ostream& o) const {
       << " robot states";
   }
   if (std::isfinite(ee_from_)) {
-    o << " from sim time " << fmt("%.3f", ee_from_)
-      << " s: after the stand phase and 2 s after the last command";
+    o << " from sim time " << fmt("%.3f", ee_from_) << " s, after the stand phase"
+      << (run_.active_commands.empty() ? "" : " and 2 s after the last command");
   } else {
     o << ", every phase: no stand phase seen";
   }

@@ -2,7 +2,7 @@
 // split into our evaluation and the rest (Ipopt's per-call work, MUMPS), and a full solve from
 // cold, for the whole quadruped and its front half at the default horizon.
 // Run: build/benchmark/bench_ocp [--calls N] [--threads T] [--only quadruped/front]
-//      [--linear-solver riccati|mumps-cached|mumps]... [--ipopt NAME VALUE]... [--evict-cache MB]
+//      [--linear-solver riccati|mumps-cached|mumps]... [--ipopt NAME VALUE]... [--evict-cache MB] [--value-only-trials]
 //      (docs/benchmarks.md; --help lists the options)
 // --evict-cache writes MB megabytes of other memory before every call: the caches a solver
 // process finds after the simulator, coordinator, logger and other solvers ran in between.
@@ -56,6 +56,7 @@ void standing(solver::OcpProblem& p) {
 }
 
 std::vector<std::pair<std::string, std::string>> g_extra;
+bool g_value_only_trials = false;
 std::vector<char> g_evict;  // --evict-cache: written before every call of the interleaved loop
 
 void evict_caches() {
@@ -152,6 +153,7 @@ void run(const config::Config& cfg, const std::string& name, int calls, int thre
     solver::add_admm_terms(copy) = solver::add_admm_terms(p);
     solver::SolverOptions rti;
     rti.extra = g_extra;
+    rti.value_only_trials = g_value_only_trials;
     set_linear_solver(ls, rti);
     s.push_back(std::make_unique<solver::SubsystemSolver>(copy, rti));
   }
@@ -221,7 +223,10 @@ int main(int argc, char** argv) {
             "riccati, mumps-cached[:ICNTL=V,...] or mumps; repeatable\n(default: all three)")
       .list("--ipopt", ipopt, "NAME VALUE", "an Ipopt option for every call; repeatable", 2)
       .option("--evict-cache", evict_mb, "MB",
-              "write MB megabytes of other memory before every call, > 0 and <= 4096");
+              "write MB megabytes of other memory before every call, > 0 and <= 4096")
+      .flag("--value-only-trials", g_value_only_trials,
+            "evaluate values alone at Ipopt's line-search trial points\n"
+            "(SolverOptions::value_only_trials)");
   int code = 0;
   if (!cli::parse_or_exit(parser, argc, argv, code)) return code;
   if (parser.given("--evict-cache")) {

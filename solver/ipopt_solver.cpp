@@ -18,7 +18,7 @@ using clock::seconds_since;
 /// The TNLP: sparsity once, values per point, evaluation once per new x.
 class IpoptTnlp : public Ipopt::TNLP {
  public:
-  explicit IpoptTnlp(OcpProblem& p) : p_(p) {
+  IpoptTnlp(OcpProblem& p, bool value_only_trials) : p_(p), value_only_(value_only_trials) {
     x_.setZero(p.num_variables());
     z_l_.setZero(p.num_variables());
     z_u_.setZero(p.num_variables());
@@ -139,10 +139,10 @@ class IpoptTnlp : public Ipopt::TNLP {
       last_x_ = Eigen::Map<const VectorX>(x, p_.num_variables());
       ++evaluations_;
     }
-    const int need = derivatives ? 2 : 1;
+    const int need = derivatives || !value_only_ ? 2 : 1;
     if (level_ >= need) return;
     const auto t0 = Clock::now();
-    if (derivatives) {
+    if (need == 2) {
       p_.evaluate(x);
     } else {
       p_.evaluate_values(x);
@@ -150,6 +150,7 @@ class IpoptTnlp : public Ipopt::TNLP {
     level_ = need;
     eval_time_ += seconds_since(t0);
   }
+  bool value_only_;
   int level_ = 0;  // at last_x_: 0 nothing, 1 values, 2 values and derivatives
   VectorX last_x_;
 };
@@ -160,7 +161,7 @@ SubsystemSolver::SubsystemSolver(OcpProblem& problem, const SolverOptions& optio
       warm_start_(problem),
       options_(options),
       app_(IpoptApplicationFactory()),
-      tnlp_(new IpoptTnlp(problem)),
+      tnlp_(new IpoptTnlp(problem, options.value_only_trials)),
       kkt_cache_(options.kkt_cache_capacity, options.mumps_icntl,
                  options.linear_solver == "riccati") {
   auto o = app_->Options();

@@ -27,6 +27,11 @@ struct SolverOptions {
   /// does not apply; "mumps-cached": MUMPS with its analysis kept per KKT pattern
   /// (kkt_factor_cache.hpp); "mumps": Ipopt's own MUMPS interface (analysis on every call).
   std::string linear_solver = "riccati";
+  /// Evaluate values alone at a point Ipopt asks only values of (eval_f, eval_g: a line-search
+  /// trial), and the derivatives when it asks for them. Off: everything at every new point,
+  /// which is cheaper when the trial is accepted (its derivatives come next; the one-iteration
+  /// calls accept it: bench_ocp --value-only-trials measures both).
+  bool value_only_trials = false;
   /// KKT patterns kept analysed (mumps-cached; about 1.3 MB each for the whole quadruped; the
   /// default trot meets 68).
   int kkt_cache_capacity = 96;

@@ -69,7 +69,7 @@ check "report.txt: disagreement median $rm_ mm is $h_med m (3 decimals)" \
 check "report.txt: disagreement p90 $rp mm is $h_p90 m (3 decimals)" \
   "(a - 1e3 * b) <= 0.00051 && (1e3 * b - a) <= 0.00051" -v a="${rp:-1e9}" -v b="$h_p90"
 line=$(grep '^end effector' "$tmp/arm/report.txt")
-em=$(sed -n 's/.*: median \([0-9.]*\) m, p90.*/\1/p' <<<"$line")
+em=$(sed -n 's/.*: median \([0-9.]*\) m, RMS.*/\1/p' <<<"$line")
 ep=$(sed -n 's/.*, p90 \([0-9.]*\) m, max.*/\1/p' <<<"$line")
 en=$(sed -n 's/.* m (\([0-9]*\) robot states from sim time \([0-9.]*\) s, after the stand phase.*/\1 \2/p' <<<"$line")
 check "report.txt: ee error median $em m is $e_med (4 decimals)" "$(close)" -v a="$em" -v b="$e_med" -v t=0.000051
