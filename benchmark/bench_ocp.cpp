@@ -2,8 +2,8 @@
 // split into our evaluation and the rest (Ipopt's per-call work, MUMPS), and a full solve from
 // cold, for the whole quadruped and its front half at the default horizon.
 // Run: build/benchmark/bench_ocp [--calls N] [--threads T] [--only quadruped/front]
-//      [--linear-solver riccati|mumps-cached|mumps]... [--ipopt NAME VALUE]... [--evict-cache MB] [--value-only-trials]
-//      (docs/benchmarks.md; --help lists the options)
+//      [--linear-solver riccati|mumps-cached|mumps]... [--ipopt NAME VALUE]... [--evict-cache MB]
+//      [--value-only-trials] (docs/benchmarks.md; --help lists the options)
 // --evict-cache writes MB megabytes of other memory before every call: the caches a solver
 // process finds after the simulator, coordinator, logger and other solvers ran in between.
 #include <algorithm>

@@ -2,7 +2,8 @@
 # Runs every motion of config/motions/ that has a scenario pair (config/scenarios/<motion>_centralized
 # and _distributed) under both controllers, lockstep, at full length, and writes the table of
 # DESIGN.md section 8's figures (falls, command tracking, tick time, ADMM iterations) into
-# docs/motions_table.md. Usage: tools/motion_table.sh [--duration S] [--out FILE]
+# docs/motions_table.md, each run's tracking plot beside it (docs/images/motions/<scenario>.png).
+# Usage: tools/motion_table.sh [--duration S] [--out FILE]
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 duration=10
@@ -26,7 +27,11 @@ for motion_file in "$root"/config/motions/*.yaml; do
     echo "motion_table.sh: $scenario, $duration s" >&2
     "$root/tools/launch.sh" --scenario "$scenario" --duration "$duration" --lcm-url "$url" \
       --log-dir "$runs" >"$runs/$scenario.out" 2>&1 || echo "motion_table.sh: $scenario: launch failed" >&2
-    rows+=("$scenario $(find "$runs" -maxdepth 2 -path "*_$scenario/summary.json" | head -n 1)")
+    json=$(find "$runs" -maxdepth 2 -path "*_$scenario/summary.json" | head -n 1)
+    rows+=("$scenario $json")
+    mkdir -p "$(dirname "$out")/images/motions"
+    [[ -n $json && -f $(dirname "$json")/tracking.png ]] &&
+      cp "$(dirname "$json")/tracking.png" "$(dirname "$out")/images/motions/$scenario.png"
   done
 done
 python3 - "$out" "$duration" "${rows[@]}" <<'PY'
@@ -36,14 +41,14 @@ lines = [f"# Motions: measured ({duration} s each, lockstep; `tools/motion_table
          "Tracking: RMS error of the instantaneous heading-frame velocity against the last command,",
          "from 2 s after it to the end (DESIGN.md section 8; `concord_log_summary`'s tracking line).",
          "The gait switch and the pose are scored per segment instead: docs/motions.md.", "",
-         "| scenario | falls | command (fwd, lat m/s; yaw rad/s) | RMS error fwd / lat / yaw | mean fwd / lat / yaw | tick median ms | ADMM it/tick |",
-         "|---|---|---|---|---|---|---|"]
+         "| scenario | falls | command (fwd, lat m/s; yaw rad/s) | RMS error fwd / lat / yaw | mean fwd / lat / yaw | tick median ms | ADMM it/tick | plot |",
+         "|---|---|---|---|---|---|---|---|"]
 for row in rows:
     name, _, path = row.partition(" ")
     try:
         d = json.load(open(path))
     except Exception:
-        lines.append(f"| {name} | run failed | | | | | |")
+        lines.append(f"| {name} | run failed | | | | | | |")
         continue
     cmd = f"{d['command_forward_mps']:.2f}, {d['command_lateral_mps']:.2f}; {d['command_yaw_rate_radps']:.2f}"
     if d.get('tracking_window_s', 0) < 1:  # the last command came within 3 s of the end
@@ -53,7 +58,8 @@ for row in rows:
         mean = f"{d.get('tracking_mean_forward_mps', float('nan')):.3f} / {d.get('tracking_mean_lateral_mps', float('nan')):.3f} / {d.get('tracking_mean_yaw_rate_radps', float('nan')):.3f}"
     tick = 1e3 * d.get('tick_time_median_s', float('nan'))
     admm = d.get('admm_iterations_mean', float('nan'))
-    lines.append(f"| {name} | {d['falls']} | {cmd} | {err} | {mean} | {tick:.2f} | {admm:.2f} |")
+    plot = f"[tracking](images/motions/{name}.png)"
+    lines.append(f"| {name} | {d['falls']} | {cmd} | {err} | {mean} | {tick:.2f} | {admm:.2f} | {plot} |")
 open(out, "w").write("\n".join(lines) + "\n")
 print("\n".join(lines))
 PY
