@@ -472,25 +472,24 @@ void OcpProblem::evaluate_stage(int k, const double* x, bool derivatives) {
   c.q = q;
   c.q.segment<4>(3).normalize();
   const bool terminal = k == N_;
-  if (!derivatives) {
-    evaluate_stage_values(k, x);
-    return;
-  }
-  rbd::tangent_from_coordinates(model_, q, c.T);
+  if (derivatives) rbd::tangent_from_coordinates(model_, q, c.T);
   if (terminal) {
     rbd::forward_kinematics(model_, c.data, c.q);
   } else {
+    // Dynamics: dt * rnea(q_k, v_k, (v_{k+1} - v_k)/dt, lambda_k) - dt S tau_k - dt J_F^T F_k.
     const double dt = dt_[k];
     const Eigen::Map<const VectorX> v(x + idx_v(k), nv_), vn(x + idx_v(k + 1), nv_);
     const Eigen::Map<const VectorX> tau(x + idx_tau(k), nj_), lambda(x + idx_lambda(k), 3 * nf_);
     for (int i = 0; i < nf_; ++i) c.forces[i] = {foot_frame_[i], lambda.segment<3>(3 * i)};
     c.a = (vn - v) / dt;
-    rbd::rnea_derivatives(model_, c.data, c.q, v, c.a, c.forces);
+    if (derivatives) {
+      rbd::rnea_derivatives(model_, c.data, c.q, v, c.a, c.forces);
+    } else {
+      rbd::rnea(model_, c.data, c.q, v, c.a, c.forces);
+    }
     c.dyn = dt * c.data.tau;
     c.dyn.tail(nj_) -= dt * tau;
     if (nw_ > 0) c.dyn.head<6>() -= dt * Eigen::Map<const Vector6>(x + idx_wrench(k));
-    c.dyn_q.noalias() = dt * c.data.dtau_dq * c.T;
-    c.dyn_v = dt * c.data.dtau_dv - c.data.M;
 
     // Integration q_{k+1} = q_k (+) v_{k+1} dt on R^3 x SO(3), in q's coordinates.
     const Eigen::Map<const VectorX> qn(x + idx_q(k + 1), nq_);
@@ -498,65 +497,39 @@ void OcpProblem::evaluate_stage(int k, const double* x, bool derivatives) {
     const double norm = cq.norm();
     const Eigen::Vector4d r = cq / norm;
     c.R = Eigen::Quaterniond(r[0], r[1], r[2], r[3]).toRotationMatrix();
-    c.Rdt = c.R * dt;
     Eigen::Vector4d e;
     Eigen::Matrix<double, 4, 3> de;
     quat_exp_with_derivative(vn.segment<3>(3) * dt, e, de);
     c.integ.head<3>() = qn.head<3>() - (q.head<3>() + c.R * vn.head<3>() * dt);
     c.integ.segment<4>(3) = qn.segment<4>(3) - quat_left(r) * e;
     c.integ.tail(nj_) = qn.tail(nj_) - (q.tail(nj_) + vn.tail(nj_) * dt);
-    c.dpos_dquat = -c.R * rbd::skew(vn.head<3>() * dt) * c.T.block<3, 4>(3, 3);
-    c.dquat_dquat = quat_right(e) * (Eigen::Matrix4d::Identity() - r * r.transpose()) / norm;
-    c.dquat_dw = quat_left(r) * de * dt;
+    if (derivatives) {
+      c.dyn_q.noalias() = dt * c.data.dtau_dq * c.T;
+      c.dyn_v = dt * c.data.dtau_dv - c.data.M;
+      c.Rdt = c.R * dt;
+      c.dpos_dquat = -c.R * rbd::skew(vn.head<3>() * dt) * c.T.block<3, 4>(3, 3);
+      c.dquat_dquat = quat_right(e) * (Eigen::Matrix4d::Identity() - r * r.transpose()) / norm;
+      c.dquat_dw = quat_left(r) * de * dt;
+    }
   }
+  // The feet: positions (the swing-foot cost) and, at k < N, velocities (no slip).
   for (int i = 0; i < nf_; ++i) {
-    rbd::frame_jacobian(model_, c.data, foot_frame_[i], rbd::ReferenceFrame::kLocalWorldAligned,
-                        c.J6);
-    c.Jc[i] = c.J6.topRows<3>();
     rbd::Matrix3 Rf;
     rbd::frame_placement(model_, c.data, foot_frame_[i], Rf, c.foot_pos[i]);
-    c.foot_pos_qc[i].noalias() = c.Jc[i] * c.T;
     if (!terminal) {
       const Eigen::Map<const VectorX> vn(x + idx_v(k + 1), nv_);
       c.slip[i] = rbd::frame_velocity(model_, c.data, foot_frame_[i], vn).head<3>();
+    }
+    if (!derivatives) continue;
+    rbd::frame_jacobian(model_, c.data, foot_frame_[i], rbd::ReferenceFrame::kLocalWorldAligned,
+                        c.J6);
+    c.Jc[i] = c.J6.topRows<3>();
+    c.foot_pos_qc[i].noalias() = c.Jc[i] * c.T;
+    if (!terminal) {
+      const Eigen::Map<const VectorX> vn(x + idx_v(k + 1), nv_);
       rbd::frame_velocity_derivatives(model_, c.data, foot_frame_[i], vn, c.dvdq, c.dvdv);
       c.slip_qc[i].noalias() = c.dvdq * c.T;
     }
-  }
-}
-
-void OcpProblem::evaluate_stage_values(int k, const double* x) {
-  // The same quantities as evaluate_stage without any derivative: RNEA's value, the integration
-  // residual, the feet's positions and velocities. c.q is set.
-  StageCache& c = *cache_[k];
-  if (k == N_) {
-    rbd::forward_kinematics(model_, c.data, c.q);
-  } else {
-    const double dt = dt_[k];
-    const Eigen::Map<const VectorX> q(x + idx_q(k), nq_);
-    const Eigen::Map<const VectorX> v(x + idx_v(k), nv_), vn(x + idx_v(k + 1), nv_);
-    const Eigen::Map<const VectorX> tau(x + idx_tau(k), nj_), lambda(x + idx_lambda(k), 3 * nf_);
-    for (int i = 0; i < nf_; ++i) c.forces[i] = {foot_frame_[i], lambda.segment<3>(3 * i)};
-    c.a = (vn - v) / dt;
-    rbd::rnea(model_, c.data, c.q, v, c.a, c.forces);
-    c.dyn = dt * c.data.tau;
-    c.dyn.tail(nj_) -= dt * tau;
-    if (nw_ > 0) c.dyn.head<6>() -= dt * Eigen::Map<const Vector6>(x + idx_wrench(k));
-    const Eigen::Map<const VectorX> qn(x + idx_q(k + 1), nq_);
-    const Eigen::Vector4d r = q.segment<4>(3) / q.segment<4>(3).norm();
-    c.R = Eigen::Quaterniond(r[0], r[1], r[2], r[3]).toRotationMatrix();
-    Eigen::Vector4d e;
-    Eigen::Matrix<double, 4, 3> de;
-    quat_exp_with_derivative(vn.segment<3>(3) * dt, e, de);
-    c.integ.head<3>() = qn.head<3>() - (q.head<3>() + c.R * vn.head<3>() * dt);
-    c.integ.segment<4>(3) = qn.segment<4>(3) - quat_left(r) * e;
-    c.integ.tail(nj_) = qn.tail(nj_) - (q.tail(nj_) + vn.tail(nj_) * dt);
-    for (int i = 0; i < nf_; ++i)
-      c.slip[i] = rbd::frame_velocity(model_, c.data, foot_frame_[i], vn).head<3>();
-  }
-  for (int i = 0; i < nf_; ++i) {
-    rbd::Matrix3 Rf;
-    rbd::frame_placement(model_, c.data, foot_frame_[i], Rf, c.foot_pos[i]);
   }
 }
 

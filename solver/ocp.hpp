@@ -121,7 +121,6 @@ class OcpProblem {
   template <typename Emit>
   void emit_hessian(Emit&& emit) const;
   void evaluate_stage(int k, const double* x, bool derivatives);
-  void evaluate_stage_values(int k, const double* x);
   /// True when stage k's variables equal those of its last evaluation (and records them).
   bool stage_inputs_unchanged(int k, const double* x);
   void evaluate_stages(const double* x, bool derivatives);
