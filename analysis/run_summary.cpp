@@ -34,6 +34,14 @@ double yaw_of(const concord::robot_state_t& s) {
   return std::atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z));
 }
 
+/// The base's linear velocity in the world frame (the state's is in the base frame).
+Eigen::Vector3d world_velocity(const concord::robot_state_t& s) {
+  const Eigen::Quaterniond r(s.base_quaternion[0], s.base_quaternion[1], s.base_quaternion[2],
+                             s.base_quaternion[3]);
+  return r.normalized() * Eigen::Vector3d(s.base_linear_velocity[0], s.base_linear_velocity[1],
+                                          s.base_linear_velocity[2]);
+}
+
 /// JSON writer of one flat object, one key per line.
 class JsonObject {
  public:
@@ -256,9 +264,7 @@ void summarize_tracking(const RunLog& run, const std::vector<const concord::robo
     if (st->sim_time < s.command_time + kTrackingDelay) continue;
     const Eigen::Quaterniond r(st->base_quaternion[0], st->base_quaternion[1],
                                st->base_quaternion[2], st->base_quaternion[3]);
-    const Eigen::Vector3d v_world =
-        r.normalized() * Eigen::Vector3d(st->base_linear_velocity[0], st->base_linear_velocity[1],
-                                         st->base_linear_velocity[2]);
+    const Eigen::Vector3d v_world = world_velocity(*st);
     const double yaw = yaw_of(*st);
     const double forward = std::cos(yaw) * v_world.x() + std::sin(yaw) * v_world.y();
     const double lateral = -std::sin(yaw) * v_world.x() + std::cos(yaw) * v_world.y();
@@ -335,21 +341,14 @@ void summarize_pushes(const RunLog& run, const std::vector<const concord::robot_
     p.time = span.front()->sim_time;
     for (int d = 0; d < 3; ++d) p.force[d] = m.force[d];
     p.duration = m.duration;
-    const double* q0 = span.front()->base_quaternion;
-    const double yaw =
-        std::atan2(2 * (q0[0] * q0[3] + q0[1] * q0[2]), 1 - 2 * (q0[2] * q0[2] + q0[3] * q0[3]));
+    const double yaw = yaw_of(*span.front());
     const Eigen::Vector3d lateral(-std::sin(yaw), std::cos(yaw), 0);
     const Eigen::Vector3d p0(span.front()->base_position[0], span.front()->base_position[1], 0);
     std::vector<std::pair<double, double>> velocity;  // (sim time, lateral velocity)
     for (const auto* st : span) {
       const Eigen::Vector3d pos(st->base_position[0], st->base_position[1], 0);
       p.max_lateral_drift = std::max(p.max_lateral_drift, std::abs((pos - p0).dot(lateral)));
-      const double* q = st->base_quaternion;
-      const Eigen::Quaterniond r(q[0], q[1], q[2], q[3]);
-      const Eigen::Vector3d v_world =
-          r.normalized() * Eigen::Vector3d(st->base_linear_velocity[0], st->base_linear_velocity[1],
-                                           st->base_linear_velocity[2]);
-      velocity.emplace_back(st->sim_time, v_world.dot(lateral));
+      velocity.emplace_back(st->sim_time, world_velocity(*st).dot(lateral));
     }
     // The trailing one-cycle mean at each state from the push's end; recovered from the last
     // state after which every mean is within the bound.

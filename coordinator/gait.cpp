@@ -112,12 +112,7 @@ std::vector<Vector3> ReferenceGenerator::foot_positions(const VectorX& q) const 
 }
 
 void ReferenceGenerator::set_end_effector(const control::MotionCommand& c, double t) {
-  const control::MotionCommand& e = end_effector_;
-  if (c.end_effector == e.end_effector && c.end_effector_trajectory == e.end_effector_trajectory &&
-      c.end_effector_radius == e.end_effector_radius &&
-      c.end_effector_frequency == e.end_effector_frequency) {
-    return;
-  }
+  if (c.same_end_effector(end_effector_)) return;
   end_effector_ = c;
   end_effector_start_ = t;
 }

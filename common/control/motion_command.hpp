@@ -27,14 +27,17 @@ struct MotionCommand {
   double deadman_timeout = 0;  ///< s: a live stream silent this long brings a stand; 0 = none
   std::string source;          ///< "scenario", "teleop", ...
 
+  /// The same end-effector request (target and trajectory).
+  bool same_end_effector(const MotionCommand& o) const {
+    return end_effector == o.end_effector && end_effector_trajectory == o.end_effector_trajectory &&
+           end_effector_radius == o.end_effector_radius &&
+           end_effector_frequency == o.end_effector_frequency;
+  }
   /// The same request (source and dead-man timeout aside).
   bool same_request(const MotionCommand& o) const {
     return forward == o.forward && lateral == o.lateral && yaw_rate == o.yaw_rate &&
            trunk_height == o.trunk_height && roll == o.roll && pitch == o.pitch && stop == o.stop &&
-           gait == o.gait && end_effector == o.end_effector &&
-           end_effector_trajectory == o.end_effector_trajectory &&
-           end_effector_radius == o.end_effector_radius &&
-           end_effector_frequency == o.end_effector_frequency;
+           gait == o.gait && same_end_effector(o);
   }
 };
 
