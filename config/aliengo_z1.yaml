@@ -83,3 +83,26 @@ gait:
 control:                                   # joint PD on top of the feed-forward torque:
   kp: 20                                   # N m/rad   tau = tau_ff + kp (q_des - q) + kd (v_des - v)
   kd: 3                                    # N m s/rad
+
+# The simulator's safe stop (docs/faults.md), when the commands stop or the controller gives up: PD
+# to the standing posture for stand_time, then down to the rest posture over lower_time, held: the
+# hips splayed out, the legs folded, the trunk on its belly. Joints not listed keep their standing
+# angle.
+safe_stop:
+  rest_joints:
+    FL_hip_joint: 0.55
+    FL_thigh_joint: 1.3
+    FL_calf_joint: -2.7
+    FR_hip_joint: -0.55
+    FR_thigh_joint: 1.3
+    FR_calf_joint: -2.7
+    RL_hip_joint: 0.55
+    RL_thigh_joint: 1.3
+    RL_calf_joint: -2.7
+    RR_hip_joint: -0.55
+    RR_thigh_joint: 1.3
+    RR_calf_joint: -2.7
+  stand_time: 0.3                          # s
+  lower_time: 1.5                          # s
+  kp: 100                                  # N m/rad
+  kd: 5                                    # N m s/rad

@@ -3,7 +3,7 @@
   <!-- Same robot as models/aliengo.urdf: same body (= link) names, joint names, axes, ranges and inertials (diaginertia + quat = principal moments and axes of the URDF's matrix about the centre of mass, link frame, exact in double; not fullinertia, which MuJoCo 2.2.2's mju_eig3 diagonalizes only to ~5e-7). URDF fixed joints are welded child bodies without joints. -->
   <!-- Body order: children sorted by joint name, depth-first (the controller's order), so qpos = [floating_base (x y z qw qx qy qz), FL_hip_joint FL_thigh_joint FL_calf_joint FR_hip_joint FR_thigh_joint FR_calf_joint RL_hip_joint RL_thigh_joint RL_calf_joint RR_hip_joint RR_thigh_joint RR_calf_joint]; qvel and the actuators follow the same joint order. -->
   <!-- Joints: no damping, no armature, no frictionloss (all 0, written explicitly in the defaults). URDF velocity limits have no MJCF counterpart. Actuators: one torque <motor> per hinge, gear 1, ctrlrange = +-effort. -->
-  <!-- Contact: only the foot spheres (radius 0.0265) collide, and only with the floor (feet contype 2 conaffinity 1, floor 1/1, every other geom 0/0 = visual only). condim 3, friction 0.8 on feet and floor (MuJoCo takes the max), solref 0.01 1 (mildly stiffer than the default 0.02 1: feet sink ~1 mm instead of ~3 mm) / solimp 0.9 0.95 0.001 (default), pyramidal cone, Euler integrator (defaults). -->
+  <!-- Contact: the robot's geoms collide with the floor only, never with each other (robot contype 2 conaffinity 1, floor 1/1): the foot spheres (radius 0.0265, class foot_contact) while walking, the trunk, hip, thigh, calf and arm shapes (class body_contact) when the robot lies down or falls; the simulator logs which of those touch the floor. condim 3, friction 0.8 on robot and floor (MuJoCo takes the max), solref 0.01 1 (mildly stiffer than the default 0.02 1: feet sink ~1 mm instead of ~3 mm) / solimp 0.9 0.95 0.001 (default), pyramidal cone, Euler integrator (defaults). -->
   <!-- qpos0 (mj_resetData) has straight legs with the trunk at z = 0.55; it is outside the calf joint range. Start from keyframe `stand`. -->
   <compiler angle="radian" inertiafromgeom="false" autolimits="true"/>
   <option timestep="0.001" gravity="0 0 -9.81"/>
@@ -22,6 +22,9 @@
     <default class="foot_contact">
       <geom type="sphere" size="0.0265" contype="2" conaffinity="1" condim="3" friction="0.8 0.005 0.0001" solref="0.01 1" solimp="0.9 0.95 0.001" group="0" rgba="0.1 0.1 0.1 1"/>
     </default>
+    <default class="body_contact">
+      <geom contype="2" conaffinity="1" condim="3" friction="0.8 0.005 0.0001" solref="0.01 1" solimp="0.9 0.95 0.001"/>
+    </default>
   </default>
   <worldbody>
     <light name="sun" pos="0 0 4" dir="0 0 -1" directional="true" diffuse="0.7 0.7 0.7"/>
@@ -29,19 +32,19 @@
     <body name="trunk" pos="0 0 0.55">
       <freejoint name="floating_base"/>
       <inertial pos="0.008811 0.003839 0.000273" mass="11.644" diaginertia="0.05192975715672863 0.24695350427783105 0.2709491775654402" quat="0.9999871014687893 -0.002536454192941385 0.0005473046985066841 -0.0043662058750568574"/>
-      <geom name="trunk_geom" type="box" size="0.3235 0.075 0.056" rgba="0.25 0.25 0.3 1"/>
+      <geom name="trunk_geom" class="body_contact" type="box" size="0.3235 0.075 0.056" rgba="0.25 0.25 0.3 1"/>
       <body name="FL_hip" pos="0.2407 0.051 0">
         <joint name="FL_hip_joint" type="hinge" axis="1 0 0" range="-1.2217304764 1.2217304764"/>
         <inertial pos="-0.022191 0.015144 -1.5e-05" mass="1.993" diaginertia="0.002235183313171182 0.004137395650173314 0.004148177036655505" quat="0.9852465661544042 -0.025825829428128985 -0.003833485521039273 0.16913762090104145"/>
-        <geom name="FL_hip_geom" type="cylinder" size="0.046 0.0209" pos="0 0.083 0" quat="0.707106781187 0.707106781187 0 0" rgba="0.6 0.6 0.65 1"/>
+        <geom name="FL_hip_geom" class="body_contact" type="cylinder" size="0.046 0.0209" pos="0 0.083 0" quat="0.707106781187 0.707106781187 0 0" rgba="0.6 0.6 0.65 1"/>
         <body name="FL_thigh" pos="0 0.0868 0">
           <joint name="FL_thigh_joint" type="hinge" axis="0 1 0" range="-3.14 3.14"/>
           <inertial pos="-0.005607 -0.003877 -0.048199" mass="0.639" diaginertia="0.004200185962261154 0.004346797147674298 0.0003108098900645502" quat="0.9990468442448416 0.013409543877460428 0.041257419018978475 -0.004838647880764464"/>
-          <geom name="FL_thigh_geom" type="box" size="0.125 0.0187 0.0215" pos="0 0 -0.125" quat="0.707106781187 0 0.707106781187 0" rgba="0.45 0.45 0.5 1"/>
+          <geom name="FL_thigh_geom" class="body_contact" type="box" size="0.125 0.0187 0.0215" pos="0 0 -0.125" quat="0.707106781187 0 0.707106781187 0" rgba="0.45 0.45 0.5 1"/>
           <body name="FL_calf" pos="0 0 -0.25">
             <joint name="FL_calf_joint" type="hinge" axis="0 1 0" range="-2.77507351067 -0.645771823238"/>
             <inertial pos="0.002781 6.3e-05 -0.142518" mass="0.207" diaginertia="0.002129294728882809 0.002141463242662827 3.7567028454363e-05" quat="0.9999978531394695 -0.00012052945175432912 -0.00137633161508635 -0.001544312270442242"/>
-            <geom name="FL_calf_geom" type="box" size="0.125 0.0104 0.008" pos="0 0 -0.125" quat="0.707106781187 0 0.707106781187 0" rgba="0.35 0.35 0.4 1"/>
+            <geom name="FL_calf_geom" class="body_contact" type="box" size="0.125 0.0104 0.008" pos="0 0 -0.125" quat="0.707106781187 0 0.707106781187 0" rgba="0.35 0.35 0.4 1"/>
             <body name="FL_foot" pos="0 0 -0.25">
               <inertial pos="0 0 0" mass="0.06" diaginertia="1.6854e-05 1.6854e-05 1.6854e-05" quat="1 0 0 0"/>
               <geom name="FL_foot_sphere" class="foot_contact"/>
@@ -62,15 +65,15 @@
       <body name="FR_hip" pos="0.2407 -0.051 0">
         <joint name="FR_hip_joint" type="hinge" axis="1 0 0" range="-1.2217304764 1.2217304764"/>
         <inertial pos="-0.022191 -0.015144 -1.5e-05" mass="1.993" diaginertia="0.002235183313171182 0.004137395650173314 0.004148177036655505" quat="0.9852465661544042 0.025825829428128985 -0.003833485521039273 -0.16913762090104145"/>
-        <geom name="FR_hip_geom" type="cylinder" size="0.046 0.0209" pos="0 -0.083 0" quat="0.707106781187 0.707106781187 0 0" rgba="0.6 0.6 0.65 1"/>
+        <geom name="FR_hip_geom" class="body_contact" type="cylinder" size="0.046 0.0209" pos="0 -0.083 0" quat="0.707106781187 0.707106781187 0 0" rgba="0.6 0.6 0.65 1"/>
         <body name="FR_thigh" pos="0 -0.0868 0">
           <joint name="FR_thigh_joint" type="hinge" axis="0 1 0" range="-3.14 3.14"/>
           <inertial pos="-0.005607 0.003877 -0.048199" mass="0.639" diaginertia="0.004200185962261154 0.004346797147674298 0.0003108098900645502" quat="0.9990468442448416 -0.013409543877460428 0.041257419018978475 0.004838647880764464"/>
-          <geom name="FR_thigh_geom" type="box" size="0.125 0.0187 0.0215" pos="0 0 -0.125" quat="0.707106781187 0 0.707106781187 0" rgba="0.45 0.45 0.5 1"/>
+          <geom name="FR_thigh_geom" class="body_contact" type="box" size="0.125 0.0187 0.0215" pos="0 0 -0.125" quat="0.707106781187 0 0.707106781187 0" rgba="0.45 0.45 0.5 1"/>
           <body name="FR_calf" pos="0 0 -0.25">
             <joint name="FR_calf_joint" type="hinge" axis="0 1 0" range="-2.77507351067 -0.645771823238"/>
             <inertial pos="0.002781 6.3e-05 -0.142518" mass="0.207" diaginertia="0.002129294728882809 0.002141463242662827 3.7567028454363e-05" quat="0.9999978531394695 -0.00012052945175432912 -0.00137633161508635 -0.001544312270442242"/>
-            <geom name="FR_calf_geom" type="box" size="0.125 0.0104 0.008" pos="0 0 -0.125" quat="0.707106781187 0 0.707106781187 0" rgba="0.35 0.35 0.4 1"/>
+            <geom name="FR_calf_geom" class="body_contact" type="box" size="0.125 0.0104 0.008" pos="0 0 -0.125" quat="0.707106781187 0 0.707106781187 0" rgba="0.35 0.35 0.4 1"/>
             <body name="FR_foot" pos="0 0 -0.25">
               <inertial pos="0 0 0" mass="0.06" diaginertia="1.6854e-05 1.6854e-05 1.6854e-05" quat="1 0 0 0"/>
               <geom name="FR_foot_sphere" class="foot_contact"/>
@@ -91,15 +94,15 @@
       <body name="RL_hip" pos="-0.2407 0.051 0">
         <joint name="RL_hip_joint" type="hinge" axis="1 0 0" range="-1.2217304764 1.2217304764"/>
         <inertial pos="0.022191 0.015144 -1.5e-05" mass="1.993" diaginertia="0.002235183313171182 0.004137395650173314 0.004148177036655505" quat="0.9852465661544042 -0.025825829428128985 0.003833485521039273 -0.16913762090104145"/>
-        <geom name="RL_hip_geom" type="cylinder" size="0.046 0.0209" pos="0 0.083 0" quat="0.707106781187 0.707106781187 0 0" rgba="0.6 0.6 0.65 1"/>
+        <geom name="RL_hip_geom" class="body_contact" type="cylinder" size="0.046 0.0209" pos="0 0.083 0" quat="0.707106781187 0.707106781187 0 0" rgba="0.6 0.6 0.65 1"/>
         <body name="RL_thigh" pos="0 0.0868 0">
           <joint name="RL_thigh_joint" type="hinge" axis="0 1 0" range="-3.14 3.14"/>
           <inertial pos="-0.005607 -0.003877 -0.048199" mass="0.639" diaginertia="0.004200185962261154 0.004346797147674298 0.0003108098900645502" quat="0.9990468442448416 0.013409543877460428 0.041257419018978475 -0.004838647880764464"/>
-          <geom name="RL_thigh_geom" type="box" size="0.125 0.0187 0.0215" pos="0 0 -0.125" quat="0.707106781187 0 0.707106781187 0" rgba="0.45 0.45 0.5 1"/>
+          <geom name="RL_thigh_geom" class="body_contact" type="box" size="0.125 0.0187 0.0215" pos="0 0 -0.125" quat="0.707106781187 0 0.707106781187 0" rgba="0.45 0.45 0.5 1"/>
           <body name="RL_calf" pos="0 0 -0.25">
             <joint name="RL_calf_joint" type="hinge" axis="0 1 0" range="-2.77507351067 -0.645771823238"/>
             <inertial pos="0.002781 6.3e-05 -0.142518" mass="0.207" diaginertia="0.002129294728882809 0.002141463242662827 3.7567028454363e-05" quat="0.9999978531394695 -0.00012052945175432912 -0.00137633161508635 -0.001544312270442242"/>
-            <geom name="RL_calf_geom" type="box" size="0.125 0.0104 0.008" pos="0 0 -0.125" quat="0.707106781187 0 0.707106781187 0" rgba="0.35 0.35 0.4 1"/>
+            <geom name="RL_calf_geom" class="body_contact" type="box" size="0.125 0.0104 0.008" pos="0 0 -0.125" quat="0.707106781187 0 0.707106781187 0" rgba="0.35 0.35 0.4 1"/>
             <body name="RL_foot" pos="0 0 -0.25">
               <inertial pos="0 0 0" mass="0.06" diaginertia="1.6854e-05 1.6854e-05 1.6854e-05" quat="1 0 0 0"/>
               <geom name="RL_foot_sphere" class="foot_contact"/>
@@ -120,15 +123,15 @@
       <body name="RR_hip" pos="-0.2407 -0.051 0">
         <joint name="RR_hip_joint" type="hinge" axis="1 0 0" range="-1.2217304764 1.2217304764"/>
         <inertial pos="0.022191 -0.015144 -1.5e-05" mass="1.993" diaginertia="0.002235183313171182 0.004137395650173314 0.004148177036655505" quat="0.9852465661544042 0.025825829428128985 0.003833485521039273 0.16913762090104145"/>
-        <geom name="RR_hip_geom" type="cylinder" size="0.046 0.0209" pos="0 -0.083 0" quat="0.707106781187 0.707106781187 0 0" rgba="0.6 0.6 0.65 1"/>
+        <geom name="RR_hip_geom" class="body_contact" type="cylinder" size="0.046 0.0209" pos="0 -0.083 0" quat="0.707106781187 0.707106781187 0 0" rgba="0.6 0.6 0.65 1"/>
         <body name="RR_thigh" pos="0 -0.0868 0">
           <joint name="RR_thigh_joint" type="hinge" axis="0 1 0" range="-3.14 3.14"/>
           <inertial pos="-0.005607 0.003877 -0.048199" mass="0.639" diaginertia="0.004200185962261154 0.004346797147674298 0.0003108098900645502" quat="0.9990468442448416 -0.013409543877460428 0.041257419018978475 0.004838647880764464"/>
-          <geom name="RR_thigh_geom" type="box" size="0.125 0.0187 0.0215" pos="0 0 -0.125" quat="0.707106781187 0 0.707106781187 0" rgba="0.45 0.45 0.5 1"/>
+          <geom name="RR_thigh_geom" class="body_contact" type="box" size="0.125 0.0187 0.0215" pos="0 0 -0.125" quat="0.707106781187 0 0.707106781187 0" rgba="0.45 0.45 0.5 1"/>
           <body name="RR_calf" pos="0 0 -0.25">
             <joint name="RR_calf_joint" type="hinge" axis="0 1 0" range="-2.77507351067 -0.645771823238"/>
             <inertial pos="0.002781 6.3e-05 -0.142518" mass="0.207" diaginertia="0.002129294728882809 0.002141463242662827 3.7567028454363e-05" quat="0.9999978531394695 -0.00012052945175432912 -0.00137633161508635 -0.001544312270442242"/>
-            <geom name="RR_calf_geom" type="box" size="0.125 0.0104 0.008" pos="0 0 -0.125" quat="0.707106781187 0 0.707106781187 0" rgba="0.35 0.35 0.4 1"/>
+            <geom name="RR_calf_geom" class="body_contact" type="box" size="0.125 0.0104 0.008" pos="0 0 -0.125" quat="0.707106781187 0 0.707106781187 0" rgba="0.35 0.35 0.4 1"/>
             <body name="RR_foot" pos="0 0 -0.25">
               <inertial pos="0 0 0" mass="0.06" diaginertia="1.6854e-05 1.6854e-05 1.6854e-05" quat="1 0 0 0"/>
               <geom name="RR_foot_sphere" class="foot_contact"/>

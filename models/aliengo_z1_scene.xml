@@ -3,7 +3,7 @@
   <!-- Same robot as models/aliengo_z1.urdf: same body (= link) names, joint names, axes, ranges and inertials (diaginertia + quat = principal moments and axes of the URDF's matrix about the centre of mass, link frame, exact in double; not fullinertia, which MuJoCo 2.2.2's mju_eig3 diagonalizes only to ~5e-7). URDF fixed joints are welded child bodies without joints. -->
   <!-- Body order: children sorted by joint name, depth-first (the controller's order), so qpos = [floating_base (x y z qw qx qy qz), FL_hip_joint FL_thigh_joint FL_calf_joint FR_hip_joint FR_thigh_joint FR_calf_joint RL_hip_joint RL_thigh_joint RL_calf_joint RR_hip_joint RR_thigh_joint RR_calf_joint arm_joint1 arm_joint2 arm_joint3 arm_joint4 arm_joint5 arm_joint6]; qvel and the actuators follow the same joint order. -->
   <!-- Joints: no damping, no armature, no frictionloss (all 0, written explicitly in the defaults). URDF velocity limits have no MJCF counterpart. Actuators: one torque <motor> per hinge, gear 1, ctrlrange = +-effort. -->
-  <!-- Contact: only the foot spheres (radius 0.0265) collide, and only with the floor (feet contype 2 conaffinity 1, floor 1/1, every other geom 0/0 = visual only). condim 3, friction 0.8 on feet and floor (MuJoCo takes the max), solref 0.01 1 (mildly stiffer than the default 0.02 1: feet sink ~1 mm instead of ~3 mm) / solimp 0.9 0.95 0.001 (default), pyramidal cone, Euler integrator (defaults). -->
+  <!-- Contact: the robot's geoms collide with the floor only, never with each other (robot contype 2 conaffinity 1, floor 1/1): the foot spheres (radius 0.0265, class foot_contact) while walking, the trunk, hip, thigh, calf and arm shapes (class body_contact) when the robot lies down or falls; the simulator logs which of those touch the floor. condim 3, friction 0.8 on robot and floor (MuJoCo takes the max), solref 0.01 1 (mildly stiffer than the default 0.02 1: feet sink ~1 mm instead of ~3 mm) / solimp 0.9 0.95 0.001 (default), pyramidal cone, Euler integrator (defaults). -->
   <!-- qpos0 (mj_resetData) has straight legs with the trunk at z = 0.55; it is outside the calf joint range. Start from keyframe `stand`. -->
   <!-- Z1 arm: link00 fixed on the trunk at (0.1 0 0.057) (arm_mount_joint), ee at (0.05 0 0) in arm_link06; Z1 inertias = R diag R^T from the facts' normalized principal-axes quaternions; the facts' joint_damping (simulator-only) is not used. -->
   <!-- Keyframe `stand`: arm at models/aliengo_z1_nominal.yaml (ee at (0.45 0 0.3) in the trunk frame, axes parallel to the trunk's). -->
@@ -24,6 +24,9 @@
     <default class="foot_contact">
       <geom type="sphere" size="0.0265" contype="2" conaffinity="1" condim="3" friction="0.8 0.005 0.0001" solref="0.01 1" solimp="0.9 0.95 0.001" group="0" rgba="0.1 0.1 0.1 1"/>
     </default>
+    <default class="body_contact">
+      <geom contype="2" conaffinity="1" condim="3" friction="0.8 0.005 0.0001" solref="0.01 1" solimp="0.9 0.95 0.001"/>
+    </default>
   </default>
   <worldbody>
     <light name="sun" pos="0 0 4" dir="0 0 -1" directional="true" diffuse="0.7 0.7 0.7"/>
@@ -31,19 +34,19 @@
     <body name="trunk" pos="0 0 0.55">
       <freejoint name="floating_base"/>
       <inertial pos="0.008811 0.003839 0.000273" mass="11.644" diaginertia="0.05192975715672863 0.24695350427783105 0.2709491775654402" quat="0.9999871014687893 -0.002536454192941385 0.0005473046985066841 -0.0043662058750568574"/>
-      <geom name="trunk_geom" type="box" size="0.3235 0.075 0.056" rgba="0.25 0.25 0.3 1"/>
+      <geom name="trunk_geom" class="body_contact" type="box" size="0.3235 0.075 0.056" rgba="0.25 0.25 0.3 1"/>
       <body name="FL_hip" pos="0.2407 0.051 0">
         <joint name="FL_hip_joint" type="hinge" axis="1 0 0" range="-1.2217304764 1.2217304764"/>
         <inertial pos="-0.022191 0.015144 -1.5e-05" mass="1.993" diaginertia="0.002235183313171182 0.004137395650173314 0.004148177036655505" quat="0.9852465661544042 -0.025825829428128985 -0.003833485521039273 0.16913762090104145"/>
-        <geom name="FL_hip_geom" type="cylinder" size="0.046 0.0209" pos="0 0.083 0" quat="0.707106781187 0.707106781187 0 0" rgba="0.6 0.6 0.65 1"/>
+        <geom name="FL_hip_geom" class="body_contact" type="cylinder" size="0.046 0.0209" pos="0 0.083 0" quat="0.707106781187 0.707106781187 0 0" rgba="0.6 0.6 0.65 1"/>
         <body name="FL_thigh" pos="0 0.0868 0">
           <joint name="FL_thigh_joint" type="hinge" axis="0 1 0" range="-3.14 3.14"/>
           <inertial pos="-0.005607 -0.003877 -0.048199" mass="0.639" diaginertia="0.004200185962261154 0.004346797147674298 0.0003108098900645502" quat="0.9990468442448416 0.013409543877460428 0.041257419018978475 -0.004838647880764464"/>
-          <geom name="FL_thigh_geom" type="box" size="0.125 0.0187 0.0215" pos="0 0 -0.125" quat="0.707106781187 0 0.707106781187 0" rgba="0.45 0.45 0.5 1"/>
+          <geom name="FL_thigh_geom" class="body_contact" type="box" size="0.125 0.0187 0.0215" pos="0 0 -0.125" quat="0.707106781187 0 0.707106781187 0" rgba="0.45 0.45 0.5 1"/>
           <body name="FL_calf" pos="0 0 -0.25">
             <joint name="FL_calf_joint" type="hinge" axis="0 1 0" range="-2.77507351067 -0.645771823238"/>
             <inertial pos="0.002781 6.3e-05 -0.142518" mass="0.207" diaginertia="0.002129294728882809 0.002141463242662827 3.7567028454363e-05" quat="0.9999978531394695 -0.00012052945175432912 -0.00137633161508635 -0.001544312270442242"/>
-            <geom name="FL_calf_geom" type="box" size="0.125 0.0104 0.008" pos="0 0 -0.125" quat="0.707106781187 0 0.707106781187 0" rgba="0.35 0.35 0.4 1"/>
+            <geom name="FL_calf_geom" class="body_contact" type="box" size="0.125 0.0104 0.008" pos="0 0 -0.125" quat="0.707106781187 0 0.707106781187 0" rgba="0.35 0.35 0.4 1"/>
             <body name="FL_foot" pos="0 0 -0.25">
               <inertial pos="0 0 0" mass="0.06" diaginertia="1.6854e-05 1.6854e-05 1.6854e-05" quat="1 0 0 0"/>
               <geom name="FL_foot_sphere" class="foot_contact"/>
@@ -64,15 +67,15 @@
       <body name="FR_hip" pos="0.2407 -0.051 0">
         <joint name="FR_hip_joint" type="hinge" axis="1 0 0" range="-1.2217304764 1.2217304764"/>
         <inertial pos="-0.022191 -0.015144 -1.5e-05" mass="1.993" diaginertia="0.002235183313171182 0.004137395650173314 0.004148177036655505" quat="0.9852465661544042 0.025825829428128985 -0.003833485521039273 -0.16913762090104145"/>
-        <geom name="FR_hip_geom" type="cylinder" size="0.046 0.0209" pos="0 -0.083 0" quat="0.707106781187 0.707106781187 0 0" rgba="0.6 0.6 0.65 1"/>
+        <geom name="FR_hip_geom" class="body_contact" type="cylinder" size="0.046 0.0209" pos="0 -0.083 0" quat="0.707106781187 0.707106781187 0 0" rgba="0.6 0.6 0.65 1"/>
         <body name="FR_thigh" pos="0 -0.0868 0">
           <joint name="FR_thigh_joint" type="hinge" axis="0 1 0" range="-3.14 3.14"/>
           <inertial pos="-0.005607 0.003877 -0.048199" mass="0.639" diaginertia="0.004200185962261154 0.004346797147674298 0.0003108098900645502" quat="0.9990468442448416 -0.013409543877460428 0.041257419018978475 0.004838647880764464"/>
-          <geom name="FR_thigh_geom" type="box" size="0.125 0.0187 0.0215" pos="0 0 -0.125" quat="0.707106781187 0 0.707106781187 0" rgba="0.45 0.45 0.5 1"/>
+          <geom name="FR_thigh_geom" class="body_contact" type="box" size="0.125 0.0187 0.0215" pos="0 0 -0.125" quat="0.707106781187 0 0.707106781187 0" rgba="0.45 0.45 0.5 1"/>
           <body name="FR_calf" pos="0 0 -0.25">
             <joint name="FR_calf_joint" type="hinge" axis="0 1 0" range="-2.77507351067 -0.645771823238"/>
             <inertial pos="0.002781 6.3e-05 -0.142518" mass="0.207" diaginertia="0.002129294728882809 0.002141463242662827 3.7567028454363e-05" quat="0.9999978531394695 -0.00012052945175432912 -0.00137633161508635 -0.001544312270442242"/>
-            <geom name="FR_calf_geom" type="box" size="0.125 0.0104 0.008" pos="0 0 -0.125" quat="0.707106781187 0 0.707106781187 0" rgba="0.35 0.35 0.4 1"/>
+            <geom name="FR_calf_geom" class="body_contact" type="box" size="0.125 0.0104 0.008" pos="0 0 -0.125" quat="0.707106781187 0 0.707106781187 0" rgba="0.35 0.35 0.4 1"/>
             <body name="FR_foot" pos="0 0 -0.25">
               <inertial pos="0 0 0" mass="0.06" diaginertia="1.6854e-05 1.6854e-05 1.6854e-05" quat="1 0 0 0"/>
               <geom name="FR_foot_sphere" class="foot_contact"/>
@@ -93,15 +96,15 @@
       <body name="RL_hip" pos="-0.2407 0.051 0">
         <joint name="RL_hip_joint" type="hinge" axis="1 0 0" range="-1.2217304764 1.2217304764"/>
         <inertial pos="0.022191 0.015144 -1.5e-05" mass="1.993" diaginertia="0.002235183313171182 0.004137395650173314 0.004148177036655505" quat="0.9852465661544042 -0.025825829428128985 0.003833485521039273 -0.16913762090104145"/>
-        <geom name="RL_hip_geom" type="cylinder" size="0.046 0.0209" pos="0 0.083 0" quat="0.707106781187 0.707106781187 0 0" rgba="0.6 0.6 0.65 1"/>
+        <geom name="RL_hip_geom" class="body_contact" type="cylinder" size="0.046 0.0209" pos="0 0.083 0" quat="0.707106781187 0.707106781187 0 0" rgba="0.6 0.6 0.65 1"/>
         <body name="RL_thigh" pos="0 0.0868 0">
           <joint name="RL_thigh_joint" type="hinge" axis="0 1 0" range="-3.14 3.14"/>
           <inertial pos="-0.005607 -0.003877 -0.048199" mass="0.639" diaginertia="0.004200185962261154 0.004346797147674298 0.0003108098900645502" quat="0.9990468442448416 0.013409543877460428 0.041257419018978475 -0.004838647880764464"/>
-          <geom name="RL_thigh_geom" type="box" size="0.125 0.0187 0.0215" pos="0 0 -0.125" quat="0.707106781187 0 0.707106781187 0" rgba="0.45 0.45 0.5 1"/>
+          <geom name="RL_thigh_geom" class="body_contact" type="box" size="0.125 0.0187 0.0215" pos="0 0 -0.125" quat="0.707106781187 0 0.707106781187 0" rgba="0.45 0.45 0.5 1"/>
           <body name="RL_calf" pos="0 0 -0.25">
             <joint name="RL_calf_joint" type="hinge" axis="0 1 0" range="-2.77507351067 -0.645771823238"/>
             <inertial pos="0.002781 6.3e-05 -0.142518" mass="0.207" diaginertia="0.002129294728882809 0.002141463242662827 3.7567028454363e-05" quat="0.9999978531394695 -0.00012052945175432912 -0.00137633161508635 -0.001544312270442242"/>
-            <geom name="RL_calf_geom" type="box" size="0.125 0.0104 0.008" pos="0 0 -0.125" quat="0.707106781187 0 0.707106781187 0" rgba="0.35 0.35 0.4 1"/>
+            <geom name="RL_calf_geom" class="body_contact" type="box" size="0.125 0.0104 0.008" pos="0 0 -0.125" quat="0.707106781187 0 0.707106781187 0" rgba="0.35 0.35 0.4 1"/>
             <body name="RL_foot" pos="0 0 -0.25">
               <inertial pos="0 0 0" mass="0.06" diaginertia="1.6854e-05 1.6854e-05 1.6854e-05" quat="1 0 0 0"/>
               <geom name="RL_foot_sphere" class="foot_contact"/>
@@ -122,15 +125,15 @@
       <body name="RR_hip" pos="-0.2407 -0.051 0">
         <joint name="RR_hip_joint" type="hinge" axis="1 0 0" range="-1.2217304764 1.2217304764"/>
         <inertial pos="0.022191 -0.015144 -1.5e-05" mass="1.993" diaginertia="0.002235183313171182 0.004137395650173314 0.004148177036655505" quat="0.9852465661544042 0.025825829428128985 0.003833485521039273 0.16913762090104145"/>
-        <geom name="RR_hip_geom" type="cylinder" size="0.046 0.0209" pos="0 -0.083 0" quat="0.707106781187 0.707106781187 0 0" rgba="0.6 0.6 0.65 1"/>
+        <geom name="RR_hip_geom" class="body_contact" type="cylinder" size="0.046 0.0209" pos="0 -0.083 0" quat="0.707106781187 0.707106781187 0 0" rgba="0.6 0.6 0.65 1"/>
         <body name="RR_thigh" pos="0 -0.0868 0">
           <joint name="RR_thigh_joint" type="hinge" axis="0 1 0" range="-3.14 3.14"/>
           <inertial pos="-0.005607 0.003877 -0.048199" mass="0.639" diaginertia="0.004200185962261154 0.004346797147674298 0.0003108098900645502" quat="0.9990468442448416 -0.013409543877460428 0.041257419018978475 0.004838647880764464"/>
-          <geom name="RR_thigh_geom" type="box" size="0.125 0.0187 0.0215" pos="0 0 -0.125" quat="0.707106781187 0 0.707106781187 0" rgba="0.45 0.45 0.5 1"/>
+          <geom name="RR_thigh_geom" class="body_contact" type="box" size="0.125 0.0187 0.0215" pos="0 0 -0.125" quat="0.707106781187 0 0.707106781187 0" rgba="0.45 0.45 0.5 1"/>
           <body name="RR_calf" pos="0 0 -0.25">
             <joint name="RR_calf_joint" type="hinge" axis="0 1 0" range="-2.77507351067 -0.645771823238"/>
             <inertial pos="0.002781 6.3e-05 -0.142518" mass="0.207" diaginertia="0.002129294728882809 0.002141463242662827 3.7567028454363e-05" quat="0.9999978531394695 -0.00012052945175432912 -0.00137633161508635 -0.001544312270442242"/>
-            <geom name="RR_calf_geom" type="box" size="0.125 0.0104 0.008" pos="0 0 -0.125" quat="0.707106781187 0 0.707106781187 0" rgba="0.35 0.35 0.4 1"/>
+            <geom name="RR_calf_geom" class="body_contact" type="box" size="0.125 0.0104 0.008" pos="0 0 -0.125" quat="0.707106781187 0 0.707106781187 0" rgba="0.35 0.35 0.4 1"/>
             <body name="RR_foot" pos="0 0 -0.25">
               <inertial pos="0 0 0" mass="0.06" diaginertia="1.6854e-05 1.6854e-05 1.6854e-05" quat="1 0 0 0"/>
               <geom name="RR_foot_sphere" class="foot_contact"/>
@@ -150,31 +153,31 @@
       </body>
       <body name="arm_link00" pos="0.1 0 0.057">
         <inertial pos="-0.00334984 -0.00013615 0.0249584" mass="0.472475" diaginertia="0.0003786579999997367 0.00041520699999986215 0.0005313750000004011" quat="0.999394788600206 0.003952025932148912 -0.03406415398351981 0.005837073167967615"/>
-        <geom name="arm_link00_to_arm_link01" type="capsule" size="0.02" fromto="0 0 0 0 0 0.0585" rgba="0.55 0.55 0.6 1"/>
+        <geom name="arm_link00_to_arm_link01" class="body_contact" type="capsule" size="0.02" fromto="0 0 0 0 0 0.0585" rgba="0.55 0.55 0.6 1"/>
         <body name="arm_link01" pos="0 0 0.0585">
           <joint name="arm_joint1" type="hinge" axis="0 0 1" range="-2.61799 2.61799"/>
           <inertial pos="2.47e-06 -0.00025198 0.0231717" mass="0.673326" diaginertia="0.0012832800000034904 0.0007193079999997378 0.000839361999999772" quat="0.999997728790814 -0.002082428514054352 0.0004507018771252193 -5.2654682274382994e-05"/>
-          <geom name="arm_link01_to_arm_link02" type="capsule" size="0.02" fromto="0 0 0 0 0 0.045" rgba="0.55 0.55 0.6 1"/>
+          <geom name="arm_link01_to_arm_link02" class="body_contact" type="capsule" size="0.02" fromto="0 0 0 0 0 0.045" rgba="0.55 0.55 0.6 1"/>
           <body name="arm_link02" pos="0 0 0.045">
             <joint name="arm_joint2" type="hinge" axis="0 1 0" range="0 2.96706"/>
             <inertial pos="-0.110126 0.00240029 0.00158266" mass="1.19132" diaginertia="0.001004680000000717 0.024311300000020648 0.02466119999999864" quat="0.9999064932394475 0.002804893270059152 7.212485719165262e-05 -0.013384025901776064"/>
-            <geom name="arm_link02_to_arm_link03" type="capsule" size="0.02" fromto="0 0 0 -0.35 0 0" rgba="0.55 0.55 0.6 1"/>
+            <geom name="arm_link02_to_arm_link03" class="body_contact" type="capsule" size="0.02" fromto="0 0 0 -0.35 0 0" rgba="0.55 0.55 0.6 1"/>
             <body name="arm_link03" pos="-0.35 0 0">
               <joint name="arm_joint3" type="hinge" axis="0 1 0" range="-2.87979 0"/>
               <inertial pos="0.106092 -0.00541815 0.0347638" mass="0.839409" diaginertia="0.0005584319999955499 0.009543650000002082 0.009387110000002365" quat="0.9921451296951935 0.025269003303160925 -0.12225101598099668 0.008013001047466928"/>
-              <geom name="arm_link03_to_arm_link04" type="capsule" size="0.02" fromto="0 0 0 0.218 0 0.057" rgba="0.55 0.55 0.6 1"/>
+              <geom name="arm_link03_to_arm_link04" class="body_contact" type="capsule" size="0.02" fromto="0 0 0 0.218 0 0.057" rgba="0.55 0.55 0.6 1"/>
               <body name="arm_link04" pos="0.218 0 0.057">
                 <joint name="arm_joint4" type="hinge" axis="0 1 0" range="-1.51844 1.51844"/>
                 <inertial pos="0.0436668 0.00364738 -0.00170192" mass="0.564046" diaginertia="0.0003026549999999473 0.0009405299999997251 0.0009816560000003275" quat="0.9973967786856376 0.009613258462386486 0.02995163013068939 -0.06488567624493945"/>
-                <geom name="arm_link04_to_arm_link05" type="capsule" size="0.02" fromto="0 0 0 0.07 0 0" rgba="0.55 0.55 0.6 1"/>
+                <geom name="arm_link04_to_arm_link05" class="body_contact" type="capsule" size="0.02" fromto="0 0 0 0.07 0 0" rgba="0.55 0.55 0.6 1"/>
                 <body name="arm_link05" pos="0.07 0 0">
                   <joint name="arm_joint5" type="hinge" axis="0 0 1" range="-1.3439 1.3439"/>
                   <inertial pos="0.0312153 0 0.00646316" mass="0.389385" diaginertia="0.00016733199999965172 0.0005589610000002557 0.0005473170000000937" quat="0.9971070694455266 -0.0029480002052505432 0.07595200528972615 -0.0003070000213861745"/>
-                  <geom name="arm_link05_to_arm_link06" type="capsule" size="0.02" fromto="0 0 0 0.0492 0 0" rgba="0.55 0.55 0.6 1"/>
+                  <geom name="arm_link05_to_arm_link06" class="body_contact" type="capsule" size="0.02" fromto="0 0 0 0.0492 0 0" rgba="0.55 0.55 0.6 1"/>
                   <body name="arm_link06" pos="0.0492 0 0">
                     <joint name="arm_joint6" type="hinge" axis="1 0 0" range="-2.79253 2.79253"/>
                     <inertial pos="0.0241569 -0.00017355 -0.00143876" mass="0.288758" diaginertia="0.00018333000000027506 0.00014746399999995277 0.00014678599999977217" quat="0.9987790273411884 0.04577350124084089 -0.006637170181807255 0.01735480047485665"/>
-                    <geom name="arm_link06_to_ee" type="capsule" size="0.02" fromto="0 0 0 0.05 0 0" rgba="0.55 0.55 0.6 1"/>
+                    <geom name="arm_link06_to_ee" class="body_contact" type="capsule" size="0.02" fromto="0 0 0 0.05 0 0" rgba="0.55 0.55 0.6 1"/>
                     <site name="ee" pos="0.05 0 0"/>
                     <body name="ee" pos="0.05 0 0"/>
                   </body>

@@ -6,7 +6,9 @@ target_link_libraries(concord_plant PUBLIC concord_control PRIVATE concord::mujo
 concord_warnings(concord_plant)
 
 add_library(concord_simulator_core simulator_core.cpp command_line.cpp)
-target_link_libraries(concord_simulator_core PUBLIC concord_plant concord_control PRIVATE concord_cli)
+target_link_libraries(concord_simulator_core PUBLIC concord_plant concord_control concord_config
+                      concord::lcmtypes
+                      PRIVATE concord_cli)
 concord_warnings(concord_simulator_core)
 
 add_library(concord_simulator_node simulator_node.cpp)

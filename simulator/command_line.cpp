@@ -12,7 +12,7 @@ namespace {
 cli::Parser make_parser(CommandLine& cl, std::string& clock) {
   cli::Parser p("concord_simulator",
                 "--config FILE [--clock lockstep|realtime] [--rate HZ]\n"
-                "                         [--duration S] [--deadline S] [--damping-kd K]\n"
+                "                         [--duration S] [--deadline S]\n"
                 "                         [--hold-kp K] [--hold-kd K] [--command-timeout S]\n"
                 "                         [--viewer] [--lcm-url URL] [--quiet]",
                 "Steps the robot's MuJoCo scene (config's robot.mjcf) at its timestep, publishes\n"
@@ -22,18 +22,18 @@ cli::Parser make_parser(CommandLine& cl, std::string& clock) {
       .choice("--clock", clock, {"lockstep", "realtime"},
               "lockstep: wait for the command of each tick (deterministic;\n"
               "default); realtime: advance with the wall clock, a stale command\n"
-              "means damping")
+              "means the safe stop")
       .option("--rate", cl.options.rate, "HZ", "control rate (default 100)")
       .option("--duration", cl.options.duration, "S",
               "simulated seconds to run; 0 runs until killed (default 0)")
       .option("--deadline", cl.options.deadline, "S",
-              "realtime: command staleness before damping (default 0.05)")
-      .option("--damping-kd", cl.options.damping_kd, "K", "damping gain, N m s/rad (default 2)")
+              "realtime: command staleness before the safe stop (default 0.05)")
       .option("--hold-kp", cl.options.hold_kp, "K",
               "posture hold before the first command and after a reset,\nN m/rad (default 200)")
       .option("--hold-kd", cl.options.hold_kd, "K", "its damping, N m s/rad (default 5)")
       .option("--command-timeout", cl.options.command_timeout, "S",
-              "lockstep: wall-clock wait for a command before exit 3 (default 60)")
+              "lockstep: wall-clock wait for a command before the safe stop\n"
+              "and exit 3 (default 60)")
       .flag("--viewer", cl.viewer,
             "open a MuJoCo window (headless when there is no display);\n"
             "closing it ends the run")

@@ -72,6 +72,7 @@ void MujocoPlant::reset(const std::string& keyframe) {
   mj_resetData(m_, d_);
   if (key >= 0) mj_resetDataKeyframe(m_, d_, key);
   mj_forward(m_, d_);
+  find_floor_contacts();
   // Until a command arrives, hold the keyframe posture.
   const PlantState s = state();
   command_.q_des = s.q.tail(num_joints());
@@ -103,11 +104,6 @@ void MujocoPlant::set_command(const JointCommand& c) {
   command_ = c;
 }
 
-void MujocoPlant::set_damping(double kd) {
-  command_.damping = true;
-  command_.kd.setConstant(kd);
-}
-
 void MujocoPlant::push(const Eigen::Vector3d& force, double duration) {
   push_force_ = force;
   push_until_ = d_->time + duration;
@@ -137,7 +133,29 @@ void MujocoPlant::step(int n) {
     apply_control();
     mj_step(m_, d_);
   }
+  find_floor_contacts();
 }
+
+void MujocoPlant::find_floor_contacts() {
+  floor_contacts_.clear();
+  for (int c = 0; c < d_->ncon; ++c) {
+    const mjContact& con = d_->contact[c];
+    if (con.geom1 != floor_geom_ && con.geom2 != floor_geom_) continue;
+    const int g = con.geom1 == floor_geom_ ? con.geom2 : con.geom1;
+    if (std::find(foot_geom_.begin(), foot_geom_.end(), g) != foot_geom_.end()) continue;
+    floor_contacts_.push_back(g);
+  }
+  std::sort(floor_contacts_.begin(), floor_contacts_.end());
+  floor_contacts_.erase(std::unique(floor_contacts_.begin(), floor_contacts_.end()),
+                        floor_contacts_.end());
+}
+
+std::string MujocoPlant::geom_name(int geom) const {
+  const char* name = mj_id2name(m_, mjOBJ_GEOM, geom);
+  return name ? name : "geom " + std::to_string(geom);
+}
+
+bool MujocoPlant::is_trunk_geom(int geom) const { return m_->geom_bodyid[geom] == trunk_; }
 
 PlantState MujocoPlant::state() const {
   const int n = num_joints();
@@ -162,6 +180,15 @@ PlantState MujocoPlant::state() const {
     const mjContact& con = d_->contact[c];
     for (std::size_t f = 0; f < foot_geom_.size(); ++f) {
       if (con.geom1 == foot_geom_[f] || con.geom2 == foot_geom_[f]) s.contact[f] = true;
+    }
+  }
+  s.floor_contact = control::FloorContact::kFeetOnly;
+  for (int g : floor_contacts_) {
+    s.floor_contacts.push_back(geom_name(g));
+    if (!is_trunk_geom(g)) {
+      s.floor_contact = control::FloorContact::kLinks;
+    } else if (s.floor_contact == control::FloorContact::kFeetOnly) {
+      s.floor_contact = control::FloorContact::kTrunk;
     }
   }
   return s;

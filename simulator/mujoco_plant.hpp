@@ -42,8 +42,6 @@ class MujocoPlant {
   void set_hold_gains(double kp, double kd);
   /// Sets the command applied from now on; throws std::invalid_argument on a wrong size or NaN.
   void set_command(const JointCommand& command);
-  /// Damping mode with the given gain (the fallback of a stale command).
-  void set_damping(double kd);
   /// Advances n timesteps.
   void step(int n = 1);
   /// An external force on the trunk (world frame, at its centre of mass) for `duration` s.
@@ -57,12 +55,21 @@ class MujocoPlant {
   const mjData_* data() const { return d_; }
   /// MuJoCo body id of the trunk (the body of the free joint).
   int trunk_body() const { return trunk_; }
+  /// The robot's geoms other than the feet that touch the floor now (MuJoCo geom ids, ascending):
+  /// empty while it walks; the trunk's belly once it lies down; anything else is a fall.
+  const std::vector<int>& floor_contacts() const { return floor_contacts_; }
+  /// A geom's name in the scene ("trunk_geom", "FL_calf_geom", ...).
+  std::string geom_name(int geom) const;
+  /// Whether a geom belongs to the trunk body.
+  bool is_trunk_geom(int geom) const;
 
  private:
   void apply_control();
+  void find_floor_contacts();
   mjModel_* m_ = nullptr;
   mjData_* d_ = nullptr;
   std::vector<int> qpos_adr_, dof_adr_, actuator_, foot_geom_;
+  std::vector<int> floor_contacts_;
   int trunk_ = -1, free_qpos_ = 0, free_dof_ = 0, floor_geom_ = -1;
   JointCommand command_;
   double hold_kp_ = 20, hold_kd_ = 3;

@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include <concord/health_t.hpp>
+
 namespace concord::simulator {
 
 namespace {
@@ -26,6 +28,23 @@ void check_option(bool ok, const std::string& what) {
 
 }  // namespace
 
+SafeStopOptions safe_stop_options(const config::SafeStopConfig& config,
+                                  const std::vector<std::string>& joints,
+                                  const Eigen::VectorXd& stand) {
+  SafeStopOptions o;
+  o.stand = stand;
+  o.rest = stand;
+  for (std::size_t j = 0; j < joints.size() && j < static_cast<std::size_t>(stand.size()); ++j) {
+    const auto it = config.rest_joints.find(joints[j]);
+    if (it != config.rest_joints.end()) o.rest[static_cast<Eigen::Index>(j)] = it->second;
+  }
+  o.stand_time = config.stand_time;
+  o.lower_time = config.lower_time;
+  o.kp = config.kp;
+  o.kd = config.kd;
+  return o;
+}
+
 const char* to_string(Clock clock) { return clock == Clock::kLockstep ? "lockstep" : "realtime"; }
 
 const char* to_string(Mode mode) {
@@ -36,6 +55,8 @@ const char* to_string(Mode mode) {
       return "command";
     case Mode::kDamping:
       return "damping";
+    case Mode::kSafeStop:
+      return "safe stop";
   }
   return "?";
 }
@@ -48,8 +69,11 @@ SimulatorCore::SimulatorCore(MujocoPlant& plant, const SimulatorOptions& options
                format("--duration %g: must be >= 0 s (0: until stopped)", options_.duration));
   check_option(std::isfinite(options_.deadline) && options_.deadline > 0,
                format("--deadline %g: must be > 0 s", options_.deadline));
-  check_option(std::isfinite(options_.damping_kd) && options_.damping_kd >= 0,
-               format("--damping-kd %g: must be >= 0 N m s/rad", options_.damping_kd));
+  const SafeStopOptions& ss = options_.safe_stop;
+  check_option(std::isfinite(ss.stand_time) && ss.stand_time >= 0 && std::isfinite(ss.lower_time) &&
+                   ss.lower_time >= 0 && std::isfinite(ss.kp) && ss.kp >= 0 &&
+                   std::isfinite(ss.kd) && ss.kd >= 0,
+               "safe stop: times and gains must be finite and >= 0");
   check_option(std::isfinite(options_.hold_kp) && options_.hold_kp >= 0,
                format("--hold-kp %g: must be >= 0 N m/rad", options_.hold_kp));
   check_option(std::isfinite(options_.hold_kd) && options_.hold_kd >= 0,
@@ -69,8 +93,19 @@ SimulatorCore::SimulatorCore(MujocoPlant& plant, const SimulatorOptions& options
                       options_.rate, dt));
   plant_.set_hold_gains(options_.hold_kp, options_.hold_kd);
   plant_.reset("stand");
+  const int nj = plant_.num_joints();
+  safe_stand_ = ss.stand.size() ? ss.stand : Eigen::VectorXd(plant_.state().q.tail(nj));
+  safe_rest_ = ss.rest.size() ? ss.rest : safe_stand_;
+  check_option(safe_stand_.size() == nj && safe_rest_.size() == nj && safe_stand_.allFinite() &&
+                   safe_rest_.allFinite(),
+               format("safe stop: the stand and rest postures must have %d finite entries", nj));
+  safe_command_.tau_ff.setZero(nj);
+  safe_command_.v_des.setZero(nj);
+  safe_command_.kp.setConstant(nj, ss.kp);
+  safe_command_.kd.setConstant(nj, ss.kd);
+  safe_command_.q_des = safe_stand_;
   next_progress_step_ = std::max<std::int64_t>(1, std::llround(options_.progress_period / dt));
-  is_fallen_ = fallen(plant_.state().q);
+  is_fallen_ = fallen(state());
 }
 
 bool SimulatorCore::finished() const {
@@ -80,7 +115,17 @@ bool SimulatorCore::finished() const {
 PlantState SimulatorCore::state() const {
   PlantState s = plant_.state();
   s.time = sim_time();
+  s.mode = mode_;
   return s;
+}
+
+bool SimulatorCore::at_rest() const {
+  const SafeStopOptions& ss = options_.safe_stop;
+  return in_safe_stop() && sim_time() - safe_start_ >= ss.stand_time + ss.lower_time;
+}
+
+void SimulatorCore::health(int kind, const std::string& subject, const std::string& detail) const {
+  if (output_.health) output_.health({kind, subject, detail});
 }
 
 void SimulatorCore::info(const std::string& line) const {
@@ -92,16 +137,49 @@ void SimulatorCore::event(const std::string& line) const {
 }
 
 void SimulatorCore::apply(const JointCommand& command, double wall_time) {
-  plant_.set_command(command);
-  mode_ = command.damping ? Mode::kDamping : Mode::kCommand;
-  if (watchdog_damping_) {
-    watchdog_damping_ = false;
-    event(format("command received again after %.0f ms at t = %.3f s: leaving damping mode",
-                 1e3 * (wall_time - last_command_wall_), sim_time()));
+  if (in_safe_stop()) {
+    drop(Drop::kIgnored, "the safe stop is on; only a reset ends it");
+    return;
   }
   have_command_ = true;
   last_command_wall_ = wall_time;
+  if (command.safe_stop) {
+    safe_stop("commanded by the controller");
+    return;
+  }
+  plant_.set_command(command);
+  mode_ = command.damping ? Mode::kDamping : Mode::kCommand;
   ++stats_.applied;
+}
+
+void SimulatorCore::safe_stop(const std::string& why) {
+  if (in_safe_stop()) return;
+  mode_ = Mode::kSafeStop;
+  safe_start_ = sim_time();
+  safe_from_ = plant_.state().q.tail(plant_.num_joints());
+  set_safe_stop_command(0);
+  ++stats_.safe_stops;
+  stats_.safe_stop_time = safe_start_;
+  event(format("safe stop at t = %.3f s (%s): lowering the robot onto its belly", sim_time(),
+               why.c_str()));
+  health(concord::health_t::KIND_SAFE_STOP, "simulator", why);
+}
+
+void SimulatorCore::set_safe_stop_command(double elapsed) {
+  // Two smooth (C1) blends: from the posture at the start to the standing one, then to the rest.
+  const SafeStopOptions& ss = options_.safe_stop;
+  auto smooth = [](double x) {
+    x = std::clamp(x, 0.0, 1.0);
+    return x * x * (3 - 2 * x);
+  };
+  if (elapsed < ss.stand_time) {
+    const double a = smooth(elapsed / ss.stand_time);
+    safe_command_.q_des = safe_from_ + a * (safe_stand_ - safe_from_);
+  } else {
+    const double a = ss.lower_time > 0 ? smooth((elapsed - ss.stand_time) / ss.lower_time) : 1.0;
+    safe_command_.q_des = safe_stand_ + a * (safe_rest_ - safe_stand_);
+  }
+  plant_.set_command(safe_command_);
 }
 
 void SimulatorCore::drop(Drop reason, const std::string& why) {
@@ -123,13 +201,19 @@ void SimulatorCore::drop(Drop reason, const std::string& why) {
       told = &told_mismatched_;
       kind = "mismatched";
       break;
+    case Drop::kIgnored:
+      ++stats_.ignored;
+      told = &told_ignored_;
+      kind = "ignored";
+      break;
   }
   if (!*told) {
     *told = true;
     event(
         format("dropped %s %s joint command at t = %.3f s (%s); further ones are counted in "
                "the summary",
-               reason == Drop::kInvalid ? "an" : "a", kind, sim_time(), why.c_str()));
+               reason == Drop::kInvalid || reason == Drop::kIgnored ? "an" : "a", kind, sim_time(),
+               why.c_str()));
   }
 }
 
@@ -145,14 +229,13 @@ void SimulatorCore::drop_control(const std::string& why) {
 }
 
 void SimulatorCore::check_deadline(double wall_time) {
-  if (!have_command_ || watchdog_damping_) return;
+  if (!have_command_ || in_safe_stop()) return;
   const double age = wall_time - last_command_wall_;
   if (age <= options_.deadline) return;
-  plant_.set_damping(options_.damping_kd);
-  mode_ = Mode::kDamping;
-  watchdog_damping_ = true;
   ++stats_.watchdog_trips;
-  event(format("no command for %.0f ms at t = %.3f s: damping mode", 1e3 * age, sim_time()));
+  const std::string why = format("no joint command for %.0f ms", 1e3 * age);
+  health(concord::health_t::KIND_PEER_SILENT, "coordinator", why);
+  safe_stop(why);
 }
 
 void SimulatorCore::reset(const std::string& keyframe) {
@@ -160,8 +243,7 @@ void SimulatorCore::reset(const std::string& keyframe) {
   plant_.reset(key);  // throws on an unknown keyframe, before changing anything
   mode_ = Mode::kHold;
   have_command_ = false;
-  watchdog_damping_ = false;
-  is_fallen_ = fallen(plant_.state().q);
+  is_fallen_ = fallen(state());
   ++stats_.resets;
   ++stats_.controls;
   event(format("reset to keyframe '%s' at t = %.3f s (tick %lld)", key.c_str(), sim_time(),
@@ -177,6 +259,7 @@ void SimulatorCore::push(const Eigen::Vector3d& force, double duration) {
 }
 
 bool SimulatorCore::step() {
+  if (mode_ == Mode::kSafeStop) set_safe_stop_command(sim_time() - safe_start_);
   plant_.step(1);
   ++steps_;
   if (mode_ == Mode::kDamping) stats_.damping_time += plant_.timestep();
@@ -191,14 +274,23 @@ void SimulatorCore::advance_tick() {
 
 void SimulatorCore::end_of_tick() {
   ++stats_.ticks;
-  const PlantState s = plant_.state();
-  const bool now_fallen = fallen(s.q);
+  const PlantState s = state();
+  if (s.floor_contacts != floor_contacts_) {
+    floor_contacts_ = s.floor_contacts;
+    std::string geoms;
+    for (const std::string& g : floor_contacts_) geoms += (geoms.empty() ? "" : " ") + g;
+    health(concord::health_t::KIND_FLOOR_CONTACT, geoms,
+           geoms.empty() ? "only the feet touch the floor" : "on the floor: " + geoms);
+  }
+  const bool now_fallen = fallen(s);
   if (now_fallen && !is_fallen_) {
     ++stats_.falls;
     double roll = 0, pitch = 0;
     control::roll_pitch(s.q[3], s.q[4], s.q[5], s.q[6], roll, pitch);
-    event(format("the robot fell at t = %.3f s (trunk z %.3f m, roll %.0f deg, pitch %.0f deg)",
-                 sim_time(), s.q[2], roll * 180.0 / M_PI, pitch * 180.0 / M_PI));
+    const std::string what = format("trunk z %.3f m, roll %.0f deg, pitch %.0f deg", s.q[2],
+                                    roll * 180.0 / M_PI, pitch * 180.0 / M_PI);
+    event(format("the robot fell at t = %.3f s (%s)", sim_time(), what.c_str()));
+    health(concord::health_t::KIND_FALL, "robot", what);
   }
   is_fallen_ = now_fallen;
   if (steps_ >= next_progress_step_) {
@@ -218,13 +310,13 @@ std::string SimulatorCore::summary_line() const {
   const Statistics& st = stats_;
   return format(
       "summary: ticks %lld, simulated %.3f s, commands applied %llu, dropped %llu (invalid %llu, "
-      "stale %llu, mismatched %llu), damping %.3f s, falls %d, resets %llu, pushes %llu, "
-      "sim_control dropped %llu",
+      "stale %llu, mismatched %llu, ignored %llu), damping %.3f s, safe stops %d, falls %d, "
+      "resets %llu, pushes %llu, sim_control dropped %llu",
       static_cast<long long>(st.ticks), sim_time(), static_cast<unsigned long long>(st.applied),
       static_cast<unsigned long long>(st.dropped()), static_cast<unsigned long long>(st.invalid),
       static_cast<unsigned long long>(st.stale), static_cast<unsigned long long>(st.mismatched),
-      st.damping_time, st.falls, static_cast<unsigned long long>(st.resets),
-      static_cast<unsigned long long>(st.pushes),
+      static_cast<unsigned long long>(st.ignored), st.damping_time, st.safe_stops, st.falls,
+      static_cast<unsigned long long>(st.resets), static_cast<unsigned long long>(st.pushes),
       static_cast<unsigned long long>(st.controls_dropped));
 }
 

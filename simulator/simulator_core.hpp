@@ -1,13 +1,16 @@
 #pragma once
 // The simulator process's logic, without LCM: ticks and sim time, the command in force (hold,
-// command or damping), the real-time watchdog, resets and pushes, counters, falls, progress and
-// summary lines. simulator_node.hpp wires it to LCM; the clocks (lockstep, realtime) live there.
+// command, damping or the safe stop), the real-time watchdog, resets and pushes, counters, falls,
+// floor contacts, health events, progress and summary lines. simulator_node.hpp wires it to LCM;
+// the clocks (lockstep, realtime) live there.
 
 #include <Eigen/Core>
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
+#include "common/config/config.hpp"
 #include "common/control/fall.hpp"
 #include "simulator/mujoco_plant.hpp"
 
@@ -15,8 +18,24 @@ namespace concord::simulator {
 
 enum class Clock {
   kLockstep,  ///< wait for the command of each tick: deterministic
-  kRealtime,  ///< advance with the wall clock; a stale command times out into damping
+  kRealtime,  ///< advance with the wall clock; a stale command times out into the safe stop
 };
+
+/// The safe stop (DESIGN.md section 9, docs/faults.md): from whatever the robot does, PD to the
+/// standing posture (all feet down) for stand_time, then a smooth lowering to the rest posture over
+/// lower_time, held from then on: the trunk ends on its belly with the legs folded under it.
+struct SafeStopOptions {
+  Eigen::VectorXd stand;  ///< rad per joint; empty: the scene's keyframe "stand"
+  Eigen::VectorXd rest;   ///< rad per joint; empty: the standing posture (nothing folds)
+  double stand_time = 0.3, lower_time = 1.5;  ///< s
+  double kp = 100, kd = 5;                    ///< N m/rad, N m s/rad
+};
+
+/// The config's safe stop (section safe_stop) for a plant with these joints (its order) standing
+/// in `stand` (rad per joint): joints the config does not list rest at their standing angle.
+SafeStopOptions safe_stop_options(const config::SafeStopConfig& config,
+                                  const std::vector<std::string>& joints,
+                                  const Eigen::VectorXd& stand);
 
 /// "lockstep" or "realtime".
 const char* to_string(Clock clock);
@@ -25,25 +44,21 @@ struct SimulatorOptions {
   Clock clock = Clock::kLockstep;
   double rate = 100;       ///< Hz, control rate: states published, commands expected
   double duration = 0;     ///< s simulated; 0 runs until stopped
-  double deadline = 0.05;  ///< s wall clock, realtime: command staleness before damping
-  double damping_kd = 2;   ///< N m s/rad, the watchdog's damping gain
+  double deadline = 0.05;  ///< s wall clock, realtime: command staleness before the safe stop
   /// Gains of the keyframe posture hold before the first command and after a reset (N m/rad,
   /// N m s/rad). The plant's own default (kp 20, kd 3) lets the trunk sink to 0.20 m in 0.5 s.
   double hold_kp = 200, hold_kd = 5;
-  double republish_period = 0.5;  ///< s wall clock, lockstep: re-send the state while waiting
-  double command_timeout = 60;    ///< s wall clock, lockstep: give up (exit 3) without a command
-  double progress_period = 1.0;   ///< s simulated between progress lines
-  bool quiet = false;             ///< no progress lines (events and the summary still printed)
+  double republish_period = 0.05;  ///< s wall clock, lockstep: re-send the state while waiting
+  double command_timeout = 60;     ///< s wall clock, lockstep: safe stop, then exit 3
+  SafeStopOptions safe_stop;
+  double progress_period = 1.0;  ///< s simulated between progress lines
+  bool quiet = false;            ///< no progress lines (events and the summary still printed)
 };
 
-/// What the plant applies.
-enum class Mode {
-  kHold,     ///< the keyframe posture (PD hold), before the first command and after a reset
-  kCommand,  ///< the last valid command, MODE_NORMAL
-  kDamping,  ///< tau = -kd v: a MODE_DAMPING command, or the realtime watchdog
-};
+/// What the plant applies (robot_state_t.mode).
+using Mode = control::PlantMode;
 
-/// "hold", "command" or "damping".
+/// "hold", "command", "damping" or "safe stop".
 const char* to_string(Mode mode);
 
 /// Why a received message was dropped.
@@ -51,6 +66,7 @@ enum class Drop {
   kInvalid,     ///< undecodable, wrong size, NaN, bad mode
   kStale,       ///< seq not newer than the last accepted one (duplicate or out of order)
   kMismatched,  ///< lockstep: a command for another tick than the one awaited
+  kIgnored,     ///< a command after the safe stop began (only a reset ends it)
 };
 
 struct Statistics {
@@ -59,23 +75,35 @@ struct Statistics {
   std::uint64_t invalid = 0;     ///< joint commands dropped as invalid
   std::uint64_t stale = 0;       ///< ... as stale or duplicate
   std::uint64_t mismatched = 0;  ///< ... as for another tick (lockstep)
+  std::uint64_t ignored = 0;     ///< ... as arriving during the safe stop
   std::uint64_t controls = 0;    ///< sim_control_t messages applied (resets and pushes)
   std::uint64_t controls_dropped = 0;
   std::uint64_t resets = 0, pushes = 0;
-  std::uint64_t watchdog_trips = 0;  ///< times the realtime watchdog switched to damping
+  std::uint64_t watchdog_trips = 0;  ///< times the realtime watchdog started the safe stop
   double damping_time = 0;           ///< s simulated with the damping law applied
+  int safe_stops = 0;                ///< safe stops begun
+  double safe_stop_time = -1;        ///< s simulated at the last one's start (-1: none)
   int falls = 0;                     ///< times the robot went from standing to fallen
-  std::uint64_t dropped() const { return invalid + stale + mismatched; }
+  std::uint64_t dropped() const { return invalid + stale + mismatched + ignored; }
+};
+
+/// A fault or recovery for the health channel: its kind (health_t::KIND_*), what it concerns and
+/// one line for a person.
+struct HealthEvent {
+  int kind = 0;
+  std::string subject, detail;
 };
 
 /// Where the lines go: `info` for progress and the summary (stdout in the process), `event` for
-/// "concord_simulator: ..." notices (stderr). Either may be empty (discarded).
+/// "concord_simulator: ..." notices (stderr), `health` for the health channel. Any may be empty
+/// (discarded).
 struct Output {
   std::function<void(const std::string&)> info, event;
+  std::function<void(const HealthEvent&)> health;
 };
 
 /// Fall as in docs/conventions.md: the one rule, concord::control::fallen
-/// (common/control/fall.hpp); fallen(q) with q = [p, quat (w, x, y, z), joints].
+/// (common/control/fall.hpp).
 using control::fallen;
 
 class SimulatorCore {
@@ -102,22 +130,27 @@ class SimulatorCore {
   /// The plant's state with time = sim_time().
   PlantState state() const;
   Mode mode() const { return mode_; }
-  /// Whether the realtime watchdog put the plant in damping mode.
-  bool watchdog_damping() const { return watchdog_damping_; }
+  /// Whether the safe stop is on (until a reset).
+  bool in_safe_stop() const { return mode_ == Mode::kSafeStop; }
+  /// Whether the safe stop has lowered the robot and now holds it at rest.
+  bool at_rest() const;
   const Statistics& statistics() const { return stats_; }
 
   /// Applies a valid command from now on (throws std::invalid_argument on a wrong size or NaN, as
   /// MujocoPlant::set_command; the node validates first). wall_time: s, any steady origin, for the
-  /// watchdog. Leaves the watchdog's damping mode (with an event line).
+  /// watchdog. A MODE_SAFE_STOP command starts the safe stop; during the safe stop every command is
+  /// dropped (counted as ignored): only a reset ends it.
   void apply(const JointCommand& command, double wall_time);
+  /// Starts the safe stop (nothing when it is on already): an event line and a health event.
+  void safe_stop(const std::string& why);
   /// Counts a dropped joint command; the first drop of each kind prints an event line with `why`.
   void drop(Drop reason, const std::string& why);
   /// Counts a dropped sim_control_t; the first one prints an event line with `why`.
   void drop_control(const std::string& why);
 
   /// Realtime watchdog, called with the wall time (s): once a command was applied, no command for
-  /// longer than options().deadline switches to damping (tau = -damping_kd v) and prints one line.
-  /// Before the first command (and after a reset) the plant holds the keyframe posture.
+  /// longer than options().deadline starts the safe stop. Before the first command (and after a
+  /// reset) the plant holds the keyframe posture.
   void check_deadline(double wall_time);
 
   /// Back to a keyframe ("stand" if empty) holding its posture; tick and sim time continue; the
@@ -141,11 +174,14 @@ class SimulatorCore {
   /// "t 1.000 s  base 0.001 -0.000 0.376  tick 100  mode command"
   std::string progress_line() const;
   /// "summary: ticks 50, simulated 0.500 s, commands applied 50, dropped 2 (invalid 2, stale 0,
-  /// mismatched 0), damping 0.000 s, falls 0"
+  /// mismatched 0, ignored 0), damping 0.000 s, safe stops 0, falls 0, ..."
   std::string summary_line() const;
 
  private:
   void end_of_tick();
+  void health(int kind, const std::string& subject, const std::string& detail) const;
+  /// The safe stop's command at `elapsed` s after its start.
+  void set_safe_stop_command(double elapsed);
 
   MujocoPlant& plant_;
   SimulatorOptions options_;
@@ -155,11 +191,14 @@ class SimulatorCore {
   Statistics stats_;
   Mode mode_ = Mode::kHold;
   bool have_command_ = false;  ///< a command applied since the start or the last reset
-  bool watchdog_damping_ = false;
   double last_command_wall_ = 0;
   bool is_fallen_ = false;
+  std::vector<std::string> floor_contacts_;  ///< as in the last state: health on each change
+  Eigen::VectorXd safe_from_, safe_stand_, safe_rest_;  ///< joints at its start, stand, rest
+  JointCommand safe_command_;
+  double safe_start_ = 0;  ///< s simulated
   std::int64_t next_progress_step_ = 0;
-  bool told_invalid_ = false, told_stale_ = false, told_mismatched_ = false;
+  bool told_invalid_ = false, told_stale_ = false, told_mismatched_ = false, told_ignored_ = false;
   bool told_control_ = false;
 };
 

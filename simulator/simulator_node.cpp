@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include <concord/health_t.hpp>
 #include <concord/joint_command_t.hpp>
 #include <concord/sim_control_t.hpp>
 
@@ -127,6 +128,19 @@ void SimulatorNode::publish_state() {
   ++seq_;
 }
 
+void SimulatorNode::publish_health(const HealthEvent& e) {
+  concord::health_t msg;
+  msg.utime = clock::wall_utime();
+  msg.seq = health_seq_++;
+  msg.source = "simulator";
+  msg.sim_time = core_.sim_time();
+  msg.tick = core_.tick();
+  msg.kind = static_cast<std::int8_t>(e.kind);
+  msg.subject = e.subject;
+  msg.detail = e.detail;
+  lcm_.publish(channels::HEALTH, &msg);  // best effort: the event line is printed as well
+}
+
 void SimulatorNode::maybe_frame() {
   if (!frame_ || frame_stop_) return;
   const SteadyClock::time_point now = SteadyClock::now();
@@ -162,9 +176,21 @@ int SimulatorNode::run() {
 
 int SimulatorNode::run_lockstep() {
   const SimulatorOptions& options = core_.options();
+  const SteadyClock::duration period = seconds(core_.substeps() * core_.timestep());
+  bool timed_out = false;
   publish_state();
   for (;;) {
-    if (core_.finished() || stopping()) return 0;
+    if (core_.finished() || stopping()) return timed_out ? EXIT_COMMAND_TIMEOUT : 0;
+    if (core_.in_safe_stop()) {
+      if (timed_out && core_.at_rest()) return EXIT_COMMAND_TIMEOUT;
+      pump(SteadyClock::now() + period);  // resets and pushes still count; commands are ignored
+      if (stopping()) continue;
+      state_changed_ = false;
+      core_.advance_tick();
+      publish_state();
+      maybe_frame();
+      continue;
+    }
     awaiting_ = true;
     awaited_tick_ = core_.tick();
     got_command_ = false;
@@ -175,11 +201,7 @@ int SimulatorNode::run_lockstep() {
       SteadyClock::time_point until = std::min(republish, give_up);
       if (frame_) until = std::min(until, next_frame_);
       pump(until, [this] { return got_command_ || state_changed_; });
-      if (stopping()) {
-        awaiting_ = false;
-        return 0;
-      }
-      if (got_command_) break;
+      if (stopping() || got_command_) break;
       const SteadyClock::time_point now = SteadyClock::now();
       if (state_changed_ || now >= republish) {
         state_changed_ = false;
@@ -187,16 +209,19 @@ int SimulatorNode::run_lockstep() {
         republish = now + seconds(options.republish_period);
       }
       if (now >= give_up) {
-        awaiting_ = false;
         char line[160];
         std::snprintf(line, sizeof(line),
-                      "no joint command for tick %lld in %g s (lockstep clock): giving up",
+                      "no joint command for tick %lld in %g s (lockstep clock; exit 3 at rest)",
                       static_cast<long long>(awaited_tick_), options.command_timeout);
-        core_.event(line);
-        return EXIT_COMMAND_TIMEOUT;
+        publish_health({concord::health_t::KIND_PEER_SILENT, "coordinator", line});
+        core_.safe_stop(line);
+        timed_out = true;
+        break;
       }
       maybe_frame();
     }
+    awaiting_ = false;
+    if (!got_command_) continue;  // a stop, or the safe stop
     state_changed_ = false;
     core_.advance_tick();
     publish_state();

@@ -44,11 +44,15 @@ class SimulatorNode {
   ///
   /// Lockstep: publish the state of tick k; wait for a command with tick == k (other ticks are
   /// dropped as mismatched), re-publishing the same state (new seq) every republish_period s;
-  /// apply it; step one control period; publish tick k + 1.
+  /// apply it; step one control period; publish tick k + 1. Without a command for
+  /// command_timeout s: the safe stop, run until the robot rests, then EXIT_COMMAND_TIMEOUT. In the
+  /// safe stop nothing is waited for: the ticks follow the wall clock (so the logger keeps up).
   /// Realtime: one timestep per timestep of wall clock (slept to), a state every control period,
   /// the newest valid command applied as it arrives, SimulatorCore::check_deadline at each step.
   int run();
 
+  /// Publishes a health_t on HEALTH (source "simulator", the current tick and sim time).
+  void publish_health(const HealthEvent& event);
   /// robot_state_t messages published so far (the next seq).
   std::int64_t published() const { return seq_; }
   const lcmutil::MessageFilter& filter() const { return filter_; }
@@ -81,7 +85,7 @@ class SimulatorNode {
   SteadyClock::time_point next_frame_{};
   bool frame_stop_ = false;
   SteadyClock::time_point start_;
-  std::int64_t seq_ = 0;
+  std::int64_t seq_ = 0, health_seq_ = 0;
   // Lockstep: the tick whose command is awaited, and whether it came.
   bool awaiting_ = false;
   std::int64_t awaited_tick_ = 0;

@@ -27,8 +27,10 @@ int fail(const std::string& message, int code) {
 
 /// Runs the node on lcm until done; the progress line first, the behind-real-time count after.
 int run_node(const CommandLine& cl, lcm::LCM& lcm, const std::string& url, MujocoPlant& plant,
-             SimulatorCore& core, Viewer* viewer, const std::atomic<bool>* stop) {
+             SimulatorCore& core, Viewer* viewer, const std::atomic<bool>* stop,
+             std::function<void(const HealthEvent&)>& health) {
   SimulatorNode node(lcm, core);
+  health = [&node](const HealthEvent& e) { node.publish_health(e); };
   node.set_stop_flag(stop);
   if (viewer) {
     node.set_frame_callback([&] {
@@ -44,6 +46,7 @@ int run_node(const CommandLine& cl, lcm::LCM& lcm, const std::string& url, Mujoc
                 core.substeps(), core.timestep(), url.c_str());
   }
   const int code = node.run();
+  health = nullptr;
   if (node.behind_count() > 1) {
     std::fprintf(stderr, "concord_simulator: fell behind real time %d times\n",
                  node.behind_count());
@@ -54,6 +57,7 @@ int run_node(const CommandLine& cl, lcm::LCM& lcm, const std::string& url, Mujoc
 }  // namespace
 
 int run_simulator(const CommandLine& cl, const std::atomic<bool>* stop) {
+  std::function<void(const HealthEvent&)> health;  // set once the node exists
   std::unique_ptr<MujocoPlant> plant;
   std::unique_ptr<SimulatorCore> core;
   try {
@@ -63,7 +67,14 @@ int run_simulator(const CommandLine& cl, const std::atomic<bool>* stop) {
     Output output;
     output.info = [](const std::string& line) { std::printf("%s\n", line.c_str()); };
     output.event = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
-    core = std::make_unique<SimulatorCore>(*plant, cl.options, output);
+    output.health = [&health](const HealthEvent& e) {
+      if (health) health(e);
+    };
+    SimulatorOptions options = cl.options;
+    // The standing posture is the scene's keyframe "stand", where the plant starts.
+    options.safe_stop =
+        safe_stop_options(cfg.safe_stop, joints, plant->state().q.tail(plant->num_joints()));
+    core = std::make_unique<SimulatorCore>(*plant, options, output);
   } catch (const std::exception& e) {
     return fail(e.what(), 2);
   }
@@ -82,7 +93,7 @@ int run_simulator(const CommandLine& cl, const std::atomic<bool>* stop) {
 
   int code = 0;
   try {
-    code = run_node(cl, lcm, url, *plant, *core, viewer.get(), stop);
+    code = run_node(cl, lcm, url, *plant, *core, viewer.get(), stop, health);
   } catch (const std::exception& e) {
     code = fail(e.what(), 1);
   }

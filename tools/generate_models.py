@@ -500,19 +500,19 @@ def mj_geom(link, c, ind):
         size = "%s %s" % (f(c["size"][0]), f(0.5 * c["size"][1]))     # MJCF: radius, half length
     else:
         size = f(c["size"][0])
-    return '%s<geom name="%s_geom" type="%s" size="%s"%s rgba="%s"/>' % (
+    return '%s<geom name="%s_geom" class="body_contact" type="%s" size="%s"%s rgba="%s"/>' % (
         ind, link.name, c["type"], size, mj_pose_attrs(c["xyz"], c["rpy"]), RGBA.get(part, RGBA["trunk"]))
 
 
 def mj_arm_bone(m, link, ind):
-    """Visual-only stick figure for the arm (the facts give no arm geometry): a capsule from the body origin
-    to each child frame. contype/conaffinity 0 (class default), no mass (inertiafromgeom false)."""
+    """Stick figure for the arm (the facts give no arm geometry): a capsule from the body origin to each
+    child frame, colliding with the floor only (class body_contact), no mass (inertiafromgeom false)."""
     out = []
     for j in m.child_joints(link.name):
         p = np.array(j.xyz)
         if np.linalg.norm(p) < 1e-9:
             continue
-        out.append('%s<geom name="%s_to_%s" type="capsule" size="0.02" fromto="0 0 0 %s" rgba="%s"/>'
+        out.append('%s<geom name="%s_to_%s" class="body_contact" type="capsule" size="0.02" fromto="0 0 0 %s" rgba="%s"/>'
                    % (ind, link.name, j.child, fv(p), RGBA["arm"]))
     return out
 
@@ -531,8 +531,10 @@ def write_mjcf(m, path, stand_qpos, extra_comments=()):
          "  <!-- Joints: no damping, no armature, no frictionloss (all 0, written explicitly in the defaults)."
          " URDF velocity limits have no MJCF counterpart. Actuators: one torque <motor> per hinge, gear 1,"
          " ctrlrange = +-effort. -->",
-         "  <!-- Contact: only the foot spheres (radius %s) collide, and only with the floor (feet contype 2"
-         " conaffinity 1, floor 1/1, every other geom 0/0 = visual only). condim 3, friction %s on feet and"
+         "  <!-- Contact: the robot's geoms collide with the floor only, never with each other (robot contype 2"
+         " conaffinity 1, floor 1/1): the foot spheres (radius %s, class foot_contact) while walking, the trunk,"
+         " hip, thigh, calf and arm shapes (class body_contact) when the robot lies down or falls; the"
+         " simulator logs which of those touch the floor. condim 3, friction %s on robot and"
          " floor (MuJoCo takes the max), solref %s (mildly stiffer than the default 0.02 1: feet sink ~1 mm"
          " instead of ~3 mm) / solimp %s (default), pyramidal cone, Euler integrator (defaults). -->"
          % (f(FOOT_RADIUS), f(SIM_FRICTION), SOLREF, SOLIMP),
@@ -558,6 +560,10 @@ def write_mjcf(m, path, stand_qpos, extra_comments=()):
           '      <geom type="sphere" size="%s" contype="2" conaffinity="1" condim="3" friction="%s 0.005 0.0001"'
           ' solref="%s" solimp="%s" group="0" rgba="%s"/>' % (f(FOOT_RADIUS), f(SIM_FRICTION), SOLREF, SOLIMP,
                                                            RGBA["foot"]),
+          "    </default>",
+          '    <default class="body_contact">',
+          '      <geom contype="2" conaffinity="1" condim="3" friction="%s 0.005 0.0001" solref="%s" solimp="%s"/>'
+          % (f(SIM_FRICTION), SOLREF, SOLIMP),
           "    </default>",
           "  </default>",
           "  <worldbody>",

@@ -211,6 +211,20 @@ Config load(const std::string& path) {
     c.control.kp = r.non_negative(control, "control", "kp");
     c.control.kd = r.non_negative(control, "control", "kd");
   }
+  if (const YAML::Node ss = root["safe_stop"]) {
+    const YAML::Node rest = r.child(ss, "safe_stop", "rest_joints");
+    if (!rest.IsMap()) r.fail("safe_stop.rest_joints", "expected a map joint: angle");
+    for (const auto& kv : rest) {
+      const std::string name = kv.first.as<std::string>();
+      if (!c.robot.nominal_joints.count(name))
+        r.fail("safe_stop.rest_joints." + name, "unknown joint (not in robot.nominal_joints)");
+      c.safe_stop.rest_joints[name] = r.number(rest, "safe_stop.rest_joints", name);
+    }
+    c.safe_stop.stand_time = r.non_negative(ss, "safe_stop", "stand_time");
+    c.safe_stop.lower_time = r.non_negative(ss, "safe_stop", "lower_time");
+    c.safe_stop.kp = r.non_negative(ss, "safe_stop", "kp");
+    c.safe_stop.kd = r.non_negative(ss, "safe_stop", "kd");
+  }
   return c;
 }
 

@@ -63,6 +63,16 @@ struct ControlConfig {
   double kd = 3;   ///< N m s/rad
 };
 
+/// The simulator's safe stop (optional section `safe_stop:`; docs/faults.md): PD to the standing
+/// posture, then a smooth lowering to the rest posture, held.
+struct SafeStopConfig {
+  std::map<std::string, double> rest_joints;  ///< rad; joints not listed keep their standing angle
+  double stand_time = 0.3;                    ///< s
+  double lower_time = 1.5;                    ///< s
+  double kp = 100;                            ///< N m/rad
+  double kd = 5;                              ///< N m s/rad
+};
+
 struct Config {
   std::string source;  ///< the file read
   RobotConfig robot;
@@ -70,6 +80,7 @@ struct Config {
   OcpConfig ocp;
   GaitConfig gait;
   ControlConfig control;  ///< optional section `control:`; defaults of DESIGN.md section 7
+  SafeStopConfig safe_stop;
 
   /// The subsystem of this name; throws std::runtime_error listing the known ones.
   const SubsystemConfig& subsystem(const std::string& name) const;

@@ -30,4 +30,19 @@ bool fallen(const Eigen::VectorXd& q, const FallRule& rule) {
   return fallen(q[2], q.data() + 3, rule);
 }
 
+bool fallen(double height, const double* quaternion_wxyz, PlantMode mode, FloorContact floor,
+            const FallRule& rule) {
+  if (mode != PlantMode::kSafeStop) {
+    return floor != FloorContact::kFeetOnly || fallen(height, quaternion_wxyz, rule);
+  }
+  FallRule at_rest = rule;
+  at_rest.min_height = -1.0;
+  at_rest.max_tilt = rule.rest_tilt;
+  return floor == FloorContact::kLinks || fallen(height, quaternion_wxyz, at_rest);
+}
+
+bool fallen(const RobotState& s, const FallRule& rule) {
+  return fallen(s.q[2], s.q.data() + 3, s.mode, s.floor_contact, rule);
+}
+
 }  // namespace concord::control

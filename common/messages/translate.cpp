@@ -32,6 +32,17 @@ void rows_from(const std::vector<std::vector<double>>& from,
 
 // ---- robot state ------------------------------------------------------------------------------
 
+// The enums are the messages' constants.
+static_assert(
+    static_cast<int>(control::PlantMode::kHold) == concord::robot_state_t::MODE_HOLD &&
+    static_cast<int>(control::PlantMode::kCommand) == concord::robot_state_t::MODE_COMMAND &&
+    static_cast<int>(control::PlantMode::kDamping) == concord::robot_state_t::MODE_DAMPING &&
+    static_cast<int>(control::PlantMode::kSafeStop) == concord::robot_state_t::MODE_SAFE_STOP);
+static_assert(
+    static_cast<int>(control::FloorContact::kFeetOnly) == concord::robot_state_t::FLOOR_FEET_ONLY &&
+    static_cast<int>(control::FloorContact::kTrunk) == concord::robot_state_t::FLOOR_TRUNK &&
+    static_cast<int>(control::FloorContact::kLinks) == concord::robot_state_t::FLOOR_LINKS);
+
 void to_message(const control::RobotState& s, std::int64_t tick, concord::robot_state_t& msg) {
   msg.tick = tick;
   msg.sim_time = s.time;
@@ -49,6 +60,10 @@ void to_message(const control::RobotState& s, std::int64_t tick, concord::robot_
   msg.num_feet = static_cast<int>(s.contact.size());
   msg.contact.resize(s.contact.size());
   for (std::size_t f = 0; f < s.contact.size(); ++f) msg.contact[f] = s.contact[f] ? 1 : 0;
+  msg.mode = static_cast<std::int8_t>(s.mode);
+  msg.floor_contact = static_cast<std::int8_t>(s.floor_contact);
+  msg.num_floor_contacts = static_cast<int>(s.floor_contacts.size());
+  msg.floor_contacts = s.floor_contacts;
 }
 
 void from_message(const concord::robot_state_t& msg, control::RobotState& s) {
@@ -68,6 +83,9 @@ void from_message(const concord::robot_state_t& msg, control::RobotState& s) {
   }
   s.tau = vector_of(msg.tau);
   s.contact.assign(msg.contact.begin(), msg.contact.end());
+  s.mode = static_cast<control::PlantMode>(msg.mode);  // validated: one of MODE_*
+  s.floor_contact = static_cast<control::FloorContact>(msg.floor_contact);
+  s.floor_contacts = msg.floor_contacts;
 }
 
 // ---- joint command ----------------------------------------------------------------------------
@@ -80,8 +98,9 @@ void to_message(const control::JointCommand& c, std::int64_t tick, concord::join
   copy_to(c.v_des, msg.v_des);
   copy_to(c.kp, msg.kp);
   copy_to(c.kd, msg.kd);
-  msg.mode =
-      c.damping ? concord::joint_command_t::MODE_DAMPING : concord::joint_command_t::MODE_NORMAL;
+  msg.mode = c.safe_stop ? concord::joint_command_t::MODE_SAFE_STOP
+             : c.damping ? concord::joint_command_t::MODE_DAMPING
+                         : concord::joint_command_t::MODE_NORMAL;
 }
 
 void from_message(const concord::joint_command_t& msg, control::JointCommand& c) {
@@ -91,6 +110,7 @@ void from_message(const concord::joint_command_t& msg, control::JointCommand& c)
   c.kp = vector_of(msg.kp);
   c.kd = vector_of(msg.kd);
   c.damping = msg.mode == concord::joint_command_t::MODE_DAMPING;
+  c.safe_stop = msg.mode == concord::joint_command_t::MODE_SAFE_STOP;
 }
 
 // ---- iterate ----------------------------------------------------------------------------------

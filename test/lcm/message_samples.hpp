@@ -103,6 +103,11 @@ inline concord::robot_state_t random_robot_state(std::mt19937_64& rng, int num_j
   for (int i = 0; i < num_feet; ++i) {
     msg.contact[i] = static_cast<std::int8_t>(rng() & 1);
   }
+  msg.mode = static_cast<std::int8_t>(rng() % 4);
+  msg.floor_contact = static_cast<std::int8_t>(rng() % 3);
+  msg.num_floor_contacts = static_cast<int>(rng() % 3);
+  for (int i = 0; i < msg.num_floor_contacts; ++i)
+    msg.floor_contacts.push_back("geom_" + std::to_string(i));
   return msg;
 }
 

@@ -39,6 +39,9 @@ robot_state_t standing(const config::Scenario& sc, const rbd::Model& robot, int6
   s.tau.assign(names.size(), 0.0);
   s.num_feet = static_cast<int>(sc.config.robot.feet.size());
   s.contact.assign(s.num_feet, 1);
+  s.mode = robot_state_t::MODE_COMMAND;
+  s.floor_contact = robot_state_t::FLOOR_FEET_ONLY;
+  s.num_floor_contacts = 0;
   return s;
 }
 

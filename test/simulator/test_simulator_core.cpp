@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <concord/health_t.hpp>
+
 #include "simulator/command_line.hpp"
 #include "simulator/simulator_core.hpp"
 #include "simulator_fixture.hpp"
@@ -42,7 +44,6 @@ TEST(SimulatorCommandLine, Defaults) {
   EXPECT_EQ(cl.options.rate, 100);
   EXPECT_EQ(cl.options.duration, 0);
   EXPECT_EQ(cl.options.deadline, 0.05);
-  EXPECT_EQ(cl.options.damping_kd, 2);
   EXPECT_EQ(cl.options.command_timeout, 60);
   EXPECT_FALSE(cl.viewer);
   EXPECT_FALSE(cl.options.quiet);
@@ -51,17 +52,15 @@ TEST(SimulatorCommandLine, Defaults) {
 }
 
 TEST(SimulatorCommandLine, EveryOption) {
-  const CommandLine cl = parse(
-      {"--config=a.yaml", "--clock", "realtime",          "--rate", "200",       "--duration=2.5",
-       "--deadline",      "0.1",     "--damping-kd",      "4",      "--hold-kp", "150",
-       "--hold-kd",       "6",       "--command-timeout", "5",      "--viewer",  "--lcm-url",
-       "memq://",         "--quiet"});
+  const CommandLine cl =
+      parse({"--config=a.yaml", "--clock", "realtime", "--rate", "200", "--duration=2.5",
+             "--deadline", "0.1", "--hold-kp", "150", "--hold-kd", "6", "--command-timeout", "5",
+             "--viewer", "--lcm-url", "memq://", "--quiet"});
   EXPECT_EQ(cl.config, "a.yaml");
   EXPECT_EQ(cl.options.clock, Clock::kRealtime);
   EXPECT_EQ(cl.options.rate, 200);
   EXPECT_EQ(cl.options.duration, 2.5);
   EXPECT_EQ(cl.options.deadline, 0.1);
-  EXPECT_EQ(cl.options.damping_kd, 4);
   EXPECT_EQ(cl.options.hold_kp, 150);
   EXPECT_EQ(cl.options.hold_kd, 6);
   EXPECT_EQ(cl.options.command_timeout, 5);
@@ -127,8 +126,11 @@ TEST_F(SimulatorCoreTest, OptionsOutOfRangeAreRejected) {
   o.deadline = 0;
   rejects(o, "--deadline");
   o = {};
-  o.damping_kd = -2;
-  rejects(o, "--damping-kd");
+  o.safe_stop.lower_time = -1;
+  rejects(o, "safe stop");
+  o = {};
+  o.safe_stop.rest = Eigen::VectorXd::Zero(3);
+  rejects(o, "safe stop");
   o = {};
   o.rate = 200;
   EXPECT_EQ(SimulatorCore(plant_, o).substeps(), 5);
@@ -179,10 +181,18 @@ TEST_F(SimulatorCoreTest, QuietPrintsNoProgress) {
   EXPECT_TRUE(infos_.empty());
 }
 
-TEST_F(SimulatorCoreTest, WatchdogDampsAfterTheDeadlineOnlyOnceACommandCame) {
+/// The safe stop of config/aliengo.yaml.
+simulator::SafeStopOptions config_safe_stop() {
+  return simulator::safe_stop_options(robot().config.safe_stop, robot().joints, stand_joints());
+}
+
+TEST_F(SimulatorCoreTest, WatchdogStartsTheSafeStopAfterTheDeadlineOnlyOnceACommandCame) {
   options_.clock = Clock::kRealtime;
   options_.deadline = 0.05;
-  SimulatorCore core(plant_, options_, output());
+  std::vector<simulator::HealthEvent> health;
+  simulator::Output out = output();
+  out.health = [&](const simulator::HealthEvent& e) { health.push_back(e); };
+  SimulatorCore core(plant_, options_, out);
   const int n = core.num_joints();
   core.check_deadline(10.0);  // no command yet: keep holding however long
   EXPECT_EQ(core.mode(), Mode::kHold);
@@ -193,28 +203,70 @@ TEST_F(SimulatorCoreTest, WatchdogDampsAfterTheDeadlineOnlyOnceACommandCame) {
   core.check_deadline(100.04);
   EXPECT_EQ(core.mode(), Mode::kCommand);
   core.check_deadline(100.07);
-  EXPECT_EQ(core.mode(), Mode::kDamping);
-  EXPECT_TRUE(core.watchdog_damping());
-  ASSERT_EQ(count_events("damping mode"), 1);
-  EXPECT_EQ(events_.back(), "concord_simulator: no command for 70 ms at t = 0.010 s: damping mode");
+  EXPECT_EQ(core.mode(), Mode::kSafeStop);
+  EXPECT_TRUE(core.in_safe_stop());
+  ASSERT_EQ(count_events("safe stop at"), 1);
+  EXPECT_EQ(events_.back(),
+            "concord_simulator: safe stop at t = 0.010 s (no joint command for 70 ms): lowering "
+            "the robot onto its belly");
   core.check_deadline(100.5);  // one line, not one per step
-  EXPECT_EQ(count_events("damping mode"), 1);
+  EXPECT_EQ(count_events("safe stop at"), 1);
+  ASSERT_EQ(health.size(), 2u);
+  EXPECT_EQ(health[0].kind, concord::health_t::KIND_PEER_SILENT);
+  EXPECT_EQ(health[0].subject, "coordinator");
+  EXPECT_EQ(health[1].kind, concord::health_t::KIND_SAFE_STOP);
+  EXPECT_EQ(core.statistics().safe_stops, 1);
+  EXPECT_NEAR(core.statistics().safe_stop_time, 0.01, 1e-12);
 
-  // tau = -kd v (v at the start of the step) with the watchdog's kd.
-  const simulator::PlantState before = core.state();
-  core.step();
-  const simulator::PlantState after = core.state();
-  for (int i = 0; i < n; ++i) EXPECT_NEAR(after.tau[i], -2.0 * before.v[6 + i], 1e-12) << i;
-
-  for (int k = 0; k < 10; ++k) core.advance_tick();
-  EXPECT_NEAR(core.statistics().damping_time, 0.101, 1e-9);
-
+  // Commands are ignored from now on; only a reset ends the safe stop.
   core.apply(stand_command(n), 101.0);
-  EXPECT_EQ(core.mode(), Mode::kCommand);
-  EXPECT_FALSE(core.watchdog_damping());
-  EXPECT_EQ(count_events("leaving damping mode"), 1);
+  EXPECT_EQ(core.mode(), Mode::kSafeStop);
+  EXPECT_EQ(core.statistics().ignored, 1u);
   EXPECT_EQ(core.statistics().watchdog_trips, 1u);
-  EXPECT_EQ(core.statistics().applied, 2u);
+  EXPECT_EQ(core.statistics().applied, 1u);
+  core.reset("stand");
+  EXPECT_EQ(core.mode(), Mode::kHold);
+  core.apply(stand_command(n), 102.0);
+  EXPECT_EQ(core.mode(), Mode::kCommand);
+}
+
+// DESIGN.md section 9: from standing, and from a limp fall in progress... the robot ends on its
+// belly, legs folded, roll and pitch within 20 degrees, nothing but the feet and the trunk on the
+// floor, and never counted as a fall.
+TEST_F(SimulatorCoreTest, TheSafeStopLaysTheRobotOnItsBelly) {
+  options_.safe_stop = config_safe_stop();
+  std::vector<simulator::HealthEvent> health;
+  simulator::Output out = output();
+  out.health = [&](const simulator::HealthEvent& e) { health.push_back(e); };
+  SimulatorCore core(plant_, options_, out);
+  const int n = core.num_joints();
+  core.apply(stand_command(n), 0);
+  for (int k = 0; k < 50; ++k) core.advance_tick();
+  simulator::JointCommand stop = stand_command(n);
+  stop.safe_stop = true;
+  core.apply(stop, 0.5);
+  EXPECT_EQ(core.mode(), Mode::kSafeStop);
+  EXPECT_EQ(count_events("commanded by the controller"), 1);
+  for (int k = 0; k < 250; ++k) core.advance_tick();
+  EXPECT_TRUE(core.at_rest());
+  const simulator::PlantState s = core.state();
+  double roll = 0, pitch = 0;
+  control::roll_pitch(s.q[3], s.q[4], s.q[5], s.q[6], roll, pitch);
+  EXPECT_LT(s.q[2], 0.08);  // the trunk box's half height is 0.056 m
+  EXPECT_LT(std::abs(roll), 20 * M_PI / 180);
+  EXPECT_LT(std::abs(pitch), 20 * M_PI / 180);
+  EXPECT_EQ(s.mode, Mode::kSafeStop);
+  EXPECT_EQ(s.floor_contact, control::FloorContact::kTrunk);
+  EXPECT_EQ(s.floor_contacts, std::vector<std::string>{"trunk_geom"});
+  EXPECT_FALSE(simulator::fallen(s));
+  EXPECT_EQ(core.statistics().falls, 0);
+  EXPECT_LT((s.q.tail(n) - config_safe_stop().rest).cwiseAbs().maxCoeff(), 0.15);
+  // The floor-contact log: the trunk came down once.
+  int trunk_down = 0;
+  for (const auto& e : health) {
+    if (e.kind == concord::health_t::KIND_FLOOR_CONTACT && e.subject == "trunk_geom") ++trunk_down;
+  }
+  EXPECT_EQ(trunk_down, 1);
 }
 
 TEST_F(SimulatorCoreTest, CommandedDampingMode) {
@@ -249,7 +301,7 @@ TEST_F(SimulatorCoreTest, DropsAreCountedAndToldOncePerKind) {
   ASSERT_EQ(events_.size(), 4u);
   EXPECT_NE(events_[0].find("invalid joint command"), std::string::npos);
   EXPECT_NE(events_[0].find("q_des[0] is nan"), std::string::npos);
-  EXPECT_NE(core.summary_line().find("dropped 4 (invalid 2, stale 1, mismatched 1)"),
+  EXPECT_NE(core.summary_line().find("dropped 4 (invalid 2, stale 1, mismatched 1, ignored 0)"),
             std::string::npos)
       << core.summary_line();
 }
@@ -279,11 +331,8 @@ TEST_F(SimulatorCoreTest, ResetKeepsTicksAndTimeAndRejectsUnknownKeyframes) {
 }
 
 TEST_F(SimulatorCoreTest, FallsAreCountedOnce) {
-  options_.damping_kd = 0;  // limp: the robot collapses
-  options_.clock = Clock::kRealtime;
   SimulatorCore core(plant_, options_, output());
-  core.apply(stand_command(core.num_joints()), 0);
-  core.check_deadline(1.0);
+  core.apply(stand_command(core.num_joints(), 0, 0), 0);  // limp: the robot collapses
   for (int k = 0; k < 150 && core.statistics().falls == 0; ++k) core.advance_tick();
   EXPECT_EQ(core.statistics().falls, 1);
   EXPECT_EQ(count_events("the robot fell"), 1);

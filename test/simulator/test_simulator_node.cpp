@@ -244,7 +244,7 @@ TEST_F(SimulatorNodeTest, BadCommandsAreDroppedAndCountedAndChangeNothing) {
   EXPECT_EQ(st.invalid, 3u);
   EXPECT_EQ(st.stale, 1u);
   EXPECT_EQ(st.mismatched, 1u);
-  EXPECT_NE(core_->summary_line().find("dropped 5 (invalid 3, stale 1, mismatched 1)"),
+  EXPECT_NE(core_->summary_line().find("dropped 5 (invalid 3, stale 1, mismatched 1, ignored 0)"),
             std::string::npos)
       << core_->summary_line();
   // Told when each kind first occurs, once.
@@ -269,17 +269,23 @@ TEST_F(SimulatorNodeTest, UndecodableCommandIsInvalid) {
 }
 
 // Lockstep without a peer: the state is re-published (same tick, new seq) until the timeout,
-// then run() returns 3.
+// then the safe stop runs (the ticks go on) and run() returns 3.
 TEST_F(SimulatorNodeTest, LockstepRepublishesAndTimesOut) {
   options_.republish_period = 0.05;
   options_.command_timeout = 0.3;
   ASSERT_EQ(run([](Peer&, const concord::robot_state_t&) {}), simulator::EXIT_COMMAND_TIMEOUT);
-  ASSERT_GE(peer_->states.size(), 3u);  // about 6
+  std::size_t waiting = 0;
+  while (waiting < peer_->states.size() && peer_->states[waiting].tick == 0) ++waiting;
+  EXPECT_GE(waiting, 3u);  // about 6
   for (std::size_t i = 0; i < peer_->states.size(); ++i) {
-    EXPECT_EQ(peer_->states[i].tick, 0);
     EXPECT_EQ(peer_->states[i].seq, static_cast<std::int64_t>(i));
+    if (i >= waiting) {
+      EXPECT_EQ(peer_->states[i].tick, static_cast<std::int64_t>(i - waiting + 1));
+      EXPECT_EQ(peer_->states[i].mode, concord::robot_state_t::MODE_SAFE_STOP);
+    }
   }
   EXPECT_EQ(count_events("no joint command for tick 0 in 0.3 s"), 1);
+  EXPECT_TRUE(core_->at_rest());
 }
 
 // A command that comes only after the state was re-published (the first one "lost") is applied.
@@ -299,60 +305,59 @@ TEST_F(SimulatorNodeTest, LockstepWaitsForALateCommand) {
   for (const auto& [tick, n] : seen) EXPECT_GE(n, tick < 5 ? 2 : 1) << tick;
 }
 
-// (c) Realtime: commands for 0.3 s, then none: one damping line after about the deadline, the
-// damping law, and the joint velocities decaying.
-TEST_F(SimulatorNodeTest, RealtimeStaleCommandMeansDamping) {
+// (c) Realtime: commands for 0.3 s, then none: the safe stop after about the deadline, the robot
+// lowered onto its belly (the states say so: mode, floor contact), never a fall.
+TEST_F(SimulatorNodeTest, RealtimeStaleCommandMeansTheSafeStop) {
   options_.clock = Clock::kRealtime;
-  options_.duration = 1.8;
+  options_.duration = 2.5;
   options_.deadline = 0.05;
-  options_.damping_kd = 2;
+  options_.safe_stop =
+      simulator::safe_stop_options(robot().config.safe_stop, robot().joints, stand_joints());
   options_.quiet = true;
   ASSERT_EQ(run([](Peer& p, const concord::robot_state_t& s) {
               if (s.tick < 30) p.send(Peer::stand(s.tick));
             }),
             0);
   const auto states = by_tick();
-  EXPECT_EQ(states.size(), 181u);  // every tick published, in order
-  EXPECT_EQ(states.rbegin()->first, 180);
-  // Overload could trip the watchdog early, then commands come back; the last trip is the one.
-  const int trips = count_events("damping mode") - count_events("leaving damping mode");
-  EXPECT_GE(trips, 1);
-  EXPECT_EQ(count_events("damping mode") - 2 * count_events("leaving damping mode"), 1);
-  std::string trip_line;
+  EXPECT_EQ(states.size(), 251u);  // every tick published, in order
+  ASSERT_EQ(count_events("safe stop at"), 1);
+  std::string line;
   for (const auto& e : events_)
-    if (e.find(": damping mode") != std::string::npos) trip_line = e;
-  double ms = 0, t = 0;
-  ASSERT_EQ(std::sscanf(trip_line.c_str(), "concord_simulator: no command for %lf ms at t = %lf s",
-                        &ms, &t),
+    if (e.find("safe stop at") != std::string::npos) line = e;
+  double t = 0, ms = 0;
+  ASSERT_EQ(std::sscanf(line.c_str(),
+                        "concord_simulator: safe stop at t = %lf s (no joint command for %lf ms)",
+                        &t, &ms),
             2)
-      << trip_line;
+      << line;
   EXPECT_GE(ms, 50);
-  EXPECT_LT(ms, 1000);  // generous: "within about the deadline"
+  EXPECT_LT(ms, 1000);  // generous: "within about the deadline" on a loaded machine
   EXPECT_GE(t, 0.29);
-  EXPECT_LT(t, 1.2);
-  EXPECT_EQ(core_->mode(), simulator::Mode::kDamping);
-  EXPECT_GT(core_->statistics().damping_time, 0.5);
-
-  // Without holding torques the robot folds (its velocities first grow), then the damping
-  // brings the joints to rest: the last 0.1 s far slower than the peak.
-  double peak = 0, last = 0;
-  int n_last = 0;
-  for (const auto& [tick, s] : states) {
-    if (s.sim_time < t) continue;
-    const double speed = Eigen::Map<const Eigen::VectorXd>(s.v.data(), 12).norm();
-    peak = std::max(peak, speed);
-    if (s.sim_time > 1.7) {
-      last += speed;
-      ++n_last;
-    }
-  }
-  ASSERT_GT(n_last, 0);
-  last /= n_last;
-  EXPECT_GT(peak, 1.0);
-  EXPECT_LT(last, peak / 3) << "peak " << peak << " rad/s, last " << last << " rad/s";
-  // tau = -kd v (v of the step before, so only close).
+  EXPECT_LT(t, 1.0);
   const concord::robot_state_t& end = states.rbegin()->second;
-  for (int i = 0; i < 12; ++i) EXPECT_NEAR(end.tau[i], -2.0 * end.v[i], 0.2) << i;
+  EXPECT_EQ(end.mode, concord::robot_state_t::MODE_SAFE_STOP);
+  EXPECT_EQ(end.floor_contact, concord::robot_state_t::FLOOR_TRUNK);
+  EXPECT_LT(end.base_position[2], 0.08);
+  EXPECT_EQ(core_->statistics().falls, 0);
+}
+
+// Lockstep: no command within command_timeout: the safe stop runs until the robot rests (no
+// command awaited), then exit 3.
+TEST_F(SimulatorNodeTest, LockstepTimeoutEndsInTheSafeStop) {
+  options_.command_timeout = 0.2;
+  options_.safe_stop =
+      simulator::safe_stop_options(robot().config.safe_stop, robot().joints, stand_joints());
+  options_.quiet = true;
+  EXPECT_EQ(run([](Peer& p, const concord::robot_state_t& s) {
+              if (s.tick < 20) p.send(Peer::stand(s.tick));
+            }),
+            simulator::EXIT_COMMAND_TIMEOUT);
+  EXPECT_EQ(
+      count_events("(no joint command for tick 20 in 0.2 s (lockstep clock; exit 3 at rest))"), 1);
+  EXPECT_TRUE(core_->at_rest());
+  const concord::robot_state_t& end = by_tick().rbegin()->second;
+  EXPECT_EQ(end.floor_contact, concord::robot_state_t::FLOOR_TRUNK);
+  EXPECT_EQ(core_->statistics().falls, 0);
 }
 
 // Realtime: before the first command the robot holds its posture, however long.
@@ -361,7 +366,7 @@ TEST_F(SimulatorNodeTest, RealtimeHoldsBeforeTheFirstCommand) {
   options_.duration = 0.3;
   options_.quiet = true;
   ASSERT_EQ(run([](Peer&, const concord::robot_state_t&) {}), 0);
-  EXPECT_EQ(count_events("damping mode"), 0);
+  EXPECT_EQ(count_events("safe stop"), 0);
   EXPECT_EQ(core_->mode(), simulator::Mode::kHold);
   EXPECT_GT(by_tick().rbegin()->second.base_position[2], 0.34);
 }

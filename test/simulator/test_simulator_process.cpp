@@ -303,9 +303,9 @@ TEST(SimulatorProcess, LockstepOverUdp) {
   for (std::size_t i = 1; i < states.size(); ++i) EXPECT_GT(states[i].seq, states[i - 1].seq);
 }
 
-// Realtime: commands for 0.3 s, then silence: the damping-mode line; SIGTERM then ends the run
+// Realtime: commands for 0.3 s, then silence: the safe stop's line; SIGTERM then ends the run
 // with the summary and exit code 0.
-TEST(SimulatorProcess, RealtimeDampingAndSigterm) {
+TEST(SimulatorProcess, RealtimeSafeStopAndSigterm) {
   Coordinator coordinator(url(7782));
   coordinator.reply = [](Coordinator& c, const concord::robot_state_t& s) {
     if (s.tick < 30) c.send(stand(s.tick, 0));
@@ -313,16 +313,16 @@ TEST(SimulatorProcess, RealtimeDampingAndSigterm) {
   coordinator.start();
   Process p(
       {"--config", kConfig, "--clock", "realtime", "--deadline", "0.05", "--lcm-url", url(7782)});
-  ASSERT_TRUE(p.wait_for(": damping mode", 20)) << p.output();
-  EXPECT_NE(p.line(": damping mode").find("concord_simulator: no command for "), std::string::npos);
+  ASSERT_TRUE(p.wait_for("safe stop at", 20)) << p.output();
+  EXPECT_NE(p.line("safe stop at").find("(no joint command for "), std::string::npos);
   ASSERT_TRUE(p.wait_for("t 2.000 s", 20)) << p.output();  // progress lines once a second
-  EXPECT_NE(p.line("t 2.000 s").find("mode damping"), std::string::npos) << p.output();
+  EXPECT_NE(p.line("t 2.000 s").find("mode safe stop"), std::string::npos) << p.output();
   p.signal(SIGTERM);
   EXPECT_EQ(p.wait(20), 0) << p.output();
   coordinator.stop();
   const std::string summary = p.line("summary:");
   EXPECT_NE(summary.find("commands applied"), std::string::npos) << p.output();
-  EXPECT_EQ(summary.find("damping 0.000 s"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("safe stops 1, falls 0"), std::string::npos) << summary;
   EXPECT_FALSE(coordinator.states().empty());
 }
 
@@ -337,10 +337,11 @@ TEST(SimulatorProcess, SigintEndsALockstepWaitCleanly) {
 TEST(SimulatorProcess, LockstepWithoutCommandsExitsThree) {
   Process p({"--config", kConfig, "--command-timeout", "1", "--lcm-url", url(7784)});
   EXPECT_EQ(p.wait(30), 3) << p.output();
-  EXPECT_NE(p.output().find("concord_simulator: no joint command for tick 0 in 1 s"),
-            std::string::npos)
+  EXPECT_NE(
+      p.output().find("(no joint command for tick 0 in 1 s (lockstep clock; exit 3 at rest))"),
+      std::string::npos)
       << p.output();
-  EXPECT_NE(p.output().find("summary: ticks 0"), std::string::npos) << p.output();
+  EXPECT_NE(p.output().find("safe stops 1, falls 0"), std::string::npos) << p.output();
 }
 
 TEST(SimulatorProcess, ViewerWithoutDisplayRunsHeadless) {

@@ -273,6 +273,29 @@ std::optional<std::string> find_error(const concord::robot_state_t& msg, int exp
     return quaternion_error(std::string(type) + ".base_quaternion", *norm);
   }
   CONCORD_RETURN_IF_ERROR(check_booleans(type, "contact", msg.contact));
+  CONCORD_RETURN_IF_ERROR(check_count(type, "num_floor_contacts", msg.num_floor_contacts, -1));
+  CONCORD_RETURN_IF_ERROR(check_size(type, "floor_contacts", msg.floor_contacts,
+                                     "num_floor_contacts", msg.num_floor_contacts));
+  if (msg.mode < concord::robot_state_t::MODE_HOLD ||
+      msg.mode > concord::robot_state_t::MODE_SAFE_STOP) {
+    return std::string(type) + ".mode is " + std::to_string(msg.mode) +
+           ", must be one of MODE_* (0..3)";
+  }
+  if (msg.floor_contact < concord::robot_state_t::FLOOR_FEET_ONLY ||
+      msg.floor_contact > concord::robot_state_t::FLOOR_LINKS) {
+    return std::string(type) + ".floor_contact is " + std::to_string(msg.floor_contact) +
+           ", must be one of FLOOR_* (0..2)";
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> find_error(const concord::health_t& msg) {
+  constexpr const char* type = "health_t";
+  CONCORD_RETURN_IF_ERROR(check_scalar(type, "sim_time", msg.sim_time));
+  if (msg.kind < concord::health_t::KIND_PEER_SILENT || msg.kind > concord::health_t::KIND_FALL) {
+    return std::string(type) + ".kind is " + std::to_string(msg.kind) +
+           ", must be one of KIND_* (1..7)";
+  }
   return std::nullopt;
 }
 
@@ -292,9 +315,10 @@ std::optional<std::string> find_error(const concord::joint_command_t& msg, int e
   CONCORD_RETURN_IF_ERROR(check_values(type, "kd", msg.kd, Sign::kNotNegative));
 
   if (msg.mode != concord::joint_command_t::MODE_NORMAL &&
-      msg.mode != concord::joint_command_t::MODE_DAMPING) {
+      msg.mode != concord::joint_command_t::MODE_DAMPING &&
+      msg.mode != concord::joint_command_t::MODE_SAFE_STOP) {
     return std::string(type) + ".mode is " + std::to_string(msg.mode) +
-           ", must be MODE_NORMAL (0) or MODE_DAMPING (1)";
+           ", must be MODE_NORMAL (0), MODE_DAMPING (1) or MODE_SAFE_STOP (2)";
   }
   return std::nullopt;
 }

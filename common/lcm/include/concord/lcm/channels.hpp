@@ -27,6 +27,8 @@ inline constexpr const char* MOTION_COMMAND_ACTIVE = "MOTION_COMMAND_ACTIVE";
 inline constexpr const char* ADMM_STATUS = "ADMM_STATUS";
 /// Timings of the MPC tick and of each solve, coordinator and solvers -> log.
 inline constexpr const char* MPC_TIMING = "MPC_TIMING";
+/// health_t, simulator and coordinator -> log and people: every fault and recovery as it happens.
+inline constexpr const char* HEALTH = "HEALTH";
 
 namespace detail {
 inline std::string suffixed(const char* base, const std::string& subsystem) {

@@ -17,6 +17,7 @@
 
 #include <concord/admm_iterate_t.hpp>
 #include <concord/admm_status_t.hpp>
+#include <concord/health_t.hpp>
 #include <concord/joint_command_t.hpp>
 #include <concord/motion_command_t.hpp>
 #include <concord/mpc_timing_t.hpp>
@@ -34,14 +35,16 @@ inline constexpr double QUATERNION_NORM_TOLERANCE = 1e-6;
 /// Checked: num_joints == expected_joints (any count when expected_joints < 0) and num_feet ==
 /// expected_feet (any when < 0); counts not negative; q, v, tau have num_joints entries and contact
 /// has num_feet; every double finite; contact entries 0 or 1; base_quaternion of unit norm to
-/// QUATERNION_NORM_TOLERANCE.
+/// QUATERNION_NORM_TOLERANCE; floor_contacts has num_floor_contacts entries; mode one of MODE_*,
+/// floor_contact one of FLOOR_*.
 std::optional<std::string> find_error(const concord::robot_state_t& msg, int expected_joints,
                                       int expected_feet = -1);
 
 /// Checks a joint command before it is used or published.
 ///
 /// Checked: num_joints == expected_joints (any count when < 0); tau_ff, q_des, v_des, kp, kd have
-/// num_joints entries; every value finite; kp, kd not negative; mode MODE_*.
+/// num_joints entries; every value finite; kp, kd not negative; mode MODE_* (also with
+/// MODE_SAFE_STOP, whose arrays are not used).
 std::optional<std::string> find_error(const concord::joint_command_t& msg, int expected_joints);
 
 /// Checks an ADMM iterate (coordinator -> solver) before it is used or published.
@@ -90,6 +93,9 @@ std::optional<std::string> find_error(const concord::admm_status_t& msg);
 /// Values: iteration not negative; sim_time finite; every duration (tick_time, reference_time,
 /// coordinator_time and the four arrays) finite and not negative.
 std::optional<std::string> find_error(const concord::mpc_timing_t& msg);
+
+/// Checks a health message: sim_time finite, kind one of KIND_*.
+std::optional<std::string> find_error(const concord::health_t& msg);
 
 /// Checks a simulator control message.
 ///
