@@ -218,7 +218,9 @@ class Loader : public LogVisitor {
   }
   void on_admm_iterate(std::int64_t t, const std::string& sub,
                        const concord::admm_iterate_t& m) override {
-    last_iterate_[sub] = {m.tick, m.iteration, m.utime};
+    IterateStamp& last = last_iterate_[sub];
+    if (last.tick != m.tick || last.iteration != m.iteration) last = {m.tick, m.iteration, {}};
+    last.utimes.push_back(m.utime);  // a re-send of the same iterate adds its time
     if (options_.keep_iterates) run_.iterates[sub].push_back({t, m});
   }
   void on_subsystem_solution(std::int64_t t, const std::string& sub,
@@ -238,8 +240,15 @@ class Loader : public LogVisitor {
     r.send_utime = m.utime;
     const auto it = last_iterate_.find(sub);  // an answer follows its iterate in the log
     if (it != last_iterate_.end() && it->second.tick == m.tick &&
-        it->second.iteration == m.iteration) {
-      r.iterate_utime = it->second.utime;
+        it->second.iteration == m.iteration && !it->second.utimes.empty()) {
+      // Of the iterate's sends, the latest before the solver received it (the answer's send time
+      // less its receive-to-send time; LCM's utime is in microseconds).
+      const std::int64_t received =
+          m.utime - static_cast<std::int64_t>(1e6 * m.receive_to_send) + 2;
+      r.iterate_utime = it->second.utimes.front();
+      for (std::int64_t u : it->second.utimes) {
+        if (u <= received) r.iterate_utime = u;
+      }
     }
     if (m.num_stages >= 1 && m.base_pose.size() >= static_cast<std::size_t>(m.num_stages) &&
         m.base_pose[static_cast<std::size_t>(m.num_stages) - 1].size() >= 3) {
@@ -268,7 +277,7 @@ class Loader : public LogVisitor {
   struct IterateStamp {
     std::int64_t tick = -1;
     std::int32_t iteration = -1;
-    std::int64_t utime = 0;
+    std::vector<std::int64_t> utimes;  ///< every send of it (re-sends after a lost datagram)
   };
   std::map<std::string, IterateStamp> last_iterate_;  // per subsystem, the latest iterate
 };

@@ -1,7 +1,8 @@
 # The coordinator: gait and references, ADMM, one tick's logic and the rules around it (library
 # concord_admm: no transport, no Ipopt), its LCM wiring (library concord_coordinator_node) and the
 # process (executable concord_coordinator, a thin main).
-add_library(concord_admm gait.cpp admm.cpp coordinator.cpp tick_runner.cpp command_follower.cpp)
+add_library(concord_admm gait.cpp admm.cpp coordinator.cpp tick_runner.cpp command_follower.cpp
+            plan_fallback.cpp)
 target_include_directories(concord_admm PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(concord_admm PUBLIC concord_control concord_rbd concord_config concord_clock)
 concord_warnings(concord_admm)

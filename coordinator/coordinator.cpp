@@ -1,6 +1,9 @@
 #include "coordinator/coordinator.hpp"
 
+#include <cstdio>
+
 #include "common/clock/clock.hpp"
+#include "coordinator/plan_fallback.hpp"
 
 namespace concord::coordinator {
 
@@ -18,6 +21,9 @@ Coordinator::Coordinator(const config::Scenario& scenario)
   for (int i = 0; i < n; ++i) iterates_[i].subsystem = scenario_.solvers[i];
   answers_.resize(n);
   answered_.assign(n, false);
+  plans_.resize(n);
+  plan_time_.assign(n, -1.0);
+  missed_ticks_.assign(n, 0);
   record_.subsystems = scenario_.solvers;
   const int nj = robot_.num_joints();
   control::JointCommand& c = record_.command;
@@ -38,6 +44,13 @@ void Coordinator::reset() {
   first_ = true;
   have_command_ = false;
   last_ref_twist_.clear();
+  plan_time_.assign(plan_time_.size(), -1.0);
+  missed_ticks_.assign(missed_ticks_.size(), 0);
+  record_.command.safe_stop = false;
+}
+
+void Coordinator::health(control::HealthKind kind, const std::string& subject, const std::string& detail) {
+  health_.push_back({kind, subject, detail});
 }
 
 void Coordinator::shift_consensus(const std::vector<control::StageReference>& ref) {
@@ -89,6 +102,7 @@ void Coordinator::start_record(std::int64_t tick, double sim_time) {
   r.solve_time.assign(num_solvers(), 0.0);
   r.solver_busy_time.assign(num_solvers(), 0.0);
   r.coordinator_time = 0;
+  health_.clear();
 }
 
 void Coordinator::set_tick_inputs(const control::RobotState& s, std::int64_t tick,
@@ -104,6 +118,7 @@ void Coordinator::set_tick_inputs(const control::RobotState& s, std::int64_t tic
     for (int d = 0; d < 6; ++d) it.admm.twist_weight[d] = scenario_.admm.twist_weight[d];
     it.admm.wrench_weight = scenario_.admm.wrench_weight_of(it.subsystem);
     it.max_ipopt_iterations = first_ ? scenario_.admm.first_tick_ipopt_iterations : 1;
+    it.cold_ipopt_iterations = scenario_.admm.first_tick_ipopt_iterations;  // a (re)started solver
     it.time_budget = 0;
   }
 }
@@ -175,6 +190,12 @@ void Coordinator::stitch(const control::SubsystemSolution& a) {
   }
 }
 
+bool Coordinator::fall_back(int i) {
+  if (plan_time_[i] < 0) return false;
+  return command_from_plan(plans_[i], scenario_.config.ocp.stage_dt,
+                           record_.sim_time - plan_time_[i], scenario_.plan_hold, record_.command);
+}
+
 bool Coordinator::end_iteration(double round_trip_s) {
   const auto t0 = clock::Steady::now();
   control::TickRecord& r = record_;
@@ -182,6 +203,12 @@ bool Coordinator::end_iteration(double round_trip_s) {
   double critical = 0, critical_cpu = 0;
   bool ok = true;
   for (int i = 0; i < num_solvers(); ++i) {
+    const std::string& name = scenario_.solvers[i];
+    if (answered_[i] && missed_ticks_[i] > 0) {
+      health(control::HealthKind::kPeerBack, name,
+             "answers again after " + std::to_string(missed_ticks_[i]) + " tick(s) without");
+      missed_ticks_[i] = 0;
+    }
     if (!answered_[i]) {
       ++r.missing_answers;
       r.stop_reason = StopReason::kSolverTimeout;
@@ -195,6 +222,8 @@ bool Coordinator::end_iteration(double round_trip_s) {
     critical_cpu = std::max(critical_cpu, a.receive_to_send_cpu);
     if (a.usable) {
       stitch(a);
+      plans_[i] = a;
+      plan_time_[i] = r.sim_time;
     } else {
       r.stop_reason = StopReason::kSolverFailed;
       ok = false;
@@ -203,9 +232,34 @@ bool Coordinator::end_iteration(double round_trip_s) {
   r.critical_compute.push_back(critical);
   r.critical_cpu.push_back(critical_cpu);
   if (!ok) {
-    // A missing or failed subsystem: keep its joints' previous command and end the tick; the next
-    // tick starts ADMM cold, so one bad iterate does not poison the duals.
-    admm_.reset();
+    // A missing or failed subsystem ends the tick without an ADMM update, so that one bad or
+    // missing iterate does not poison the duals; its joints follow its last plan meanwhile.
+    for (int i = 0; i < num_solvers(); ++i) {
+      if (answered_[i] && answers_[i].usable) continue;
+      const std::string& name = scenario_.solvers[i];
+      const bool missing = !answered_[i];
+      if (missing && missed_ticks_[i]++ == 0) {
+        health(control::HealthKind::kPeerSilent, name,
+               "no answer to tick " + std::to_string(r.tick) + " iteration " +
+                   std::to_string(iteration_));
+      }
+      if (fall_back(i)) {
+        if (!missing || missed_ticks_[i] == 1) {
+          char text[160];
+          std::snprintf(text, sizeof text, "%s: its joints from its plan of t = %.3f s",
+                        missing ? "no answer" : "an unusable answer", plan_time_[i]);
+          health(control::HealthKind::kFallback, name, text);
+        }
+      } else if (have_command_ && !r.command.safe_stop) {
+        r.command.safe_stop = true;
+        char text[160];
+        std::snprintf(text, sizeof text,
+                      "%s has not answered usably since t = %.3f s: its plan ran out (plan_hold "
+                      "%.2f s)",
+                      name.c_str(), plan_time_[i], scenario_.plan_hold);
+        health(control::HealthKind::kSafeStop, name, text);
+      }
+    }
     r.coordinator_time += clock::seconds_since(t0);
     return false;
   }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "common/config/scenario.hpp"
+#include "common/control/health_event.hpp"
 #include "common/control/robot_state.hpp"
 #include "common/control/subsystem_io.hpp"
 #include "common/control/tick_record.hpp"
@@ -33,9 +34,12 @@ class Coordinator {
   bool all_answered() const;
   /// Whether solver i has answered the current iteration.
   bool answered(int i) const { return answered_[i]; }
-  /// Ends the current iteration (a missing answer is a timeout, an unusable one a failure: either
-  /// ends the tick); returns true when ADMM goes on with another iteration, false when the tick
-  /// is done (then call finish_tick).
+  /// Ends the current iteration; returns true when ADMM goes on with another iteration, false when
+  /// the tick is done (then call finish_tick). A missing answer (a timeout) or an unusable one (a
+  /// failure) ends the tick without an ADMM update (the duals and the consensus stay as they
+  /// were): that solver's joints are commanded from its last plan, at the plan's time of this
+  /// tick (plan_fallback.hpp), for at most the scenario's plan_hold; beyond it, or with no plan at
+  /// all after the first tick, the command is the safe stop (safe_stop()).
   bool end_iteration(double round_trip_s);
   /// The command of the tick with its status and timing.
   const control::TickRecord& finish_tick(double tick_time_s);
@@ -49,6 +53,13 @@ class Coordinator {
   bool first_tick() const { return first_; }
   /// Names of the solvers that have not answered the current iteration.
   std::vector<std::string> missing() const;
+  /// Whether solver i missed its answer in the last tick: it is not waited for beyond the others
+  /// (TickRunner) until it answers again.
+  bool silent(int i) const { return missed_ticks_[i] > 0; }
+  /// Whether the command of the tick is the safe stop (a plan ran out); the controller is done.
+  bool safe_stop() const { return record_.command.safe_stop; }
+  /// The faults and recoveries of the tick (cleared by begin_tick), for the health channel.
+  const std::vector<control::HealthEvent>& health_events() const { return health_; }
   const rbd::Model& robot() const { return robot_; }
   const config::Scenario& scenario() const { return scenario_; }
   /// Forgets all warm starts (the robot state's tick went back: a new run).
@@ -72,6 +83,9 @@ class Coordinator {
   void fill_iterates();
   /// Stitches answer i's joints into the command.
   void stitch(const control::SubsystemSolution& answer);
+  /// Commands solver i's joints from its last plan; false when it has none or it ran out.
+  bool fall_back(int i);
+  void health(control::HealthKind kind, const std::string& subject, const std::string& detail);
 
   config::Scenario scenario_;
   rbd::Model robot_;
@@ -81,6 +95,10 @@ class Coordinator {
   std::vector<control::AdmmIterate> iterates_;
   std::vector<control::SubsystemSolution> answers_;
   std::vector<bool> answered_;
+  std::vector<control::SubsystemSolution> plans_;  ///< per solver, its last usable answer
+  std::vector<double> plan_time_;                  ///< s, the sim time of its tick (-1: none)
+  std::vector<int> missed_ticks_;                  ///< consecutive ticks without its answer
+  std::vector<control::HealthEvent> health_;
   int iteration_ = 0, planned_ = 1;
   bool first_ = true;
   std::vector<Vector6> last_ref_twist_;  ///< per stage, the last tick's base twist reference

@@ -8,21 +8,28 @@
 
 using namespace concord;
 
+/// Exit status after commanding the safe stop.
+constexpr int kExitSafeStop = 4;
+
 int main(int argc, char** argv) {
-  std::string scenario_path, url = lcmutil::lcm_url(), dispatch = "parallel";
+  std::string scenario_path, url = lcmutil::lcm_url(), dispatch = "parallel", clock = "lockstep";
   bool quiet = false, list = false, print_config = false;
   cli::Parser cl("concord_coordinator", "--scenario FILE [options]",
                  "On every ROBOT_STATE: the references, each solver's admm_iterate_t "
                  "(ADMM_ITERATE_<NAME>), its\nanswer (SUBSYSTEM_SOLUTION_<NAME>) within the "
-                 "scenario's timeout, the ADMM update; then JOINT_COMMAND,\nADMM_STATUS and "
-                 "MPC_TIMING. A silent solver's joints keep their command, and ADMM restarts\n"
-                 "cold. Runs until SIGINT/SIGTERM.");
+                 "scenario's timeout, the ADMM update; then JOINT_COMMAND,\nADMM_STATUS, "
+                 "MPC_TIMING and, for every fault, HEALTH. A silent solver's joints follow its\n"
+                 "last plan for the scenario's plan_hold, then the command is the safe stop and "
+                 "the\ncoordinator exits 4. Runs until SIGINT/SIGTERM.");
   cl.option("--scenario", scenario_path, "FILE", "scenario (config/scenarios/*.yaml)")
       .require("--scenario")
       .option("--lcm-url", url, "URL", "LCM URL (default: $LCM_DEFAULT_URL, else LCM's default)")
       .choice("--dispatch", dispatch, {"parallel", "sequential"},
               "parallel (default), or sequential: each solver gets its iterate after the\n"
               "previous one answered (same iterates; each solver computes alone, a measurement)")
+      .choice("--clock", clock, {"lockstep", "realtime"},
+              "the simulator's clock, for the waits: lockstep (default; the scenario's\n"
+              "solver_timeout and resend_period) or realtime (0.8 and 0.4 control periods)")
       .flag("--quiet", quiet, "no start-up and progress lines")
       .flag("--list-solvers", list, "print the scenario's solver subsystems and exit")
       .flag("--print-config", print_config, "print the scenario's robot config file and exit");
@@ -38,14 +45,19 @@ int main(int argc, char** argv) {
     coordinator::Coordinator coordinator(scenario);
     lcm::LCM lcm(url);
     if (!lcm.good()) throw std::runtime_error("cannot open LCM at " + url);
+    const coordinator::Deadlines deadlines = clock == "realtime"
+                                                 ? coordinator::Deadlines::realtime(scenario)
+                                                 : coordinator::Deadlines::lockstep(scenario);
     coordinator::CoordinatorNode node(
-        lcm, coordinator, coordinator::dispatch_from(dispatch),
+        lcm, coordinator, coordinator::dispatch_from(dispatch), deadlines,
         {quiet ? nullptr : out, cli::line_printer(stderr, "concord_coordinator")});
     node.set_stop_flag(&cli::stop_on_signals());
-    if (!quiet) out("scenario " + scenario.name + ", " + dispatch + " dispatch, LCM " + url);
+    if (!quiet)
+      out("scenario " + scenario.name + ", " + dispatch + " dispatch, " + clock + " clock, LCM " +
+          url);
     node.run();
     out(node.summary());
-    return 0;
+    return node.safe_stopped() ? kExitSafeStop : 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "concord_coordinator: %s\n", e.what());
     return 2;

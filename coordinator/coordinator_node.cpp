@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include <concord/health_t.hpp>
+
 #include "common/clock/clock.hpp"
 #include "common/messages/translate.hpp"
 #include "concord/lcm/channels.hpp"
@@ -11,9 +13,14 @@ namespace concord::coordinator {
 
 CoordinatorNode::CoordinatorNode(lcm::LCM& lcm, Coordinator& coordinator, Dispatch dispatch,
                                  TickRunner::Output output)
+    : CoordinatorNode(lcm, coordinator, dispatch, Deadlines::lockstep(coordinator.scenario()),
+                      std::move(output)) {}
+
+CoordinatorNode::CoordinatorNode(lcm::LCM& lcm, Coordinator& coordinator, Dispatch dispatch,
+                                 const Deadlines& deadlines, TickRunner::Output output)
     : lcm_(lcm),
       coordinator_(coordinator),
-      runner_(coordinator, *this, dispatch, output),
+      runner_(coordinator, *this, dispatch, deadlines, output),
       output_(std::move(output)) {
   subscriptions_.push_back(lcm_.subscribe(channels::ROBOT_STATE, &CoordinatorNode::on_state, this));
   subscriptions_.push_back(
@@ -148,6 +155,14 @@ void CoordinatorNode::publish_tick() {
   }
   messages::to_message(r.command, r.tick, command_msg_);
   publish_command();
+  for (const control::HealthEvent& e : coordinator_.health_events()) {
+    concord::health_t m;
+    m.utime = clock::wall_utime();
+    m.seq = seq_health_++;
+    messages::to_message(e, "coordinator", r.sim_time, r.tick, m);
+    lcm_.publish(channels::HEALTH, &m);
+    if (output_.event) output_.event(e.subject + ": " + e.detail);
+  }
   messages::to_message(r, static_cast<std::int64_t>(filter_.total_dropped()), status_msg_);
   status_msg_.utime = clock::wall_utime();
   status_msg_.seq = seq_status_++;
@@ -181,15 +196,19 @@ bool CoordinatorNode::spin_once(int timeout_ms) {
 }
 
 void CoordinatorNode::run() {
-  while (!stopping()) spin_once(100);
+  while (!stopping() && !safe_stopped()) spin_once(100);
 }
 
 std::string CoordinatorNode::summary() const {
-  char text[160];
-  std::snprintf(text, sizeof text, "%lld ticks, %lld with a solver fallback, dropped %llu messages",
+  char text[200];
+  std::snprintf(text, sizeof text,
+                "%lld ticks, %lld with a solver fallback, %lld iterates re-sent, dropped %llu "
+                "messages%s",
                 static_cast<long long>(runner_.ticks()),
                 static_cast<long long>(runner_.fallbacks()),
-                static_cast<unsigned long long>(filter_.total_dropped()));
+                static_cast<long long>(runner_.resends()),
+                static_cast<unsigned long long>(filter_.total_dropped()),
+                safe_stopped() ? "; ended in the safe stop" : "");
   return text;
 }
 

@@ -30,24 +30,30 @@ namespace concord::coordinator {
 
 class CoordinatorNode : private SolverLink {
  public:
-  /// Subscribes on lcm (which must be good() and outlive the node).
+  /// Subscribes on lcm (which must be good() and outlive the node). Deadlines: the lockstep ones
+  /// unless given.
   CoordinatorNode(lcm::LCM& lcm, Coordinator& coordinator, Dispatch dispatch,
                   TickRunner::Output output = {});
+  CoordinatorNode(lcm::LCM& lcm, Coordinator& coordinator, Dispatch dispatch,
+                  const Deadlines& deadlines, TickRunner::Output output);
   ~CoordinatorNode() override;
   CoordinatorNode(const CoordinatorNode&) = delete;
   CoordinatorNode& operator=(const CoordinatorNode&) = delete;
 
   /// Once *stop is true, run() and spin_once() return at the next occasion.
   void set_stop_flag(const std::atomic<bool>* stop) { stop_ = stop; }
-  /// Handles messages, and runs a tick for every new robot state, until the stop flag.
+  /// Handles messages, and runs a tick for every new robot state, until the stop flag or a safe
+  /// stop was commanded (then safe_stopped()).
   void run();
+  /// Whether the coordinator commanded the safe stop (a subsystem's plan ran out): it is done.
+  bool safe_stopped() const { return coordinator_.safe_stop(); }
   /// Waits at most timeout_ms for a message and, if a robot state is pending, handles it (a whole
   /// tick). Returns true when a tick ran or a command was re-sent.
   bool spin_once(int timeout_ms);
 
   const TickRunner& runner() const { return runner_; }
   const lcmutil::MessageFilter& filter() const { return filter_; }
-  /// "N ticks, M with a solver fallback, dropped K messages"
+  /// "N ticks, M with a solver fallback, R iterates re-sent, dropped K messages"
   std::string summary() const;
 
  private:
@@ -90,7 +96,7 @@ class CoordinatorNode : private SolverLink {
   std::size_t next_push_ = 0;  ///< the scenario's next push (config::take_due_pushes)
   control::RobotState state_;
   control::SubsystemSolution answer_;
-  std::int64_t seq_command_ = 0, seq_status_ = 0, seq_timing_ = 0;
+  std::int64_t seq_command_ = 0, seq_status_ = 0, seq_timing_ = 0, seq_health_ = 0;
 };
 
 }  // namespace concord::coordinator

@@ -16,8 +16,26 @@ Dispatch dispatch_from(const std::string& name) {
 
 const char* to_string(Dispatch d) { return d == Dispatch::kParallel ? "parallel" : "sequential"; }
 
+Deadlines Deadlines::lockstep(const config::Scenario& s) {
+  return {s.solver_timeout, s.startup_timeout, s.resend_period};
+}
+
+Deadlines Deadlines::realtime(const config::Scenario& s) {
+  const double period = 1.0 / s.mpc_rate;
+  return {0.8 * period, s.startup_timeout, 0.4 * period};
+}
+
 TickRunner::TickRunner(Coordinator& coordinator, SolverLink& link, Dispatch dispatch, Output output)
-    : coordinator_(coordinator), link_(link), dispatch_(dispatch), output_(std::move(output)) {}
+    : TickRunner(coordinator, link, dispatch, Deadlines::lockstep(coordinator.scenario()),
+                 std::move(output)) {}
+
+TickRunner::TickRunner(Coordinator& coordinator, SolverLink& link, Dispatch dispatch,
+                       const Deadlines& deadlines, Output output)
+    : coordinator_(coordinator),
+      link_(link),
+      dispatch_(dispatch),
+      deadlines_(deadlines),
+      output_(std::move(output)) {}
 
 TickRunner::Outcome TickRunner::on_state(const control::RobotState& state, std::int64_t tick) {
   if (tick == last_tick_) return Outcome::kRepeatCommand;
@@ -30,8 +48,7 @@ TickRunner::Outcome TickRunner::on_state(const control::RobotState& state, std::
   }
   const auto t_tick = clock::Steady::now();
   coordinator_.begin_tick(state, tick);
-  const double timeout = coordinator_.first_tick() ? coordinator_.scenario().startup_timeout
-                                                   : coordinator_.scenario().solver_timeout;
+  const double timeout = coordinator_.first_tick() ? deadlines_.startup : deadlines_.answer;
   while (iterate(timeout)) {
   }
   if (link_.stopping()) return Outcome::kStopped;  // no fallback reported for a wait cut short
@@ -68,7 +85,7 @@ bool TickRunner::iterate(double timeout) {
       std::string who;
       for (const auto& m : coordinator_.missing()) who += " " + m;
       char text[96];
-      std::snprintf(text, sizeof text, " within %.2f s: fallback", timeout);
+      std::snprintf(text, sizeof text, " within %.1f ms: fallback", 1e3 * timeout);
       output_.event("tick " + std::to_string(coordinator_.tick()) + " iteration " +
                     std::to_string(coordinator_.iteration()) + ": no answer from" + who + text);
     }
@@ -80,6 +97,14 @@ bool TickRunner::pending(int only) const {
   return only < 0 ? !coordinator_.all_answered() : !coordinator_.answered(only);
 }
 
+bool TickRunner::pending_voiced(int only) const {
+  for (int i = 0; i < coordinator_.num_solvers(); ++i) {
+    if ((only < 0 || i == only) && !coordinator_.answered(i) && !coordinator_.silent(i))
+      return true;
+  }
+  return false;
+}
+
 void TickRunner::send(int only) {
   for (int i = 0; i < coordinator_.num_solvers(); ++i) {
     if ((only < 0 || i == only) && !coordinator_.answered(i))
@@ -89,13 +114,22 @@ void TickRunner::send(int only) {
 
 void TickRunner::await(int only, clock::Steady::time_point t0, double timeout) {
   auto last_send = clock::Steady::now();
+  bool voiced_done = false;
+  clock::Steady::time_point voiced_done_at{};
   while (pending(only) && !link_.stopping()) {
-    const double left = timeout - clock::seconds_since(t0);
+    double left = timeout - clock::seconds_since(t0);
+    if (!pending_voiced(only)) {
+      // Only silent solvers are left: a re-send period more, not the whole deadline.
+      if (!voiced_done) voiced_done_at = clock::Steady::now();
+      voiced_done = true;
+      left = std::min(left, deadlines_.resend - clock::seconds_since(voiced_done_at));
+    }
     if (left <= 0) break;
-    link_.receive(std::min(0.1, left));
-    if (coordinator_.first_tick() && clock::seconds_since(last_send) > kResendPeriod &&
-        pending(only)) {
-      send(only);  // the solvers may still be starting
+    const double to_resend = deadlines_.resend - clock::seconds_since(last_send);
+    link_.receive(std::max(1e-4, std::min({0.1, left, to_resend})));
+    if (clock::seconds_since(last_send) >= deadlines_.resend && pending(only)) {
+      send(only);  // a lost iterate or answer, or a solver still starting
+      ++resends_;
       last_send = clock::Steady::now();
     }
   }

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "common/clock/clock.hpp"
+#include "common/config/scenario.hpp"
 #include "coordinator/coordinator.hpp"
 
 namespace concord::coordinator {
@@ -37,6 +38,18 @@ enum class Dispatch {
 Dispatch dispatch_from(const std::string& name);
 const char* to_string(Dispatch dispatch);
 
+/// How long the runner waits for answers (s), by the simulator's clock.
+struct Deadlines {
+  double answer = 2.0;   ///< per ADMM iteration, then the fallback
+  double startup = 60;   ///< the same on the cold first tick (the solvers may still be starting)
+  double resend = 0.05;  ///< re-send an iterate to a solver that has not answered after this long
+  /// Lockstep: the scenario's solver_timeout, startup_timeout and resend_period.
+  static Deadlines lockstep(const config::Scenario& scenario);
+  /// Realtime: sized to the control period T = 1 / mpc_rate: answer 0.8 T, re-send 0.4 T (a lost
+  /// datagram costs a re-send, a lost re-send one tick's fallback); startup as in lockstep.
+  static Deadlines realtime(const config::Scenario& scenario);
+};
+
 class TickRunner {
  public:
   /// What became of a robot state.
@@ -51,8 +64,10 @@ class TickRunner {
     std::function<void(const std::string&)> info, event;
   };
 
-  /// coordinator and link must outlive the runner.
+  /// coordinator and link must outlive the runner; deadlines default to the lockstep ones.
   TickRunner(Coordinator& coordinator, SolverLink& link, Dispatch dispatch, Output output = {});
+  TickRunner(Coordinator& coordinator, SolverLink& link, Dispatch dispatch,
+             const Deadlines& deadlines, Output output = {});
 
   /// The coordinator's rules for the robot state of tick `tick`.
   Outcome on_state(const control::RobotState& state, std::int64_t tick);
@@ -61,25 +76,29 @@ class TickRunner {
 
   std::int64_t ticks() const { return ticks_; }
   std::int64_t fallbacks() const { return fallbacks_; }  ///< iterations with a missing answer
+  std::int64_t resends() const { return resends_; }      ///< iterates sent again
   Dispatch dispatch() const { return dispatch_; }
-  /// Seconds between re-sends of a first-tick iterate to solvers that have not answered (they may
-  /// still be starting).
-  static constexpr double kResendPeriod = 1.0;
+  const Deadlines& deadlines() const { return deadlines_; }
 
  private:
   /// One ADMM iteration: send, wait, end it; false when the tick is done.
   bool iterate(double timeout);
-  /// Waits until solver `only` (-1: every solver) has answered, or timeout s after t0.
+  /// Waits until solver `only` (-1: every solver) has answered, or timeout s after t0, re-sending
+  /// to those that have not answered every deadlines().resend s; a silent solver (no answer in its
+  /// last tick) is waited for at most one re-send period beyond the others.
   void await(int only, clock::Steady::time_point t0, double timeout);
   void send(int only);
   bool pending(int only) const;
+  /// Whether some solver of `only` that is not silent has not answered.
+  bool pending_voiced(int only) const;
 
   Coordinator& coordinator_;
   SolverLink& link_;
   Dispatch dispatch_;
+  Deadlines deadlines_;
   Output output_;
   const control::TickRecord* record_ = nullptr;
-  std::int64_t last_tick_ = -1, ticks_ = 0, fallbacks_ = 0;
+  std::int64_t last_tick_ = -1, ticks_ = 0, fallbacks_ = 0, resends_ = 0;
 };
 
 }  // namespace concord::coordinator

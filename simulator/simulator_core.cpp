@@ -6,8 +6,6 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include <concord/health_t.hpp>
-
 namespace concord::simulator {
 
 namespace {
@@ -124,7 +122,7 @@ bool SimulatorCore::at_rest() const {
   return in_safe_stop() && sim_time() - safe_start_ >= ss.stand_time + ss.lower_time;
 }
 
-void SimulatorCore::health(int kind, const std::string& subject, const std::string& detail) const {
+void SimulatorCore::health(control::HealthKind kind, const std::string& subject, const std::string& detail) const {
   if (output_.health) output_.health({kind, subject, detail});
 }
 
@@ -162,7 +160,7 @@ void SimulatorCore::safe_stop(const std::string& why) {
   stats_.safe_stop_time = safe_start_;
   event(format("safe stop at t = %.3f s (%s): lowering the robot onto its belly", sim_time(),
                why.c_str()));
-  health(concord::health_t::KIND_SAFE_STOP, "simulator", why);
+  health(control::HealthKind::kSafeStop, "simulator", why);
 }
 
 void SimulatorCore::set_safe_stop_command(double elapsed) {
@@ -234,7 +232,7 @@ void SimulatorCore::check_deadline(double wall_time) {
   if (age <= options_.deadline) return;
   ++stats_.watchdog_trips;
   const std::string why = format("no joint command for %.0f ms", 1e3 * age);
-  health(concord::health_t::KIND_PEER_SILENT, "coordinator", why);
+  health(control::HealthKind::kPeerSilent, "coordinator", why);
   safe_stop(why);
 }
 
@@ -279,7 +277,7 @@ void SimulatorCore::end_of_tick() {
     floor_contacts_ = s.floor_contacts;
     std::string geoms;
     for (const std::string& g : floor_contacts_) geoms += (geoms.empty() ? "" : " ") + g;
-    health(concord::health_t::KIND_FLOOR_CONTACT, geoms,
+    health(control::HealthKind::kFloorContact, geoms,
            geoms.empty() ? "only the feet touch the floor" : "on the floor: " + geoms);
   }
   const bool now_fallen = fallen(s);
@@ -290,7 +288,7 @@ void SimulatorCore::end_of_tick() {
     const std::string what = format("trunk z %.3f m, roll %.0f deg, pitch %.0f deg", s.q[2],
                                     roll * 180.0 / M_PI, pitch * 180.0 / M_PI);
     event(format("the robot fell at t = %.3f s (%s)", sim_time(), what.c_str()));
-    health(concord::health_t::KIND_FALL, "robot", what);
+    health(control::HealthKind::kFall, "robot", what);
   }
   is_fallen_ = now_fallen;
   if (steps_ >= next_progress_step_) {

@@ -12,6 +12,7 @@
 
 #include "common/config/config.hpp"
 #include "common/control/fall.hpp"
+#include "common/control/health_event.hpp"
 #include "simulator/mujoco_plant.hpp"
 
 namespace concord::simulator {
@@ -87,12 +88,8 @@ struct Statistics {
   std::uint64_t dropped() const { return invalid + stale + mismatched + ignored; }
 };
 
-/// A fault or recovery for the health channel: its kind (health_t::KIND_*), what it concerns and
-/// one line for a person.
-struct HealthEvent {
-  int kind = 0;
-  std::string subject, detail;
-};
+/// A fault or recovery for the health channel.
+using control::HealthEvent;
 
 /// Where the lines go: `info` for progress and the summary (stdout in the process), `event` for
 /// "concord_simulator: ..." notices (stderr), `health` for the health channel. Any may be empty
@@ -179,7 +176,7 @@ class SimulatorCore {
 
  private:
   void end_of_tick();
-  void health(int kind, const std::string& subject, const std::string& detail) const;
+  void health(control::HealthKind kind, const std::string& subject, const std::string& detail) const;
   /// The safe stop's command at `elapsed` s after its start.
   void set_safe_stop_command(double elapsed);
 

@@ -132,12 +132,7 @@ void SimulatorNode::publish_health(const HealthEvent& e) {
   concord::health_t msg;
   msg.utime = clock::wall_utime();
   msg.seq = health_seq_++;
-  msg.source = "simulator";
-  msg.sim_time = core_.sim_time();
-  msg.tick = core_.tick();
-  msg.kind = static_cast<std::int8_t>(e.kind);
-  msg.subject = e.subject;
-  msg.detail = e.detail;
+  messages::to_message(e, "simulator", core_.sim_time(), core_.tick(), msg);
   lcm_.publish(channels::HEALTH, &msg);  // best effort: the event line is printed as well
 }
 
@@ -213,7 +208,7 @@ int SimulatorNode::run_lockstep() {
         std::snprintf(line, sizeof(line),
                       "no joint command for tick %lld in %g s (lockstep clock; exit 3 at rest)",
                       static_cast<long long>(awaited_tick_), options.command_timeout);
-        publish_health({concord::health_t::KIND_PEER_SILENT, "coordinator", line});
+        publish_health({control::HealthKind::kPeerSilent, "coordinator", line});
         core_.safe_stop(line);
         timed_out = true;
         break;

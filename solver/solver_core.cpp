@@ -46,7 +46,10 @@ SolverCore::SolverCore(const config::Config& config, const std::string& subsyste
   robot_nv_ = robot.nv;
 }
 
-void SolverCore::reset() { solver_->reset(); }
+void SolverCore::reset() {
+  solver_->reset();
+  warm_ = false;
+}
 
 void SolverCore::apply(const control::AdmmIterate& it) {
   OcpProblem& p = *problem_;
@@ -61,16 +64,27 @@ void SolverCore::apply(const control::AdmmIterate& it) {
 const control::SubsystemSolution& SolverCore::solve(const control::AdmmIterate& it) {
   const auto t0 = clock::Steady::now();
   const double cpu0 = clock::process_cpu_seconds();
+  if (answered_ > 0 && it.tick == answer_.tick && it.iteration == answer_.iteration) {
+    // A re-send (the answer was lost): the same answer again; solving again would move the warm
+    // start and answer something else.
+    ++repeats_;
+    answer_.receive_to_send = clock::seconds_since(t0);
+    answer_.receive_to_send_cpu = std::max(0.0, clock::process_cpu_seconds() - cpu0);
+    return answer_;
+  }
   if (it.tick < last_tick_) reset();  // a new coordinator (or a reset) starts its ticks again
   last_tick_ = it.tick;
+  const bool cold = !warm_;
   apply(it);
-  const int iterations = std::max(1, it.max_ipopt_iterations);
+  const int iterations =
+      std::max({1, it.max_ipopt_iterations, cold ? it.cold_ipopt_iterations : 0});
   solver_->set_max_iterations(iterations);
   solver_->set_time_budget(it.time_budget);
   const KktFactorCacheStats before = solver_->kkt_cache_stats();
   result_ = solver_->solve();
   if (iterations == 1) one_iteration_.add(result_, before, solver_->kkt_cache_stats());
   fill_solution(it);
+  warm_ = result_.usable;
   if (!result_.usable) reset();  // the answer says so; the next call starts cold
   ++answered_;
   answer_.receive_to_send = clock::seconds_since(t0);
@@ -98,6 +112,14 @@ void solution_terms(const OcpProblem& p, const VectorX& x, control::SubsystemSol
   a.tau = x.segment(p.idx_tau(0), nj);
   a.q_next = x.segment(p.idx_q(1) + 7, nj);
   a.v_next = x.segment(p.idx_v(1) + 6, nj);
+  a.q_plan.resize(N + 1);
+  a.v_plan.resize(N + 1);
+  a.tau_plan.resize(N);
+  for (int k = 0; k <= N; ++k) {
+    a.q_plan[k] = x.segment(p.idx_q(k) + 7, nj);
+    a.v_plan[k] = x.segment(p.idx_v(k) + 6, nj);
+    if (k < N) a.tau_plan[k] = x.segment(p.idx_tau(k), nj);
+  }
 }
 
 void SolverCore::fill_solution(const control::AdmmIterate& it) {

@@ -35,10 +35,12 @@ class SolverCore {
   SolverCore(const config::Config& config, const std::string& subsystem,
              const SolverOptions& options = {}, int threads = 1);
 
-  /// The answer to one iterate addressed to this subsystem, by these rules: a tick lower than the
-  /// last one starts cold (a new coordinator); the proximal target is the last iterate; the call
-  /// gets the iterate's Ipopt iterations and time budget; after an unusable result the next call
-  /// starts cold. receive_to_send (and its CPU time) is the time spent in here.
+  /// The answer to one iterate addressed to this subsystem, by these rules: the iterate of the last
+  /// answer again (same tick and iteration: a re-send) gets that answer again, unsolved; a tick
+  /// lower than the last one starts cold (a new coordinator); the proximal target is the last
+  /// iterate; the call gets the iterate's Ipopt iterations (at least cold_ipopt_iterations from a
+  /// cold start) and time budget; after an unusable result the next call starts cold.
+  /// receive_to_send (and its CPU time) is the time spent in here.
   const control::SubsystemSolution& solve(const control::AdmmIterate& iterate);
 
   /// Forgets the warm start.
@@ -52,6 +54,8 @@ class SolverCore {
   SubsystemSolver& solver() { return *solver_; }
   const SolveResult& last_result() const { return result_; }
   std::int64_t answered() const { return answered_; }
+  /// Re-sent iterates answered again from the last answer.
+  std::int64_t repeats() const { return repeats_; }
   const CallTotals& one_iteration_calls() const { return one_iteration_; }
 
  private:
@@ -65,7 +69,8 @@ class SolverCore {
   std::unique_ptr<OcpProblem> problem_;
   std::unique_ptr<SubsystemSolver> solver_;
   int robot_nq_ = 0, robot_nv_ = 0;
-  std::int64_t last_tick_ = -1, answered_ = 0;
+  std::int64_t last_tick_ = -1, answered_ = 0, repeats_ = 0;
+  bool warm_ = false;  ///< the last call's result is the warm start of the next
   SolveResult result_;
   control::SubsystemSolution answer_;
   CallTotals one_iteration_;

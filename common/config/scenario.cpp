@@ -216,6 +216,10 @@ Scenario load_scenario(const std::string& path) {
   s.startup_timeout = number(root, path, "startup_timeout", s.startup_timeout);
   if (!(s.mpc_rate > 0)) throw std::runtime_error(path + ": mpc_rate must be > 0");
   if (!(s.solver_timeout > 0)) throw std::runtime_error(path + ": solver_timeout must be > 0");
+  s.resend_period = number(root, path, "resend_period", s.resend_period);
+  s.plan_hold = number(root, path, "plan_hold", s.plan_hold);
+  if (!(s.resend_period > 0)) throw std::runtime_error(path + ": resend_period must be > 0");
+  if (!(s.plan_hold >= 0)) throw std::runtime_error(path + ": plan_hold must be >= 0");
   if (const YAML::Node a = root["admm"]) {
     AdmmConfig& c = s.admm;
     const std::string f = path + ": admm";

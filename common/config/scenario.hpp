@@ -85,6 +85,12 @@ struct Scenario {
   double solver_timeout =
       2.0;  ///< s to wait for an answer per ADMM iteration, after the first tick
   double startup_timeout = 60;  ///< s to wait for the first answers (solvers starting)
+  /// s, lockstep: re-send an iterate to a solver that has not answered after this long (a lost
+  /// datagram costs this, not solver_timeout). The realtime clock uses 0.4 control periods.
+  double resend_period = 0.05;
+  /// s a subsystem's joints may follow its last plan while its answers are missing (at most the
+  /// horizon); then the safe stop.
+  double plan_hold = 0.3;
   AdmmConfig admm;
 };
 

@@ -39,7 +39,8 @@ struct AdmmIterate {
   Eigen::VectorXd q, v;  ///< the whole robot's measured state (RobotState conventions)
   std::vector<StageReference> reference;  ///< N + 1
   AdmmInputs admm;
-  int max_ipopt_iterations = 1;  ///< for this call (1 in steady state)
+  int max_ipopt_iterations = 1;   ///< for this call (1 in steady state)
+  int cold_ipopt_iterations = 1;  ///< at least this many when the solver has no warm start
   double time_budget = 0;        ///< s, 0 = none
 };
 
@@ -65,6 +66,9 @@ struct SubsystemSolution {
   std::vector<int> joint_index;     ///< this subsystem's joints in the whole robot's order
   Eigen::VectorXd tau;              ///< N m, stage-0 torques
   Eigen::VectorXd q_next, v_next;   ///< rad, rad/s: predicted stage-1 joint positions, velocities
+  /// The joints' plan: N + 1 stages of positions and velocities, N of torques (tau, q_next and
+  /// v_next are its stage 0 and 1).
+  std::vector<Eigen::VectorXd> q_plan, v_plan, tau_plan;
 };
 
 }  // namespace concord::control

@@ -43,6 +43,17 @@ static_assert(
     static_cast<int>(control::FloorContact::kTrunk) == concord::robot_state_t::FLOOR_TRUNK &&
     static_cast<int>(control::FloorContact::kLinks) == concord::robot_state_t::FLOOR_LINKS);
 
+static_assert(static_cast<int>(control::HealthKind::kPeerSilent) ==
+                  concord::health_t::KIND_PEER_SILENT &&
+              static_cast<int>(control::HealthKind::kPeerBack) == concord::health_t::KIND_PEER_BACK &&
+              static_cast<int>(control::HealthKind::kFallback) == concord::health_t::KIND_FALLBACK &&
+              static_cast<int>(control::HealthKind::kSafeStop) ==
+                  concord::health_t::KIND_SAFE_STOP &&
+              static_cast<int>(control::HealthKind::kDropped) == concord::health_t::KIND_DROPPED &&
+              static_cast<int>(control::HealthKind::kFloorContact) ==
+                  concord::health_t::KIND_FLOOR_CONTACT &&
+              static_cast<int>(control::HealthKind::kFall) == concord::health_t::KIND_FALL);
+
 void to_message(const control::RobotState& s, std::int64_t tick, concord::robot_state_t& msg) {
   msg.tick = tick;
   msg.sim_time = s.time;
@@ -162,6 +173,7 @@ void to_message(const control::AdmmIterate& it, concord::admm_iterate_t& msg) {
   rows_to(a.wrench, msg.wrench);
   msg.wrench_weight = a.wrench_weight;
   msg.max_ipopt_iterations = it.max_ipopt_iterations;
+  msg.cold_ipopt_iterations = it.cold_ipopt_iterations;
   msg.time_budget = it.time_budget;
 }
 
@@ -202,6 +214,7 @@ void from_message(const concord::admm_iterate_t& msg, control::AdmmIterate& it) 
   rows_from(msg.wrench, a.wrench);
   a.wrench_weight = msg.wrench_weight;
   it.max_ipopt_iterations = msg.max_ipopt_iterations;
+  it.cold_ipopt_iterations = msg.cold_ipopt_iterations;
   it.time_budget = msg.time_budget;
 }
 
@@ -241,6 +254,12 @@ void to_message(const control::SubsystemSolution& a, concord::subsystem_solution
   copy_to(a.tau, msg.tau);
   copy_to(a.q_next, msg.q_next);
   copy_to(a.v_next, msg.v_next);
+  msg.q_plan.resize(a.q_plan.size());
+  msg.v_plan.resize(a.v_plan.size());
+  msg.tau_plan.resize(a.tau_plan.size());
+  for (std::size_t k = 0; k < a.q_plan.size(); ++k) copy_to(a.q_plan[k], msg.q_plan[k]);
+  for (std::size_t k = 0; k < a.v_plan.size(); ++k) copy_to(a.v_plan[k], msg.v_plan[k]);
+  for (std::size_t k = 0; k < a.tau_plan.size(); ++k) copy_to(a.tau_plan[k], msg.tau_plan[k]);
 }
 
 void from_message(const concord::subsystem_solution_t& msg, control::SubsystemSolution& a) {
@@ -275,6 +294,12 @@ void from_message(const concord::subsystem_solution_t& msg, control::SubsystemSo
   a.tau = vector_of(msg.tau);
   a.q_next = vector_of(msg.q_next);
   a.v_next = vector_of(msg.v_next);
+  a.q_plan.resize(msg.q_plan.size());
+  a.v_plan.resize(msg.v_plan.size());
+  a.tau_plan.resize(msg.tau_plan.size());
+  for (std::size_t k = 0; k < msg.q_plan.size(); ++k) a.q_plan[k] = vector_of(msg.q_plan[k]);
+  for (std::size_t k = 0; k < msg.v_plan.size(); ++k) a.v_plan[k] = vector_of(msg.v_plan[k]);
+  for (std::size_t k = 0; k < msg.tau_plan.size(); ++k) a.tau_plan[k] = vector_of(msg.tau_plan[k]);
 }
 
 // ---- motion command ---------------------------------------------------------------------------
@@ -347,6 +372,16 @@ void to_message(const control::TickRecord& r, concord::mpc_timing_t& msg) {
   msg.critical_compute = r.critical_compute;
   msg.critical_cpu = r.critical_cpu;
   msg.round_trip = r.round_trip;
+}
+
+void to_message(const control::HealthEvent& e, const std::string& source, double sim_time,
+                std::int64_t tick, concord::health_t& msg) {
+  msg.source = source;
+  msg.sim_time = sim_time;
+  msg.tick = tick;
+  msg.kind = static_cast<std::int8_t>(e.kind);
+  msg.subject = e.subject;
+  msg.detail = e.detail;
 }
 
 }  // namespace concord::messages

@@ -9,6 +9,7 @@
 
 #include <concord/admm_iterate_t.hpp>
 #include <concord/admm_status_t.hpp>
+#include <concord/health_t.hpp>
 #include <concord/joint_command_t.hpp>
 #include <concord/motion_command_t.hpp>
 #include <concord/mpc_timing_t.hpp>
@@ -16,6 +17,7 @@
 #include <concord/subsystem_solution_t.hpp>
 #include <cstdint>
 
+#include "common/control/health_event.hpp"
 #include "common/control/motion_command.hpp"
 #include "common/control/robot_state.hpp"
 #include "common/control/subsystem_io.hpp"
@@ -53,5 +55,10 @@ void to_message(const control::TickRecord& record, concord::mpc_timing_t& msg);
 
 /// Entries of a symmetric 6 x 6 matrix's upper triangle.
 inline constexpr int kMobilityEntries = 21;
+
+/// A health event of `source` ("simulator", "coordinator") at the state of (sim_time, tick);
+/// utime and seq are the publisher's.
+void to_message(const control::HealthEvent& event, const std::string& source, double sim_time,
+                std::int64_t tick, concord::health_t& msg);
 
 }  // namespace concord::messages

@@ -6,3 +6,4 @@ concord_add_test(test_admm_update SOURCES test_admm_update.cpp LIBS concord_admm
 concord_add_test(test_coordinator_node SOURCES test_coordinator_node.cpp
                  LIBS concord_coordinator_node concord_solver_node LABELS component)
 concord_add_test(test_command_follower SOURCES test_command_follower.cpp LIBS concord_admm)
+concord_add_test(test_plan_fallback SOURCES test_plan_fallback.cpp LIBS concord_admm LABELS unit)

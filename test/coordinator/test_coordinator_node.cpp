@@ -80,7 +80,7 @@ class CoordinatorNodeTest : public ::testing::Test {
   std::vector<concord::motion_command_t> active_;
 };
 
-TEST_F(CoordinatorNodeTest, SilentSolverKeepsItsJointsIsReportedAndRejoins) {
+TEST_F(CoordinatorNodeTest, SilentSolverFollowsItsPlanIsReportedAndRejoins) {
   ASSERT_EQ(scenario_.solvers, (std::vector<std::string>{"front", "hind"}));
   tick(0);
   ASSERT_EQ(commands_.size(), 1u);
@@ -101,24 +101,50 @@ TEST_F(CoordinatorNodeTest, SilentSolverKeepsItsJointsIsReportedAndRejoins) {
   EXPECT_EQ(status_.missing_answers, 1);
   EXPECT_EQ(c.tick, 2);
   EXPECT_EQ(c.mode, concord::joint_command_t::MODE_NORMAL);
-  ASSERT_EQ(events_.size(), 1u);
+  ASSERT_EQ(events_.size(), 3u);
   EXPECT_NE(events_[0].find("no answer from hind"), std::string::npos) << events_[0];
-  for (const int j : cores_[1]->problem().robot_joint_index()) {
-    EXPECT_EQ(c.tau_ff[j], before.tau_ff[j]) << j;
-    EXPECT_EQ(c.q_des[j], before.q_des[j]) << j;
-  }
+  EXPECT_EQ(events_[1], "hind: no answer to tick 2 iteration 0");
+  EXPECT_EQ(events_[2], "hind: no answer: its joints from its plan of t = 0.010 s");
+  // Its joints follow its plan of tick 1, one stage on: its stage 2, not its stage-1 command.
+  double hind_change = 0;
+  for (const int j : cores_[1]->problem().robot_joint_index())
+    hind_change += std::abs(c.q_des[j] - before.q_des[j]);
+  EXPECT_GT(hind_change, 0.0);
   double front_change = 0;
   for (const int j : cores_[0]->problem().robot_joint_index())
     front_change += std::abs(c.tau_ff[j] - before.tau_ff[j]);
   EXPECT_GT(front_change, 0.0);  // the answering subsystem's joints did get their new command
   EXPECT_EQ(node_.runner().fallbacks(), 1);
 
-  // It rejoins: the next tick runs ADMM again (cold duals) and finishes normally.
+  // It rejoins: the next tick runs ADMM again (the duals kept) and finishes normally.
+  events_.clear();
   solvers_[1] = std::make_unique<solver::SolverNode>(lcm_, *cores_[1]);
   tick(3);
   EXPECT_EQ(status_.stop_reason, concord::admm_status_t::STOP_ITERATION_CAP);
   EXPECT_EQ(status_.missing_answers, 0);
   EXPECT_EQ(status_.num_iterations, 1);
+  ASSERT_EQ(events_.size(), 1u);
+  EXPECT_EQ(events_[0], "hind: answers again after 1 tick(s) without");
+  EXPECT_FALSE(coordinator_.safe_stop());
+}
+
+// A solver silent for longer than plan_hold: the command becomes the safe stop, once, and the
+// node stops.
+TEST_F(CoordinatorNodeTest, APlanThatRunsOutMeansTheSafeStop) {
+  tick(0);
+  tick(1);
+  solvers_[1].reset();
+  std::int64_t n = 2;
+  for (; n < 60 && !node_.safe_stopped(); ++n) tick(n);
+  ASSERT_TRUE(node_.safe_stopped());
+  ASSERT_FALSE(commands_.empty());
+  EXPECT_EQ(commands_.back().mode, concord::joint_command_t::MODE_SAFE_STOP);
+  // Stage 1 of the plan of t = 0.01 s is 0.01 s ahead: the last fallback tick has age + 0.01 <=
+  // plan_hold (0.3 s), the safe stop comes one tick later.
+  EXPECT_EQ(n - 1, 1 + static_cast<std::int64_t>(std::lround(scenario_.plan_hold / 0.01)));
+  int safe_stop_lines = 0;
+  for (const auto& e : events_) safe_stop_lines += e.find("its plan ran out") != std::string::npos;
+  EXPECT_EQ(safe_stop_lines, 1);
 }
 
 TEST_F(CoordinatorNodeTest, RepeatedTickResendsTheCommandAndABackwardTickStartsCold) {

@@ -185,6 +185,7 @@ inline concord::admm_iterate_t random_admm_iterate(std::mt19937_64& rng,
   msg.wrench = random_rows(rng, msg.num_intervals, 6, -200.0, 200.0);
   msg.wrench_weight = uniform(rng, 0.0, 1e6);
   msg.max_ipopt_iterations = static_cast<std::int32_t>(1 + rng() % 10);
+  msg.cold_ipopt_iterations = static_cast<std::int32_t>(1 + rng() % 10);
   msg.time_budget = uniform(rng, 0.0, 0.01);
   return msg;
 }
@@ -227,6 +228,9 @@ inline concord::subsystem_solution_t random_subsystem_solution(std::mt19937_64& 
   msg.tau = random_vector(rng, num_joints, -40.0, 40.0);
   msg.q_next = random_vector(rng, num_joints, -3.0, 3.0);
   msg.v_next = random_vector(rng, num_joints, -20.0, 20.0);
+  msg.q_plan = random_rows(rng, num_stages, num_joints, -3.0, 3.0);
+  msg.v_plan = random_rows(rng, num_stages, num_joints, -20.0, 20.0);
+  msg.tau_plan = random_rows(rng, msg.num_intervals, num_joints, -40.0, 40.0);
   return msg;
 }
 

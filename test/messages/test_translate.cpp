@@ -96,6 +96,7 @@ control::AdmmIterate iterate(Random& r, const Sizes& s) {
   it.admm.wrench = r.rows<6>(s.N);
   it.admm.wrench_weight = 1e6;
   it.max_ipopt_iterations = 5;
+  it.cold_ipopt_iterations = 4;
   it.time_budget = 0.01;
   return it;
 }
@@ -126,6 +127,11 @@ control::SubsystemSolution answer(Random& r, const Sizes& s) {
   a.tau = r.vector(s.nj);
   a.q_next = r.vector(s.nj);
   a.v_next = r.vector(s.nj);
+  for (int k = 0; k <= s.N; ++k) {
+    a.q_plan.push_back(r.vector(s.nj));
+    a.v_plan.push_back(r.vector(s.nj));
+    if (k < s.N) a.tau_plan.push_back(r.vector(s.nj));
+  }
   return a;
 }
 
@@ -197,6 +203,7 @@ TEST(Translate, IterateRoundTrip) {
   EXPECT_EQ(back.admm.wrench, it.admm.wrench);
   EXPECT_EQ(back.admm.wrench_weight, it.admm.wrench_weight);
   EXPECT_EQ(back.max_ipopt_iterations, it.max_ipopt_iterations);
+  EXPECT_EQ(back.cold_ipopt_iterations, it.cold_ipopt_iterations);
   EXPECT_EQ(back.time_budget, it.time_budget);
   // The message's own round trip: the same bytes again.
   concord::admm_iterate_t again;
@@ -237,6 +244,9 @@ TEST(Translate, AnswerRoundTripKeepsTheSymmetricMobility) {
   EXPECT_EQ(b.tau, a.tau);
   EXPECT_EQ(b.q_next, a.q_next);
   EXPECT_EQ(b.v_next, a.v_next);
+  EXPECT_EQ(b.q_plan, a.q_plan);
+  EXPECT_EQ(b.v_plan, a.v_plan);
+  EXPECT_EQ(b.tau_plan, a.tau_plan);
 }
 
 TEST(Translate, MotionCommandRoundTrip) {
@@ -313,9 +323,9 @@ TEST(Translate, TickRecordIntoStatusAndTiming) {
             concord::admm_status_t::STOP_TIME_BUDGET);
 }
 
-TEST(MessageSize, EveryMessageUnder8KBForTheLargestRobot) {
+TEST(MessageSize, EveryMessageUnder16KBForTheLargestRobot) {
   // The quadruped with the arm at its config's horizon; the largest subsystem answer is the
-  // whole robot's (all 18 joints).
+  // whole robot's (all 18 joints), with its joints' plan over the horizon (the fallback's).
   Random r;
   const Sizes s = sizes_of("aliengo_z1.yaml");
   ASSERT_GE(s.N, 15);
@@ -329,7 +339,7 @@ TEST(MessageSize, EveryMessageUnder8KBForTheLargestRobot) {
   messages::to_message(control::JointCommand{r.vector(s.nj), r.vector(s.nj), r.vector(s.nj),
                                              r.vector(s.nj), r.vector(s.nj), false},
                        1, cmd);
-  const int limit = 8 * 1024;
+  const int limit = 16 * 1024;
   std::printf(
       "encoded sizes (N = %d, %d joints): robot_state_t %d, admm_iterate_t %d, "
       "subsystem_solution_t %d, joint_command_t %d bytes\n",

@@ -181,8 +181,9 @@ TEST(ResolveLog, IdenticalToAnEarlierPassAndFindsDifferences) {
 }
 
 TEST(ResolveLog, RepeatsTheCallsTheLogRepeated) {
-  // The run's solver answered the first tick's iterate twice (the coordinator re-sent it): its warm
-  // start for the next ticks is the second answer. The replay repeats the call by default.
+  // The run's solver answered the first tick's iterate twice (the coordinator re-sent it). The
+  // replay repeats the call by default; the solver answers a re-sent iterate from its last answer
+  // (SolverCore::solve), so that the warm start of the next ticks is the same either way.
   const config::Scenario sc = scenario("quadruped_trot_centralized");
   const analysis::RunLog log = make_log(sc, 3, 2);
   ASSERT_EQ(log.solutions.at("WHOLE").size(), 4u);
@@ -197,8 +198,8 @@ TEST(ResolveLog, RepeatsTheCallsTheLogRepeated) {
   const analysis::ResolveReport without = analysis::resolve_log(log, sc, no_repeat);
   EXPECT_EQ(without.repeated_calls, 0u);
   EXPECT_EQ(without.answers_compared, 3u);
-  EXPECT_GT(without.tau_max_abs_diff, 0.0);  // the warm start of ticks 1 and 2 differs
-  EXPECT_EQ(without.first_answer_difference, 1);
+  EXPECT_EQ(without.tau_max_abs_diff, 0.0);
+  EXPECT_EQ(without.first_answer_difference, -1);
 }
 
 }  // namespace

@@ -7,8 +7,6 @@
 
 #include <gtest/gtest.h>
 
-#include <concord/health_t.hpp>
-
 #include "simulator/command_line.hpp"
 #include "simulator/simulator_core.hpp"
 #include "simulator_fixture.hpp"
@@ -212,9 +210,9 @@ TEST_F(SimulatorCoreTest, WatchdogStartsTheSafeStopAfterTheDeadlineOnlyOnceAComm
   core.check_deadline(100.5);  // one line, not one per step
   EXPECT_EQ(count_events("safe stop at"), 1);
   ASSERT_EQ(health.size(), 2u);
-  EXPECT_EQ(health[0].kind, concord::health_t::KIND_PEER_SILENT);
+  EXPECT_EQ(health[0].kind, control::HealthKind::kPeerSilent);
   EXPECT_EQ(health[0].subject, "coordinator");
-  EXPECT_EQ(health[1].kind, concord::health_t::KIND_SAFE_STOP);
+  EXPECT_EQ(health[1].kind, control::HealthKind::kSafeStop);
   EXPECT_EQ(core.statistics().safe_stops, 1);
   EXPECT_NEAR(core.statistics().safe_stop_time, 0.01, 1e-12);
 
@@ -264,7 +262,7 @@ TEST_F(SimulatorCoreTest, TheSafeStopLaysTheRobotOnItsBelly) {
   // The floor-contact log: the trunk came down once.
   int trunk_down = 0;
   for (const auto& e : health) {
-    if (e.kind == concord::health_t::KIND_FLOOR_CONTACT && e.subject == "trunk_geom") ++trunk_down;
+    if (e.kind == control::HealthKind::kFloorContact && e.subject == "trunk_geom") ++trunk_down;
   }
   EXPECT_EQ(trunk_down, 1);
 }

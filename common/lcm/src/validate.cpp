@@ -389,6 +389,8 @@ std::optional<std::string> find_error(const concord::admm_iterate_t& msg, int ex
       check_scalar(type, "wrench_weight", msg.wrench_weight, Sign::kNotNegative));
   CONCORD_RETURN_IF_ERROR(
       check_not_negative(type, "max_ipopt_iterations", msg.max_ipopt_iterations));
+  CONCORD_RETURN_IF_ERROR(
+      check_not_negative(type, "cold_ipopt_iterations", msg.cold_ipopt_iterations));
   CONCORD_RETURN_IF_ERROR(check_scalar(type, "time_budget", msg.time_budget, Sign::kNotNegative));
   return std::nullopt;
 }
@@ -416,6 +418,10 @@ std::optional<std::string> find_error(const concord::subsystem_solution_t& msg, 
   CONCORD_RETURN_IF_ERROR(check_size(type, "tau", msg.tau, "num_joints", nj));
   CONCORD_RETURN_IF_ERROR(check_size(type, "q_next", msg.q_next, "num_joints", nj));
   CONCORD_RETURN_IF_ERROR(check_size(type, "v_next", msg.v_next, "num_joints", nj));
+  CONCORD_RETURN_IF_ERROR(check_rows(type, "q_plan", msg.q_plan, "num_stages", n, "num_joints", nj));
+  CONCORD_RETURN_IF_ERROR(check_rows(type, "v_plan", msg.v_plan, "num_stages", n, "num_joints", nj));
+  CONCORD_RETURN_IF_ERROR(
+      check_rows(type, "tau_plan", msg.tau_plan, "num_intervals", ni, "num_joints", nj));
 
   // Values, in the order of the fields.
   CONCORD_RETURN_IF_ERROR(check_not_negative(type, "iteration", msg.iteration));
@@ -452,6 +458,9 @@ std::optional<std::string> find_error(const concord::subsystem_solution_t& msg, 
   CONCORD_RETURN_IF_ERROR(check_values(type, "tau", msg.tau));
   CONCORD_RETURN_IF_ERROR(check_values(type, "q_next", msg.q_next));
   CONCORD_RETURN_IF_ERROR(check_values(type, "v_next", msg.v_next));
+  CONCORD_RETURN_IF_ERROR(check_values(type, "q_plan", msg.q_plan));
+  CONCORD_RETURN_IF_ERROR(check_values(type, "v_plan", msg.v_plan));
+  CONCORD_RETURN_IF_ERROR(check_values(type, "tau_plan", msg.tau_plan));
   return std::nullopt;
 }
 
