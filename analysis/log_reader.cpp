@@ -61,6 +61,8 @@ const char* type_name(MessageKind kind) {
       return concord::mpc_timing_t::getTypeName();
     case MessageKind::kMotionCommand:
       return concord::motion_command_t::getTypeName();
+    case MessageKind::kHealth:
+      return concord::health_t::getTypeName();
     case MessageKind::kOther:
       break;
   }
@@ -83,6 +85,8 @@ ChannelInfo classify_channel(const std::string& channel) {
     info.kind = MessageKind::kMpcTiming;
   } else if (channel == channels::MOTION_COMMAND || channel == channels::MOTION_COMMAND_ACTIVE) {
     info.kind = MessageKind::kMotionCommand;
+  } else if (channel == channels::HEALTH) {
+    info.kind = MessageKind::kHealth;
   } else if (starts_with(channel, iterate_prefix)) {
     info.kind = MessageKind::kAdmmIterate;
     info.subsystem = channel.substr(iterate_prefix.size());
@@ -109,6 +113,7 @@ void LogVisitor::on_admm_iterate(std::int64_t, const std::string&, const concord
 void LogVisitor::on_subsystem_solution(std::int64_t, const std::string&,
                                        const concord::subsystem_solution_t&) {}
 void LogVisitor::on_sim_control(std::int64_t, const concord::sim_control_t&) {}
+void LogVisitor::on_health(std::int64_t, const concord::health_t&) {}
 void LogVisitor::on_admm_status(std::int64_t, const concord::admm_status_t&) {}
 void LogVisitor::on_mpc_timing(std::int64_t, const concord::mpc_timing_t&) {}
 void LogVisitor::on_motion_command(std::int64_t, bool, const concord::motion_command_t&) {}
@@ -176,6 +181,10 @@ LogIndex read_log(const std::string& path, LogVisitor& visitor) {
       case MessageKind::kSimControl:
         decode_and<concord::sim_control_t>(*event, stats, index, visitor,
                                            [&](const auto& m) { visitor.on_sim_control(t, m); });
+        break;
+      case MessageKind::kHealth:
+        decode_and<concord::health_t>(*event, stats, index, visitor,
+                                      [&](const auto& m) { visitor.on_health(t, m); });
         break;
       case MessageKind::kAdmmStatus:
         decode_and<concord::admm_status_t>(*event, stats, index, visitor,
@@ -260,6 +269,9 @@ class Loader : public LogVisitor {
   }
   void on_motion_command(std::int64_t t, bool active, const concord::motion_command_t& m) override {
     (active ? run_.active_commands : run_.live_commands).push_back({t, m});
+  }
+  void on_health(std::int64_t t, const concord::health_t& m) override {
+    run_.health.push_back({t, m});
   }
   void on_sim_control(std::int64_t t, const concord::sim_control_t& m) override {
     run_.sim_control.push_back({t, m});

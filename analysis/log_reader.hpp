@@ -24,6 +24,7 @@
 #include <concord/mpc_timing_t.hpp>
 #include <concord/motion_command_t.hpp>
 #include <concord/robot_state_t.hpp>
+#include <concord/health_t.hpp>
 #include <concord/sim_control_t.hpp>
 #include <concord/subsystem_solution_t.hpp>
 
@@ -39,6 +40,7 @@ enum class MessageKind {
   kAdmmStatus,         ///< ADMM_STATUS, admm_status_t
   kMpcTiming,          ///< MPC_TIMING, mpc_timing_t
   kMotionCommand,      ///< MOTION_COMMAND (live) and MOTION_COMMAND_ACTIVE, motion_command_t
+  kHealth,             ///< HEALTH, health_t
   kOther,              ///< not a concord channel: counted, not decoded
 };
 
@@ -99,6 +101,7 @@ class LogVisitor {
   virtual void on_subsystem_solution(std::int64_t log_utime, const std::string& subsystem,
                                      const concord::subsystem_solution_t& msg);
   virtual void on_sim_control(std::int64_t log_utime, const concord::sim_control_t& msg);
+  virtual void on_health(std::int64_t log_utime, const concord::health_t& msg);
   virtual void on_admm_status(std::int64_t log_utime, const concord::admm_status_t& msg);
   virtual void on_mpc_timing(std::int64_t log_utime, const concord::mpc_timing_t& msg);
   /// active: on MOTION_COMMAND_ACTIVE (the command the coordinator follows), else a live one.
@@ -165,6 +168,7 @@ struct RunLog {
   std::vector<Logged<concord::admm_status_t>> admm_status;
   std::vector<Logged<concord::mpc_timing_t>> mpc_timing;
   std::vector<Logged<concord::sim_control_t>> sim_control;
+  std::vector<Logged<concord::health_t>> health;
   std::vector<Logged<concord::motion_command_t>> live_commands;    ///< MOTION_COMMAND
   std::vector<Logged<concord::motion_command_t>> active_commands;  ///< MOTION_COMMAND_ACTIVE
   std::map<std::string, std::vector<SolveRecord>> solves;

@@ -195,6 +195,15 @@ std::vector<const concord::robot_state_t*> summarize_ticks(const RunLog& run, Ru
   }
   s.joint_commands = run.joint_commands.size();
   for (const std::int64_t t : state_ticks) s.ticks_missed += command_ticks.count(t) == 0 ? 1 : 0;
+  std::set<std::int64_t> controlled;  // ticks before the safe stop
+  for (const auto* st : states) {
+    if (st->mode == concord::robot_state_t::MODE_SAFE_STOP) break;
+    controlled.insert(st->tick);
+  }
+  std::size_t answered = 0;
+  for (const std::int64_t t : controlled) answered += command_ticks.count(t);
+  s.commanded_fraction =
+      controlled.empty() ? 1.0 : static_cast<double>(answered) / static_cast<double>(controlled.size());
   return states;
 }
 
@@ -216,6 +225,43 @@ void summarize_walking(const std::vector<const concord::robot_state_t*>& states,
   if (span > 0) s.mean_forward_speed = s.forward_distance / span;
 }
 
+/// The safe stop and the last state (states not empty).
+void summarize_end(const RunLog& run, const std::vector<const concord::robot_state_t*>& states,
+                   RunSummary& s) {
+  for (const auto* st : states) {
+    if (st->mode == concord::robot_state_t::MODE_SAFE_STOP) {
+      s.safe_stop = true;
+      s.safe_stop_time = st->sim_time;
+      break;
+    }
+  }
+  const auto& last = *states.back();
+  double roll = 0, pitch = 0;
+  const double* q = last.base_quaternion;
+  control::roll_pitch(q[0], q[1], q[2], q[3], roll, pitch);
+  s.final_height = last.base_position[2];
+  s.final_roll = roll * kDeg;
+  s.final_pitch = pitch * kDeg;
+  for (const auto& g : last.floor_contacts)
+    s.final_floor_contacts += (s.final_floor_contacts.empty() ? "" : " ") + g;
+  const control::FallRule rule;
+  s.at_rest = last.mode == concord::robot_state_t::MODE_SAFE_STOP &&
+              last.floor_contact == concord::robot_state_t::FLOOR_TRUNK &&
+              std::abs(s.final_roll) <= rule.rest_tilt && std::abs(s.final_pitch) <= rule.rest_tilt;
+  static const char* const kKinds[] = {"?",        "silent",        "back", "fallback",
+                                       "safe stop", "dropped", "floor contact", "fall"};
+  for (const auto& logged : run.health) {
+    const concord::health_t& h = logged.msg;
+    const int kind = h.kind >= 1 && h.kind <= 7 ? h.kind : 0;
+    ++s.health_counts[static_cast<std::size_t>(kind)];
+    char line[400];
+    std::snprintf(line, sizeof line, "t %.3f s  %-11s %-13s %s%s%s", h.sim_time, h.source.c_str(),
+                  kKinds[kind], h.subject.c_str(), h.subject.empty() ? "" : ": ",
+                  h.detail.c_str());
+    s.health_lines.push_back(line);
+  }
+}
+
 /// Falls (concord::control::fallen), trunk height and tilt, final joint speed (states not empty).
 void summarize_falls(const std::vector<const concord::robot_state_t*>& states, RunSummary& s) {
   const auto& last = *states.back();
@@ -230,7 +276,10 @@ void summarize_falls(const std::vector<const concord::robot_state_t*>& states, R
     s.min_height = std::min(s.min_height, st->base_position[2]);
     s.max_abs_roll = std::max(s.max_abs_roll, std::abs(roll) * kDeg);
     s.max_abs_pitch = std::max(s.max_abs_pitch, std::abs(pitch) * kDeg);
-    const bool now = control::fallen(st->base_position[2], st->base_quaternion);
+    const bool now =
+        control::fallen(st->base_position[2], st->base_quaternion,
+                        static_cast<control::PlantMode>(st->mode),
+                        static_cast<control::FloorContact>(st->floor_contact));  // validated
     if (now && !fallen) {
       ++s.falls;
       if (s.first_fall_time < 0) s.first_fall_time = st->sim_time;
@@ -449,6 +498,7 @@ RunSummary summarize(const RunLog& run) {
   if (!states.empty()) {
     summarize_walking(states, s);
     summarize_falls(states, s);
+    summarize_end(run, states, s);
     summarize_tracking(run, states, s);
     summarize_holds(run, states, s);
     summarize_pushes(run, states, s);
@@ -486,7 +536,12 @@ void print_text(std::ostream& out, const RunSummary& s) {
   if (s.invalid_robot_states > 0) o << ", " << s.invalid_robot_states << " invalid";
   o << "), commands " << s.joint_commands;
   if (s.damping_commands > 0) o << " (" << s.damping_commands << " damping)";
-  o << ", missed " << s.ticks_missed << " (ticks without a command)\n";
+  o << ", missed " << s.ticks_missed << " (ticks without a command)";
+  if (s.commanded_fraction < 1) {
+    o << "; " << fmt("%.1f", 100 * s.commanded_fraction) << " % of the ticks"
+      << (s.safe_stop ? " before the safe stop" : "") << " commanded";
+  }
+  o << "\n";
   o << "walked      " << fmt("%.2f", s.distance) << " m (dx " << fmt("%.2f", s.displacement_x)
     << ", dy " << fmt("%.2f", s.displacement_y) << "), forward " << fmt("%.2f", s.forward_distance)
     << " m, mean forward speed " << fmt("%.3f", s.mean_forward_speed) << " m/s\n";
@@ -495,6 +550,20 @@ void print_text(std::ostream& out, const RunSummary& s) {
   o << "; lowest trunk " << fmt("%.3f", s.min_height) << " m, max |roll| "
     << fmt("%.1f", s.max_abs_roll) << " deg, max |pitch| " << fmt("%.1f", s.max_abs_pitch)
     << " deg\n";
+  if (s.safe_stop) {
+    o << "safe stop   from t = " << fmt("%.3f", s.safe_stop_time) << " s; at the end trunk "
+      << fmt("%.3f", s.final_height) << " m, roll " << fmt("%.1f", s.final_roll) << " deg, pitch "
+      << fmt("%.1f", s.final_pitch) << " deg, on the floor: "
+      << (s.final_floor_contacts.empty() ? "the feet only" : s.final_floor_contacts)
+      << (s.at_rest ? " (at rest on its belly)" : " (not at rest)") << "\n";
+  }
+  if (!s.health_lines.empty()) {
+    const std::size_t shown = std::min<std::size_t>(s.health_lines.size(), 12);
+    o << "health      " << s.health_lines.size() << " event(s)";
+    if (shown < s.health_lines.size()) o << ", the first " << shown;
+    o << ":\n";
+    for (std::size_t i = 0; i < shown; ++i) o << "  " << s.health_lines[i] << "\n";
+  }
   if (s.has_command) {
     o << "command     " << (s.command_stop ? "stop: " : "") << "forward "
       << fmt("%.2f", s.command_forward) << " m/s, lateral " << fmt("%.2f", s.command_lateral)
@@ -597,6 +666,7 @@ void print_json(std::ostream& out, const RunSummary& s) {
   json.integer("damping_commands", static_cast<std::int64_t>(s.damping_commands));
   json.integer("ticks", static_cast<std::int64_t>(s.ticks));
   json.integer("ticks_missed", static_cast<std::int64_t>(s.ticks_missed));
+  json.number("commanded_fraction", s.commanded_fraction);
   json.number("sim_time_start_s", s.sim_time_start);
   json.number("sim_time_end_s", s.sim_time_end);
   json.number("control_rate_hz", s.control_rate);
@@ -612,6 +682,18 @@ void print_json(std::ostream& out, const RunSummary& s) {
   json.number("max_abs_roll_deg", s.max_abs_roll);
   json.number("max_abs_pitch_deg", s.max_abs_pitch);
   json.number("final_joint_speed_radps", s.final_joint_speed);
+  json.boolean("safe_stop", s.safe_stop);
+  json.number("safe_stop_time_s", s.safe_stop_time);
+  json.boolean("at_rest", s.at_rest);
+  json.number("final_trunk_height_m", s.final_height);
+  json.number("final_roll_deg", s.final_roll);
+  json.number("final_pitch_deg", s.final_pitch);
+  json.string("final_floor_contacts", s.final_floor_contacts);
+  static const char* const kHealthKeys[] = {"other",     "silent",  "back",          "fallback",
+                                            "safe_stop", "dropped", "floor_contact", "fall"};
+  for (std::size_t k = 0; k < s.health_counts.size(); ++k)
+    json.integer(std::string("health_") + kHealthKeys[k],
+                 static_cast<std::int64_t>(s.health_counts[k]));
   stats_json(json, "tick_time", s.tick_time, "_s");
   std::string solver_list;
   for (const auto& solver : s.solvers) {

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <iosfwd>
+#include <array>
 #include <string>
 #include <vector>
 
@@ -68,6 +69,9 @@ struct RunSummary {
   std::uint64_t damping_commands = 0;           ///< commands in MODE_DAMPING
   std::uint64_t ticks = 0;                      ///< distinct ticks of the robot states
   std::uint64_t ticks_missed = 0;               ///< of those, ticks no joint command answered
+  /// Of the ticks before the safe stop (when the simulator stops waiting for commands), the
+  /// share a joint command answered; 1 without ticks. The launch's exit status 3 below 0.9.
+  double commanded_fraction = 1;
   double sim_time_start = 0, sim_time_end = 0;  ///< s, first and last robot state
   double control_rate = 0;                      ///< Hz of the robot states in simulated time
 
@@ -84,6 +88,19 @@ struct RunSummary {
   double max_abs_roll = 0;       ///< degrees
   double max_abs_pitch = 0;      ///< degrees
   double final_joint_speed = 0;  ///< rad/s, mean |v_joint| over the last 0.5 s of sim time
+
+  // The safe stop (robot_state_t.mode), and how the robot ended.
+  bool safe_stop = false;
+  double safe_stop_time = -1;  ///< s, sim time of the first state in the safe stop
+  double final_height = 0, final_roll = 0, final_pitch = 0;  ///< m, degrees (the last state)
+  std::string final_floor_contacts;  ///< the last state's geoms on the floor besides the feet
+  /// The safe stop's end state (DESIGN.md section 9): in it, roll and pitch within 20 degrees,
+  /// only the trunk besides the feet on the floor.
+  bool at_rest = false;
+
+  // Health (HEALTH): counts per kind (health_t::KIND_*, index 1..7) and the events in log order.
+  std::array<std::uint64_t, 8> health_counts{};
+  std::vector<std::string> health_lines;  ///< "t 2.340 s coordinator fallback hind: ..."
 
   // Command tracking (DESIGN.md section 8): the last command the coordinator followed
   // (MOTION_COMMAND_ACTIVE), scored against the instantaneous heading-frame velocities from

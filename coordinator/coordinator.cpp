@@ -24,6 +24,8 @@ Coordinator::Coordinator(const config::Scenario& scenario)
   plans_.resize(n);
   plan_time_.assign(n, -1.0);
   missed_ticks_.assign(n, 0);
+  told_fallback_at_.assign(n, -1.0);
+  fallbacks_since_told_.assign(n, 0);
   record_.subsystems = scenario_.solvers;
   const int nj = robot_.num_joints();
   control::JointCommand& c = record_.command;
@@ -205,8 +207,10 @@ bool Coordinator::end_iteration(double round_trip_s) {
   for (int i = 0; i < num_solvers(); ++i) {
     const std::string& name = scenario_.solvers[i];
     if (answered_[i] && missed_ticks_[i] > 0) {
-      health(control::HealthKind::kPeerBack, name,
-             "answers again after " + std::to_string(missed_ticks_[i]) + " tick(s) without");
+      if (missed_ticks_[i] >= kSilentTicks) {
+        health(control::HealthKind::kPeerBack, name,
+               "answers again after " + std::to_string(missed_ticks_[i]) + " ticks without");
+      }
       missed_ticks_[i] = 0;
     }
     if (!answered_[i]) {
@@ -238,17 +242,25 @@ bool Coordinator::end_iteration(double round_trip_s) {
       if (answered_[i] && answers_[i].usable) continue;
       const std::string& name = scenario_.solvers[i];
       const bool missing = !answered_[i];
-      if (missing && missed_ticks_[i]++ == 0) {
-        health(control::HealthKind::kPeerSilent, name,
-               "no answer to tick " + std::to_string(r.tick) + " iteration " +
-                   std::to_string(iteration_));
+      if (missing && ++missed_ticks_[i] == kSilentTicks) {
+        char text[120];
+        std::snprintf(text, sizeof text, "no answer for %d ticks (the last usable at t = %.3f s)",
+                      kSilentTicks, plan_time_[i]);
+        health(control::HealthKind::kPeerSilent, name, text);
       }
       if (fall_back(i)) {
-        if (!missing || missed_ticks_[i] == 1) {
-          char text[160];
-          std::snprintf(text, sizeof text, "%s: its joints from its plan of t = %.3f s",
-                        missing ? "no answer" : "an unusable answer", plan_time_[i]);
+        // One line per solver and second of fallbacks, with their count.
+        ++fallbacks_since_told_[i];
+        if (told_fallback_at_[i] < 0 || r.sim_time >= told_fallback_at_[i] + 1.0) {
+          char text[200];
+          std::snprintf(text, sizeof text,
+                        "%s: its joints from its plan of t = %.3f s (%d tick(s) from its plans "
+                        "since the last such line)",
+                        missing ? "no answer" : "an unusable answer", plan_time_[i],
+                        fallbacks_since_told_[i]);
           health(control::HealthKind::kFallback, name, text);
+          told_fallback_at_[i] = r.sim_time;
+          fallbacks_since_told_[i] = 0;
         }
       } else if (have_command_ && !r.command.safe_stop) {
         r.command.safe_stop = true;

@@ -98,6 +98,10 @@ class Coordinator {
   std::vector<control::SubsystemSolution> plans_;  ///< per solver, its last usable answer
   std::vector<double> plan_time_;                  ///< s, the sim time of its tick (-1: none)
   std::vector<int> missed_ticks_;                  ///< consecutive ticks without its answer
+  std::vector<double> told_fallback_at_;           ///< s, its last fallback health line (-1)
+  std::vector<int> fallbacks_since_told_;
+  /// Ticks without an answer before a solver is reported silent (one is a missed deadline).
+  static constexpr int kSilentTicks = 3;
   std::vector<control::HealthEvent> health_;
   int iteration_ = 0, planned_ = 1;
   bool first_ = true;

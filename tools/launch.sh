@@ -16,7 +16,8 @@ usage() {
   cat <<EOF
 usage: tools/launch.sh [--scenario NAME|FILE] [--duration S] [--clock lockstep|realtime]
                        [--lcm-url URL] [--log-dir DIR] [--grace S] [--viewer] [--pin-solvers]
-                       [--linear-solver S] [--dispatch parallel|sequential] [--help]
+                       [--linear-solver S] [--dispatch parallel|sequential] [--no-restart]
+                       [--help]
 
 Runs lcm-logger, the scenario's solvers, the coordinator and the simulator (started in that order,
 all on the same LCM URL) until the simulator has simulated --duration seconds, then stops them and
@@ -27,10 +28,14 @@ summary.json, the timing report (report.txt, CSVs) and its plots (PNGs).
   --scenario NAME|FILE  config/scenarios/NAME.yaml, or a scenario file (default: quadruped_trot_distributed)
   --duration S          simulated seconds (default: 10)
   --clock C             lockstep (wait for every command: deterministic; default) or realtime
-  --lcm-url URL         default: \$LCM_DEFAULT_URL, else udpm://239.255.76.67:7667?ttl=0
+  --lcm-url URL         default: \$LCM_DEFAULT_URL, else a port of its own,
+                        udpm://239.255.76.67:PORT?ttl=0 with the first PORT from 7700 that no
+                        live concord process uses (written to the run directory's lcm_url, where
+                        tools/lcm_spy.sh --run finds it); a URL a live run uses is refused
   --log-dir DIR         where run directories are made (default: <repo>/runs)
-  --grace S             realtime: when a controller process dies early, keep the simulator (in
-                        its damping mode) and the logger running S more seconds (default: 3)
+  --grace S             when the controller dies early (realtime) or commands the safe stop, keep
+                        the simulator (in its safe stop) and the logger running S more seconds
+                        (default: 3)
   --viewer              open the simulator's MuJoCo window
   --pin-solvers         pin solver i to the i-th allowed CPU (modulo their number) with taskset, so
                         that each keeps its core (and its cache) when the solvers fit on the cores
@@ -38,11 +43,15 @@ summary.json, the timing report (report.txt, CSVs) and its plots (PNGs).
   --dispatch D          the coordinator's dispatch: parallel (default) or sequential (a
                         measurement mode: one solver at a time, so that each computes alone, as
                         with a core per subsystem; same iterates, longer ticks)
+  --no-restart          a solver that dies is not restarted (by default it is, up to 3 times;
+                        meanwhile the coordinator commands its joints from its last plan)
   --help                this text
 
 Executables come from \$CONCORD_BUILD_DIR (default: <repo>/build).
 Exit status: 0 run completed, 1 a process died early or the robot fell, 2 bad usage or missing
-executables, 130 interrupted (Ctrl-C or SIGTERM).
+executables, 3 the controller did not control (fewer than 90 % of the ticks got a command), 4 the
+run ended in the safe stop (the robot lowered onto its belly), 130 interrupted (Ctrl-C or SIGTERM).
+Tracking goes into the summary, not into the exit status.
 EOF
 }
 
@@ -59,13 +68,14 @@ scenario=quadruped_trot_distributed
 duration=10
 clock=lockstep
 url=${LCM_DEFAULT_URL:-}
-[[ -n $url ]] || url='udpm://239.255.76.67:7667?ttl=0'
 log_dir=$root/runs
 grace=3
 viewer=0
 pin_solvers=0
 linear_solver=riccati
 dispatch=parallel
+restart=1
+readonly max_restarts=3
 while (($# > 0)); do
   opt=$1
   if [[ $opt == --*=* ]]; then # --opt=value
@@ -85,7 +95,7 @@ while (($# > 0)); do
         shift
       fi
       ;;
-    --help | -h | --viewer | --pin-solvers)
+    --help | -h | --viewer | --pin-solvers | --no-restart)
       ((has_value)) && die_usage "$opt takes no value"
       ;;
     *) die_usage "unknown argument '$opt'" ;;
@@ -105,6 +115,7 @@ while (($# > 0)); do
     --pin-solvers) pin_solvers=1 ;;
     --linear-solver) linear_solver=$value ;;
     --dispatch) dispatch=$value ;;
+    --no-restart) restart=0 ;;
   esac
 done
 
@@ -113,7 +124,6 @@ if ! is_number "$duration" || [[ $(awk -v d="$duration" 'BEGIN { print (d > 0) }
 fi
 is_number "$grace" || die_usage "--grace $grace: must be a number of seconds >= 0"
 [[ $clock == lockstep || $clock == realtime ]] || die_usage "--clock $clock: must be lockstep or realtime"
-[[ -n $url ]] || die_usage "--lcm-url: empty URL"
 [[ $linear_solver == riccati || $linear_solver == mumps-cached || $linear_solver == mumps ]] ||
   die_usage "--linear-solver $linear_solver: must be riccati, mumps-cached or mumps"
 [[ $dispatch == parallel || $dispatch == sequential ]] ||
@@ -172,6 +182,40 @@ if ! config_file=$("$coordinator_exe" --scenario "$scenario_file" --print-config
   exit 2
 fi
 
+# ---- LCM URL: one of its own, never one a live run uses -------------------------------------------
+# Prints the concord processes (pid and command line) that use URL.
+users_of_url() {
+  local regex
+  regex=$(printf '%s' "$1" | sed 's:[][\\.*^$?+(){}|]:\\&:g')
+  pgrep -af -- "$regex" 2>/dev/null | grep -E 'concord_(simulator|solver|coordinator)|lcm-logger' || true
+}
+# Holds a lock on the URL for as long as this script runs (two launches started at the same moment
+# must not both take it); the children close it (their start redirects fd 9 away).
+lock_url() {
+  local file
+  file=${TMPDIR:-/tmp}/concord-lcm-$(printf '%s' "$1" | tr -c 'A-Za-z0-9' '_').lock
+  exec 9>"$file" || return 1
+  flock -n 9
+}
+if [[ -z $url ]]; then
+  for ((port = 7700; port < 7800; ++port)); do
+    candidate="udpm://239.255.76.67:$port?ttl=0"
+    if [[ -z $(users_of_url "$candidate") ]] && lock_url "$candidate"; then
+      url=$candidate
+      break
+    fi
+  done
+  [[ -n $url ]] || {
+    echo "$me: every port 7700..7799 is in use by live concord runs: give --lcm-url" >&2
+    exit 2
+  }
+elif [[ -n $(users_of_url "$url") ]] || ! lock_url "$url"; then
+  echo "$me: $url is in use by a live run (so the runs would hear each other):" >&2
+  users_of_url "$url" | sed 's/^/    /' >&2
+  echo "$me: give another --lcm-url, or leave it out to get a port of its own" >&2
+  exit 2
+fi
+
 # ---- run directory ------------------------------------------------------------------------------
 mkdir -p -- "$log_dir" || exit 2
 stamp=$(date +%Y%m%d-%H%M%S)
@@ -186,6 +230,7 @@ until mkdir -- "$run_dir" 2>/dev/null; do # mkdir is atomic: two launches never 
   }
 done
 run_dir=$(cd "$run_dir" && pwd)
+printf '%s\n' "$url" >"$run_dir/lcm_url"
 
 say() { printf '%s: %s\n' "$me" "$*" | tee -a "$run_dir/launch.log"; }
 warn() { printf '%s: %s\n' "$me" "$*" | tee -a "$run_dir/launch.log" >&2; }
@@ -206,7 +251,7 @@ start() {
   local name=$1 log=$2
   shift 2
   printf '%s: started %s: %s\n' "$me" "$name" "$*" >>"$run_dir/launch.log"
-  LCM_DEFAULT_URL=$url setsid "$@" </dev/null >"$run_dir/$log" 2>&1 &
+  LCM_DEFAULT_URL=$url setsid "$@" </dev/null >>"$run_dir/$log" 2>&1 9>&- &
   local pid=$!
   label[$pid]=$name
   logfile[$pid]=$log
@@ -322,14 +367,32 @@ settle_or_death() {
   [[ -z $event_pid ]]
 }
 
+# Starts solver i (its output appended to solver_<name>.log, also after a restart).
+declare -A solver_of=() restarts=()
+start_solver() {
+  local i=$1 s=${solvers[$1]} pin=()
+  ((pin_solvers)) && pin=(taskset -c "${cpu_ids[$((i % ${#cpu_ids[@]}))]}")
+  start "concord_solver[$s]" "solver_$s.log" "${pin[@]}" "$solver_exe" --config "$config_file" --subsystem "$s" --lcm-url "$url" --linear-solver "$linear_solver"
+  solver_of[$started_pid]=$i
+}
+# A dead solver (DESIGN.md section 9): named, restarted (up to max_restarts times) while the
+# coordinator commands its joints from its last plan; false when it is not to be restarted.
+restart_solver() {
+  local p=$1 i=${solver_of[$1]:-}
+  [[ -n $i ]] && ((restart)) || return 1
+  local n=$((${restarts[$i]:-0} + 1))
+  ((n <= max_restarts)) || return 1
+  restarts[$i]=$n
+  report_death "$p"
+  start_solver "$i"
+  local k
+  for k in "${!controller[@]}"; do [[ ${controller[$k]} == "$p" ]] && controller[k]=$started_pid; done
+  say "restarted ${label[$started_pid]} (pid $started_pid; restart $n of $max_restarts)"
+}
+
 died=
-url_regex=$(printf '%s' "$url" | sed 's:[][\\.*^$?+(){}|]:\\&:g')
-others=$(pgrep -af -- "$url_regex" 2>/dev/null | grep -cE 'concord_(simulator|solver|coordinator)')
 say "run directory $run_dir"
 say "scenario $scenario_name ($scenario_file), ${#solvers[@]} solver(s): ${solvers[*]} ($linear_solver, $dispatch dispatch); $clock clock, ${duration} s; LCM $url"
-if ((${others:-0} > 0)); then
-  warn "warning: $others concord process(es) already use $url; the runs will hear each other"
-fi
 
 start lcm-logger lcm-logger.log lcm-logger --lcm-url="$url" "$run_dir/lcm.log"
 logger_pid=$started_pid
@@ -346,15 +409,11 @@ if [[ -z $died ]] && ((interrupts == 0)); then
     fi
   done
   ((${#cpu_ids[@]} > 0)) || cpu_ids=(0)
-  i=0
-  for s in "${solvers[@]}"; do
-    pin=()
-    ((pin_solvers)) && pin=(taskset -c "${cpu_ids[$((i % ${#cpu_ids[@]}))]}")
-    start "concord_solver[$s]" "solver_$s.log" "${pin[@]}" "$solver_exe" --config "$config_file" --subsystem "$s" --lcm-url "$url" --linear-solver "$linear_solver"
+  for ((i = 0; i < ${#solvers[@]}; ++i)); do
+    start_solver "$i"
     controller+=("$started_pid")
-    i=$((i + 1))
   done
-  start concord_coordinator coordinator.log "$coordinator_exe" --scenario "$scenario_file" --lcm-url "$url" --dispatch "$dispatch"
+  start concord_coordinator coordinator.log "$coordinator_exe" --scenario "$scenario_file" --lcm-url "$url" --dispatch "$dispatch" --clock "$clock"
   coordinator_pid=$started_pid
   controller+=("$started_pid")
   settle_or_death || died=$event_pid
@@ -367,7 +426,8 @@ if [[ -z $died ]] && ((interrupts == 0)); then
   say "running: $(for p in "${order[@]}"; do printf '%s (pid %s) ' "${label[$p]}" "$p"; done)"
   while [[ -z $died ]] && ((interrupts == 0)) && [[ -n ${live[$simulator_pid]:-} ]]; do
     wait_any 0 "${!live[@]}"
-    [[ -n $event_pid && $event_pid != "$simulator_pid" ]] && died=$event_pid
+    [[ -n $event_pid && $event_pid != "$simulator_pid" ]] || continue
+    restart_solver "$event_pid" || died=$event_pid
   done
 fi
 
@@ -376,13 +436,22 @@ if ((interrupts > 0)); then
   outcome=interrupted
   say "interrupted: stopping every process"
   stop_all
+elif [[ -n $died && $died == "$coordinator_pid" && ${exit_status[$died]} == 4 ]]; then
+  outcome=safe_stop
+  say "the coordinator commanded the safe stop (see HEALTH in summary.txt) and exited"
+  if [[ -n ${live[$simulator_pid]:-} && -n ${live[$logger_pid]:-} ]]; then
+    stop "${controller[@]}"
+    say "recording the safe stop for up to $grace s"
+    wait_any "$grace" "$simulator_pid" "$logger_pid"
+  fi
+  stop_all
 elif [[ -n $died ]]; then
   outcome=died
   report_death "$died"
   if [[ $clock == realtime && -n $simulator_pid && $died != "$logger_pid" ]] &&
     [[ -n ${live[$simulator_pid]:-} && -n ${live[$logger_pid]:-} ]]; then
     # The controller is broken: stop it, and record for a while how the plant takes it (its
-    # watchdog puts it into damping mode when the commands stop).
+    # watchdog starts the safe stop when the commands stop).
     stop "${controller[@]}"
     say "recording the simulator's reaction for up to $grace s"
     wait_any "$grace" "$simulator_pid" "$logger_pid"
@@ -405,6 +474,7 @@ leftover=$(live_of "${order[@]}")
 # ---- summary ------------------------------------------------------------------------------------
 rc=0
 [[ $outcome == died ]] && rc=1
+[[ $outcome == safe_stop ]] && rc=4
 if [[ -s $run_dir/lcm.log ]]; then
   if "$summary_exe" "$run_dir/lcm.log" >"$run_dir/summary.txt" 2>&1 &&
     "$summary_exe" "$run_dir/lcm.log" --json >"$run_dir/summary.json" 2>/dev/null; then
@@ -412,15 +482,25 @@ if [[ -s $run_dir/lcm.log ]]; then
     cat "$run_dir/summary.txt"
     echo
     json_int() { sed -n "s/^ *\"$1\": *\([0-9-]*\).*/\1/p" "$run_dir/summary.json"; }
+    json_number() { sed -n "s/^ *\"$1\": *\([0-9.eE+-]*\).*/\1/p" "$run_dir/summary.json"; }
     falls=$(json_int falls)
     states=$(json_int robot_states)
+    commanded=$(json_number commanded_fraction)
+    safe_stop=$(sed -n 's/^ *"safe_stop": *\(true\|false\).*/\1/p' "$run_dir/summary.json")
     if [[ ${falls:-0} != 0 ]]; then
       warn "the robot fell ($falls time(s); see summary.txt)"
-      ((rc == 0)) && rc=1
+      ((rc == 0 || rc == 4)) && rc=1
     fi
     if [[ $outcome == completed && ${states:-0} == 0 ]]; then
       warn "lcm-logger recorded no robot state: is LCM multicast working for $url?"
       rc=1
+    fi
+    if [[ $safe_stop == true ]] && ((rc == 0)); then
+      warn "the run ended in the safe stop (see the safe stop and health lines of summary.txt)"
+      rc=4
+    elif [[ ${states:-0} != 0 ]] && awk -v f="${commanded:-1}" 'BEGIN { exit !(f < 0.9) }' && ((rc == 0)); then
+      warn "the controller did not control: $(awk -v f="$commanded" 'BEGIN { printf "%.1f", 100 * f }') % of the ticks got a command (fewer than 90 %)"
+      rc=3
     fi
   else
     warn "concord_log_summary failed:"
@@ -455,12 +535,13 @@ fi
 case $outcome in
   completed)
     if ((rc == 0)); then
-      say "run completed"
+      say "run completed${restarts[*]:+ (solver restarts: ${restarts[*]})}"
     else
       say "run completed, but failed (exit status $rc)"
     fi
     ;;
   died) say "run failed: ${label[$died]} died early" ;;
+  safe_stop) say "run ended in the safe stop (exit status $rc)" ;;
   interrupted) say "run interrupted" ;;
 esac
 say "run directory: $run_dir"

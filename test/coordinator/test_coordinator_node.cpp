@@ -101,10 +101,11 @@ TEST_F(CoordinatorNodeTest, SilentSolverFollowsItsPlanIsReportedAndRejoins) {
   EXPECT_EQ(status_.missing_answers, 1);
   EXPECT_EQ(c.tick, 2);
   EXPECT_EQ(c.mode, concord::joint_command_t::MODE_NORMAL);
-  ASSERT_EQ(events_.size(), 3u);
+  ASSERT_EQ(events_.size(), 2u);
   EXPECT_NE(events_[0].find("no answer from hind"), std::string::npos) << events_[0];
-  EXPECT_EQ(events_[1], "hind: no answer to tick 2 iteration 0");
-  EXPECT_EQ(events_[2], "hind: no answer: its joints from its plan of t = 0.010 s");
+  EXPECT_EQ(events_[1],
+            "hind: no answer: its joints from its plan of t = 0.010 s (1 tick(s) from its plans "
+            "since the last such line)");
   // Its joints follow its plan of tick 1, one stage on: its stage 2, not its stage-1 command.
   double hind_change = 0;
   for (const int j : cores_[1]->problem().robot_joint_index())
@@ -123,8 +124,7 @@ TEST_F(CoordinatorNodeTest, SilentSolverFollowsItsPlanIsReportedAndRejoins) {
   EXPECT_EQ(status_.stop_reason, concord::admm_status_t::STOP_ITERATION_CAP);
   EXPECT_EQ(status_.missing_answers, 0);
   EXPECT_EQ(status_.num_iterations, 1);
-  ASSERT_EQ(events_.size(), 1u);
-  EXPECT_EQ(events_[0], "hind: answers again after 1 tick(s) without");
+  EXPECT_TRUE(events_.empty());  // one tick without: a missed deadline, not a silent solver
   EXPECT_FALSE(coordinator_.safe_stop());
 }
 
@@ -142,9 +142,13 @@ TEST_F(CoordinatorNodeTest, APlanThatRunsOutMeansTheSafeStop) {
   // Stage 1 of the plan of t = 0.01 s is 0.01 s ahead: the last fallback tick has age + 0.01 <=
   // plan_hold (0.3 s), the safe stop comes one tick later.
   EXPECT_EQ(n - 1, 1 + static_cast<std::int64_t>(std::lround(scenario_.plan_hold / 0.01)));
-  int safe_stop_lines = 0;
-  for (const auto& e : events_) safe_stop_lines += e.find("its plan ran out") != std::string::npos;
+  int safe_stop_lines = 0, silent_lines = 0;
+  for (const auto& e : events_) {
+    safe_stop_lines += e.find("its plan ran out") != std::string::npos;
+    silent_lines += e.find("hind: no answer for 3 ticks") != std::string::npos;
+  }
   EXPECT_EQ(safe_stop_lines, 1);
+  EXPECT_EQ(silent_lines, 1);
 }
 
 TEST_F(CoordinatorNodeTest, RepeatedTickResendsTheCommandAndABackwardTickStartsCold) {
