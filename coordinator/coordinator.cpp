@@ -26,6 +26,7 @@ Coordinator::Coordinator(const config::Scenario& scenario)
   missed_ticks_.assign(n, 0);
   told_fallback_at_.assign(n, -1.0);
   fallbacks_since_told_.assign(n, 0);
+  probation_.assign(n, 0);
   record_.subsystems = scenario_.solvers;
   const int nj = robot_.num_joints();
   control::JointCommand& c = record_.command;
@@ -48,6 +49,7 @@ void Coordinator::reset() {
   last_ref_twist_.clear();
   plan_time_.assign(plan_time_.size(), -1.0);
   missed_ticks_.assign(missed_ticks_.size(), 0);
+  probation_.assign(probation_.size(), 0);
   record_.command.safe_stop = false;
 }
 
@@ -224,6 +226,17 @@ bool Coordinator::end_iteration(double round_trip_s) {
     r.solver_busy_time[i] += a.receive_to_send;
     critical = std::max(critical, a.receive_to_send);
     critical_cpu = std::max(critical_cpu, a.receive_to_send_cpu);
+    if (a.cold_start && !first_ && probation_[i] == 0) {
+      probation_[i] = kProbationTicks;
+      health(control::HealthKind::kPeerBack, name,
+             "a cold start (a new process?): its answers used after " +
+                 std::to_string(kProbationTicks) + " ticks");
+    }
+    if (probation_[i] > 0) {
+      --probation_[i];
+      ok = false;  // its joints from its plan, no ADMM update (below)
+      continue;
+    }
     if (a.usable) {
       stitch(a);
       plans_[i] = a;
@@ -239,9 +252,12 @@ bool Coordinator::end_iteration(double round_trip_s) {
     // A missing or failed subsystem ends the tick without an ADMM update, so that one bad or
     // missing iterate does not poison the duals; its joints follow its last plan meanwhile.
     for (int i = 0; i < num_solvers(); ++i) {
-      if (answered_[i] && answers_[i].usable) continue;
+      if (plan_time_[i] == r.sim_time) continue;  // its answer of this tick is in the command
       const std::string& name = scenario_.solvers[i];
       const bool missing = !answered_[i];
+      const char* why = missing                  ? "no answer"
+                        : answers_[i].usable ? "a cold start, on probation"
+                                             : "an unusable answer";
       if (missing && ++missed_ticks_[i] == kSilentTicks) {
         char text[120];
         std::snprintf(text, sizeof text, "no answer for %d ticks (the last usable at t = %.3f s)",
@@ -256,7 +272,7 @@ bool Coordinator::end_iteration(double round_trip_s) {
           std::snprintf(text, sizeof text,
                         "%s: its joints from its plan of t = %.3f s (%d tick(s) from its plans "
                         "since the last such line)",
-                        missing ? "no answer" : "an unusable answer", plan_time_[i],
+                        why, plan_time_[i],
                         fallbacks_since_told_[i]);
           health(control::HealthKind::kFallback, name, text);
           told_fallback_at_[i] = r.sim_time;

@@ -39,7 +39,8 @@ class Coordinator {
   /// failure) ends the tick without an ADMM update (the duals and the consensus stay as they
   /// were): that solver's joints are commanded from its last plan, at the plan's time of this
   /// tick (plan_fallback.hpp), for at most the scenario's plan_hold; beyond it, or with no plan at
-  /// all after the first tick, the command is the safe stop (safe_stop()).
+  /// all after the first tick, the command is the safe stop (safe_stop()). A solver that answers
+  /// from a cold start after the first tick (it restarted) is treated so for kProbationTicks ticks.
   bool end_iteration(double round_trip_s);
   /// The command of the tick with its status and timing.
   const control::TickRecord& finish_tick(double tick_time_s);
@@ -100,8 +101,12 @@ class Coordinator {
   std::vector<int> missed_ticks_;                  ///< consecutive ticks without its answer
   std::vector<double> told_fallback_at_;           ///< s, its last fallback health line (-1)
   std::vector<int> fallbacks_since_told_;
+  std::vector<int> probation_;  ///< answered ticks left before a cold-started solver is used
   /// Ticks without an answer before a solver is reported silent (one is a missed deadline).
   static constexpr int kSilentTicks = 3;
+  /// Ticks a solver that (re)started cold answers before its answers are used: its first, cold
+  /// answers are far from the optimum, its plan meanwhile the one it left.
+  static constexpr int kProbationTicks = 5;
   std::vector<control::HealthEvent> health_;
   int iteration_ = 0, planned_ = 1;
   bool first_ = true;

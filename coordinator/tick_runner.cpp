@@ -125,9 +125,12 @@ void TickRunner::await(int only, clock::Steady::time_point t0, double timeout) {
       left = std::min(left, deadlines_.resend - clock::seconds_since(voiced_done_at));
     }
     if (left <= 0) break;
-    const double to_resend = deadlines_.resend - clock::seconds_since(last_send);
+    // The cold first tick's calls take long (several Ipopt iterations, solvers still starting):
+    // re-sent only every startup_resend.
+    const double resend = coordinator_.first_tick() ? kStartupResend : deadlines_.resend;
+    const double to_resend = resend - clock::seconds_since(last_send);
     link_.receive(std::max(1e-4, std::min({0.1, left, to_resend})));
-    if (clock::seconds_since(last_send) >= deadlines_.resend && pending(only)) {
+    if (clock::seconds_since(last_send) >= resend && pending(only)) {
       send(only);  // a lost iterate or answer, or a solver still starting
       ++resends_;
       last_send = clock::Steady::now();

@@ -79,6 +79,8 @@ class TickRunner {
   std::int64_t resends() const { return resends_; }      ///< iterates sent again
   Dispatch dispatch() const { return dispatch_; }
   const Deadlines& deadlines() const { return deadlines_; }
+  /// s between re-sends on the cold first tick (its calls take long; the solvers may be starting).
+  static constexpr double kStartupResend = 0.5;
 
  private:
   /// One ADMM iteration: send, wait, end it; false when the tick is done.

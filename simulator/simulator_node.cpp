@@ -72,7 +72,8 @@ void SimulatorNode::on_command(const lcm::ReceiveBuffer* rbuf, const std::string
     case lcmutil::Verdict::kOk:
       break;
   }
-  if (core_.options().clock == Clock::kLockstep) {
+  // Lockstep waits for every tick's command, realtime for the first one's.
+  if (core_.options().clock == Clock::kLockstep || awaiting_) {
     if (!awaiting_ || msg.tick != awaited_tick_) {
       core_.drop(Drop::kMismatched, "tick " + std::to_string(msg.tick) + " while awaiting tick " +
                                         std::to_string(awaited_tick_));
@@ -169,55 +170,64 @@ int SimulatorNode::run() {
   return core_.options().clock == Clock::kLockstep ? run_lockstep() : run_realtime();
 }
 
-int SimulatorNode::run_lockstep() {
+bool SimulatorNode::await_command() {
   const SimulatorOptions& options = core_.options();
+  awaiting_ = true;
+  awaited_tick_ = core_.tick();
+  got_command_ = false;
+  const SteadyClock::time_point wait_start = SteadyClock::now();
+  const SteadyClock::time_point give_up = wait_start + seconds(options.command_timeout);
+  SteadyClock::time_point republish = wait_start + seconds(options.republish_period);
+  while (!got_command_) {
+    SteadyClock::time_point until = std::min(republish, give_up);
+    if (frame_) until = std::min(until, next_frame_);
+    pump(until, [this] { return got_command_ || state_changed_; });
+    if (stopping() || got_command_) break;
+    const SteadyClock::time_point now = SteadyClock::now();
+    if (state_changed_ || now >= republish) {
+      state_changed_ = false;
+      publish_state();  // same tick, new seq
+      republish = now + seconds(options.republish_period);
+    }
+    if (now >= give_up) {
+      char line[160];
+      std::snprintf(line, sizeof(line),
+                    "no joint command for tick %lld in %g s (%s clock; exit 3 at rest)",
+                    static_cast<long long>(awaited_tick_), options.command_timeout,
+                    to_string(options.clock));
+      publish_health({control::HealthKind::kPeerSilent, "coordinator", line});
+      core_.safe_stop(line);
+      timed_out_ = true;
+      break;
+    }
+    maybe_frame();
+  }
+  awaiting_ = false;
+  state_changed_ = false;
+  return got_command_;
+}
+
+bool SimulatorNode::run_safe_stop_tick(SteadyClock::duration period) {
+  if (timed_out_ && core_.at_rest()) return false;
+  pump(SteadyClock::now() + period);  // resets and pushes still count; commands are ignored
+  if (stopping()) return true;
+  core_.advance_tick();
+  publish_state();
+  maybe_frame();
+  return true;
+}
+
+int SimulatorNode::run_lockstep() {
   const SteadyClock::duration period = seconds(core_.substeps() * core_.timestep());
-  bool timed_out = false;
   publish_state();
   for (;;) {
-    if (core_.finished() || stopping()) return timed_out ? EXIT_COMMAND_TIMEOUT : 0;
+    if (core_.finished() || stopping()) return timed_out_ ? EXIT_COMMAND_TIMEOUT : 0;
     if (core_.in_safe_stop()) {
-      if (timed_out && core_.at_rest()) return EXIT_COMMAND_TIMEOUT;
-      pump(SteadyClock::now() + period);  // resets and pushes still count; commands are ignored
-      if (stopping()) continue;
-      state_changed_ = false;
-      core_.advance_tick();
-      publish_state();
-      maybe_frame();
+      // Nobody is waited for: the ticks follow the wall clock, so that the logger keeps up.
+      if (!run_safe_stop_tick(period)) return EXIT_COMMAND_TIMEOUT;
       continue;
     }
-    awaiting_ = true;
-    awaited_tick_ = core_.tick();
-    got_command_ = false;
-    const SteadyClock::time_point wait_start = SteadyClock::now();
-    const SteadyClock::time_point give_up = wait_start + seconds(options.command_timeout);
-    SteadyClock::time_point republish = wait_start + seconds(options.republish_period);
-    while (!got_command_) {
-      SteadyClock::time_point until = std::min(republish, give_up);
-      if (frame_) until = std::min(until, next_frame_);
-      pump(until, [this] { return got_command_ || state_changed_; });
-      if (stopping() || got_command_) break;
-      const SteadyClock::time_point now = SteadyClock::now();
-      if (state_changed_ || now >= republish) {
-        state_changed_ = false;
-        publish_state();  // same tick, new seq
-        republish = now + seconds(options.republish_period);
-      }
-      if (now >= give_up) {
-        char line[160];
-        std::snprintf(line, sizeof(line),
-                      "no joint command for tick %lld in %g s (lockstep clock; exit 3 at rest)",
-                      static_cast<long long>(awaited_tick_), options.command_timeout);
-        publish_health({control::HealthKind::kPeerSilent, "coordinator", line});
-        core_.safe_stop(line);
-        timed_out = true;
-        break;
-      }
-      maybe_frame();
-    }
-    awaiting_ = false;
-    if (!got_command_) continue;  // a stop, or the safe stop
-    state_changed_ = false;
+    if (!await_command()) continue;  // a stop, or the safe stop
     core_.advance_tick();
     publish_state();
     maybe_frame();
@@ -227,9 +237,16 @@ int SimulatorNode::run_lockstep() {
 int SimulatorNode::run_realtime() {
   const double dt = core_.timestep();
   const SteadyClock::duration period = seconds(core_.substeps() * dt);
+  // The clock starts with the first command: the controller's cold first tick (seconds) must not
+  // eat into the run.
+  publish_state();
+  if (!await_command()) {
+    while (core_.in_safe_stop() && !stopping() && !core_.finished() && run_safe_stop_tick(period)) {
+    }
+    return timed_out_ ? EXIT_COMMAND_TIMEOUT : 0;
+  }
   SteadyClock::time_point t0 = SteadyClock::now();
   std::int64_t i = 0;  // timesteps since t0
-  publish_state();
   while (!core_.finished() && !stopping()) {
     // Timestep i covers [i dt, (i + 1) dt]: take it once the wall clock is there.
     const SteadyClock::time_point due = t0 + seconds(static_cast<double>(i + 1) * dt);

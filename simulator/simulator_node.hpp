@@ -47,8 +47,10 @@ class SimulatorNode {
   /// apply it; step one control period; publish tick k + 1. Without a command for
   /// command_timeout s: the safe stop, run until the robot rests, then EXIT_COMMAND_TIMEOUT. In the
   /// safe stop nothing is waited for: the ticks follow the wall clock (so the logger keeps up).
-  /// Realtime: one timestep per timestep of wall clock (slept to), a state every control period,
-  /// the newest valid command applied as it arrives, SimulatorCore::check_deadline at each step.
+  /// Realtime: the state of tick 0 published (and re-published) until its command, as in
+  /// lockstep (the cold first tick takes seconds); from then on one timestep per timestep of wall
+  /// clock (slept to), a state every control period, the newest valid command applied as it
+  /// arrives, SimulatorCore::check_deadline at each step.
   int run();
 
   /// Publishes a health_t on HEALTH (source "simulator", the current tick and sim time).
@@ -73,6 +75,11 @@ class SimulatorNode {
   void maybe_frame();
   int run_lockstep();
   int run_realtime();
+  /// Waits for the command of the current tick, re-publishing the state; true once it came and was
+  /// applied. After command_timeout: the safe stop (timed_out_), false; false on a stop too.
+  bool await_command();
+  /// One paced tick of the safe stop; false once it rests after a timeout (time to exit 3).
+  bool run_safe_stop_tick(SteadyClock::duration period);
 
   lcm::LCM& lcm_;
   SimulatorCore& core_;
@@ -91,6 +98,7 @@ class SimulatorNode {
   std::int64_t awaited_tick_ = 0;
   bool got_command_ = false;
   bool state_changed_ = false;  ///< a reset while waiting: re-publish the state at once
+  bool timed_out_ = false;      ///< no command within command_timeout: exit 3 at rest
   int behind_count_ = 0;
 };
 

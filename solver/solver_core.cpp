@@ -84,6 +84,7 @@ const control::SubsystemSolution& SolverCore::solve(const control::AdmmIterate& 
   result_ = solver_->solve();
   if (iterations == 1) one_iteration_.add(result_, before, solver_->kkt_cache_stats());
   fill_solution(it);
+  answer_.cold_start = cold;
   warm_ = result_.usable;
   if (!result_.usable) reset();  // the answer says so; the next call starts cold
   ++answered_;

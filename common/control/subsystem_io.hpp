@@ -51,7 +51,8 @@ struct SubsystemSolution {
   std::string subsystem;
   int status = 0;  ///< Ipopt::ApplicationReturnStatus
   int ipopt_iterations = 0;
-  bool usable = false;  ///< the iterate is finite and may be applied
+  bool usable = false;      ///< the iterate is finite and may be applied
+  bool cold_start = false;  ///< the call started without a warm start (a new or restarted solver)
   double cost = 0;
   double max_dynamics_residual = 0;
   double solve_time = 0;            ///< s, wall clock of the Ipopt call

@@ -227,6 +227,7 @@ void to_message(const control::SubsystemSolution& a, concord::subsystem_solution
   msg.status = a.status;
   msg.ipopt_iterations = a.ipopt_iterations;
   msg.usable = a.usable;
+  msg.cold_start = a.cold_start;
   msg.cost = a.cost;
   msg.max_dynamics_residual = a.max_dynamics_residual;
   msg.solve_time = a.solve_time;
@@ -269,6 +270,7 @@ void from_message(const concord::subsystem_solution_t& msg, control::SubsystemSo
   a.status = msg.status;
   a.ipopt_iterations = msg.ipopt_iterations;
   a.usable = msg.usable;
+  a.cold_start = msg.cold_start;
   a.cost = msg.cost;
   a.max_dynamics_residual = msg.max_dynamics_residual;
   a.solve_time = msg.solve_time;

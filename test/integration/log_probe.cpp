@@ -23,6 +23,15 @@
 //                                                 published (utime) before another solver's
 //                                                 answer to the same iteration was: prints
 //                                                 "<overlapping iterations> <iterations>"
+//   integration_log_probe LOG safe-stop           "<t_command> <t_safe_stop>": the sim time of the
+//                                                 tick of the last joint command before the
+//                                                 first robot state in the safe stop, and that
+//                                                 state's sim time (exit 1 without a safe stop)
+//   integration_log_probe LOG answer-gap SUB      the longest run of ticks (ADMM_STATUS) without
+//                                                 an answer of subsystem SUB (its channel suffix,
+//                                                 e.g. HIND): "<t_last_answer> <t_first_status
+//                                                 with missing answers> <ticks>" (sim times;
+//                                                 exit 1 without a gap)
 //
 // Prints "<value> <count>" on one line; exit 1 when no state falls in the window or the log cannot
 // be read, 2 on bad usage.
@@ -33,6 +42,7 @@
 #include <cstdlib>
 #include <exception>
 #include <map>
+#include <set>
 #include <string>
 #include <tuple>
 #include <utility>
@@ -150,7 +160,9 @@ int usage() {
                "       integration_log_probe LOG forward-speed T0 T1\n"
                "       integration_log_probe LOG horizon-disagreement\n"
                "       integration_log_probe LOG solver-overlap\n"
-               "       integration_log_probe LOG motion-commands\n");
+               "       integration_log_probe LOG motion-commands\n"
+               "       integration_log_probe LOG safe-stop\n"
+               "       integration_log_probe LOG answer-gap SUBSYSTEM\n");
   return 2;
 }
 
@@ -159,6 +171,31 @@ bool number(const char* text, double& value) {
   value = std::strtod(text, &end);
   return end != text && *end == '\0' && std::isfinite(value);
 }
+
+/// Ticks and sim times of the states, commands and statuses, answers per subsystem.
+class Ticks : public concord::analysis::LogVisitor {
+ public:
+  void on_robot_state(std::int64_t, const concord::robot_state_t& m) override {
+    time[m.tick] = m.sim_time;
+    if (m.mode == concord::robot_state_t::MODE_SAFE_STOP && safe_stop_tick < 0)
+      safe_stop_tick = m.tick;
+  }
+  void on_joint_command(std::int64_t, const concord::joint_command_t& m) override {
+    if (m.mode != concord::joint_command_t::MODE_SAFE_STOP) commands.push_back(m.tick);
+  }
+  void on_admm_status(std::int64_t, const concord::admm_status_t& m) override {
+    status[m.tick] = std::max(status[m.tick], static_cast<int>(m.missing_answers));
+  }
+  void on_subsystem_solution(std::int64_t, const std::string& sub,
+                             const concord::subsystem_solution_t& m) override {
+    answered[sub].insert(m.tick);
+  }
+  std::map<std::int64_t, double> time;
+  std::int64_t safe_stop_tick = -1;
+  std::vector<std::int64_t> commands;
+  std::map<std::int64_t, int> status;  ///< per tick, missing answers
+  std::map<std::string, std::set<std::int64_t>> answered;
+};
 
 }  // namespace
 
@@ -268,6 +305,49 @@ int main(int argc, char** argv) {
         std::printf("%.3f %.3f %.3f %.3f %d %.3f %s\n", m.forward, m.lateral, m.yaw_rate,
                     m.trunk_height, m.stop ? 1 : 0, m.deadman_timeout, m.source.c_str());
       }
+      return 0;
+    }
+    if (what == "safe-stop" && argc == 3) {
+      Ticks probe;
+      concord::analysis::read_log(log, probe);
+      if (probe.safe_stop_tick < 0) {
+        std::fprintf(stderr, "integration_log_probe: no robot state in the safe stop in %s\n",
+                     log.c_str());
+        return 1;
+      }
+      std::int64_t last = -1;
+      for (std::int64_t t : probe.commands) {
+        if (t <= probe.safe_stop_tick) last = std::max(last, t);
+      }
+      const double t_command = probe.time.count(last) ? probe.time[last] : -1.0;
+      std::printf("%.6f %.6f\n", t_command, probe.time[probe.safe_stop_tick]);
+      return 0;
+    }
+    if (what == "answer-gap" && argc == 4) {
+      Ticks probe;
+      concord::analysis::read_log(log, probe);
+      const std::set<std::int64_t>& answers = probe.answered[argv[3]];
+      std::int64_t best_len = 0, best_last = -1, best_first = -1, len = 0, last = -1, first = -1;
+      for (const auto& [tick, missing] : probe.status) {
+        if (answers.count(tick)) {
+          last = tick;
+          len = 0;
+          continue;
+        }
+        if (len++ == 0) first = tick;
+        if (len > best_len && missing > 0) {
+          best_len = len;
+          best_last = last;
+          best_first = first;
+        }
+      }
+      if (best_len == 0 || !probe.time.count(best_last) || !probe.time.count(best_first)) {
+        std::fprintf(stderr, "integration_log_probe: no gap in the answers of %s in %s\n", argv[3],
+                     log.c_str());
+        return 1;
+      }
+      std::printf("%.6f %.6f %lld\n", probe.time[best_last], probe.time[best_first],
+                  static_cast<long long>(best_len));
       return 0;
     }
     if (what == "sim-time" && argc == 3) {

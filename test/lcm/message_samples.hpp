@@ -203,6 +203,7 @@ inline concord::subsystem_solution_t random_subsystem_solution(std::mt19937_64& 
   msg.status = static_cast<std::int32_t>(rng() % 8) - 4;
   msg.ipopt_iterations = static_cast<std::int32_t>(rng() % 100);
   msg.usable = static_cast<std::int8_t>(rng() & 1);
+  msg.cold_start = static_cast<std::int8_t>(rng() & 1);
   msg.cost = uniform(rng, -1e3, 1e3);
   msg.max_dynamics_residual = uniform(rng, 0.0, 1e-3);
   msg.solve_time = uniform(rng, 0.0, 0.01);

@@ -109,6 +109,7 @@ control::SubsystemSolution answer(Random& r, const Sizes& s) {
   a.status = -1;
   a.ipopt_iterations = 1;
   a.usable = true;
+  a.cold_start = true;
   a.cost = 12.5;
   a.max_dynamics_residual = 1e-3;
   a.solve_time = 2e-3;
@@ -229,6 +230,7 @@ TEST(Translate, AnswerRoundTripKeepsTheSymmetricMobility) {
   EXPECT_EQ(b.status, a.status);
   EXPECT_EQ(b.ipopt_iterations, a.ipopt_iterations);
   EXPECT_EQ(b.usable, a.usable);
+  EXPECT_EQ(b.cold_start, a.cold_start);
   EXPECT_EQ(b.cost, a.cost);
   EXPECT_EQ(b.max_dynamics_residual, a.max_dynamics_residual);
   EXPECT_EQ(b.solve_time, a.solve_time);

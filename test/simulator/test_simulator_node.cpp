@@ -113,7 +113,8 @@ class SimulatorNodeTest : public ::testing::Test {
     core_ = std::make_unique<SimulatorCore>(
         plant_, options_,
         simulator::Output{[this](const std::string& l) { infos_.push_back(l); },
-                          [this](const std::string& l) { events_.push_back(l); }});
+                          [this](const std::string& l) { events_.push_back(l); },
+                          {}});
     peer_ = std::make_unique<Peer>(lcm_);
     peer_->reply = [this, reply](const concord::robot_state_t& s) { reply(*peer_, s); };
     peer_->every_state = every_state;
@@ -360,14 +361,31 @@ TEST_F(SimulatorNodeTest, LockstepTimeoutEndsInTheSafeStop) {
   EXPECT_EQ(core_->statistics().falls, 0);
 }
 
-// Realtime: before the first command the robot holds its posture, however long.
-TEST_F(SimulatorNodeTest, RealtimeHoldsBeforeTheFirstCommand) {
+// Realtime: the clock starts with the first command (the controller's cold first tick takes
+// seconds): before it, tick 0 is re-published, the robot holding its posture; without one within
+// command_timeout, the safe stop and exit 3.
+TEST_F(SimulatorNodeTest, RealtimeWaitsForTheFirstCommand) {
+  options_.clock = Clock::kRealtime;
+  options_.duration = 5;
+  options_.command_timeout = 0.3;
+  options_.quiet = true;
+  ASSERT_EQ(run([](Peer&, const concord::robot_state_t&) {}), simulator::EXIT_COMMAND_TIMEOUT);
+  std::size_t waiting = 0;
+  while (waiting < peer_->states.size() && peer_->states[waiting].tick == 0) ++waiting;
+  EXPECT_GE(waiting, 3u);  // re-published every 0.05 s
+  EXPECT_GT(peer_->states[waiting - 1].base_position[2], 0.34);
+  EXPECT_EQ(count_events("safe stop at t = 0.000 s"), 1);
+  EXPECT_TRUE(core_->at_rest());
+}
+
+// Realtime: with a command for tick 0 the clock starts and runs to the duration.
+TEST_F(SimulatorNodeTest, RealtimeStartsWithTheFirstCommand) {
   options_.clock = Clock::kRealtime;
   options_.duration = 0.3;
   options_.quiet = true;
-  ASSERT_EQ(run([](Peer&, const concord::robot_state_t&) {}), 0);
+  ASSERT_EQ(run([](Peer& p, const concord::robot_state_t& s) { p.send(Peer::stand(s.tick)); }), 0);
   EXPECT_EQ(count_events("safe stop"), 0);
-  EXPECT_EQ(core_->mode(), simulator::Mode::kHold);
+  EXPECT_EQ(core_->tick(), 30);
   EXPECT_GT(by_tick().rbegin()->second.base_position[2], 0.34);
 }
 

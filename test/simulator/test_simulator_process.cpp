@@ -345,13 +345,14 @@ TEST(SimulatorProcess, LockstepWithoutCommandsExitsThree) {
 }
 
 TEST(SimulatorProcess, ViewerWithoutDisplayRunsHeadless) {
-  Process p({"--config", kConfig, "--clock", "realtime", "--duration", "0.2", "--viewer",
-             "--lcm-url", url(7785)},
+  // No controller: the first command never comes, so the safe stop and exit 3 end the run.
+  Process p({"--config", kConfig, "--clock", "realtime", "--duration", "5", "--viewer",
+             "--command-timeout", "0.2", "--lcm-url", url(7785)},
             /*without_display=*/true);
-  EXPECT_EQ(p.wait(30), 0) << p.output();
+  EXPECT_EQ(p.wait(30), 3) << p.output();
   EXPECT_NE(p.output().find("concord_simulator: no display, running headless"), std::string::npos)
       << p.output();
-  EXPECT_NE(p.output().find("summary: ticks 20"), std::string::npos) << p.output();
+  EXPECT_NE(p.output().find("safe stops 1, falls 0"), std::string::npos) << p.output();
 }
 
 }  // namespace

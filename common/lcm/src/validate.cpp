@@ -427,6 +427,7 @@ std::optional<std::string> find_error(const concord::subsystem_solution_t& msg, 
   CONCORD_RETURN_IF_ERROR(check_not_negative(type, "iteration", msg.iteration));
   CONCORD_RETURN_IF_ERROR(check_not_negative(type, "ipopt_iterations", msg.ipopt_iterations));
   CONCORD_RETURN_IF_ERROR(check_boolean(type, "usable", msg.usable));
+  CONCORD_RETURN_IF_ERROR(check_boolean(type, "cold_start", msg.cold_start));
   CONCORD_RETURN_IF_ERROR(check_scalar(type, "cost", msg.cost));
   CONCORD_RETURN_IF_ERROR(
       check_scalar(type, "max_dynamics_residual", msg.max_dynamics_residual, Sign::kNotNegative));
