@@ -203,7 +203,8 @@ std::vector<const concord::robot_state_t*> summarize_ticks(const RunLog& run, Ru
   std::size_t answered = 0;
   for (const std::int64_t t : controlled) answered += command_ticks.count(t);
   s.commanded_fraction =
-      controlled.empty() ? 1.0 : static_cast<double>(answered) / static_cast<double>(controlled.size());
+      controlled.empty() ? 1.0
+                         : static_cast<double>(answered) / static_cast<double>(controlled.size());
   return states;
 }
 
@@ -248,7 +249,7 @@ void summarize_end(const RunLog& run, const std::vector<const concord::robot_sta
   s.at_rest = last.mode == concord::robot_state_t::MODE_SAFE_STOP &&
               last.floor_contact == concord::robot_state_t::FLOOR_TRUNK &&
               std::abs(s.final_roll) <= rule.rest_tilt && std::abs(s.final_pitch) <= rule.rest_tilt;
-  static const char* const kKinds[] = {"?",        "silent",        "back", "fallback",
+  static const char* const kKinds[] = {"?",         "silent",  "back",          "fallback",
                                        "safe stop", "dropped", "floor contact", "fall"};
   for (const auto& logged : run.health) {
     const concord::health_t& h = logged.msg;
@@ -256,8 +257,7 @@ void summarize_end(const RunLog& run, const std::vector<const concord::robot_sta
     ++s.health_counts[static_cast<std::size_t>(kind)];
     char line[400];
     std::snprintf(line, sizeof line, "t %.3f s  %-11s %-13s %s%s%s", h.sim_time, h.source.c_str(),
-                  kKinds[kind], h.subject.c_str(), h.subject.empty() ? "" : ": ",
-                  h.detail.c_str());
+                  kKinds[kind], h.subject.c_str(), h.subject.empty() ? "" : ": ", h.detail.c_str());
     s.health_lines.push_back(line);
   }
 }
@@ -276,10 +276,9 @@ void summarize_falls(const std::vector<const concord::robot_state_t*>& states, R
     s.min_height = std::min(s.min_height, st->base_position[2]);
     s.max_abs_roll = std::max(s.max_abs_roll, std::abs(roll) * kDeg);
     s.max_abs_pitch = std::max(s.max_abs_pitch, std::abs(pitch) * kDeg);
-    const bool now =
-        control::fallen(st->base_position[2], st->base_quaternion,
-                        static_cast<control::PlantMode>(st->mode),
-                        static_cast<control::FloorContact>(st->floor_contact));  // validated
+    const bool now = control::fallen(
+        st->base_position[2], st->base_quaternion, static_cast<control::PlantMode>(st->mode),
+        static_cast<control::FloorContact>(st->floor_contact));  // validated
     if (now && !fallen) {
       ++s.falls;
       if (s.first_fall_time < 0) s.first_fall_time = st->sim_time;

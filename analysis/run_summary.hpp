@@ -66,9 +66,9 @@ struct RunSummary {
   std::uint64_t invalid_robot_states =
       0;  ///< failed lcmutil::find_error (left out of what follows)
   std::uint64_t joint_commands = 0;
-  std::uint64_t damping_commands = 0;           ///< commands in MODE_DAMPING
-  std::uint64_t ticks = 0;                      ///< distinct ticks of the robot states
-  std::uint64_t ticks_missed = 0;               ///< of those, ticks no joint command answered
+  std::uint64_t damping_commands = 0;  ///< commands in MODE_DAMPING
+  std::uint64_t ticks = 0;             ///< distinct ticks of the robot states
+  std::uint64_t ticks_missed = 0;      ///< of those, ticks no joint command answered
   /// Of the ticks before the safe stop (when the simulator stops waiting for commands), the
   /// share a joint command answered; 1 without ticks. The launch's exit status 3 below 0.9.
   double commanded_fraction = 1;

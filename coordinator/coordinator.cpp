@@ -53,7 +53,8 @@ void Coordinator::reset() {
   record_.command.safe_stop = false;
 }
 
-void Coordinator::health(control::HealthKind kind, const std::string& subject, const std::string& detail) {
+void Coordinator::health(control::HealthKind kind, const std::string& subject,
+                         const std::string& detail) {
   health_.push_back({kind, subject, detail});
 }
 
@@ -255,7 +256,7 @@ bool Coordinator::end_iteration(double round_trip_s) {
       if (plan_time_[i] == r.sim_time) continue;  // its answer of this tick is in the command
       const std::string& name = scenario_.solvers[i];
       const bool missing = !answered_[i];
-      const char* why = missing                  ? "no answer"
+      const char* why = missing              ? "no answer"
                         : answers_[i].usable ? "a cold start, on probation"
                                              : "an unusable answer";
       if (missing && ++missed_ticks_[i] == kSilentTicks) {
@@ -272,8 +273,7 @@ bool Coordinator::end_iteration(double round_trip_s) {
           std::snprintf(text, sizeof text,
                         "%s: its joints from its plan of t = %.3f s (%d tick(s) from its plans "
                         "since the last such line)",
-                        why, plan_time_[i],
-                        fallbacks_since_told_[i]);
+                        why, plan_time_[i], fallbacks_since_told_[i]);
           health(control::HealthKind::kFallback, name, text);
           told_fallback_at_[i] = r.sim_time;
           fallbacks_since_told_[i] = 0;

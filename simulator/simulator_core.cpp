@@ -122,7 +122,8 @@ bool SimulatorCore::at_rest() const {
   return in_safe_stop() && sim_time() - safe_start_ >= ss.stand_time + ss.lower_time;
 }
 
-void SimulatorCore::health(control::HealthKind kind, const std::string& subject, const std::string& detail) const {
+void SimulatorCore::health(control::HealthKind kind, const std::string& subject,
+                           const std::string& detail) const {
   if (output_.health) output_.health({kind, subject, detail});
 }
 

@@ -176,7 +176,8 @@ class SimulatorCore {
 
  private:
   void end_of_tick();
-  void health(control::HealthKind kind, const std::string& subject, const std::string& detail) const;
+  void health(control::HealthKind kind, const std::string& subject,
+              const std::string& detail) const;
   /// The safe stop's command at `elapsed` s after its start.
   void set_safe_stop_command(double elapsed);
 

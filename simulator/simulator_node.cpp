@@ -191,10 +191,9 @@ bool SimulatorNode::await_command() {
     }
     if (now >= give_up) {
       char line[160];
-      std::snprintf(line, sizeof(line),
-                    "no joint command for tick %lld in %g s (%s clock; exit 3 at rest)",
-                    static_cast<long long>(awaited_tick_), options.command_timeout,
-                    to_string(options.clock));
+      std::snprintf(
+          line, sizeof(line), "no joint command for tick %lld in %g s (%s clock; exit 3 at rest)",
+          static_cast<long long>(awaited_tick_), options.command_timeout, to_string(options.clock));
       publish_health({control::HealthKind::kPeerSilent, "coordinator", line});
       core_.safe_stop(line);
       timed_out_ = true;

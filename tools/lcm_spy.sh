@@ -12,15 +12,16 @@ readonly jchart_jar=${CONCORD_JCHART2D_JAR:-/usr/share/java/jchart2d.jar}
 
 usage() {
   cat <<EOF
-usage: tools/lcm_spy.sh [--lcm-url URL] [--build-dir DIR] [--help]
+usage: tools/lcm_spy.sh [--run RUN_DIR | --lcm-url URL] [--build-dir DIR] [--help]
 
 Starts lcm-spy (lcm.spy.Spy from lcm.jar) on Java 17 with concord's generated LCM types
 (DIR/lcmtypes/concord_lcmtypes.jar) on the classpath, so that every concord channel is decoded.
 Before starting it checks that the jar holds one concord type per lcmtypes/*.lcm file and prints
 how many it found. It runs in the foreground until its window is closed (or Ctrl-C).
 
+  --run RUN_DIR    listen to that run of tools/launch.sh: the URL in RUN_DIR/lcm_url (each
+                   launch picks a port of its own and writes it there)
   --lcm-url URL    default: \$LCM_DEFAULT_URL, else udpm://239.255.76.67:7667?ttl=0
-                   (the same default as tools/launch.sh)
   --build-dir DIR  the build tree holding lcmtypes/concord_lcmtypes.jar
                    (default: \$CONCORD_BUILD_DIR, else <repo>/build)
   --help           this text
@@ -57,7 +58,7 @@ while (($# > 0)); do
     has_value=1
   fi
   case $opt in
-    --lcm-url | --build-dir)
+    --lcm-url | --build-dir | --run)
       if ((!has_value)); then
         (($# > 0)) || die_usage "$opt needs a value"
         value=$1
@@ -74,6 +75,10 @@ while (($# > 0)); do
   case $opt in
     --lcm-url) url=$value ;;
     --build-dir) build=$value ;;
+    --run)
+      [[ -s $value/lcm_url ]] || die_usage "--run $value: no lcm_url in it (not a run directory of tools/launch.sh?)"
+      url=$(head -n 1 "$value/lcm_url")
+      ;;
   esac
 done
 [[ -n $url ]] || die_usage "--lcm-url: empty URL"

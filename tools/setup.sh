@@ -15,7 +15,7 @@ packages=(
   libsuitesparse-dev
   libyaml-cpp-dev
   libgtest-dev libbenchmark-dev
-  clang-format python3-matplotlib python3-numpy xvfb x11-apps iproute2 procps
+  clang-format python3-matplotlib python3-numpy xvfb x11-apps iproute2 procps nftables util-linux
 )
 
 if [[ "${1:-}" == "--help" || "${1:-}" == "-h" ]]; then

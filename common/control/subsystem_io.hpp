@@ -41,7 +41,7 @@ struct AdmmIterate {
   AdmmInputs admm;
   int max_ipopt_iterations = 1;   ///< for this call (1 in steady state)
   int cold_ipopt_iterations = 1;  ///< at least this many when the solver has no warm start
-  double time_budget = 0;        ///< s, 0 = none
+  double time_budget = 0;         ///< s, 0 = none
 };
 
 /// One subsystem's answer to one iterate.

@@ -43,16 +43,14 @@ static_assert(
     static_cast<int>(control::FloorContact::kTrunk) == concord::robot_state_t::FLOOR_TRUNK &&
     static_cast<int>(control::FloorContact::kLinks) == concord::robot_state_t::FLOOR_LINKS);
 
-static_assert(static_cast<int>(control::HealthKind::kPeerSilent) ==
-                  concord::health_t::KIND_PEER_SILENT &&
-              static_cast<int>(control::HealthKind::kPeerBack) == concord::health_t::KIND_PEER_BACK &&
-              static_cast<int>(control::HealthKind::kFallback) == concord::health_t::KIND_FALLBACK &&
-              static_cast<int>(control::HealthKind::kSafeStop) ==
-                  concord::health_t::KIND_SAFE_STOP &&
-              static_cast<int>(control::HealthKind::kDropped) == concord::health_t::KIND_DROPPED &&
-              static_cast<int>(control::HealthKind::kFloorContact) ==
-                  concord::health_t::KIND_FLOOR_CONTACT &&
-              static_cast<int>(control::HealthKind::kFall) == concord::health_t::KIND_FALL);
+static_assert(
+    static_cast<int>(control::HealthKind::kPeerSilent) == concord::health_t::KIND_PEER_SILENT &&
+    static_cast<int>(control::HealthKind::kPeerBack) == concord::health_t::KIND_PEER_BACK &&
+    static_cast<int>(control::HealthKind::kFallback) == concord::health_t::KIND_FALLBACK &&
+    static_cast<int>(control::HealthKind::kSafeStop) == concord::health_t::KIND_SAFE_STOP &&
+    static_cast<int>(control::HealthKind::kDropped) == concord::health_t::KIND_DROPPED &&
+    static_cast<int>(control::HealthKind::kFloorContact) == concord::health_t::KIND_FLOOR_CONTACT &&
+    static_cast<int>(control::HealthKind::kFall) == concord::health_t::KIND_FALL);
 
 void to_message(const control::RobotState& s, std::int64_t tick, concord::robot_state_t& msg) {
   msg.tick = tick;

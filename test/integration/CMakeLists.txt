@@ -4,8 +4,7 @@ add_executable(integration_log_probe log_probe.cpp)
 target_link_libraries(integration_log_probe PRIVATE concord_analysis)
 concord_warnings(integration_log_probe)
 
-foreach(script test_launch_lockstep test_launch_realtime_solver_death
-               test_launch_sequential_dispatch)
+foreach(script test_launch_lockstep test_launch_sequential_dispatch)
   add_test(NAME ${script} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script}.sh)
   set_tests_properties(${script} PROPERTIES
     LABELS integration TIMEOUT 300 RUN_SERIAL TRUE
@@ -18,6 +17,24 @@ foreach(script test_launch_distributed test_launch_arm_distributed test_launch_m
   add_test(NAME ${script} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script}.sh)
   set_tests_properties(${script} PROPERTIES
     LABELS integration TIMEOUT 600 RUN_SERIAL TRUE
+    ENVIRONMENT "CONCORD_BUILD_DIR=${CMAKE_BINARY_DIR}")
+endforeach()
+
+# Faults (DESIGN.md section 9, docs/faults.md): each process killed in a realtime run, and the
+# launch inside a network namespace that drops 1, 5 and 20 % of the datagrams (root only: skipped,
+# exit 77, otherwise).
+foreach(process solver coordinator simulator logger)
+  add_test(NAME test_launch_kill_${process}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_launch_kill.sh ${process})
+  set_tests_properties(test_launch_kill_${process} PROPERTIES
+    LABELS "integration;faults" TIMEOUT 300 RUN_SERIAL TRUE
+    ENVIRONMENT "CONCORD_BUILD_DIR=${CMAKE_BINARY_DIR}")
+endforeach()
+foreach(percent 1 5 20)
+  add_test(NAME test_launch_loss_${percent}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_launch_loss.sh ${percent})
+  set_tests_properties(test_launch_loss_${percent} PROPERTIES
+    LABELS "integration;faults" TIMEOUT 400 RUN_SERIAL TRUE SKIP_RETURN_CODE 77
     ENVIRONMENT "CONCORD_BUILD_DIR=${CMAKE_BINARY_DIR}")
 endforeach()
 

@@ -86,6 +86,23 @@ TEST(MessageFilter, ARestartedPublisherIsHeardAgain) {
   EXPECT_EQ(filter.counts(channels::ROBOT_STATE).ok, 5u);  // counters are kept
 }
 
+// One valid-looking message far ahead (seq 2^62) must not silence the real publisher; a jump that
+// persists (three in a row continuing one another) is a publisher that really jumped.
+TEST(MessageFilter, AJumpFarAheadIsAcceptedOnlyWhenItPersists) {
+  MessageFilter filter;
+  const std::string key = channels::JOINT_COMMAND;
+  EXPECT_EQ(filter.classify(key, 500, std::nullopt), Verdict::kOk);
+  EXPECT_EQ(filter.classify(key, std::int64_t{1} << 62, std::nullopt), Verdict::kStale);
+  for (std::int64_t seq = 501; seq < 600; ++seq)
+    EXPECT_EQ(filter.classify(key, seq, std::nullopt), Verdict::kOk) << seq;
+  EXPECT_EQ(filter.counts(key).jumps, 1u);
+  EXPECT_EQ(filter.classify(key, 100000, std::nullopt), Verdict::kStale);
+  EXPECT_EQ(filter.classify(key, 100001, std::nullopt), Verdict::kStale);
+  EXPECT_EQ(filter.classify(key, 100002, std::nullopt), Verdict::kOk);
+  EXPECT_EQ(filter.classify(key, 600, std::nullopt), Verdict::kStale);  // the old sequence now
+  EXPECT_EQ(filter.counts(key).jumps, 3u);
+}
+
 TEST(MessageFilter, CheckValidatesAndClassifies) {
   std::mt19937_64 rng(11);
   MessageFilter filter;

@@ -32,6 +32,26 @@ Verdict MessageFilter::classify(std::string_view key, std::int64_t seq,
     s.last_error = *validation_error;
     return Verdict::kInvalid;
   }
+  if (s.last_seq && seq > *s.last_seq + kMaxJump) {
+    // Far ahead: one such message (forged, or from another run) must not lock the stream out;
+    // a publisher that really jumped is heard once kJumpPersistence messages continue the jump.
+    if (s.jump_candidate && seq == *s.jump_candidate + 1) {
+      ++s.jump_run;
+    } else {
+      s.jump_run = 1;
+    }
+    s.jump_candidate = seq;
+    if (s.jump_run < kJumpPersistence) {
+      ++s.jumps;
+      ++s.stale;
+      return Verdict::kStale;
+    }
+    s.jump_candidate.reset();
+    s.jump_run = 0;
+    ++s.ok;
+    s.last_seq = seq;
+    return Verdict::kOk;
+  }
   if (s.last_seq && seq <= *s.last_seq) {
     // seq 0 after a later one: the publisher restarted (every concord publisher counts from 0);
     // hear it again instead of dropping it forever.

@@ -418,8 +418,10 @@ std::optional<std::string> find_error(const concord::subsystem_solution_t& msg, 
   CONCORD_RETURN_IF_ERROR(check_size(type, "tau", msg.tau, "num_joints", nj));
   CONCORD_RETURN_IF_ERROR(check_size(type, "q_next", msg.q_next, "num_joints", nj));
   CONCORD_RETURN_IF_ERROR(check_size(type, "v_next", msg.v_next, "num_joints", nj));
-  CONCORD_RETURN_IF_ERROR(check_rows(type, "q_plan", msg.q_plan, "num_stages", n, "num_joints", nj));
-  CONCORD_RETURN_IF_ERROR(check_rows(type, "v_plan", msg.v_plan, "num_stages", n, "num_joints", nj));
+  CONCORD_RETURN_IF_ERROR(
+      check_rows(type, "q_plan", msg.q_plan, "num_stages", n, "num_joints", nj));
+  CONCORD_RETURN_IF_ERROR(
+      check_rows(type, "v_plan", msg.v_plan, "num_stages", n, "num_joints", nj));
   CONCORD_RETURN_IF_ERROR(
       check_rows(type, "tau_plan", msg.tau_plan, "num_intervals", ni, "num_joints", nj));
 

@@ -27,6 +27,9 @@ struct StreamCounts {
   std::uint64_t stale = 0;
   std::uint64_t invalid = 0;
   std::uint64_t restarts = 0;  ///< seq 0 after a later seq: the publisher restarted (accepted)
+  std::uint64_t jumps = 0;     ///< of the stale ones: far ahead, not (yet) a persistent jump
+  std::optional<std::int64_t> jump_candidate;  ///< the last far-ahead seq
+  int jump_run = 0;                      ///< consecutive far-ahead messages continuing one another
   std::optional<std::int64_t> last_seq;  ///< seq of the last accepted message, if any
   std::string last_error;                ///< why the last invalid message was dropped
 };
@@ -41,9 +44,15 @@ struct StreamCounts {
 /// later messages look stale. Not thread-safe; LCM handlers run on the thread that calls handle().
 class MessageFilter {
  public:
+  static constexpr std::int64_t kMaxJump = 1000;
+  static constexpr int kJumpPersistence = 3;
+
   /// Classifies one decoded message of stream `key` with sequence number seq, given the result of
   /// validating it (std::nullopt: valid), and counts it. Invalid takes precedence over stale. A seq
-  /// of 0 after a later one is a restarted publisher: accepted and counted in `restarts`.
+  /// of 0 after a later one is a restarted publisher: accepted and counted in `restarts`. A seq
+  /// more than kMaxJump beyond the last accepted one is stale (counted in `jumps`) until
+  /// kJumpPersistence such messages in a row continue one another (seq, seq + 1, ...): one forged
+  /// or stray message never locks the stream out.
   Verdict classify(std::string_view key, std::int64_t seq,
                    const std::optional<std::string>& validation_error);
 

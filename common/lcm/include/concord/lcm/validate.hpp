@@ -70,11 +70,12 @@ std::optional<std::string> find_error(const concord::admm_iterate_t& msg, int ex
 /// negative. Sizes: base_twist and base_pose have num_stages rows of 6 and 7 entries;
 /// num_intervals is num_stages - 1 (0 without stages) and free_twist, mobility, wrench have
 /// num_intervals rows of 6, 21 and 6 entries; joint_index, tau, q_next, v_next have num_joints
-/// entries; q_plan and v_plan num_stages rows, tau_plan num_intervals rows, of num_joints entries. Values: every double finite (also when usable is 0: a solver answering with a failed
-/// iterate must still send finite numbers, e.g. zeros); iteration and ipopt_iterations not
-/// negative; usable 0 or 1; max_dynamics_residual, solve_time, eval_time, receive_to_send not
-/// negative; the quaternion base_pose[k][3..6] of unit norm; joint_index entries not negative and
-/// all different. status is not checked (any Ipopt ApplicationReturnStatus).
+/// entries; q_plan and v_plan num_stages rows, tau_plan num_intervals rows, of num_joints entries.
+/// Values: every double finite (also when usable is 0: a solver answering with a failed iterate
+/// must still send finite numbers, e.g. zeros); iteration and ipopt_iterations not negative; usable
+/// 0 or 1; max_dynamics_residual, solve_time, eval_time, receive_to_send not negative; the
+/// quaternion base_pose[k][3..6] of unit norm; joint_index entries not negative and all different.
+/// status is not checked (any Ipopt ApplicationReturnStatus).
 std::optional<std::string> find_error(const concord::subsystem_solution_t& msg,
                                       int expected_stages = -1, int expected_joints = -1);
 
