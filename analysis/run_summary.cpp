@@ -12,6 +12,7 @@
 
 #include "analysis/text.hpp"
 #include "common/control/fall.hpp"
+#include "concord/lcm/channels.hpp"
 #include "concord/lcm/validate.hpp"
 
 namespace concord::analysis {
@@ -224,6 +225,28 @@ void summarize_walking(const std::vector<const concord::robot_state_t*>& states,
   const double yaw = yaw_of(first);
   s.forward_distance = s.displacement_x * std::cos(yaw) + s.displacement_y * std::sin(yaw);
   if (span > 0) s.mean_forward_speed = s.forward_distance / span;
+}
+
+/// Gaps in a publisher's sequence numbers, in log order (a restart, seq going back, is no gap).
+template <class Msg>
+std::uint64_t seq_gaps(const std::vector<Logged<Msg>>& logged) {
+  std::uint64_t lost = 0;
+  for (std::size_t i = 1; i < logged.size(); ++i) {
+    const std::int64_t gap = logged[i].msg.seq - logged[i - 1].msg.seq - 1;
+    if (gap > 0 && gap < 1000) lost += static_cast<std::uint64_t>(gap);
+  }
+  return lost;
+}
+
+void summarize_logger_losses(const RunLog& run, RunSummary& s) {
+  const std::pair<const char*, std::uint64_t> counts[] = {
+      {channels::ROBOT_STATE, seq_gaps(run.robot_states)},
+      {channels::JOINT_COMMAND, seq_gaps(run.joint_commands)},
+      {channels::ADMM_STATUS, seq_gaps(run.admm_status)},
+      {channels::MPC_TIMING, seq_gaps(run.mpc_timing)}};
+  for (const auto& [channel, n] : counts) {
+    if (n > 0) s.logger_lost.emplace_back(channel, n);
+  }
 }
 
 /// The safe stop and the last state (states not empty).
@@ -502,6 +525,7 @@ RunSummary summarize(const RunLog& run) {
     summarize_holds(run, states, s);
     summarize_pushes(run, states, s);
   }
+  summarize_logger_losses(run, s);
   summarize_timing(run, s);
   summarize_admm(run, state_ticks, s);
   summarize_consensus(run, s);
@@ -555,6 +579,11 @@ void print_text(std::ostream& out, const RunSummary& s) {
       << fmt("%.1f", s.final_pitch) << " deg, on the floor: "
       << (s.final_floor_contacts.empty() ? "the feet only" : s.final_floor_contacts)
       << (s.at_rest ? " (at rest on its belly)" : " (not at rest)") << "\n";
+  }
+  if (!s.logger_lost.empty()) {
+    o << "logger lost";
+    for (const auto& [channel, n] : s.logger_lost) o << " " << n << " " << channel;
+    o << " (gaps in their sequence numbers: the log misses them, the run may not have)\n";
   }
   if (!s.health_lines.empty()) {
     const std::size_t shown = std::min<std::size_t>(s.health_lines.size(), 12);
@@ -681,6 +710,9 @@ void print_json(std::ostream& out, const RunSummary& s) {
   json.number("max_abs_roll_deg", s.max_abs_roll);
   json.number("max_abs_pitch_deg", s.max_abs_pitch);
   json.number("final_joint_speed_radps", s.final_joint_speed);
+  std::uint64_t lost = 0;
+  for (const auto& entry : s.logger_lost) lost += entry.second;
+  json.integer("logger_lost", static_cast<std::int64_t>(lost));
   json.boolean("safe_stop", s.safe_stop);
   json.number("safe_stop_time_s", s.safe_stop_time);
   json.boolean("at_rest", s.at_rest);

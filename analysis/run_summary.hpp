@@ -69,8 +69,10 @@ struct RunSummary {
   std::uint64_t damping_commands = 0;  ///< commands in MODE_DAMPING
   std::uint64_t ticks = 0;             ///< distinct ticks of the robot states
   std::uint64_t ticks_missed = 0;      ///< of those, ticks no joint command answered
-  /// Of the ticks before the safe stop (when the simulator stops waiting for commands), the
-  /// share a joint command answered; 1 without ticks. The launch's exit status 3 below 0.9.
+  /// Of the ticks from the first command to the safe stop, the share whose command reached the
+  /// simulator within its period (robot_state_t.command_age of the next state is 1: the
+  /// simulator's view, whatever the logger lost); 0 when states came and no command ever did, 1
+  /// without states. The launch's exit status 3 below 0.9.
   double commanded_fraction = 1;
   double sim_time_start = 0, sim_time_end = 0;  ///< s, first and last robot state
   double control_rate = 0;                      ///< Hz of the robot states in simulated time
@@ -97,6 +99,10 @@ struct RunSummary {
   /// The safe stop's end state (DESIGN.md section 9): in it, roll and pitch within 20 degrees,
   /// only the trunk besides the feet on the floor.
   bool at_rest = false;
+
+  /// Messages the logger did not record, from the gaps in each publisher's sequence numbers
+  /// (ROBOT_STATE, JOINT_COMMAND, ADMM_STATUS, MPC_TIMING): channel and count, where any.
+  std::vector<std::pair<std::string, std::uint64_t>> logger_lost;
 
   // Health (HEALTH): counts per kind (health_t::KIND_*, index 1..7) and the events in log order.
   std::array<std::uint64_t, 8> health_counts{};

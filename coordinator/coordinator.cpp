@@ -1,5 +1,7 @@
 #include "coordinator/coordinator.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "common/clock/clock.hpp"
@@ -27,6 +29,8 @@ Coordinator::Coordinator(const config::Scenario& scenario)
   told_fallback_at_.assign(n, -1.0);
   fallbacks_since_told_.assign(n, 0);
   probation_.assign(n, 0);
+  lost_.assign(
+      static_cast<std::size_t>(std::max(1.0, std::round(kLossWindow * scenario_.mpc_rate))), false);
   record_.subsystems = scenario_.solvers;
   const int nj = robot_.num_joints();
   control::JointCommand& c = record_.command;
@@ -50,7 +54,21 @@ void Coordinator::reset() {
   plan_time_.assign(plan_time_.size(), -1.0);
   missed_ticks_.assign(missed_ticks_.size(), 0);
   probation_.assign(probation_.size(), 0);
+  lost_next_ = lost_filled_ = lost_in_window_ = 0;
   record_.command.safe_stop = false;
+}
+
+bool Coordinator::losing_too_many() {
+  if (lost_filled_ == lost_.size()) {
+    lost_in_window_ -= lost_[lost_next_] ? 1 : 0;
+  } else {
+    ++lost_filled_;
+  }
+  lost_[lost_next_] = lost_this_tick_;
+  lost_in_window_ += lost_this_tick_ ? 1 : 0;
+  lost_next_ = (lost_next_ + 1) % lost_.size();
+  lost_this_tick_ = false;
+  return static_cast<double>(lost_in_window_) > kLossShare * static_cast<double>(lost_.size());
 }
 
 void Coordinator::health(control::HealthKind kind, const std::string& subject,
@@ -259,6 +277,7 @@ bool Coordinator::end_iteration(double round_trip_s) {
       const char* why = missing              ? "no answer"
                         : answers_[i].usable ? "a cold start, on probation"
                                              : "an unusable answer";
+      if (missing && missed_ticks_[i] == 0) lost_this_tick_ = true;
       if (missing && ++missed_ticks_[i] == kSilentTicks) {
         char text[120];
         std::snprintf(text, sizeof text, "no answer for %d ticks (the last usable at t = %.3f s)",
@@ -311,6 +330,15 @@ bool Coordinator::end_iteration(double round_trip_s) {
 
 const control::TickRecord& Coordinator::finish_tick(double tick_time_s) {
   control::TickRecord& r = record_;
+  if (!first_ && losing_too_many() && !r.command.safe_stop) {
+    r.command.safe_stop = true;
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "answers lost in %zu of the last %zu ticks (more than %.0f %%): the links lose "
+                  "too much to control the robot",
+                  lost_in_window_, lost_.size(), 100 * kLossShare);
+    health(control::HealthKind::kSafeStop, "coordinator", text);
+  }
   const bool nobody_answered = r.stop_reason == StopReason::kSolverTimeout;
   have_command_ = have_command_ || !nobody_answered;
   first_ = first_ && nobody_answered;  // retry cold if nobody answered

@@ -39,8 +39,11 @@ class Coordinator {
   /// failure) ends the tick without an ADMM update (the duals and the consensus stay as they
   /// were): that solver's joints are commanded from its last plan, at the plan's time of this
   /// tick (plan_fallback.hpp), for at most the scenario's plan_hold; beyond it, or with no plan at
-  /// all after the first tick, the command is the safe stop (safe_stop()). A solver that answers
-  /// from a cold start after the first tick (it restarted) is treated so for kProbationTicks ticks.
+  /// all after the first tick, the command is the safe stop (safe_stop()); so too when answers are
+  /// lost too often: in more than kLossShare of the ticks of the last kLossWindow s a solver that
+  /// had answered the tick before did not answer (a lossy link, not a dead solver). A solver that
+  /// answers from a cold start after the first tick (it restarted) is treated so for
+  /// kProbationTicks ticks.
   bool end_iteration(double round_trip_s);
   /// The command of the tick with its status and timing.
   const control::TickRecord& finish_tick(double tick_time_s);
@@ -86,6 +89,8 @@ class Coordinator {
   void stitch(const control::SubsystemSolution& answer);
   /// Commands solver i's joints from its last plan; false when it has none or it ran out.
   bool fall_back(int i);
+  /// Counts the tick in the loss window; true when answers are lost too often.
+  bool losing_too_many();
   void health(control::HealthKind kind, const std::string& subject, const std::string& detail);
 
   config::Scenario scenario_;
@@ -102,6 +107,11 @@ class Coordinator {
   std::vector<double> told_fallback_at_;           ///< s, its last fallback health line (-1)
   std::vector<int> fallbacks_since_told_;
   std::vector<int> probation_;  ///< answered ticks left before a cold-started solver is used
+  std::vector<bool> lost_;      ///< ring over the last kLossWindow s of ticks: an answer lost?
+  std::size_t lost_next_ = 0, lost_filled_ = 0, lost_in_window_ = 0;
+  bool lost_this_tick_ = false;
+  static constexpr double kLossWindow = 2.0;  ///< s
+  static constexpr double kLossShare = 0.04;
   /// Ticks without an answer before a solver is reported silent (one is a missed deadline).
   static constexpr int kSilentTicks = 3;
   /// Ticks a solver that (re)started cold answers before its answers are used: its first, cold

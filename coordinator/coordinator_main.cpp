@@ -29,7 +29,7 @@ int main(int argc, char** argv) {
               "previous one answered (same iterates; each solver computes alone, a measurement)")
       .choice("--clock", clock, {"lockstep", "realtime"},
               "the simulator's clock, for the waits: lockstep (default; the scenario's\n"
-              "solver_timeout and resend_period) or realtime (0.8 and 0.4 control periods)")
+              "solver_timeout and resend_period) or realtime (1.5 and 0.5 control periods)")
       .flag("--quiet", quiet, "no start-up and progress lines")
       .flag("--list-solvers", list, "print the scenario's solver subsystems and exit")
       .flag("--print-config", print_config, "print the scenario's robot config file and exit");

@@ -22,7 +22,7 @@ Deadlines Deadlines::lockstep(const config::Scenario& s) {
 
 Deadlines Deadlines::realtime(const config::Scenario& s) {
   const double period = 1.0 / s.mpc_rate;
-  return {0.8 * period, s.startup_timeout, 0.4 * period};
+  return {1.5 * period, s.startup_timeout, 0.5 * period};
 }
 
 TickRunner::TickRunner(Coordinator& coordinator, SolverLink& link, Dispatch dispatch, Output output)

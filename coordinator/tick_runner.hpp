@@ -45,8 +45,10 @@ struct Deadlines {
   double resend = 0.05;  ///< re-send an iterate to a solver that has not answered after this long
   /// Lockstep: the scenario's solver_timeout, startup_timeout and resend_period.
   static Deadlines lockstep(const config::Scenario& scenario);
-  /// Realtime: sized to the control period T = 1 / mpc_rate: answer 0.8 T, re-send 0.4 T (a lost
-  /// datagram costs a re-send, a lost re-send one tick's fallback); startup as in lockstep.
+  /// Realtime: sized to the control period T = 1 / mpc_rate: answer 1.5 T, re-send 0.5 T (a lost
+  /// datagram costs a re-send, a lost re-send one tick's fallback; an answer a little late is
+  /// better than the plan, and the simulator applies the last command meanwhile); startup as in
+  /// lockstep.
   static Deadlines realtime(const config::Scenario& scenario);
 };
 

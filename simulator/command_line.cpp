@@ -27,7 +27,8 @@ cli::Parser make_parser(CommandLine& cl, std::string& clock) {
       .option("--duration", cl.options.duration, "S",
               "simulated seconds to run; 0 runs until killed (default 0)")
       .option("--deadline", cl.options.deadline, "S",
-              "realtime: command staleness before the safe stop (default 0.05)")
+              "realtime: command staleness before the safe stop (default 0.1:\n"
+              "ten control periods; a lost datagram or a slow tick is not a fault)")
       .option("--hold-kp", cl.options.hold_kp, "K",
               "posture hold before the first command and after a reset,\nN m/rad (default 200)")
       .option("--hold-kd", cl.options.hold_kd, "K", "its damping, N m s/rad (default 5)")

@@ -114,6 +114,7 @@ PlantState SimulatorCore::state() const {
   PlantState s = plant_.state();
   s.time = sim_time();
   s.mode = mode_;
+  s.command_age = command_tick_ >= 0 ? static_cast<int>(tick() - command_tick_) : -1;
   return s;
 }
 
@@ -135,7 +136,7 @@ void SimulatorCore::event(const std::string& line) const {
   if (output_.event) output_.event("concord_simulator: " + line);
 }
 
-void SimulatorCore::apply(const JointCommand& command, double wall_time) {
+void SimulatorCore::apply(const JointCommand& command, double wall_time, std::int64_t tick) {
   if (in_safe_stop()) {
     drop(Drop::kIgnored, "the safe stop is on; only a reset ends it");
     return;
@@ -148,6 +149,7 @@ void SimulatorCore::apply(const JointCommand& command, double wall_time) {
   }
   plant_.set_command(command);
   mode_ = command.damping ? Mode::kDamping : Mode::kCommand;
+  command_tick_ = tick;
   ++stats_.applied;
 }
 
@@ -242,6 +244,7 @@ void SimulatorCore::reset(const std::string& keyframe) {
   plant_.reset(key);  // throws on an unknown keyframe, before changing anything
   mode_ = Mode::kHold;
   have_command_ = false;
+  command_tick_ = -1;
   is_fallen_ = fallen(state());
   ++stats_.resets;
   ++stats_.controls;

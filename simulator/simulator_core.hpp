@@ -43,9 +43,9 @@ const char* to_string(Clock clock);
 
 struct SimulatorOptions {
   Clock clock = Clock::kLockstep;
-  double rate = 100;       ///< Hz, control rate: states published, commands expected
-  double duration = 0;     ///< s simulated; 0 runs until stopped
-  double deadline = 0.05;  ///< s wall clock, realtime: command staleness before the safe stop
+  double rate = 100;      ///< Hz, control rate: states published, commands expected
+  double duration = 0;    ///< s simulated; 0 runs until stopped
+  double deadline = 0.1;  ///< s wall clock, realtime: command staleness before the safe stop
   /// Gains of the keyframe posture hold before the first command and after a reset (N m/rad,
   /// N m s/rad). The plant's own default (kp 20, kd 3) lets the trunk sink to 0.20 m in 0.5 s.
   double hold_kp = 200, hold_kd = 5;
@@ -137,7 +137,8 @@ class SimulatorCore {
   /// MujocoPlant::set_command; the node validates first). wall_time: s, any steady origin, for the
   /// watchdog. A MODE_SAFE_STOP command starts the safe stop; during the safe stop every command is
   /// dropped (counted as ignored): only a reset ends it.
-  void apply(const JointCommand& command, double wall_time);
+  /// tick: the command's (for robot_state_t.command_age; -1 unknown).
+  void apply(const JointCommand& command, double wall_time, std::int64_t tick = -1);
   /// Starts the safe stop (nothing when it is on already): an event line and a health event.
   void safe_stop(const std::string& why);
   /// Counts a dropped joint command; the first drop of each kind prints an event line with `why`.
@@ -194,7 +195,8 @@ class SimulatorCore {
   std::vector<std::string> floor_contacts_;  ///< as in the last state: health on each change
   Eigen::VectorXd safe_from_, safe_stand_, safe_rest_;  ///< joints at its start, stand, rest
   JointCommand safe_command_;
-  double safe_start_ = 0;  ///< s simulated
+  double safe_start_ = 0;           ///< s simulated
+  std::int64_t command_tick_ = -1;  ///< the tick of the command in force (-1: none or unknown)
   std::int64_t next_progress_step_ = 0;
   bool told_invalid_ = false, told_stale_ = false, told_mismatched_ = false, told_ignored_ = false;
   bool told_control_ = false;

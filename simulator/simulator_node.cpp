@@ -84,7 +84,7 @@ void SimulatorNode::on_command(const lcm::ReceiveBuffer* rbuf, const std::string
   }
   JointCommand command;
   messages::from_message(msg, command);
-  core_.apply(command, wall_now());
+  core_.apply(command, wall_now(), msg.tick);
 }
 
 void SimulatorNode::on_control(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {

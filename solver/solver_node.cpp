@@ -24,17 +24,25 @@ void SolverNode::on_iterate(const lcm::ReceiveBuffer* rbuf, const std::string&) 
   auto event = [&](const std::string& line) {
     if (events_) events_(line);
   };
+  // Drops are counted always, told for the first ones and then for every 100th (a flood of bad
+  // messages must not flood the log).
+  auto dropped = [&](const std::string& line) {
+    const std::uint64_t n = filter_.total_dropped();
+    if (n <= kToldDrops || n % 100 == 0)
+      event(line + (n == kToldDrops ? " (from now on every 100th drop is told)" : "") + " [" +
+            std::to_string(n) + " dropped so far]");
+  };
   if (auto err = lcmutil::decode(rbuf->data, static_cast<int>(rbuf->data_size), in_msg_)) {
     filter_.reject(in_channel_, *err);
-    event("dropped an undecodable iterate: " + *err);
+    dropped("dropped an undecodable iterate: " + *err);
     return;
   }
   const int stages = core_.problem().num_stages() + 1;
   const auto verdict = filter_.check(in_channel_, in_msg_, stages, core_.robot_nq(),
                                      core_.robot_nv(), core_.robot_feet());
   if (verdict != lcmutil::Verdict::kOk) {
-    event(std::string("dropped a ") + lcmutil::to_string(verdict) + " iterate (seq " +
-          std::to_string(in_msg_.seq) + "): " + filter_.counts(in_channel_).last_error);
+    dropped(std::string("dropped a ") + lcmutil::to_string(verdict) + " iterate (seq " +
+            std::to_string(in_msg_.seq) + "): " + filter_.counts(in_channel_).last_error);
     return;
   }
   if (in_msg_.subsystem != core_.subsystem()) return;

@@ -46,6 +46,7 @@ class SolverNode {
   lcm::LCM& lcm_;
   SolverCore& core_;
   Output events_;
+  static constexpr std::uint64_t kToldDrops = 10;  ///< drops told one by one
   std::string in_channel_, out_channel_;
   lcm::Subscription* subscription_ = nullptr;
   lcmutil::MessageFilter filter_;

@@ -31,6 +31,7 @@ struct RobotState {
   Eigen::VectorXd v;    ///< [base linear (m/s), base angular (rad/s), both base frame, joints]
   Eigen::VectorXd tau;  ///< N m, the joint torques applied in the last step
   std::vector<bool> contact;  ///< per foot (config order): its sphere touches the floor
+  int command_age = -1;       ///< ticks since the tick of the command in force (-1: none)
   PlantMode mode = PlantMode::kHold;
   FloorContact floor_contact = FloorContact::kFeetOnly;
   std::vector<std::string> floor_contacts;  ///< names of the geoms other than the feet on the floor

@@ -69,6 +69,7 @@ void to_message(const control::RobotState& s, std::int64_t tick, concord::robot_
   msg.num_feet = static_cast<int>(s.contact.size());
   msg.contact.resize(s.contact.size());
   for (std::size_t f = 0; f < s.contact.size(); ++f) msg.contact[f] = s.contact[f] ? 1 : 0;
+  msg.command_age = s.command_age;
   msg.mode = static_cast<std::int8_t>(s.mode);
   msg.floor_contact = static_cast<std::int8_t>(s.floor_contact);
   msg.num_floor_contacts = static_cast<int>(s.floor_contacts.size());
@@ -92,6 +93,7 @@ void from_message(const concord::robot_state_t& msg, control::RobotState& s) {
   }
   s.tau = vector_of(msg.tau);
   s.contact.assign(msg.contact.begin(), msg.contact.end());
+  s.command_age = msg.command_age;
   s.mode = static_cast<control::PlantMode>(msg.mode);  // validated: one of MODE_*
   s.floor_contact = static_cast<control::FloorContact>(msg.floor_contact);
   s.floor_contacts = msg.floor_contacts;

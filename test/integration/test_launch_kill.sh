@@ -7,7 +7,7 @@
 #   solver       restarted by launch.sh and rejoins (the gap in its answers shorter than plan_hold),
 #                the fault seen in the next tick (the first status with a missing answer one control
 #                period after its last answer), the robot never falls, exit 0;
-#   coordinator  the simulator's safe stop within its deadline (50 ms) and a control period of the
+#   coordinator  the simulator's safe stop within its deadline (0.1 s) and two control periods of the
 #                last command, in simulated time; the robot ends at rest on its belly, never falls;
 #   simulator    launch.sh stops the rest (exit 1);
 #   logger       launch.sh stops the rest, simulator first (exit 1); the robot never falls.
@@ -100,8 +100,8 @@ case $process in
   coordinator)
     check "exit status 1: the coordinator died (got $rc)" "rc == 1" -v rc="$rc"
     if read -r t_command t_stop < <("$probe" "$run_dir/lcm.log" safe-stop); then
-      check "the simulator's safe stop at t = $t_stop s, within its deadline and a period of the last command's tick (t = $t_command s)" \
-        "s - c <= 0.05 + 0.0101 && s > c" -v s="$t_stop" -v c="$t_command"
+      check "the simulator's safe stop at t = $t_stop s, within its deadline (0.1 s from the last command's arrival, in the period after its tick) and a period of the last command's tick (t = $t_command s)" \
+        "s - c <= 0.1 + 0.0201 && s > c" -v s="$t_stop" -v c="$t_command"
     else
       fail "the simulator never started its safe stop"
     fi

@@ -41,7 +41,7 @@ TEST(SimulatorCommandLine, Defaults) {
   EXPECT_EQ(cl.options.clock, Clock::kLockstep);
   EXPECT_EQ(cl.options.rate, 100);
   EXPECT_EQ(cl.options.duration, 0);
-  EXPECT_EQ(cl.options.deadline, 0.05);
+  EXPECT_EQ(cl.options.deadline, 0.1);
   EXPECT_EQ(cl.options.command_timeout, 60);
   EXPECT_FALSE(cl.viewer);
   EXPECT_FALSE(cl.options.quiet);
@@ -52,13 +52,13 @@ TEST(SimulatorCommandLine, Defaults) {
 TEST(SimulatorCommandLine, EveryOption) {
   const CommandLine cl =
       parse({"--config=a.yaml", "--clock", "realtime", "--rate", "200", "--duration=2.5",
-             "--deadline", "0.1", "--hold-kp", "150", "--hold-kd", "6", "--command-timeout", "5",
+             "--deadline", "0.2", "--hold-kp", "150", "--hold-kd", "6", "--command-timeout", "5",
              "--viewer", "--lcm-url", "memq://", "--quiet"});
   EXPECT_EQ(cl.config, "a.yaml");
   EXPECT_EQ(cl.options.clock, Clock::kRealtime);
   EXPECT_EQ(cl.options.rate, 200);
   EXPECT_EQ(cl.options.duration, 2.5);
-  EXPECT_EQ(cl.options.deadline, 0.1);
+  EXPECT_EQ(cl.options.deadline, 0.2);
   EXPECT_EQ(cl.options.hold_kp, 150);
   EXPECT_EQ(cl.options.hold_kd, 6);
   EXPECT_EQ(cl.options.command_timeout, 5);
