@@ -92,7 +92,8 @@ class SimulatorCoreTest : public ::testing::Test {
   std::vector<std::string> events_, infos_;
   simulator::Output output() {
     return {[this](const std::string& l) { infos_.push_back(l); },
-            [this](const std::string& l) { events_.push_back(l); }};
+            [this](const std::string& l) { events_.push_back(l); },
+            {}};
   }
   int count_events(const std::string& part) const {
     int n = 0;
