@@ -13,7 +13,7 @@ constexpr int kExitSafeStop = 4;
 
 int main(int argc, char** argv) {
   std::string scenario_path, url = lcmutil::lcm_url(), dispatch = "parallel", clock = "lockstep";
-  bool quiet = false, list = false, print_config = false;
+  bool quiet = false, list = false, print_config = false, check = false;
   cli::Parser cl("concord_coordinator", "--scenario FILE [options]",
                  "On every ROBOT_STATE: the references, each solver's admm_iterate_t "
                  "(ADMM_ITERATE_<NAME>), its\nanswer (SUBSYSTEM_SOLUTION_<NAME>) within the "
@@ -32,7 +32,13 @@ int main(int argc, char** argv) {
               "solver_timeout and resend_period) or realtime (1.5 and 0.5 control periods)")
       .flag("--quiet", quiet, "no start-up and progress lines")
       .flag("--list-solvers", list, "print the scenario's solver subsystems and exit")
-      .flag("--print-config", print_config, "print the scenario's robot config file and exit");
+      .flag("--print-config", print_config, "print the scenario's robot config file and exit")
+      .flag("--check", check,
+            "load the scenario, its robot config and URDF (joints, feet), then exit 0 (2 with\n"
+            "the error)")
+      .epilog(
+          "Exit codes: 0 stopped by SIGINT/SIGTERM (or a listing or --check done), 2 bad "
+          "command line,\nscenario, configuration or LCM URL, 4 it commanded the safe stop.");
   if (int code = 0; !cli::parse_or_exit(cl, argc, argv, code)) return code;
   const auto out = cli::line_printer(stdout, "concord_coordinator");
   try {
@@ -43,6 +49,7 @@ int main(int argc, char** argv) {
     for (const auto& s : scenario.solvers) std::printf("%s", list ? (s + "\n").c_str() : "");
     if (list || print_config) return 0;
     coordinator::Coordinator coordinator(scenario);
+    if (check) return 0;
     lcm::LCM lcm(url);
     if (!lcm.good()) throw std::runtime_error("cannot open LCM at " + url);
     const coordinator::Deadlines deadlines = clock == "realtime"

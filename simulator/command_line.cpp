@@ -41,11 +41,13 @@ cli::Parser make_parser(CommandLine& cl, std::string& clock) {
       .option("--lcm-url", cl.lcm_url, "URL",
               "LCM URL (default: LCM_DEFAULT_URL, else\nudpm://239.255.76.67:7667?ttl=0)")
       .flag("--quiet", cl.options.quiet, "no progress lines (events and the summary still printed)")
+      .flag("--check", cl.check,
+            "load the config and the MuJoCo scene (joints, feet), then exit 0 (2 with the error)")
       .require("--config")
       .epilog(
           "Exit codes: 0 done (duration reached, SIGINT or SIGTERM), 1 LCM failed while running,\n"
-          "2 bad command line, configuration or scene, 3 lockstep: no command within the "
-          "timeout.");
+          "2 bad command line, configuration or scene, 3 no command within the timeout (after\n"
+          "the safe stop).");
   return p;
 }
 

@@ -11,6 +11,7 @@ struct CommandLine {
   std::string config;        ///< --config FILE (required unless --help)
   SimulatorOptions options;  ///< --clock, --rate, --duration, --deadline, --damping-kd, ...
   bool viewer = false;       ///< --viewer
+  bool check = false;        ///< --check: load the config and the scene, then exit
   std::string lcm_url;       ///< --lcm-url URL; empty: LCM_DEFAULT_URL or the default
   bool help = false;         ///< --help (or -h): print usage() and exit 0
 };

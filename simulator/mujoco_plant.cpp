@@ -5,15 +5,22 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <stdexcept>
 
 namespace concord::simulator {
 
 MujocoPlant::MujocoPlant(const std::string& mjcf, const std::vector<std::string>& joints,
                          const std::vector<std::string>& feet) {
+  if (!std::filesystem::is_regular_file(mjcf))
+    throw std::runtime_error(mjcf + ": no such file (the config's robot.mjcf)");
   char error[1000] = "";
   m_ = mj_loadXML(mjcf.c_str(), nullptr, error, sizeof(error));
-  if (!m_) throw std::runtime_error(mjcf + ": MuJoCo could not load the scene: " + error);
+  if (!m_) {
+    std::string why = error;
+    std::replace(why.begin(), why.end(), '\n', ' ');  // one line
+    throw std::runtime_error(mjcf + ": MuJoCo could not load the scene: " + why);
+  }
   d_ = mj_makeData(m_);
   for (int j = 0; j < m_->njnt; ++j) {
     if (m_->jnt_type[j] == mjJNT_FREE) {

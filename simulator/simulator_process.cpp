@@ -78,6 +78,7 @@ int run_simulator(const CommandLine& cl, const std::atomic<bool>* stop) {
   } catch (const std::exception& e) {
     return fail(e.what(), 2);
   }
+  if (cl.check) return 0;
 
   const std::string url = cl.lcm_url.empty() ? lcmutil::lcm_url() : cl.lcm_url;
   lcm::LCM lcm(url);

@@ -11,7 +11,7 @@ using namespace concord;
 int main(int argc, char** argv) {
   std::string config_path, subsystem, url = lcmutil::lcm_url();
   int threads = 1;
-  bool quiet = false;
+  bool quiet = false, check = false;
   solver::SolverOptions options;
   cli::Parser cl("concord_solver", "--config FILE --subsystem NAME [options]",
                  "Builds the subsystem's OCP once, then answers each admm_iterate_t on "
@@ -26,11 +26,20 @@ int main(int argc, char** argv) {
       .option("--threads", threads, "T", "OpenMP threads evaluating the stages (default 1)")
       .choice("--linear-solver", options.linear_solver, {"riccati", "mumps-cached", "mumps"},
               "Ipopt's KKT solver (docs/ocp.md; default riccati)")
-      .flag("--quiet", quiet, "no start-up line");
+      .flag("--quiet", quiet, "no start-up line")
+      .flag("--check", check, "build the subsystem's OCP, then exit 0 (2 with the error)")
+      .epilog(
+          "Exit codes: 0 stopped by SIGINT/SIGTERM (or --check passed), 2 bad command line, "
+          "configuration or LCM URL.");
   if (int code = 0; !cli::parse_or_exit(cl, argc, argv, code)) return code;
+  if (threads < 1) {
+    std::fprintf(stderr, "concord_solver: --threads %d: must be at least 1\n", threads);
+    return 2;
+  }
   const auto out = cli::line_printer(stdout, "concord_solver[" + subsystem + "]");
   try {
     solver::SolverCore core(config::load(config_path), subsystem, options, threads);
+    if (check) return 0;
     lcm::LCM lcm(url);
     if (!lcm.good()) throw std::runtime_error("cannot open LCM at " + url);
     solver::SolverNode node(lcm, core,

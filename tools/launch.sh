@@ -181,6 +181,18 @@ if ! config_file=$("$coordinator_exe" --scenario "$scenario_file" --print-config
   echo "$config_file" >&2
   exit 2
 fi
+# Every process checks what it will load (scenario, config, URDF, MJCF, each subsystem's OCP) before
+# anything starts: a bad file is one line and exit 2, not a process dying after the others started.
+precheck() {
+  local out
+  if ! out=$("$@" --check 2>&1); then
+    echo "$me: $(printf '%s\n' "$out" | grep -v '^$' | paste -sd ' ')" >&2
+    exit 2
+  fi
+}
+precheck "$coordinator_exe" --scenario "$scenario_file"
+precheck "$simulator_exe" --config "$config_file"
+for s in "${solvers[@]}"; do precheck "$solver_exe" --config "$config_file" --subsystem "$s"; done
 
 # ---- LCM URL: one of its own, never one a live run uses -------------------------------------------
 # Prints the concord processes (pid and command line) that use URL.

@@ -4,7 +4,8 @@ add_executable(integration_log_probe log_probe.cpp)
 target_link_libraries(integration_log_probe PRIVATE concord_analysis)
 concord_warnings(integration_log_probe)
 
-foreach(script test_launch_lockstep test_launch_sequential_dispatch test_launch_isolation)
+foreach(script test_launch_lockstep test_launch_sequential_dispatch test_launch_isolation
+               test_launch_bad_input)
   add_test(NAME ${script} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script}.sh)
   set_tests_properties(${script} PROPERTIES
     LABELS integration TIMEOUT 300 RUN_SERIAL TRUE
