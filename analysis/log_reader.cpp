@@ -15,6 +15,7 @@
 
 #include "concord/lcm/channels.hpp"
 #include "concord/lcm/decode.hpp"
+#include "concord/lcm/message_filter.hpp"
 
 namespace concord::analysis {
 
@@ -215,18 +216,30 @@ LogIndex read_log(const std::string& path, LogVisitor& visitor) {
 
 namespace {
 
+/// Keeps on each stream (a channel, and for HEALTH and MOTION_COMMAND a publisher) only the
+/// messages whose sequence numbers move on, as the run's receivers do (lcmutil::MessageFilter), so
+/// that a duplicate, replayed or forged message in the log does not enter the figures; they are
+/// counted in RunLog::dropped. Validity is left to the figures (the summary checks the states).
 class Loader : public LogVisitor {
  public:
   Loader(RunLog& run, const LoadOptions& options) : run_(run), options_(options) {}
 
+  template <class Msg>
+  bool keep(const std::string& key, const Msg& m) {
+    if (filter_.classify(key, m.seq, std::nullopt) == lcmutil::Verdict::kOk) return true;
+    ++run_.dropped[key];
+    return false;
+  }
+
   void on_robot_state(std::int64_t t, const concord::robot_state_t& m) override {
-    run_.robot_states.push_back({t, m});
+    if (keep(channels::ROBOT_STATE, m)) run_.robot_states.push_back({t, m});
   }
   void on_joint_command(std::int64_t t, const concord::joint_command_t& m) override {
-    run_.joint_commands.push_back({t, m});
+    if (keep(channels::JOINT_COMMAND, m)) run_.joint_commands.push_back({t, m});
   }
   void on_admm_iterate(std::int64_t t, const std::string& sub,
                        const concord::admm_iterate_t& m) override {
+    if (!keep(std::string(channels::ADMM_ITERATE) + "_" + sub, m)) return;
     IterateStamp& last = last_iterate_[sub];
     if (last.tick != m.tick || last.iteration != m.iteration) last = {m.tick, m.iteration, {}};
     last.utimes.push_back(m.utime);  // a re-send of the same iterate adds its time
@@ -234,6 +247,7 @@ class Loader : public LogVisitor {
   }
   void on_subsystem_solution(std::int64_t t, const std::string& sub,
                              const concord::subsystem_solution_t& m) override {
+    if (!keep(std::string(channels::SUBSYSTEM_SOLUTION) + "_" + sub, m)) return;
     SolveRecord r;
     r.log_utime = t;
     r.tick = m.tick;
@@ -268,24 +282,28 @@ class Loader : public LogVisitor {
     if (options_.keep_solutions) run_.solutions[sub].push_back({t, m});
   }
   void on_motion_command(std::int64_t t, bool active, const concord::motion_command_t& m) override {
-    (active ? run_.active_commands : run_.live_commands).push_back({t, m});
+    const std::string key =
+        std::string(active ? channels::MOTION_COMMAND_ACTIVE : channels::MOTION_COMMAND) + "/" +
+        m.source;
+    if (keep(key, m)) (active ? run_.active_commands : run_.live_commands).push_back({t, m});
   }
   void on_health(std::int64_t t, const concord::health_t& m) override {
-    run_.health.push_back({t, m});
+    if (keep(std::string(channels::HEALTH) + "/" + m.source, m)) run_.health.push_back({t, m});
   }
   void on_sim_control(std::int64_t t, const concord::sim_control_t& m) override {
-    run_.sim_control.push_back({t, m});
+    if (keep(channels::SIM_CONTROL, m)) run_.sim_control.push_back({t, m});
   }
   void on_admm_status(std::int64_t t, const concord::admm_status_t& m) override {
-    run_.admm_status.push_back({t, m});
+    if (keep(channels::ADMM_STATUS, m)) run_.admm_status.push_back({t, m});
   }
   void on_mpc_timing(std::int64_t t, const concord::mpc_timing_t& m) override {
-    run_.mpc_timing.push_back({t, m});
+    if (keep(channels::MPC_TIMING, m)) run_.mpc_timing.push_back({t, m});
   }
 
  private:
   RunLog& run_;
   const LoadOptions& options_;
+  lcmutil::MessageFilter filter_;
   struct IterateStamp {
     std::int64_t tick = -1;
     std::int32_t iteration = -1;

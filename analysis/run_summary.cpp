@@ -526,6 +526,7 @@ RunSummary summarize(const RunLog& run) {
     summarize_pushes(run, states, s);
   }
   summarize_logger_losses(run, s);
+  s.log_dropped = run.dropped;
   summarize_timing(run, s);
   summarize_admm(run, state_ticks, s);
   summarize_consensus(run, s);
@@ -579,6 +580,14 @@ void print_text(std::ostream& out, const RunSummary& s) {
       << fmt("%.1f", s.final_pitch) << " deg, on the floor: "
       << (s.final_floor_contacts.empty() ? "the feet only" : s.final_floor_contacts)
       << (s.at_rest ? " (at rest on its belly)" : " (not at rest)") << "\n";
+  }
+  if (!s.log_dropped.empty()) {
+    std::uint64_t n = 0;
+    for (const auto& entry : s.log_dropped) n += entry.second;
+    o << "left out    " << n << " logged messages the receivers drop (duplicate, replayed or forged"
+      << " seq):";
+    for (const auto& [stream, count] : s.log_dropped) o << " " << stream << " " << count;
+    o << "\n";
   }
   if (!s.logger_lost.empty()) {
     o << "logger lost";
@@ -713,6 +722,9 @@ void print_json(std::ostream& out, const RunSummary& s) {
   std::uint64_t lost = 0;
   for (const auto& entry : s.logger_lost) lost += entry.second;
   json.integer("logger_lost", static_cast<std::int64_t>(lost));
+  std::uint64_t left_out = 0;
+  for (const auto& entry : s.log_dropped) left_out += entry.second;
+  json.integer("log_left_out", static_cast<std::int64_t>(left_out));
   json.boolean("safe_stop", s.safe_stop);
   json.number("safe_stop_time_s", s.safe_stop_time);
   json.boolean("at_rest", s.at_rest);

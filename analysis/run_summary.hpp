@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <iosfwd>
 #include <array>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -103,6 +104,8 @@ struct RunSummary {
   /// Messages the logger did not record, from the gaps in each publisher's sequence numbers
   /// (ROBOT_STATE, JOINT_COMMAND, ADMM_STATUS, MPC_TIMING): channel and count, where any.
   std::vector<std::pair<std::string, std::uint64_t>> logger_lost;
+  /// Logged messages left out as the receivers would drop them (RunLog::dropped), per stream.
+  std::map<std::string, std::uint64_t> log_dropped;
 
   // Health (HEALTH): counts per kind (health_t::KIND_*, index 1..7) and the events in log order.
   std::array<std::uint64_t, 8> health_counts{};

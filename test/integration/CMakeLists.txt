@@ -31,6 +31,10 @@ foreach(process solver coordinator simulator logger)
     LABELS "integration;faults" TIMEOUT 300 RUN_SERIAL TRUE
     ENVIRONMENT "CONCORD_BUILD_DIR=${CMAKE_BINARY_DIR}")
 endforeach()
+add_test(NAME test_launch_fuzz COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_launch_fuzz.sh)
+set_tests_properties(test_launch_fuzz PROPERTIES
+  LABELS "integration;faults" TIMEOUT 400 RUN_SERIAL TRUE
+  ENVIRONMENT "CONCORD_BUILD_DIR=${CMAKE_BINARY_DIR}")
 foreach(percent 1 5 20)
   add_test(NAME test_launch_loss_${percent}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_launch_loss.sh ${percent})
@@ -41,3 +45,9 @@ endforeach()
 
 # The log reader and summary behind concord_log_summary, on a synthetic log (a unit test).
 concord_add_test(test_log_summary SOURCES test_log_summary.cpp LIBS concord_analysis LABELS unit)
+
+# The hostile peer of test_launch_fuzz.sh.
+add_executable(integration_fuzz_publisher fuzz_publisher.cpp)
+target_link_libraries(integration_fuzz_publisher PRIVATE concord::lcmtypes concord::lcm_util
+                      concord::lcm)
+concord_warnings(integration_fuzz_publisher)

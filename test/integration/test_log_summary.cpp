@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <map>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -41,7 +42,9 @@ class LogWriter {
     ASSERT_EQ(log_.writeEvent(&event), 0);
   }
   template <class Msg>
-  void message(std::int64_t utime, const std::string& channel, const Msg& msg) {
+  void message(std::int64_t utime, const std::string& channel, Msg msg) {
+    // Numbered per channel as a publisher does (the log reader drops what does not move on).
+    msg.seq = next_seq_[channel]++;
     std::vector<std::uint8_t> bytes(static_cast<std::size_t>(msg.getEncodedSize()));
     ASSERT_EQ(msg.encode(bytes.data(), 0, static_cast<int>(bytes.size())),
               static_cast<int>(bytes.size()));
@@ -50,6 +53,7 @@ class LogWriter {
 
  private:
   lcm::LogFile log_;
+  std::map<std::string, std::int64_t> next_seq_;
 };
 
 concord::robot_state_t state_at(int tick) {

@@ -27,6 +27,7 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include <algorithm>
+#include <map>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -53,7 +54,9 @@ class Writer {
   explicit Writer(const std::string& path) : log_(path, "w") {}
   bool good() const { return log_.good(); }
   template <class Msg>
-  bool write(std::int64_t utime, const std::string& channel, const Msg& msg) {
+  bool write(std::int64_t utime, const std::string& channel, Msg msg) {
+    // Numbered per channel as a publisher does (the log reader drops what does not move on).
+    msg.seq = next_seq_[channel]++;
     std::vector<std::uint8_t> bytes(static_cast<std::size_t>(msg.getEncodedSize()));
     if (msg.encode(bytes.data(), 0, static_cast<int>(bytes.size())) !=
         static_cast<int>(bytes.size())) {
@@ -70,6 +73,7 @@ class Writer {
 
  private:
   lcm::LogFile log_;
+  std::map<std::string, std::int64_t> next_seq_;
 };
 
 double percentile(std::vector<double> v, double q) {
