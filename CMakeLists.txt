@@ -6,6 +6,8 @@ project(concord VERSION 0.1.0 LANGUAGES C CXX)
 option(CONCORD_WERROR "Treat warnings of concord's own targets as errors (on in CI)" OFF)
 option(CONCORD_BUILD_TESTS "Build the ctest suite" ON)
 option(CONCORD_BUILD_BENCHMARKS "Build the benchmarks (never part of ctest)" ON)
+option(CONCORD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer; the unit and \
+component tests get the label sanitize (tools/test_sanitizers.sh)" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -20,6 +22,14 @@ endif()
 # they take the cores of the other solver processes. Defined for every target, so that all
 # translation units see the same Eigen.
 add_compile_definitions(EIGEN_DONT_PARALLELIZE)
+
+if(CONCORD_SANITIZE)
+  # Every target, so that allocations and frees match across libraries; an undefined-behaviour
+  # finding stops the program (a test then fails) instead of only printing.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(ConcordDependencies)

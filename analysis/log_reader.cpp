@@ -219,23 +219,28 @@ namespace {
 /// Keeps on each stream (a channel, and for HEALTH and MOTION_COMMAND a publisher) only the
 /// messages whose sequence numbers move on, as the run's receivers do (lcmutil::MessageFilter), so
 /// that a duplicate, replayed or forged message in the log does not enter the figures; they are
-/// counted in RunLog::dropped. Validity is left to the figures (the summary checks the states).
+/// counted in RunLog::dropped. Robot states and joint commands are validated as well.
 class Loader : public LogVisitor {
  public:
   Loader(RunLog& run, const LoadOptions& options) : run_(run), options_(options) {}
 
   template <class Msg>
-  bool keep(const std::string& key, const Msg& m) {
-    if (filter_.classify(key, m.seq, std::nullopt) == lcmutil::Verdict::kOk) return true;
+  bool keep(const std::string& key, const Msg& m,
+            const std::optional<std::string>& invalid = std::nullopt) {
+    if (filter_.classify(key, m.seq, invalid) == lcmutil::Verdict::kOk) return true;
     ++run_.dropped[key];
     return false;
   }
 
+  // States and commands are validated too, as their receivers do: an invalid one with the next
+  // seq must not take the seq of the valid one that follows.
   void on_robot_state(std::int64_t t, const concord::robot_state_t& m) override {
-    if (keep(channels::ROBOT_STATE, m)) run_.robot_states.push_back({t, m});
+    if (keep(channels::ROBOT_STATE, m, lcmutil::find_error(m, -1)))
+      run_.robot_states.push_back({t, m});
   }
   void on_joint_command(std::int64_t t, const concord::joint_command_t& m) override {
-    if (keep(channels::JOINT_COMMAND, m)) run_.joint_commands.push_back({t, m});
+    if (keep(channels::JOINT_COMMAND, m, lcmutil::find_error(m, -1)))
+      run_.joint_commands.push_back({t, m});
   }
   void on_admm_iterate(std::int64_t t, const std::string& sub,
                        const concord::admm_iterate_t& m) override {

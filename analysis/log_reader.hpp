@@ -170,7 +170,8 @@ struct RunLog {
   std::vector<Logged<concord::sim_control_t>> sim_control;
   std::vector<Logged<concord::health_t>> health;
   /// Per stream, the logged messages left out: a sequence number that does not move on (a
-  /// duplicate, a replay, a forged jump), as the receivers drop them.
+  /// duplicate, a replay, a forged jump), and invalid robot states and joint commands, as the
+  /// receivers drop them.
   std::map<std::string, std::uint64_t> dropped;
   std::vector<Logged<concord::motion_command_t>> live_commands;    ///< MOTION_COMMAND
   std::vector<Logged<concord::motion_command_t>> active_commands;  ///< MOTION_COMMAND_ACTIVE

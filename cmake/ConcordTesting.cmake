@@ -1,5 +1,6 @@
 # concord_add_test(<name> SOURCES <src...> [LIBS <targets...>] [LABELS <labels...>] [TIMEOUT <s>])
 # One gtest executable per test file group, registered with ctest; labels: unit, component, integration.
+# In a CONCORD_SANITIZE build the unit and component tests also get the label sanitize.
 function(concord_add_test name)
   cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
@@ -13,6 +14,10 @@ function(concord_add_test name)
   endif()
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 300)
+  endif()
+  if(CONCORD_SANITIZE AND ("unit" IN_LIST T_LABELS OR "component" IN_LIST T_LABELS))
+    list(APPEND T_LABELS sanitize)
+    math(EXPR T_TIMEOUT "${T_TIMEOUT} * 4")  # the instrumented code is slower
   endif()
   set_tests_properties(${name} PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT})
 endfunction()

@@ -39,8 +39,20 @@ CoordinatorNode::~CoordinatorNode() {
 }
 
 void CoordinatorNode::on_state(const lcm::ReceiveBuffer* rbuf, const std::string&) {
-  // Only the newest state matters: an older one not yet handled is dropped.
-  state_bytes_.assign(static_cast<const char*>(rbuf->data), rbuf->data_size);
+  // Checked as it arrives, so that only a usable state replaces the one waiting: only the newest
+  // matters, but a hostile or stale message must not push a real one out.
+  if (auto err = lcmutil::decode(rbuf->data, static_cast<int>(rbuf->data_size), incoming_)) {
+    filter_.reject(channels::ROBOT_STATE, *err);
+    return;
+  }
+  const int nj = coordinator_.robot().num_joints();
+  const int nf = static_cast<int>(coordinator_.scenario().config.robot.feet.size());
+  const auto verdict = filter_.check(channels::ROBOT_STATE, incoming_, nj, nf);
+  if (verdict == lcmutil::Verdict::kInvalid && output_.event && ++told_invalid_states_ <= 10) {
+    output_.event("dropped a robot state: " + filter_.counts(channels::ROBOT_STATE).last_error);
+  }
+  if (verdict != lcmutil::Verdict::kOk) return;
+  std::swap(state_msg_, incoming_);
   state_pending_ = true;
 }
 
@@ -87,10 +99,14 @@ void CoordinatorNode::take_answers() {
       filter_.reject(channel, *err);
       continue;
     }
-    if (filter_.check(channel, answer_msg_) != lcmutil::Verdict::kOk) {
-      if (output_.event)
-        output_.event("dropped a message on " + channel + ": " +
-                      filter_.counts(channel).last_error);
+    const auto verdict = filter_.check(channel, answer_msg_);
+    if (verdict != lcmutil::Verdict::kOk) {
+      // Told for the first ones and every 100th: a flood must not flood the log.
+      const std::uint64_t n = filter_.total_dropped();
+      if (output_.event && verdict == lcmutil::Verdict::kInvalid && (n <= 10 || n % 100 == 0))
+        output_.event("dropped an invalid message on " + channel + ": " +
+                      filter_.counts(channel).last_error + " [" + std::to_string(n) +
+                      " dropped so far]");
       continue;
     }
     messages::from_message(answer_msg_, answer_);
@@ -101,18 +117,6 @@ void CoordinatorNode::take_answers() {
 
 bool CoordinatorNode::handle_state() {
   state_pending_ = false;
-  if (auto err =
-          lcmutil::decode(state_bytes_.data(), static_cast<int>(state_bytes_.size()), state_msg_)) {
-    filter_.reject(channels::ROBOT_STATE, *err);
-    return false;
-  }
-  const int nj = coordinator_.robot().num_joints();
-  const int nf = static_cast<int>(coordinator_.scenario().config.robot.feet.size());
-  const auto verdict = filter_.check(channels::ROBOT_STATE, state_msg_, nj, nf);
-  if (verdict == lcmutil::Verdict::kInvalid && output_.event) {
-    output_.event("dropped a robot state: " + filter_.counts(channels::ROBOT_STATE).last_error);
-  }
-  if (verdict != lcmutil::Verdict::kOk) return false;
   messages::from_message(state_msg_, state_);
   switch (runner_.on_state(state_, state_msg_.tick)) {
     case TickRunner::Outcome::kCommand:

@@ -79,8 +79,9 @@ class CoordinatorNode : private SolverLink {
   lcmutil::MessageFilter filter_;
   std::vector<lcm::Subscription*> subscriptions_;
   std::vector<std::string> iterate_channels_;
-  std::string state_bytes_;
-  bool state_pending_ = false;
+  concord::robot_state_t incoming_;  ///< decoded and checked on arrival
+  bool state_pending_ = false;       ///< state_msg_ holds a usable state not yet handled
+  int told_invalid_states_ = 0;
   std::vector<std::pair<std::string, std::string>> answer_queue_;  ///< channel, bytes
   // Outgoing and incoming messages, kept so that their arrays keep their capacity.
   std::vector<concord::admm_iterate_t> iterate_msgs_;

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Configures and builds concord into build/ (or $CONCORD_BUILD_DIR). Used by tools/run.sh and
-# tools/test.sh; CONCORD_WERROR=ON turns the project's warnings into errors (CI does).
+# tools/test.sh; CONCORD_WERROR=ON turns the project's warnings into errors (CI does),
+# CONCORD_SANITIZE=ON builds with AddressSanitizer and UndefinedBehaviorSanitizer
+# (tools/test_sanitizers.sh).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${CONCORD_BUILD_DIR:-$root/build}
@@ -9,8 +11,10 @@ generator=()
 command -v ninja >/dev/null && generator=(-G Ninja)
 if [[ ! -f "$build/CMakeCache.txt" ]]; then
   cmake -S "$root" -B "$build" "${generator[@]}" -DCMAKE_BUILD_TYPE=Release \
-    -DCONCORD_WERROR="${CONCORD_WERROR:-OFF}"
+    -DCONCORD_WERROR="${CONCORD_WERROR:-OFF}" -DCONCORD_SANITIZE="${CONCORD_SANITIZE:-OFF}" \
+    ${CONCORD_CMAKE_ARGS:-}
 else
-  cmake -S "$root" -B "$build" -DCONCORD_WERROR="${CONCORD_WERROR:-OFF}" >/dev/null
+  cmake -S "$root" -B "$build" -DCONCORD_WERROR="${CONCORD_WERROR:-OFF}" \
+    -DCONCORD_SANITIZE="${CONCORD_SANITIZE:-OFF}" >/dev/null
 fi
 cmake --build "$build" -j "$jobs"

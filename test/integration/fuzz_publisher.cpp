@@ -12,11 +12,14 @@
 //   NaN or an Inf where finite values belong, and a robot state whose num_joints is huge or
 //   negative.
 // It never writes a plausible message with a fresh seq: every message it sends must be dropped.
-// Prints how many of each kind it sent. Exit 0, or 2 on bad usage.
+// Prints how many of each kind it sent, at the end of --duration or on SIGTERM/SIGINT. Exit 0, or
+// 2 on bad usage.
 
 #include <lcm/lcm-cpp.hpp>
 
+#include <atomic>
 #include <chrono>
+#include <csignal>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -183,6 +186,9 @@ class Fuzzer {
   std::size_t next_ = 0;
 };
 
+std::atomic<bool> g_stop{false};
+void on_signal(int) { g_stop = true; }
+
 int usage() {
   std::fprintf(stderr,
                "usage: integration_fuzz_publisher --lcm-url URL --duration S [--rate HZ] "
@@ -217,11 +223,13 @@ int main(int argc, char** argv) {
     return 2;
   }
   Fuzzer fuzzer(lcm, seed);
+  std::signal(SIGTERM, on_signal);  // then the report, as at the end of --duration
+  std::signal(SIGINT, on_signal);
   using Clock = std::chrono::steady_clock;
   const auto end = Clock::now() + std::chrono::duration<double>(duration);
   const auto period = std::chrono::duration<double>(1.0 / rate);
   auto next = Clock::now();
-  while (Clock::now() < end) {
+  while (Clock::now() < end && !g_stop) {
     const auto wait = std::chrono::duration_cast<std::chrono::milliseconds>(next - Clock::now());
     lcm.handleTimeout(static_cast<int>(std::max<long>(0, wait.count())));
     if (Clock::now() >= next) {

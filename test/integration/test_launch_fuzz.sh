@@ -29,7 +29,7 @@ run() { # NAME [fuzz]
   fi
   wait "$launch"
   local rc=$?
-  [[ -n $fuzz ]] && kill -INT "$fuzz" 2>/dev/null && wait "$fuzz" 2>/dev/null
+  [[ -n $fuzz ]] && kill -TERM "$fuzz" 2>/dev/null && wait "$fuzz" 2>/dev/null
   sed "s/^/  $1| /" "$tmp/$1.out"
   return "$rc"
 }
