@@ -26,9 +26,10 @@ add_compile_definitions(EIGEN_DONT_PARALLELIZE)
 if(CONCORD_SANITIZE)
   # Every target, so that allocations and frees match across libraries; an undefined-behaviour
   # finding stops the program (a test then fails) instead of only printing.
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+  # (No vptr check: LCM's header-only C++ wrapper, lcm-cpp-impl.hpp, trips it on every message.)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)

@@ -29,6 +29,11 @@ void* operator new(std::size_t size) {
   }
 }
 
+// The matching deletes, so that every allocation of this operator new is freed by free() (the
+// default ones may not be, e.g. under AddressSanitizer, which pairs its own new and delete).
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
 namespace concord::lcmutil {
 
 DecodeAllocationCap::DecodeAllocationCap(int message_bytes) {
