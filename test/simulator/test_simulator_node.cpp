@@ -356,7 +356,7 @@ TEST_F(SimulatorNodeTest, LockstepTimeoutEndsInTheSafeStop) {
   EXPECT_EQ(
       count_events("(no joint command for tick 20 in 0.2 s (lockstep clock; exit 3 at rest))"), 1);
   EXPECT_TRUE(core_->at_rest());
-  const concord::robot_state_t& end = by_tick().rbegin()->second;
+  const concord::robot_state_t end = by_tick().rbegin()->second;  // a copy: the map is a temporary
   EXPECT_EQ(end.floor_contact, concord::robot_state_t::FLOOR_TRUNK);
   EXPECT_EQ(core_->statistics().falls, 0);
 }
