@@ -27,8 +27,12 @@ if(CONCORD_SANITIZE)
   # Every target, so that allocations and frees match across libraries; an undefined-behaviour
   # finding stops the program (a test then fails) instead of only printing.
   # (No vptr check: LCM's header-only C++ wrapper, lcm-cpp-impl.hpp, trips it on every message.)
+  # -O1 -g1 after the build type's -O3 (the last -O counts): AddressSanitizer's advice, -O1 for
+  # reports that match the source and a quicker build, line tables (-g1) for file:line in the
+  # reports without the full debug information, which cost about 40 % more compile time on
+  # solver/riccati_kkt.cpp (tools/test_sanitizers.sh, docs/faults.md).
   add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer
-                      -fno-sanitize-recover=undefined)
+                      -fno-sanitize-recover=undefined -O1 -g1)
   add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
 endif()
 

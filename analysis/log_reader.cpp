@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <new>
 #include <optional>
 #include <stdexcept>
@@ -216,19 +217,60 @@ LogIndex read_log(const std::string& path, LogVisitor& visitor) {
 
 namespace {
 
-/// Keeps on each stream (a channel, and for HEALTH and MOTION_COMMAND a publisher) only the
-/// messages whose sequence numbers move on, as the run's receivers do (lcmutil::MessageFilter), so
-/// that a duplicate, replayed or forged message in the log does not enter the figures; they are
-/// counted in RunLog::dropped. Robot states and joint commands are validated as well.
+/// The first run id in a log: of the first valid ROBOT_STATE, else of the first decodable concord
+/// message.
+class FirstRunId : public LogVisitor {
+ public:
+  /// Thrown to stop reading at the first valid robot state.
+  struct Found {};
+
+  void on_robot_state(std::int64_t, const concord::robot_state_t& m) override {
+    if (lcmutil::find_error(m, -1)) return any(m);
+    state = m.run_id;
+    throw Found{};
+  }
+  void on_joint_command(std::int64_t, const concord::joint_command_t& m) override { any(m); }
+  void on_admm_iterate(std::int64_t, const std::string&,
+                       const concord::admm_iterate_t& m) override {
+    any(m);
+  }
+  void on_subsystem_solution(std::int64_t, const std::string&,
+                             const concord::subsystem_solution_t& m) override {
+    any(m);
+  }
+  void on_sim_control(std::int64_t, const concord::sim_control_t& m) override { any(m); }
+  void on_health(std::int64_t, const concord::health_t& m) override { any(m); }
+  void on_admm_status(std::int64_t, const concord::admm_status_t& m) override { any(m); }
+  void on_mpc_timing(std::int64_t, const concord::mpc_timing_t& m) override { any(m); }
+  void on_motion_command(std::int64_t, bool, const concord::motion_command_t& m) override {
+    any(m);
+  }
+
+  std::optional<std::int64_t> state, first;
+
+ private:
+  template <class Msg>
+  void any(const Msg& m) {
+    if (!first) first = m.run_id;
+  }
+};
+
+/// Keeps, of the run run.run_id, on each stream (a channel, and for HEALTH and MOTION_COMMAND a
+/// publisher) only the messages whose sequence numbers move on, as the run's receivers do
+/// (lcmutil::MessageFilter), so that a duplicate, replayed or forged message in the log does not
+/// enter the figures; they are counted in RunLog::dropped, the messages of another run in
+/// RunLog::foreign. Robot states and joint commands are validated as well.
 class Loader : public LogVisitor {
  public:
-  Loader(RunLog& run, const LoadOptions& options) : run_(run), options_(options) {}
+  Loader(RunLog& run, const LoadOptions& options)
+      : run_(run), options_(options), filter_(run.run_id.id) {}
 
   template <class Msg>
   bool keep(const std::string& key, const Msg& m,
             const std::optional<std::string>& invalid = std::nullopt) {
-    if (filter_.classify(key, m.seq, invalid) == lcmutil::Verdict::kOk) return true;
-    ++run_.dropped[key];
+    const lcmutil::Verdict verdict = filter_.classify(key, m.run_id, m.seq, invalid);
+    if (verdict == lcmutil::Verdict::kOk) return true;
+    ++(verdict == lcmutil::Verdict::kForeign ? run_.foreign : run_.dropped)[key];
     return false;
   }
 
@@ -319,8 +361,40 @@ class Loader : public LogVisitor {
 
 }  // namespace
 
+LogRunId log_run_id(const std::string& path) {
+  const std::filesystem::path file = std::filesystem::path(path).parent_path() / "run_id";
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(file, ec)) {
+    std::ifstream in(file);
+    std::string line;
+    std::getline(in, line);
+    const auto begin = line.find_first_not_of(" \t\r");
+    const auto end = line.find_last_not_of(" \t\r");
+    const std::string text =
+        begin == std::string::npos ? std::string() : line.substr(begin, end - begin + 1);
+    char* stop = nullptr;
+    errno = 0;
+    const long long id = std::strtoll(text.c_str(), &stop, 10);
+    if (!in.good() && !in.eof()) throw std::runtime_error(file.string() + ": cannot be read");
+    if (text.empty() || *stop != '\0' || errno == ERANGE) {
+      throw std::runtime_error(file.string() + ": '" + text +
+                               "' is not a run id (an integer, as tools/launch.sh writes)");
+    }
+    return {static_cast<std::int64_t>(id), file.string()};
+  }
+  FirstRunId first;
+  try {
+    read_log(path, first);
+  } catch (const FirstRunId::Found&) {
+  }
+  if (first.state) return {*first.state, "the first ROBOT_STATE"};
+  if (first.first) return {*first.first, "the first message"};
+  return {0, "none"};
+}
+
 RunLog load_run(const std::string& path, const LoadOptions& options) {
   RunLog run;
+  run.run_id = options.run_id ? LogRunId{*options.run_id, "given"} : log_run_id(path);
   Loader loader(run, options);
   run.index = read_log(path, loader);
   // Solvers that answered nothing decodable still get their (empty) entry.

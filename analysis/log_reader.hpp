@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <limits>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -152,17 +153,37 @@ struct SolveRecord {
                             std::numeric_limits<double>::quiet_NaN()};
 };
 
+/// The run id a log belongs to, and where it was found.
+struct LogRunId {
+  std::int64_t id = 0;
+  /// The run_id file beside the log (a run directory of tools/launch.sh), "the first ROBOT_STATE",
+  /// "the first message" (a log without a valid robot state), or "none" (no concord message:
+  /// id 0).
+  std::string source;
+};
+
+/// The run id of the log at path: the first line of run_id in the log's directory (tools/launch.sh
+/// writes RUN_DIR/run_id) when there is one, else the run id of the first valid ROBOT_STATE (the
+/// simulator's first state comes before anything the controller publishes), else of the first
+/// decodable concord message. Throws std::runtime_error naming the file when run_id is there but
+/// holds no integer, or the log cannot be opened.
+LogRunId log_run_id(const std::string& path);
+
 /// What load_run() keeps. The big per-iteration messages (iterates, full solutions) only on
 /// request.
 struct LoadOptions {
   bool keep_iterates = false;   ///< fill RunLog::iterates
   bool keep_solutions = false;  ///< fill RunLog::solutions (RunLog::solves is always filled)
+  /// The run whose messages are kept (a log can hold several: cross-talk, a replay onto a live
+  /// bus); the others are left out (RunLog::foreign). Unset: log_run_id().
+  std::optional<std::int64_t> run_id;
 };
 
 /// A whole log in memory, in file order per channel. Per-subsystem maps are keyed by the channel's
 /// suffix (e.g. "WHOLE").
 struct RunLog {
   LogIndex index;
+  LogRunId run_id;  ///< the run kept (LoadOptions::run_id, its source then "given")
   std::vector<Logged<concord::robot_state_t>> robot_states;
   std::vector<Logged<concord::joint_command_t>> joint_commands;
   std::vector<Logged<concord::admm_status_t>> admm_status;
@@ -173,6 +194,9 @@ struct RunLog {
   /// duplicate, a replay, a forged jump), and invalid robot states and joint commands, as the
   /// receivers drop them.
   std::map<std::string, std::uint64_t> dropped;
+  /// Per stream, the logged messages of another run (their run_id is not run_id.id), left out
+  /// before the seq rules, so that they never move a stream (not in `dropped`).
+  std::map<std::string, std::uint64_t> foreign;
   std::vector<Logged<concord::motion_command_t>> live_commands;    ///< MOTION_COMMAND
   std::vector<Logged<concord::motion_command_t>> active_commands;  ///< MOTION_COMMAND_ACTIVE
   std::map<std::string, std::vector<SolveRecord>> solves;
@@ -180,7 +204,8 @@ struct RunLog {
   std::map<std::string, std::vector<Logged<concord::admm_iterate_t>>> iterates;
 };
 
-/// Reads the log at path into memory (see read_log() for errors).
+/// Reads the log at path into memory, the messages of one run only (LoadOptions::run_id; see
+/// read_log() and log_run_id() for errors).
 RunLog load_run(const std::string& path, const LoadOptions& options = {});
 
 }  // namespace concord::analysis

@@ -12,7 +12,9 @@
 int main(int argc, char** argv) {
   std::string path, out_dir, config_path;
   double mpc_rate = 0;
-  concord::cli::Parser cli("concord_log_report", "LOG --out DIR [--mpc-rate HZ] [--config FILE]",
+  std::int64_t run_id = 0;
+  concord::cli::Parser cli("concord_log_report",
+                           "LOG --out DIR [--mpc-rate HZ] [--config FILE] [--run-id N]",
                            concord::analysis::kReportFiles);
   cli.positional("LOG", path, "the lcm-logger log")
       .option("--out", out_dir, "DIR", "where to write (required)")
@@ -23,7 +25,11 @@ int main(int argc, char** argv) {
               "the run's robot config (e.g. config/aliengo_z1.yaml): with an end-effector\n"
               "frame, the distance of that frame (in the trunk frame) to its target per\n"
               "robot state, reported after the stand phase (from the first tick whose\n"
-              "forward velocity reference is not zero; every state if none is)")
+              "forward velocity reference is not zero; every state if none is); and each\n"
+              "triangular spiral, in the world frame against its definition")
+      .option("--run-id", run_id, "N",
+              "keep the messages of run N only (default: RUN_DIR/run_id beside the log,\n"
+              "else the run id of its first robot state); other runs' are left out")
       .require("--out")
       .epilog(
           "Exit status: 0 report written, 1 the log cannot be read or DIR cannot be written,\n"
@@ -37,7 +43,8 @@ int main(int argc, char** argv) {
 
   try {
     concord::analysis::LoadOptions options;
-    options.keep_iterates = true;                    // the stage-0 references
+    options.keep_iterates = true;  // the stage-0 references
+    if (cli.given("--run-id")) options.run_id = run_id;
     concord::analysis::EndEffector ee(config_path);  // before the log: a bad config fails fast
     const concord::analysis::RunLog run = concord::analysis::load_run(path, options);
     concord::analysis::RunReport(run, mpc_rate, ee).write_files(out_dir);

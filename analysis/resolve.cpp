@@ -38,11 +38,13 @@ std::vector<char> bytes_of(const Msg& m) {
 std::vector<char> comparable(concord::admm_iterate_t m) {
   m.utime = 0;
   m.seq = 0;
+  m.run_id = 0;
   return bytes_of(m);
 }
 std::vector<char> comparable(concord::subsystem_solution_t m) {
   m.utime = 0;
   m.seq = 0;
+  m.run_id = 0;
   m.solve_time = 0;
   m.eval_time = 0;
   m.receive_to_send = 0;
@@ -143,7 +145,7 @@ std::vector<RecordedTick> select_ticks(const RunLog& log, int num_joints, int nu
   SelectCounts c;
   std::set<std::int64_t> answered;
   for (const auto& cmd : log.joint_commands) answered.insert(cmd.msg.tick);
-  lcmutil::MessageFilter filter;
+  lcmutil::MessageFilter filter(log.run_id.id);  // the log's run: other runs' states are foreign
   std::vector<RecordedTick> out;
   std::int64_t last_tick = -1;
   for (const auto& s : log.robot_states) {
@@ -151,6 +153,10 @@ std::vector<RecordedTick> select_ticks(const RunLog& log, int num_joints, int nu
     // As concord_coordinator's loop: invalid and stale states are dropped, a repeated tick only
     // re-publishes the command, a tick going back starts cold.
     const auto verdict = filter.check(channels::ROBOT_STATE, s.msg, num_joints, num_feet);
+    if (verdict == lcmutil::Verdict::kForeign) {
+      ++c.foreign;
+      continue;
+    }
     if (verdict == lcmutil::Verdict::kInvalid) {
       ++c.invalid;
       continue;
@@ -432,6 +438,7 @@ ResolveReport resolve_log(const RunLog& log, const config::Scenario& scenario,
                           const ResolveOptions& options) {
   ResolveReport rep;
   rep.log_path = log.index.path;
+  rep.run_id = log.run_id;
   rep.scenario = scenario.name;
   rep.solvers = scenario.solvers;
   rep.answered_only = options.select.answered_only;
@@ -482,15 +489,16 @@ namespace {
 void print_selection(std::ostream& out, const ResolveReport& r) {
   char line[512];
   const SelectCounts& c = r.counts;
-  out << "log         " << r.log_path << "\n";
+  out << "log         " << r.log_path << " (run id " << r.run_id.id << ", " << r.run_id.source
+      << ")\n";
   std::snprintf(
       line, sizeof line,
-      "states      %llu ROBOT_STATE, %zu ticks re-solved (invalid %llu, stale %llu, "
+      "states      %llu ROBOT_STATE, %zu ticks re-solved (foreign %llu, invalid %llu, stale %llu, "
       "repeated %llu, without a logged command %llu, resets %llu)\n",
       static_cast<unsigned long long>(c.robot_states), r.ticks.size(),
-      static_cast<unsigned long long>(c.invalid), static_cast<unsigned long long>(c.stale),
-      static_cast<unsigned long long>(c.repeated), static_cast<unsigned long long>(c.unanswered),
-      static_cast<unsigned long long>(c.resets));
+      static_cast<unsigned long long>(c.foreign), static_cast<unsigned long long>(c.invalid),
+      static_cast<unsigned long long>(c.stale), static_cast<unsigned long long>(c.repeated),
+      static_cast<unsigned long long>(c.unanswered), static_cast<unsigned long long>(c.resets));
   out << line;
   if (c.unanswered > 0 && !r.answered_only) {
     out << "            (the log's coordinator did not answer every tick, e.g. a realtime run "

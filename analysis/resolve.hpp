@@ -49,6 +49,7 @@ struct SelectOptions {
 /// What the selection did with the log's robot states.
 struct SelectCounts {
   std::uint64_t robot_states = 0;  ///< ROBOT_STATE messages in the log
+  std::uint64_t foreign = 0;       ///< of another run than the log's (RunLog::run_id)
   std::uint64_t invalid = 0;       ///< failed lcmutil::find_error for the scenario's robot
   std::uint64_t stale = 0;         ///< seq not newer than the last accepted one (MessageFilter)
   std::uint64_t repeated = 0;      ///< the same tick again (the simulator re-publishes a state)
@@ -155,8 +156,9 @@ struct ConfigFigures {
 /// The whole comparison.
 struct ResolveReport {
   std::string log_path;
-  std::string scenario;                     ///< the replay's scenario name
-  std::vector<std::string> solvers;         ///< the replay's solvers
+  LogRunId run_id;                   ///< the log's run (RunLog::run_id), whose states are re-solved
+  std::string scenario;              ///< the replay's scenario name
+  std::vector<std::string> solvers;  ///< the replay's solvers
   std::vector<std::string> log_subsystems;  ///< from the log's ADMM_STATUS (or its channels)
   int horizon = 0;                          ///< the replay's OCP stages N
   SelectCounts counts;

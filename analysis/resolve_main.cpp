@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   std::string log_path, scenario, csv_path;
   analysis::ResolveOptions options;
   double tolerance = -1;
+  std::int64_t run_id = 0;
   bool answered_only = false, no_repeat = false, quiet = false;
   cli::Parser cl("concord_resolve", "LOG --scenario NAME|FILE [options]",
                  "Re-solves the robot states recorded in LOG (each tick once, as the coordinator "
@@ -29,6 +30,9 @@ int main(int argc, char** argv) {
       .option("--max-ticks", options.select.max_ticks, "N", "re-solve the first N ticks only")
       .option("--tolerance", tolerance, "TAU", "exit 3 unless every tick's max |diff| <= TAU N m")
       .flag("--quiet", quiet, "no progress lines on stderr")
+      .option("--run-id", run_id, "N",
+              "keep the messages of run N only (default: RUN_DIR/run_id beside the log,\n"
+              "else the run id of its first robot state); other runs' are left out")
       .epilog(
           "Exit status: 0 done, 1 the log or the scenario cannot be used, 2 bad usage, 3 "
           "--tolerance exceeded.");
@@ -40,7 +44,9 @@ int main(int argc, char** argv) {
   try {
     const config::Scenario sc =
         config::load_scenario(config::scenario_file(scenario, CONCORD_CONFIG_DIR "/scenarios"));
-    const analysis::RunLog log = analysis::load_run(log_path, {true, true});
+    analysis::LoadOptions load{true, true, std::nullopt};
+    if (cl.given("--run-id")) load.run_id = run_id;
+    const analysis::RunLog log = analysis::load_run(log_path, load);
     if (!quiet) options.progress = analysis::print_progress;
     const analysis::ResolveReport report = analysis::resolve_log(log, sc, options);
     analysis::print_report(std::cout, report);

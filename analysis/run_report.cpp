@@ -133,6 +133,11 @@ const char* const kReportFiles =
     "  residuals.csv  one row per ADMM iteration (ADMM_STATUS): tick, iteration, primal, dual,\n"
     "                 rho\n"
     "  solves.csv     one row per solver answer (SUBSYSTEM_SOLUTION_*)\n"
+    "  end_effector_spiral.csv  with a triangular spiral (DESIGN.md section 8) and --config:\n"
+    "                 per robot state of each spiral's 12 s, its reference (recomputed from the\n"
+    "                 definition, anchored at the logged trunk position at t_s) and the end\n"
+    "                 effector, world frame; report.txt scores each spiral (RMS, max) and\n"
+    "                 DIR/summary.json, when there, gets its end_effector_spiral* keys\n"
     "tools/plot_run.py DIR draws the plots from the CSV files.";
 
 double forward_velocity(const double quat[4], const double v_base[3]) {
@@ -201,30 +206,48 @@ EndEffector::EndEffector(const std::string& config_path) {
   enabled_ = true;
 }
 
-double EndEffector::error(const concord::robot_state_t& s, const concord::rbd::Vector3* target) {
+bool EndEffector::kinematics(const concord::robot_state_t& s) {
   if (s.num_joints != model_.num_joints() || s.q.size() != static_cast<std::size_t>(s.num_joints)) {
     ++mismatched_;
-    return kNan;
+    return false;
   }
   concord::rbd::VectorX q(model_.nq);
   for (int i = 0; i < 3; ++i) q[i] = s.base_position[i];
   double n = 0;
   for (int i = 0; i < 4; ++i) n += s.base_quaternion[i] * s.base_quaternion[i];
   n = std::sqrt(n);
-  if (!(n > 0) || !std::isfinite(n)) return kNan;
+  if (!(n > 0) || !std::isfinite(n)) return false;
   for (int i = 0; i < 4; ++i) q[3 + i] = s.base_quaternion[i] / n;
   for (int i = 0; i < s.num_joints; ++i) q[7 + i] = s.q[static_cast<std::size_t>(i)];
-  if (!q.allFinite()) return kNan;
+  if (!q.allFinite()) return false;
   concord::rbd::forward_kinematics(model_, *data_, q);
+  return true;
+}
+
+double EndEffector::error(const concord::robot_state_t& s, const concord::rbd::Vector3* target,
+                          bool world) {
+  if (world) {
+    concord::rbd::Vector3 p;
+    return target && world_position(s, p) ? (p - *target).norm() : kNan;
+  }
+  if (!kinematics(s)) return kNan;
   return (concord::rbd::frame_position_in_base(model_, *data_, frame_) -
           (target ? *target : target_))
       .norm();
+}
+
+bool EndEffector::world_position(const concord::robot_state_t& s, concord::rbd::Vector3& p_ee) {
+  if (!kinematics(s)) return false;
+  concord::rbd::Matrix3 R;
+  concord::rbd::frame_placement(model_, *data_, frame_, R, p_ee);
+  return true;
 }
 
 RunReport::RunReport(const RunLog& run, double mpc_rate, EndEffector& ee) : run_(run) {
   collect_subsystems();
   index_ticks(ee);
   budget_from(mpc_rate);
+  spirals_ = score_spirals(run, ee, &spiral_samples_);
 }
 
 void RunReport::collect_subsystems() {
@@ -319,14 +342,17 @@ std::map<std::int64_t, double> RunReport::evaluate_end_effector(EndEffector& ee,
     // Against the tick's own reference (stage 0 of its iterate) when the iterate carries one.
     concord::rbd::Vector3 target;
     const concord::rbd::Vector3* ref = nullptr;
+    bool world = false;  // a world-frame target (the triangular spiral's)
     if (auto it = iterates.find(tick); it != iterates.end()) {
       const auto& p = it->second->end_effector_position;
       if (!p.empty() && (p[0][0] != 0 || p[0][1] != 0 || p[0][2] != 0)) {
         target = concord::rbd::Vector3(p[0][0], p[0][1], p[0][2]);
         ref = &target;
+        const auto& frame = it->second->end_effector_frame;
+        world = !frame.empty() && frame[0] == concord::admm_iterate_t::EE_FRAME_WORLD;
       }
     }
-    const double e = ee.error(*state, ref);
+    const double e = ee.error(*state, ref, world);
     ee_error[tick] = e;
     ++ee_states_;
     if (!(state->sim_time < ee_from_)) ee_errors_.push_back(e);  // all states if ee_from_ is NaN
@@ -370,6 +396,7 @@ void RunReport::write_text(std::ostream& out) const {
   write_tracking(o);
   write_horizon(o, summary);
   write_end_effector(o);
+  write_spiral_text(o, spirals_, summary.falls);
   write_walked_and_falls(o, summary);
   out << o.str();
 }
@@ -620,7 +647,9 @@ void RunReport::write_end_effector(std::ostream& o) const {
     return;
   }
   const Stats e = stats_of(ee_errors_);
-  o << ee_frame_ << " to its reference (each tick's, trunk frame; the config's ("
+  o << ee_frame_
+    << " to its reference (each tick's, in the trunk frame or, for a world-frame "
+       "target, the world; the config's ("
     << fmt("%.3f", ee_target_[0]) << ", " << fmt("%.3f", ee_target_[1]) << ", "
     << fmt("%.3f", ee_target_[2]) << ") m): ";
   if (e.count == 0) {
@@ -749,6 +778,14 @@ void RunReport::write_files(const std::string& dir) const {
   write_file(dir + "/ticks.csv", [&](std::ostream& o) { write_ticks_csv(o); });
   write_file(dir + "/residuals.csv", [&](std::ostream& o) { write_residuals_csv(o); });
   write_file(dir + "/solves.csv", [&](std::ostream& o) { write_solves_csv(o); });
+  if (spirals_.empty()) return;
+  write_file(dir + "/end_effector_spiral.csv",
+             [&](std::ostream& o) { write_spiral_csv(o, spiral_samples_); });
+  const std::string summary_json = dir + "/summary.json";
+  struct stat st {};
+  if (::stat(summary_json.c_str(), &st) == 0) {
+    add_to_json_file(summary_json, spiral_json_lines(spirals_, summarize(run_).falls));
+  }
 }
 
 }  // namespace concord::analysis

@@ -15,6 +15,7 @@
 
 #include "analysis/log_reader.hpp"
 #include "analysis/run_summary.hpp"
+#include "analysis/end_effector_spiral.hpp"
 #include "common/rbd/algorithms.hpp"
 #include "common/rbd/model.hpp"
 
@@ -53,11 +54,19 @@ class EndEffector {
   std::uint64_t mismatched() const { return mismatched_; }
 
   /// m: |R_base^T (p_ee - p_base) - target| at the state (the end_effector cost term of
-  /// solver/cost_terms.cpp), against `target` (trunk frame) or, without one, the config's;
-  /// NaN (and counted) when the state's joints are not the model's.
-  double error(const concord::robot_state_t& s, const concord::rbd::Vector3* target = nullptr);
+  /// solver/cost_terms.cpp), against `target` (trunk frame) or, without one, the config's; with
+  /// `world`, |p_ee - target| (target in the world, required). NaN (and counted) when the
+  /// state's joints are not the model's.
+  double error(const concord::robot_state_t& s, const concord::rbd::Vector3* target = nullptr,
+               bool world = false);
+  /// The end effector's world position p_ee (m) at the state; false (and counted) when the
+  /// state's joints are not the model's or its values are not finite.
+  bool world_position(const concord::robot_state_t& s, concord::rbd::Vector3& p_ee);
 
  private:
+  /// Forward kinematics at the state; false as world_position() says.
+  bool kinematics(const concord::robot_state_t& s);
+
   bool enabled_ = false;
   std::string note_;
   concord::rbd::Model model_;
@@ -84,8 +93,10 @@ class RunReport {
   void write_residuals_csv(std::ostream& out) const;
   /// solves.csv: one row per solver answer (SUBSYSTEM_SOLUTION_*).
   void write_solves_csv(std::ostream& out) const;
-  /// The four files into dir (made if missing). Throws std::runtime_error naming the path that
-  /// cannot be made or written.
+  /// The four files into dir (made if missing); with a triangular spiral in the run
+  /// (end_effector_spiral.hpp), end_effector_spiral.csv too, and its end_effector_spiral* keys
+  /// added to dir/summary.json when that file is there (the launch's run directory). Throws
+  /// std::runtime_error naming the path that cannot be made or written.
   void write_files(const std::string& dir) const;
 
  private:
@@ -155,6 +166,9 @@ class RunReport {
   std::size_t ee_states_ = 0;        ///< states evaluated (all phases)
   std::uint64_t ee_mismatched_ = 0;  ///< states whose joints are not the model's
   double ee_from_ = std::nan("");    ///< s, sim time where the stand phase ends; NaN: all
+  // Triangular spirals (end_effector_spiral.hpp), in the world frame against their definition.
+  std::vector<SpiralScore> spirals_;
+  std::vector<SpiralSample> spiral_samples_;
 };
 
 }  // namespace concord::analysis

@@ -272,11 +272,11 @@ void summarize_end(const RunLog& run, const std::vector<const concord::robot_sta
   s.at_rest = last.mode == concord::robot_state_t::MODE_SAFE_STOP &&
               last.floor_contact == concord::robot_state_t::FLOOR_TRUNK &&
               std::abs(s.final_roll) <= rule.rest_tilt && std::abs(s.final_pitch) <= rule.rest_tilt;
-  static const char* const kKinds[] = {"?",         "silent",  "back",          "fallback",
-                                       "safe stop", "dropped", "floor contact", "fall"};
+  static const char* const kKinds[] = {"?",       "silent",        "back", "fallback", "safe stop",
+                                       "dropped", "floor contact", "fall", "late"};
   for (const auto& logged : run.health) {
     const concord::health_t& h = logged.msg;
-    const int kind = h.kind >= 1 && h.kind <= 7 ? h.kind : 0;
+    const int kind = h.kind >= 1 && h.kind <= concord::health_t::KIND_LATE ? h.kind : 0;
     ++s.health_counts[static_cast<std::size_t>(kind)];
     char line[400];
     std::snprintf(line, sizeof line, "t %.3f s  %-11s %-13s %s%s%s", h.sim_time, h.source.c_str(),
@@ -510,6 +510,7 @@ void summarize_consensus(const RunLog& run, RunSummary& s) {
 RunSummary summarize(const RunLog& run) {
   RunSummary s;
   s.path = run.index.path;
+  s.run_id = run.run_id;
   s.duration = run.index.duration();
   s.events = run.index.events;
   s.undecodable = run.index.undecodable;
@@ -527,6 +528,7 @@ RunSummary summarize(const RunLog& run) {
   }
   summarize_logger_losses(run, s);
   s.log_dropped = run.dropped;
+  s.log_foreign = run.foreign;
   summarize_timing(run, s);
   summarize_admm(run, state_ticks, s);
   summarize_consensus(run, s);
@@ -536,6 +538,7 @@ RunSummary summarize(const RunLog& run) {
 void print_text(std::ostream& out, const RunSummary& s) {
   std::ostringstream o;
   o << "log         " << s.path << "\n";
+  o << "run id      " << s.run_id.id << " (" << s.run_id.source << ")\n";
   o << "duration    " << fmt("%.2f", s.duration) << " s logged; sim time "
     << fmt("%.3f", s.sim_time_start) << " .. " << fmt("%.3f", s.sim_time_end) << " s, control rate "
     << fmt("%.1f", s.control_rate) << " Hz\n";
@@ -581,12 +584,22 @@ void print_text(std::ostream& out, const RunSummary& s) {
       << (s.final_floor_contacts.empty() ? "the feet only" : s.final_floor_contacts)
       << (s.at_rest ? " (at rest on its belly)" : " (not at rest)") << "\n";
   }
-  if (!s.log_dropped.empty()) {
-    std::uint64_t n = 0;
-    for (const auto& entry : s.log_dropped) n += entry.second;
+  if (!s.log_dropped.empty() || !s.log_foreign.empty()) {
+    std::uint64_t n = 0, foreign = 0;
+    std::map<std::string, std::pair<std::uint64_t, std::uint64_t>> streams;  // all, foreign
+    for (const auto& [stream, count] : s.log_dropped) streams[stream].first += count;
+    for (const auto& [stream, count] : s.log_foreign) {
+      streams[stream].first += count;
+      streams[stream].second += count;
+      foreign += count;
+    }
+    for (const auto& entry : streams) n += entry.second.first;
     o << "left out    " << n << " logged messages the receivers drop (duplicate, replayed or forged"
-      << " seq):";
-    for (const auto& [stream, count] : s.log_dropped) o << " " << stream << " " << count;
+      << " seq; " << foreign << " foreign: of another run than " << s.run_id.id << "):";
+    for (const auto& [stream, count] : streams) {
+      o << " " << stream << " " << count.first;
+      if (count.second > 0) o << " (" << count.second << " foreign)";
+    }
     o << "\n";
   }
   if (!s.logger_lost.empty()) {
@@ -685,6 +698,8 @@ void print_text(std::ostream& out, const RunSummary& s) {
 void print_json(std::ostream& out, const RunSummary& s) {
   JsonObject json(out);
   json.string("log", s.path);
+  json.integer("run_id", s.run_id.id);
+  json.string("run_id_source", s.run_id.source);
   json.number("duration_s", s.duration);
   json.integer("events", static_cast<std::int64_t>(s.events));
   json.integer("undecodable", static_cast<std::int64_t>(s.undecodable));
@@ -723,8 +738,11 @@ void print_json(std::ostream& out, const RunSummary& s) {
   for (const auto& entry : s.logger_lost) lost += entry.second;
   json.integer("logger_lost", static_cast<std::int64_t>(lost));
   std::uint64_t left_out = 0;
+  std::uint64_t foreign = 0;
   for (const auto& entry : s.log_dropped) left_out += entry.second;
-  json.integer("log_left_out", static_cast<std::int64_t>(left_out));
+  for (const auto& entry : s.log_foreign) foreign += entry.second;
+  json.integer("log_left_out", static_cast<std::int64_t>(left_out + foreign));
+  json.integer("log_foreign", static_cast<std::int64_t>(foreign));
   json.boolean("safe_stop", s.safe_stop);
   json.number("safe_stop_time_s", s.safe_stop_time);
   json.boolean("at_rest", s.at_rest);
@@ -732,8 +750,9 @@ void print_json(std::ostream& out, const RunSummary& s) {
   json.number("final_roll_deg", s.final_roll);
   json.number("final_pitch_deg", s.final_pitch);
   json.string("final_floor_contacts", s.final_floor_contacts);
-  static const char* const kHealthKeys[] = {"other",     "silent",  "back",          "fallback",
-                                            "safe_stop", "dropped", "floor_contact", "fall"};
+  static const char* const kHealthKeys[] = {"other",         "silent",    "back",
+                                            "fallback",      "safe_stop", "dropped",
+                                            "floor_contact", "fall",      "late"};
   for (std::size_t k = 0; k < s.health_counts.size(); ++k)
     json.integer(std::string("health_") + kHealthKeys[k],
                  static_cast<std::int64_t>(s.health_counts[k]));

@@ -56,6 +56,7 @@ inline constexpr double kPushSettled = 0.05;
 
 struct RunSummary {
   std::string path;
+  LogRunId run_id;      ///< the run summarized (RunLog::run_id): other runs' messages are left out
   double duration = 0;  ///< s, logger time from the first to the last event
   std::uint64_t events = 0;
   std::uint64_t undecodable = 0;   ///< concord events that did not decode
@@ -106,9 +107,11 @@ struct RunSummary {
   std::vector<std::pair<std::string, std::uint64_t>> logger_lost;
   /// Logged messages left out as the receivers would drop them (RunLog::dropped), per stream.
   std::map<std::string, std::uint64_t> log_dropped;
+  /// Logged messages of another run (RunLog::foreign), per stream: left out too.
+  std::map<std::string, std::uint64_t> log_foreign;
 
-  // Health (HEALTH): counts per kind (health_t::KIND_*, index 1..7) and the events in log order.
-  std::array<std::uint64_t, 8> health_counts{};
+  // Health (HEALTH): counts per kind (health_t::KIND_*, index 1..8) and the events in log order.
+  std::array<std::uint64_t, 9> health_counts{};
   std::vector<std::string> health_lines;  ///< "t 2.340 s coordinator fallback hind: ..."
 
   // Command tracking (DESIGN.md section 8): the last command the coordinator followed

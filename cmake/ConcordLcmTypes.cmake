@@ -14,9 +14,15 @@
 # and still exit 0, so every header (and Java source) expected from the struct declarations is deleted
 # before and checked after each run. C++ code is generated with --cpp-std c++11 so that `const` members
 # become `static constexpr` (implicitly inline in C++17: they can be odr-used, e.g. in EXPECT_EQ).
+# The generated decode() of a string computes its decoded length minus one in int: a corrupt length
+# of INT_MIN overflows (undefined behaviour, which UndefinedBehaviorSanitizer stops; test/fuzz found
+# it). The C++ headers are patched to subtract in int64_t: a negative length then asks
+# std::string::assign for more than max_size(), which throws std::length_error, as a length of 0
+# already did, and lcmutil::decode reports a corrupt message.
 #
 # This file doubles as the check script: cmake -DCONCORD_LCM_EXPECT=<files> -P ConcordLcmTypes.cmake
-# fails unless every listed file exists.
+# fails unless every listed file exists; with -DCONCORD_LCM_PATCH_CPP=ON it also patches the listed
+# C++ headers as above, and fails if a string's decoding is not the one it knows.
 
 if(CMAKE_SCRIPT_MODE_FILE AND DEFINED CONCORD_LCM_EXPECT)
   set(_missing "")
@@ -28,6 +34,28 @@ if(CMAKE_SCRIPT_MODE_FILE AND DEFINED CONCORD_LCM_EXPECT)
   if(_missing)
     list(JOIN _missing "\n  " _missing_text)
     message(FATAL_ERROR "lcm-gen did not produce (see its messages above):\n  ${_missing_text}")
+  endif()
+  if(CONCORD_LCM_PATCH_CPP)
+    foreach(_f IN LISTS CONCORD_LCM_EXPECT)
+      file(READ "${_f}" _text)
+      # this->field.assign(buf + offset + pos, __field_len__ - 1);  (or __elem_len -  1 in arrays)
+      string(REGEX MATCHALL "\\.assign\\(" _assigns "${_text}")
+      string(REGEX REPLACE "(__[A-Za-z0-9_]+_len__|__elem_len) +- +1\\);"
+             "static_cast<int64_t>(\\1) - 1);" _patched "${_text}")
+      string(REGEX MATCHALL "static_cast<int64_t>\\(__" _before "${_text}")
+      string(REGEX MATCHALL "static_cast<int64_t>\\(__" _after "${_patched}")
+      list(LENGTH _assigns _n_assigns)
+      list(LENGTH _before _n_before)
+      list(LENGTH _after _n_after)
+      math(EXPR _n_patched "${_n_after} - ${_n_before}")
+      if(NOT _n_patched EQUAL _n_assigns)
+        message(FATAL_ERROR "${_f}: ${_n_assigns} string decodes but ${_n_patched} patched: "
+                            "not the code of lcm-gen 1.3.1 (cmake/ConcordLcmTypes.cmake)")
+      endif()
+      if(_n_patched GREATER 0)
+        file(WRITE "${_f}" "${_patched}")
+      endif()
+    endforeach()
   endif()
   return()
 endif()
@@ -97,7 +125,8 @@ function(concord_lcm_types target)
     COMMAND "${CMAKE_COMMAND}" -E make_directory "${_cpp_dir}"
     COMMAND "${CMAKE_COMMAND}" -E rm -f ${_headers}
     COMMAND "${LCM_GEN}" --cpp --cpp-std c++11 --cpp-hpath "${_cpp_dir}" ${_lcm_files}
-    COMMAND "${CMAKE_COMMAND}" "-DCONCORD_LCM_EXPECT=${_headers}" -P "${_CONCORD_LCM_TYPES_MODULE}"
+    COMMAND "${CMAKE_COMMAND}" "-DCONCORD_LCM_EXPECT=${_headers}" -DCONCORD_LCM_PATCH_CPP=ON
+            -P "${_CONCORD_LCM_TYPES_MODULE}"
     DEPENDS ${_lcm_files} "${LCM_GEN}" "${_CONCORD_LCM_TYPES_MODULE}"
     COMMENT "lcm-gen --cpp: ${target}"
     VERBATIM)

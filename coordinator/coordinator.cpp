@@ -76,6 +76,12 @@ void Coordinator::health(control::HealthKind kind, const std::string& subject,
   health_.push_back({kind, subject, detail});
 }
 
+void Coordinator::stop_safely(const std::string& subject, const std::string& why) {
+  if (record_.command.safe_stop) return;  // said once
+  record_.command.safe_stop = true;
+  health(control::HealthKind::kSafeStop, subject, why);
+}
+
 void Coordinator::shift_consensus(const std::vector<control::StageReference>& ref) {
   const bool shift = scenario_.admm.shift_consensus_with_reference && !first_ &&
                      last_ref_twist_.size() == ref.size();
@@ -297,14 +303,13 @@ bool Coordinator::end_iteration(double round_trip_s) {
           told_fallback_at_[i] = r.sim_time;
           fallbacks_since_told_[i] = 0;
         }
-      } else if (have_command_ && !r.command.safe_stop) {
-        r.command.safe_stop = true;
+      } else if (have_command_) {
         char text[160];
         std::snprintf(text, sizeof text,
                       "%s has not answered usably since t = %.3f s: its plan ran out (plan_hold "
                       "%.2f s)",
                       name.c_str(), plan_time_[i], scenario_.plan_hold);
-        health(control::HealthKind::kSafeStop, name, text);
+        stop_safely(name, text);
       }
     }
     r.coordinator_time += clock::seconds_since(t0);
@@ -330,14 +335,13 @@ bool Coordinator::end_iteration(double round_trip_s) {
 
 const control::TickRecord& Coordinator::finish_tick(double tick_time_s) {
   control::TickRecord& r = record_;
-  if (!first_ && losing_too_many() && !r.command.safe_stop) {
-    r.command.safe_stop = true;
+  if (!first_ && losing_too_many()) {
     char text[160];
     std::snprintf(text, sizeof text,
                   "answers lost in %zu of the last %zu ticks (more than %.0f %%): the links lose "
                   "too much to control the robot",
                   lost_in_window_, lost_.size(), 100 * kLossShare);
-    health(control::HealthKind::kSafeStop, "coordinator", text);
+    stop_safely("coordinator", text);
   }
   const bool nobody_answered = r.stop_reason == StopReason::kSolverTimeout;
   have_command_ = have_command_ || !nobody_answered;

@@ -64,6 +64,11 @@ class Coordinator {
   bool safe_stop() const { return record_.command.safe_stop; }
   /// The faults and recoveries of the tick (cleared by begin_tick), for the health channel.
   const std::vector<control::HealthEvent>& health_events() const { return health_; }
+  /// Adds a fault of the tick for the health channel (a rule outside this class: TickRunner).
+  void health(control::HealthKind kind, const std::string& subject, const std::string& detail);
+  /// Makes the tick's command the safe stop (the controller is done), named once on the health
+  /// channel: subject and why.
+  void stop_safely(const std::string& subject, const std::string& why);
   const rbd::Model& robot() const { return robot_; }
   const config::Scenario& scenario() const { return scenario_; }
   /// Forgets all warm starts (the robot state's tick went back: a new run).
@@ -91,7 +96,6 @@ class Coordinator {
   bool fall_back(int i);
   /// Counts the tick in the loss window; true when answers are lost too often.
   bool losing_too_many();
-  void health(control::HealthKind kind, const std::string& subject, const std::string& detail);
 
   config::Scenario scenario_;
   rbd::Model robot_;

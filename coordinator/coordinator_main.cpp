@@ -14,6 +14,7 @@ constexpr int kExitSafeStop = 4;
 int main(int argc, char** argv) {
   std::string scenario_path, url = lcmutil::lcm_url(), dispatch = "parallel", clock = "lockstep";
   bool quiet = false, list = false, print_config = false, check = false;
+  std::int64_t run_id = 0;
   cli::Parser cl("concord_coordinator", "--scenario FILE [options]",
                  "On every ROBOT_STATE: the references, each solver's admm_iterate_t "
                  "(ADMM_ITERATE_<NAME>), its\nanswer (SUBSYSTEM_SOLUTION_<NAME>) within the "
@@ -24,6 +25,10 @@ int main(int argc, char** argv) {
   cl.option("--scenario", scenario_path, "FILE", "scenario (config/scenarios/*.yaml)")
       .require("--scenario")
       .option("--lcm-url", url, "URL", "LCM URL (default: $LCM_DEFAULT_URL, else LCM's default)")
+      .option("--run-id", run_id, "N",
+              "the launch's run id (tools/launch.sh sets it): stamped on every message\n"
+              "published; states, answers and motion commands of another run are dropped\n"
+              "(default 0)")
       .choice("--dispatch", dispatch, {"parallel", "sequential"},
               "parallel (default), or sequential: each solver gets its iterate after the\n"
               "previous one answered (same iterates; each solver computes alone, a measurement)")
@@ -57,11 +62,11 @@ int main(int argc, char** argv) {
                                                  : coordinator::Deadlines::lockstep(scenario);
     coordinator::CoordinatorNode node(
         lcm, coordinator, coordinator::dispatch_from(dispatch), deadlines,
-        {quiet ? nullptr : out, cli::line_printer(stderr, "concord_coordinator")});
+        {quiet ? nullptr : out, cli::line_printer(stderr, "concord_coordinator")}, run_id);
     node.set_stop_flag(&cli::stop_on_signals());
     if (!quiet)
       out("scenario " + scenario.name + ", " + dispatch + " dispatch, " + clock + " clock, LCM " +
-          url);
+          url + ", run id " + std::to_string(run_id));
     node.run();
     out(node.summary());
     return node.safe_stopped() ? kExitSafeStop : 0;

@@ -17,11 +17,14 @@ CoordinatorNode::CoordinatorNode(lcm::LCM& lcm, Coordinator& coordinator, Dispat
                       std::move(output)) {}
 
 CoordinatorNode::CoordinatorNode(lcm::LCM& lcm, Coordinator& coordinator, Dispatch dispatch,
-                                 const Deadlines& deadlines, TickRunner::Output output)
+                                 const Deadlines& deadlines, TickRunner::Output output,
+                                 std::int64_t run_id)
     : lcm_(lcm),
       coordinator_(coordinator),
       runner_(coordinator, *this, dispatch, deadlines, output),
-      output_(std::move(output)) {
+      output_(std::move(output)),
+      run_id_(run_id),
+      filter_(run_id) {
   subscriptions_.push_back(lcm_.subscribe(channels::ROBOT_STATE, &CoordinatorNode::on_state, this));
   subscriptions_.push_back(
       lcm_.subscribe(channels::MOTION_COMMAND, &CoordinatorNode::on_motion_command, this));
@@ -51,6 +54,7 @@ void CoordinatorNode::on_state(const lcm::ReceiveBuffer* rbuf, const std::string
   if (verdict == lcmutil::Verdict::kInvalid && output_.event && ++told_invalid_states_ <= 10) {
     output_.event("dropped a robot state: " + filter_.counts(channels::ROBOT_STATE).last_error);
   }
+  if (verdict == lcmutil::Verdict::kForeign) tell_foreign("robot state", channels::ROBOT_STATE);
   if (verdict != lcmutil::Verdict::kOk) return;
   std::swap(state_msg_, incoming_);
   state_pending_ = true;
@@ -68,10 +72,17 @@ void CoordinatorNode::on_motion_command(const lcm::ReceiveBuffer* rbuf,
     filter_.reject(channel, *err);
     return;
   }
-  if (filter_.check(channel, motion_msg_) != lcmutil::Verdict::kOk) {
-    if (output_.event)
-      output_.event("dropped a motion command: " + filter_.counts(channel).last_error);
-    return;
+  switch (filter_.check(channel, motion_msg_)) {
+    case lcmutil::Verdict::kOk:
+      break;
+    case lcmutil::Verdict::kForeign:
+      tell_foreign("motion command", channel);
+      return;
+    case lcmutil::Verdict::kStale:
+    case lcmutil::Verdict::kInvalid:
+      if (output_.event)
+        output_.event("dropped a motion command: " + filter_.counts(channel).last_error);
+      return;
   }
   control::MotionCommand c;
   messages::from_message(motion_msg_, c);
@@ -80,11 +91,21 @@ void CoordinatorNode::on_motion_command(const lcm::ReceiveBuffer* rbuf,
 
 bool CoordinatorNode::stopping() const { return stop_ && stop_->load(); }
 
+void CoordinatorNode::tell_foreign(const std::string& what, const std::string& channel) {
+  const std::uint64_t n = filter_.total_foreign();
+  if (!output_.event || (n > 10 && n % 100 != 0)) return;
+  output_.event("dropped a " + what + " of another run on " + channel + " (run id " +
+                std::to_string(filter_.counts(channel).last_foreign_run_id) + ", this run's " +
+                std::to_string(run_id_) + ") [" + std::to_string(n) + " of another run so far" +
+                (n == 10 ? "; from now on every 100th is told" : "") + "]");
+}
+
 void CoordinatorNode::send(int i, const control::AdmmIterate& iterate) {
   concord::admm_iterate_t& m = iterate_msgs_[i];
   messages::to_message(iterate, m);
   m.utime = clock::wall_utime();
   m.seq = iterate_seq_[i]++;
+  m.run_id = run_id_;
   lcm_.publish(iterate_channels_[i], &m);
 }
 
@@ -100,6 +121,10 @@ void CoordinatorNode::take_answers() {
       continue;
     }
     const auto verdict = filter_.check(channel, answer_msg_);
+    if (verdict == lcmutil::Verdict::kForeign) {
+      tell_foreign("solver answer", channel);
+      continue;
+    }
     if (verdict != lcmutil::Verdict::kOk) {
       // Told for the first ones and every 100th: a flood must not flood the log.
       const std::uint64_t n = filter_.total_dropped();
@@ -134,6 +159,7 @@ bool CoordinatorNode::handle_state() {
 void CoordinatorNode::publish_command() {
   command_msg_.utime = clock::wall_utime();
   command_msg_.seq = seq_command_++;
+  command_msg_.run_id = run_id_;
   lcm_.publish(channels::JOINT_COMMAND, &command_msg_);
 }
 
@@ -146,6 +172,7 @@ void CoordinatorNode::publish_tick() {
     concord::sim_control_t m{};
     m.utime = clock::wall_utime();
     m.seq = seq_push_++;
+    m.run_id = run_id_;
     m.action = concord::sim_control_t::ACTION_PUSH;
     for (int d = 0; d < 3; ++d) m.force[d] = p.force[d];
     m.duration = p.duration;
@@ -163,6 +190,7 @@ void CoordinatorNode::publish_tick() {
     concord::health_t m;
     m.utime = clock::wall_utime();
     m.seq = seq_health_++;
+    m.run_id = run_id_;
     messages::to_message(e, "coordinator", r.sim_time, r.tick, m);
     lcm_.publish(channels::HEALTH, &m);
     if (output_.event) output_.event(e.subject + ": " + e.detail);
@@ -170,16 +198,19 @@ void CoordinatorNode::publish_tick() {
   messages::to_message(r, static_cast<std::int64_t>(filter_.total_dropped()), status_msg_);
   status_msg_.utime = clock::wall_utime();
   status_msg_.seq = seq_status_++;
+  status_msg_.run_id = run_id_;
   lcm_.publish(channels::ADMM_STATUS, &status_msg_);
   if (coordinator_.command_changed()) {
     messages::to_message(coordinator_.active_command(), r.sim_time, active_msg_);
     active_msg_.utime = clock::wall_utime();
     active_msg_.seq = seq_active_++;
+    active_msg_.run_id = run_id_;
     lcm_.publish(channels::MOTION_COMMAND_ACTIVE, &active_msg_);
   }
   messages::to_message(r, timing_msg_);
   timing_msg_.utime = clock::wall_utime();
   timing_msg_.seq = seq_timing_++;
+  timing_msg_.run_id = run_id_;
   lcm_.publish(channels::MPC_TIMING, &timing_msg_);
   if (output_.info && runner_.ticks() % 100 == 0) {
     char text[200];
@@ -207,11 +238,12 @@ std::string CoordinatorNode::summary() const {
   char text[200];
   std::snprintf(text, sizeof text,
                 "%lld ticks, %lld with a solver fallback, %lld iterates re-sent, dropped %llu "
-                "messages%s",
+                "messages (%llu of another run)%s",
                 static_cast<long long>(runner_.ticks()),
                 static_cast<long long>(runner_.fallbacks()),
                 static_cast<long long>(runner_.resends()),
                 static_cast<unsigned long long>(filter_.total_dropped()),
+                static_cast<unsigned long long>(filter_.total_foreign()),
                 safe_stopped() ? "; ended in the safe stop" : "");
   return text;
 }

@@ -5,7 +5,9 @@
 // commands on MOTION_COMMAND and publishes the one it follows on MOTION_COMMAND_ACTIVE whenever
 // that changes. Messages are
 // decoded with lcmutil::decode and counted and dropped by a MessageFilter when undecodable,
-// invalid or stale. Runs on the caller's thread; works on any LCM URL (memq:// in tests).
+// invalid, stale or foreign (of another run: every message carries its launch's run id, and the
+// node stamps its own on all it publishes). Runs on the caller's thread; works on any LCM URL
+// (memq:// in tests).
 
 #include <atomic>
 #include <cstdint>
@@ -31,11 +33,12 @@ namespace concord::coordinator {
 class CoordinatorNode : private SolverLink {
  public:
   /// Subscribes on lcm (which must be good() and outlive the node). Deadlines: the lockstep ones
-  /// unless given.
+  /// unless given. run_id: the launch's run id, stamped on every message published; received ones
+  /// of another run are dropped (foreign).
   CoordinatorNode(lcm::LCM& lcm, Coordinator& coordinator, Dispatch dispatch,
                   TickRunner::Output output = {});
   CoordinatorNode(lcm::LCM& lcm, Coordinator& coordinator, Dispatch dispatch,
-                  const Deadlines& deadlines, TickRunner::Output output);
+                  const Deadlines& deadlines, TickRunner::Output output, std::int64_t run_id = 0);
   ~CoordinatorNode() override;
   CoordinatorNode(const CoordinatorNode&) = delete;
   CoordinatorNode& operator=(const CoordinatorNode&) = delete;
@@ -53,7 +56,8 @@ class CoordinatorNode : private SolverLink {
 
   const TickRunner& runner() const { return runner_; }
   const lcmutil::MessageFilter& filter() const { return filter_; }
-  /// "N ticks, M with a solver fallback, R iterates re-sent, dropped K messages"
+  /// "N ticks, M with a solver fallback, R iterates re-sent, dropped K messages (F of another
+  /// run)"
   std::string summary() const;
 
  private:
@@ -70,12 +74,16 @@ class CoordinatorNode : private SolverLink {
   bool handle_state();
   void publish_tick();
   void publish_command();
+  /// Tells a foreign message (what: "robot state", ...) on the event output: the first ones and
+  /// every 100th, so that a replayed log does not flood the output.
+  void tell_foreign(const std::string& what, const std::string& channel);
 
   lcm::LCM& lcm_;
   Coordinator& coordinator_;
   TickRunner runner_;
   TickRunner::Output output_;
   const std::atomic<bool>* stop_ = nullptr;
+  const std::int64_t run_id_;
   lcmutil::MessageFilter filter_;
   std::vector<lcm::Subscription*> subscriptions_;
   std::vector<std::string> iterate_channels_;

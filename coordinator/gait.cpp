@@ -1,8 +1,11 @@
 #include "coordinator/gait.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
+#include "common/control/triangular_spiral.hpp"
 #include "common/rbd/algorithms.hpp"
 
 namespace concord::coordinator {
@@ -115,20 +118,50 @@ void ReferenceGenerator::set_end_effector(const control::MotionCommand& c, doubl
   if (c.same_end_effector(end_effector_)) return;
   end_effector_ = c;
   end_effector_start_ = t;
+  spiral_from_.reset();
+  spiral_base_.reset();
+  spiral_anchor_.reset();
 }
 
-Vector3 ReferenceGenerator::end_effector_at(double t) const {
+void ReferenceGenerator::end_effector_at(double t, const Vector3& trunk_p,
+                                         const rbd::Matrix3& trunk_R,
+                                         control::StageReference& s) const {
+  namespace spiral = control::triangular_spiral;
   const control::MotionCommand& e = end_effector_;
   const bool set = e.end_effector[0] != 0 || e.end_effector[1] != 0 || e.end_effector[2] != 0;
   const auto& target = set ? e.end_effector : config_.robot.end_effector_target;
   Vector3 p(target[0], target[1], target[2]);
+  s.end_effector_frame = control::EndEffectorFrame::kTrunk;
   if (e.end_effector_trajectory == "circle") {
     const double tau = std::max(0.0, t - end_effector_start_);
     const double r = e.end_effector_radius * std::min(1.0, tau);  // grows over the first 1 s
     const double phase = 2 * kPi * e.end_effector_frequency * tau;
     p += r * Vector3(0, std::sin(phase), std::cos(phase));
+  } else if (e.end_effector_trajectory == "triangular_spiral") {
+    // Approach (1 s, from the target as it was at the command to p(0)), the spiral, the way back
+    // (1 s, from p(12) to the target as the trunk is now), each blended with a smoothstep; then
+    // the target in the trunk frame again.
+    const double tau = t - (end_effector_start_ + spiral::kApproach);
+    const Vector3 c = spiral::centre(spiral_anchor_ ? *spiral_anchor_ : trunk_p);
+    auto smoothstep = [](double x) {
+      x = std::clamp(x, 0.0, 1.0);
+      return x * x * (3 - 2 * x);
+    };
+    if (tau <= spiral::kDuration + spiral::kReturn) {
+      s.end_effector_frame = control::EndEffectorFrame::kWorld;
+      if (tau < 0) {
+        const Vector3 from = spiral_from_ ? *spiral_from_ : Vector3(trunk_p + trunk_R * p);
+        const double b = smoothstep(1 + tau / spiral::kApproach);
+        p = (1 - b) * from + b * spiral::position(c, 0);
+      } else if (tau <= spiral::kDuration) {
+        p = spiral::position(c, tau);
+      } else {
+        const double b = smoothstep((tau - spiral::kDuration) / spiral::kReturn);
+        p = (1 - b) * spiral::position(c, spiral::kDuration) + b * (trunk_p + trunk_R * p);
+      }
+    }
   }
-  return p;
+  s.end_effector_position = p;
 }
 
 std::vector<control::StageReference> ReferenceGenerator::make(double t, const VectorX& q,
@@ -146,6 +179,28 @@ std::vector<control::StageReference> ReferenceGenerator::make(double t, const Ve
   const Vector3 v_heading = yaw_rotation(yaw0).conjugate() * v_world;
 
   const std::vector<Vector3> feet_now = foot_positions(q);
+  const rbd::Matrix3 R0 = r.normalized().toRotationMatrix();
+  Vector3 base_origin = p0;  // where the base position reference starts
+  if (end_effector_.end_effector_trajectory == "triangular_spiral") {
+    // Where the approach starts, and the anchor at t_s (the first tick at or after it: a tick's
+    // time may miss t_s by rounding, never by a microsecond).
+    const std::array<double, 3>& d = end_effector_.end_effector != std::array<double, 3>{0, 0, 0}
+                                         ? end_effector_.end_effector
+                                         : config_.robot.end_effector_target;
+    if (!spiral_from_) {
+      spiral_from_ = p0 + R0 * Vector3(d[0], d[1], d[2]);
+      spiral_base_ = p0;
+    }
+    namespace spiral = control::triangular_spiral;
+    if (!spiral_anchor_ && t >= end_effector_start_ + spiral::kApproach - 1e-6) spiral_anchor_ = p0;
+    // Without it, the world-frame target pulls the trunk along (the position reference restarts
+    // from the measured trunk each tick), and the centralized MPC walked it off its feet.
+    const bool world_target =
+        t <= end_effector_start_ + spiral::kApproach + spiral::kDuration + spiral::kReturn;
+    if (world_target && command_.forward == 0 && command_.lateral == 0 && command_.yaw_rate == 0) {
+      base_origin.head<2>() = spiral_base_->head<2>();
+    }
+  }
   for (int i = 0; i < nf; ++i) {
     const bool s = scheduler_.stance(i, t);
     if (s || was_stance_[i]) liftoff_[i] = feet_now[i];  // last position on the ground
@@ -155,7 +210,7 @@ std::vector<control::StageReference> ReferenceGenerator::make(double t, const Ve
   auto base_at = [&](double tk, Vector3& p, double& yaw) {
     const double h = tk - t;
     yaw = yaw0 + command_.yaw_rate * h;
-    p = p0 + yaw_rotation(yaw0 + 0.5 * command_.yaw_rate * h) * v_cmd * h;
+    p = base_origin + yaw_rotation(yaw0 + 0.5 * command_.yaw_rate * h) * v_cmd * h;
     p.z() = height_;
   };
 
@@ -198,7 +253,7 @@ std::vector<control::StageReference> ReferenceGenerator::make(double t, const Ve
           radius + config_.gait.step_height * 0.5 * (1 - std::cos(2 * kPi * s_phase));
     }
     s.nominal_force = weight_ / std::max(1, stance);
-    s.end_effector_position = end_effector_at(tk);
+    end_effector_at(tk, p0, R0, s);
     if (k < N) tk += dt[k];
   }
   return ref;

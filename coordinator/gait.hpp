@@ -2,6 +2,7 @@
 // Gait and references: which feet are in stance when, where the base should be, and where the
 // swing feet go (a smooth bump of step_height, toward Raibert-style footholds).
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -64,7 +65,12 @@ class ReferenceGenerator {
   }
   const VelocityCommand& command() const { return command_; }
   /// The end-effector part of command c (control::MotionCommand), in force from time t; the
-  /// same request as before keeps its start time (a circle goes on).
+  /// same request as before keeps its start time (a circle goes on). A triangular spiral
+  /// (common/control/triangular_spiral.hpp) starts at t_s = t + kApproach: make() anchors it at
+  /// the measured trunk position of its first call at or after t_s. While its target is in the
+  /// world (approach, spiral, way back) and no velocity is commanded, the base position
+  /// reference holds the trunk's position of the command's start (x, y) instead of following
+  /// the measured one: the world-frame task must not walk the trunk away.
   void set_end_effector(const control::MotionCommand& c, double t);
   /// References for stages starting at t, t + dt_0, ... (q, v: the whole robot, measured).
   std::vector<control::StageReference> make(double t, const VectorX& q, const VectorX& v);
@@ -83,8 +89,15 @@ class ReferenceGenerator {
   std::vector<Vector3> liftoff_;         ///< where each foot last left the ground
   control::MotionCommand end_effector_;  ///< its end-effector fields, from end_effector_start_
   double end_effector_start_ = 0;
-  /// The end-effector target at time t (trunk frame).
-  Vector3 end_effector_at(double t) const;
+  // A triangular spiral's: where its approach starts (world, the target at the command's first
+  // make()), the trunk origin then (world: the base position reference holds it), and the trunk
+  // origin at t_s (world); unset until then.
+  std::optional<Vector3> spiral_from_, spiral_base_, spiral_anchor_;
+  /// The end-effector target of a stage at time t, and its frame, with the trunk measured at
+  /// (trunk_p, trunk_R) (world): a trunk-frame target, or a spiral's world-frame one (before
+  /// its anchor, centred on the trunk as measured now).
+  void end_effector_at(double t, const Vector3& trunk_p, const rbd::Matrix3& trunk_R,
+                       control::StageReference& s) const;
   std::vector<bool> was_stance_;
   double weight_;  ///< N
   double height_, roll_ = 0, pitch_ = 0;

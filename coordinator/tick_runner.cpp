@@ -1,6 +1,7 @@
 #include "coordinator/tick_runner.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
@@ -17,12 +18,12 @@ Dispatch dispatch_from(const std::string& name) {
 const char* to_string(Dispatch d) { return d == Dispatch::kParallel ? "parallel" : "sequential"; }
 
 Deadlines Deadlines::lockstep(const config::Scenario& s) {
-  return {s.solver_timeout, s.startup_timeout, s.resend_period};
+  return {s.solver_timeout, s.startup_timeout, s.resend_period, 0.0};
 }
 
 Deadlines Deadlines::realtime(const config::Scenario& s) {
   const double period = 1.0 / s.mpc_rate;
-  return {1.5 * period, s.startup_timeout, 0.5 * period};
+  return {1.5 * period, s.startup_timeout, 0.5 * period, period};
 }
 
 TickRunner::TickRunner(Coordinator& coordinator, SolverLink& link, Dispatch dispatch, Output output)
@@ -48,14 +49,56 @@ TickRunner::Outcome TickRunner::on_state(const control::RobotState& state, std::
   }
   const auto t_tick = clock::Steady::now();
   coordinator_.begin_tick(state, tick);
-  const double timeout = coordinator_.first_tick() ? deadlines_.startup : deadlines_.answer;
+  const bool cold = coordinator_.first_tick();
+  const double timeout = cold ? deadlines_.startup : deadlines_.answer;
+  missing_this_tick_ = false;
   while (iterate(timeout)) {
   }
   if (link_.stopping()) return Outcome::kStopped;  // no fallback reported for a wait cut short
-  record_ = &coordinator_.finish_tick(clock::seconds_since(t_tick));
+  const double tick_time = clock::seconds_since(t_tick);
+  record_ = &coordinator_.finish_tick(tick_time);
+  // A tick with a missing answer waited for its deadline: the loss rules judge it, not this one.
+  if (deadlines_.period > 0 && !cold && !missing_this_tick_) judge_lateness(tick_time);
   last_tick_ = tick;
   ++ticks_;
   return Outcome::kCommand;
+}
+
+void TickRunner::judge_lateness(double tick_time_s) {
+  if (judged_.empty()) {
+    judged_.assign(
+        static_cast<std::size_t>(std::max(1.0, std::round(kLateWindow / deadlines_.period))), 0.0);
+  }
+  judged_sum_ += tick_time_s - judged_[judged_next_];
+  judged_[judged_next_] = tick_time_s;
+  judged_next_ = (judged_next_ + 1) % judged_.size();
+  judged_count_ = std::min(judged_count_ + 1, judged_.size());
+  const double mean = judged_sum_ / static_cast<double>(judged_count_);
+  if (tick_time_s > deadlines_.period) {
+    ++late_ticks_;
+    ++late_since_told_;
+    const double now = record_->sim_time;
+    if (told_late_at_ < 0 || now >= told_late_at_ + 1.0) {
+      char text[200];
+      std::snprintf(text, sizeof text,
+                    "tick %lld took %.1f ms, over the %.1f ms control period (%d late since the "
+                    "last such line; the last %zu ticks %.1f ms on average)",
+                    static_cast<long long>(coordinator_.tick()), 1e3 * tick_time_s,
+                    1e3 * deadlines_.period, late_since_told_, judged_count_, 1e3 * mean);
+      coordinator_.health(control::HealthKind::kLate, "coordinator", text);
+      if (output_.event) output_.event(text);
+      told_late_at_ = now;
+      late_since_told_ = 0;
+    }
+  }
+  if (judged_count_ == judged_.size() && mean > deadlines_.period) {
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "the last %zu ticks took %.1f ms on average, longer than the %.1f ms control "
+                  "period: the round trip to the solvers outgrows it, the commands come too late",
+                  judged_count_, 1e3 * mean, 1e3 * deadlines_.period);
+    coordinator_.stop_safely("coordinator", text);
+  }
 }
 
 bool TickRunner::iterate(double timeout) {
@@ -80,6 +123,7 @@ bool TickRunner::iterate(double timeout) {
   }
   if (link_.stopping()) return false;
   if (!coordinator_.all_answered()) {
+    missing_this_tick_ = true;
     ++fallbacks_;
     if (output_.event) {
       std::string who;

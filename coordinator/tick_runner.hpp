@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "common/clock/clock.hpp"
 #include "common/config/scenario.hpp"
@@ -43,12 +44,15 @@ struct Deadlines {
   double answer = 2.0;   ///< per ADMM iteration, then the fallback
   double startup = 60;   ///< the same on the cold first tick (the solvers may still be starting)
   double resend = 0.05;  ///< re-send an iterate to a solver that has not answered after this long
+  /// Realtime: the control period; a tick that takes longer is late (see TickRunner). 0: lockstep,
+  /// where the simulator waits for every command and no tick is late.
+  double period = 0;
   /// Lockstep: the scenario's solver_timeout, startup_timeout and resend_period.
   static Deadlines lockstep(const config::Scenario& scenario);
   /// Realtime: sized to the control period T = 1 / mpc_rate: answer 1.5 T, re-send 0.5 T (a lost
   /// datagram costs a re-send, a lost re-send one tick's fallback; an answer a little late is
   /// better than the plan, and the simulator applies the last command meanwhile); startup as in
-  /// lockstep.
+  /// lockstep; period T.
   static Deadlines realtime(const config::Scenario& scenario);
 };
 
@@ -71,7 +75,12 @@ class TickRunner {
   TickRunner(Coordinator& coordinator, SolverLink& link, Dispatch dispatch,
              const Deadlines& deadlines, Output output = {});
 
-  /// The coordinator's rules for the robot state of tick `tick`.
+  /// The coordinator's rules for the robot state of tick `tick`. In real time, a tick in which
+  /// every solver answered but that took longer than the control period is late: named on the
+  /// health channel (one line per second, with the count). When the mean of the last kLateWindow
+  /// s of such ticks exceeds the period, the command is the safe stop: the round trip to the
+  /// solvers outgrows the period, and the controller falls behind the robot for good (a late
+  /// tick now and then only skips a state).
   Outcome on_state(const control::RobotState& state, std::int64_t tick);
   /// The last tick that ran.
   const control::TickRecord& record() const { return *record_; }
@@ -83,6 +92,8 @@ class TickRunner {
   const Deadlines& deadlines() const { return deadlines_; }
   /// s between re-sends on the cold first tick (its calls take long; the solvers may be starting).
   static constexpr double kStartupResend = 0.5;
+  static constexpr double kLateWindow = 0.5;  ///< s of ticks (at the scenario's rate)
+  std::int64_t late_ticks() const { return late_ticks_; }
 
  private:
   /// One ADMM iteration: send, wait, end it; false when the tick is done.
@@ -95,6 +106,8 @@ class TickRunner {
   bool pending(int only) const;
   /// Whether some solver of `only` that is not silent has not answered.
   bool pending_voiced(int only) const;
+  /// The lateness rule (on_state) for a tick of tick_time_s in which every solver answered.
+  void judge_lateness(double tick_time_s);
 
   Coordinator& coordinator_;
   SolverLink& link_;
@@ -102,7 +115,13 @@ class TickRunner {
   Deadlines deadlines_;
   Output output_;
   const control::TickRecord* record_ = nullptr;
-  std::int64_t last_tick_ = -1, ticks_ = 0, fallbacks_ = 0, resends_ = 0;
+  std::int64_t last_tick_ = -1, ticks_ = 0, fallbacks_ = 0, resends_ = 0, late_ticks_ = 0;
+  bool missing_this_tick_ = false;  ///< some iteration of the tick lacked an answer
+  std::vector<double> judged_;      ///< ring of the tick times (s) of the last kLateWindow s
+  std::size_t judged_next_ = 0, judged_count_ = 0;
+  double judged_sum_ = 0;
+  double told_late_at_ = -1;  ///< s, sim time of the last "late" health line
+  int late_since_told_ = 0;
 };
 
 }  // namespace concord::coordinator

@@ -14,7 +14,7 @@ cli::Parser make_parser(CommandLine& cl, std::string& clock) {
                 "--config FILE [--clock lockstep|realtime] [--rate HZ]\n"
                 "                         [--duration S] [--deadline S]\n"
                 "                         [--hold-kp K] [--hold-kd K] [--command-timeout S]\n"
-                "                         [--viewer] [--lcm-url URL] [--quiet]",
+                "                         [--viewer] [--lcm-url URL] [--run-id N] [--quiet]",
                 "Steps the robot's MuJoCo scene (config's robot.mjcf) at its timestep, publishes\n"
                 "robot_state_t on ROBOT_STATE at the control rate and applies joint_command_t "
                 "from\nJOINT_COMMAND; sim_control_t on SIM_CONTROL resets or pushes the robot.");
@@ -40,6 +40,9 @@ cli::Parser make_parser(CommandLine& cl, std::string& clock) {
             "closing it ends the run")
       .option("--lcm-url", cl.lcm_url, "URL",
               "LCM URL (default: LCM_DEFAULT_URL, else\nudpm://239.255.76.67:7667?ttl=0)")
+      .option("--run-id", cl.run_id, "N",
+              "the launch's run id (tools/launch.sh sets it): stamped on every message\n"
+              "published; commands and controls of another run are dropped (default 0)")
       .flag("--quiet", cl.options.quiet, "no progress lines (events and the summary still printed)")
       .flag("--check", cl.check,
             "load the config and the MuJoCo scene (joints, feet), then exit 0 (2 with the error)")

@@ -1,6 +1,7 @@
 #pragma once
 // The command line of concord_simulator, parsed into options (testable without the process).
 
+#include <cstdint>
 #include <string>
 
 #include "simulator/simulator_core.hpp"
@@ -13,7 +14,8 @@ struct CommandLine {
   bool viewer = false;       ///< --viewer
   bool check = false;        ///< --check: load the config and the scene, then exit
   std::string lcm_url;       ///< --lcm-url URL; empty: LCM_DEFAULT_URL or the default
-  bool help = false;         ///< --help (or -h): print usage() and exit 0
+  std::int64_t run_id = 0;  ///< --run-id N: stamped on what it publishes, required of what it takes
+  bool help = false;        ///< --help (or -h): print usage() and exit 0
 };
 
 /// Parses argv[1..argc-1] with concord::cli::Parser; options take their value as the next argument

@@ -207,6 +207,11 @@ void SimulatorCore::drop(Drop reason, const std::string& why) {
       told = &told_ignored_;
       kind = "ignored";
       break;
+    case Drop::kForeign:
+      ++stats_.foreign;
+      told = &told_foreign_;
+      kind = "foreign";
+      break;
   }
   if (!*told) {
     *told = true;
@@ -312,13 +317,14 @@ std::string SimulatorCore::summary_line() const {
   const Statistics& st = stats_;
   return format(
       "summary: ticks %lld, simulated %.3f s, commands applied %llu, dropped %llu (invalid %llu, "
-      "stale %llu, mismatched %llu, ignored %llu), damping %.3f s, safe stops %d, falls %d, "
-      "resets %llu, pushes %llu, sim_control dropped %llu",
+      "stale %llu, mismatched %llu, ignored %llu, foreign %llu), damping %.3f s, safe stops %d, "
+      "falls %d, resets %llu, pushes %llu, sim_control dropped %llu",
       static_cast<long long>(st.ticks), sim_time(), static_cast<unsigned long long>(st.applied),
       static_cast<unsigned long long>(st.dropped()), static_cast<unsigned long long>(st.invalid),
       static_cast<unsigned long long>(st.stale), static_cast<unsigned long long>(st.mismatched),
-      static_cast<unsigned long long>(st.ignored), st.damping_time, st.safe_stops, st.falls,
-      static_cast<unsigned long long>(st.resets), static_cast<unsigned long long>(st.pushes),
+      static_cast<unsigned long long>(st.ignored), static_cast<unsigned long long>(st.foreign),
+      st.damping_time, st.safe_stops, st.falls, static_cast<unsigned long long>(st.resets),
+      static_cast<unsigned long long>(st.pushes),
       static_cast<unsigned long long>(st.controls_dropped));
 }
 

@@ -68,6 +68,7 @@ enum class Drop {
   kStale,       ///< seq not newer than the last accepted one (duplicate or out of order)
   kMismatched,  ///< lockstep: a command for another tick than the one awaited
   kIgnored,     ///< a command after the safe stop began (only a reset ends it)
+  kForeign,     ///< of another run (its run_id is not the simulator's --run-id)
 };
 
 struct Statistics {
@@ -77,6 +78,7 @@ struct Statistics {
   std::uint64_t stale = 0;       ///< ... as stale or duplicate
   std::uint64_t mismatched = 0;  ///< ... as for another tick (lockstep)
   std::uint64_t ignored = 0;     ///< ... as arriving during the safe stop
+  std::uint64_t foreign = 0;     ///< ... as of another run (a replayed log, another launch)
   std::uint64_t controls = 0;    ///< sim_control_t messages applied (resets and pushes)
   std::uint64_t controls_dropped = 0;
   std::uint64_t resets = 0, pushes = 0;
@@ -85,7 +87,7 @@ struct Statistics {
   int safe_stops = 0;                ///< safe stops begun
   double safe_stop_time = -1;        ///< s simulated at the last one's start (-1: none)
   int falls = 0;                     ///< times the robot went from standing to fallen
-  std::uint64_t dropped() const { return invalid + stale + mismatched + ignored; }
+  std::uint64_t dropped() const { return invalid + stale + mismatched + ignored + foreign; }
 };
 
 /// A fault or recovery for the health channel.
@@ -172,7 +174,7 @@ class SimulatorCore {
   /// "t 1.000 s  base 0.001 -0.000 0.376  tick 100  mode command"
   std::string progress_line() const;
   /// "summary: ticks 50, simulated 0.500 s, commands applied 50, dropped 2 (invalid 2, stale 0,
-  /// mismatched 0, ignored 0), damping 0.000 s, safe stops 0, falls 0, ..."
+  /// mismatched 0, ignored 0, foreign 0), damping 0.000 s, safe stops 0, falls 0, ..."
   std::string summary_line() const;
 
  private:
@@ -198,7 +200,8 @@ class SimulatorCore {
   double safe_start_ = 0;           ///< s simulated
   std::int64_t command_tick_ = -1;  ///< the tick of the command in force (-1: none or unknown)
   std::int64_t next_progress_step_ = 0;
-  bool told_invalid_ = false, told_stale_ = false, told_mismatched_ = false, told_ignored_ = false;
+  bool told_invalid_ = false, told_stale_ = false, told_mismatched_ = false, told_ignored_ = false,
+       told_foreign_ = false;
   bool told_control_ = false;
 };
 

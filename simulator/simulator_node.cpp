@@ -28,8 +28,8 @@ std::chrono::steady_clock::duration seconds(double s) {
 
 }  // namespace
 
-SimulatorNode::SimulatorNode(lcm::LCM& lcm, SimulatorCore& core)
-    : lcm_(lcm), core_(core), start_(SteadyClock::now()) {
+SimulatorNode::SimulatorNode(lcm::LCM& lcm, SimulatorCore& core, std::int64_t run_id)
+    : lcm_(lcm), core_(core), run_id_(run_id), filter_(run_id), start_(SteadyClock::now()) {
   if (!lcm_.good()) throw std::runtime_error("LCM is not initialized (bad URL or no network)");
   command_sub_ = lcm_.subscribe(channels::JOINT_COMMAND, &SimulatorNode::on_command, this);
   control_sub_ = lcm_.subscribe(channels::SIM_CONTROL, &SimulatorNode::on_control, this);
@@ -69,6 +69,10 @@ void SimulatorNode::on_command(const lcm::ReceiveBuffer* rbuf, const std::string
       core_.drop(Drop::kStale, "seq " + std::to_string(msg.seq) + " after seq " +
                                    std::to_string(last.value_or(-1)));
       return;
+    case lcmutil::Verdict::kForeign:
+      core_.drop(Drop::kForeign, "run id " + std::to_string(msg.run_id) + ", this run's " +
+                                     std::to_string(run_id_));
+      return;
     case lcmutil::Verdict::kOk:
       break;
   }
@@ -103,6 +107,10 @@ void SimulatorNode::on_control(const lcm::ReceiveBuffer* rbuf, const std::string
       core_.drop_control("stale: seq " + std::to_string(msg.seq) + " after seq " +
                          std::to_string(last.value_or(-1)));
       return;
+    case lcmutil::Verdict::kForeign:
+      core_.drop_control("foreign: run id " + std::to_string(msg.run_id) + ", this run's " +
+                         std::to_string(run_id_));
+      return;
     case lcmutil::Verdict::kOk:
       break;
   }
@@ -123,6 +131,7 @@ void SimulatorNode::publish_state() {
   concord::robot_state_t msg;
   messages::to_message(core_.state(), core_.tick(), msg);
   msg.seq = seq_;
+  msg.run_id = run_id_;
   msg.utime = clock::wall_utime();
   if (lcm_.publish(channels::ROBOT_STATE, &msg) != 0)
     throw std::runtime_error(std::string("LCM cannot publish on ") + channels::ROBOT_STATE);
@@ -133,6 +142,7 @@ void SimulatorNode::publish_health(const HealthEvent& e) {
   concord::health_t msg;
   msg.utime = clock::wall_utime();
   msg.seq = health_seq_++;
+  msg.run_id = run_id_;
   messages::to_message(e, "simulator", core_.sim_time(), core_.tick(), msg);
   lcm_.publish(channels::HEALTH, &msg);  // best effort: the event line is printed as well
 }

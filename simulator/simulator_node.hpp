@@ -1,9 +1,9 @@
 #pragma once
 // The simulator process's LCM wiring and clocks around SimulatorCore: publishes robot_state_t on
 // ROBOT_STATE, receives joint_command_t on JOINT_COMMAND and sim_control_t on SIM_CONTROL (raw
-// subscriptions, lcmutil::decode, MessageFilter: invalid, stale and mismatched messages are counted
-// and dropped, never applied). Runs on the caller's thread; works on any LCM URL (memq:// in
-// tests).
+// subscriptions, lcmutil::decode, MessageFilter: invalid, stale, mismatched and foreign messages
+// are counted and dropped, never applied). Every message it publishes carries its run id. Runs on
+// the caller's thread; works on any LCM URL (memq:// in tests).
 
 #include <atomic>
 #include <chrono>
@@ -23,8 +23,10 @@ inline constexpr int EXIT_COMMAND_TIMEOUT = 3;
 
 class SimulatorNode {
  public:
-  /// Subscribes on lcm (which must be good() and outlive the node) and drives core.
-  SimulatorNode(lcm::LCM& lcm, SimulatorCore& core);
+  /// Subscribes on lcm (which must be good() and outlive the node) and drives core. run_id: the
+  /// launch's run id, stamped on every message published; received ones of another run are
+  /// dropped (foreign).
+  SimulatorNode(lcm::LCM& lcm, SimulatorCore& core, std::int64_t run_id = 0);
   ~SimulatorNode();
   SimulatorNode(const SimulatorNode&) = delete;
   SimulatorNode& operator=(const SimulatorNode&) = delete;
@@ -83,6 +85,7 @@ class SimulatorNode {
 
   lcm::LCM& lcm_;
   SimulatorCore& core_;
+  const std::int64_t run_id_;
   lcmutil::MessageFilter filter_;
   lcm::Subscription* command_sub_ = nullptr;
   lcm::Subscription* control_sub_ = nullptr;

@@ -29,7 +29,7 @@ int fail(const std::string& message, int code) {
 int run_node(const CommandLine& cl, lcm::LCM& lcm, const std::string& url, MujocoPlant& plant,
              SimulatorCore& core, Viewer* viewer, const std::atomic<bool>* stop,
              std::function<void(const HealthEvent&)>& health) {
-  SimulatorNode node(lcm, core);
+  SimulatorNode node(lcm, core, cl.run_id);
   health = [&node](const HealthEvent& e) { node.publish_health(e); };
   node.set_stop_flag(stop);
   if (viewer) {

@@ -165,9 +165,11 @@ class SwingFoot final : public ConfiguredTerm {
   }
 };
 
-/// The end effector's position in the trunk frame, R^T (p_ee - p_base), toward the reference
-/// (m); in the subsystem that owns the arm. dr/dq (tangent) is R^T J_ee - [I 0 ..] on the base's
-/// linear part, + [r]x on its angular part (both base tangent parts are in the base frame).
+/// The end effector toward the reference (m), in the reference's frame; in the subsystem that
+/// owns the arm. Trunk frame: r = R^T (p_ee - p_base), whose dr/dq (tangent) is R^T J_ee - [I 0 ..]
+/// on the base's linear part, + [r]x on its angular part (both base tangent parts are in the base
+/// frame). World frame: r = p_ee - target, dr/dq (tangent) the linear rows of the world-aligned
+/// frame Jacobian.
 class EndEffector final : public ConfiguredTerm {
  public:
   explicit EndEffector(const config::CostTermConfig& c) : ConfiguredTerm(c, false) {}
@@ -178,6 +180,16 @@ class EndEffector final : public ConfiguredTerm {
   void residual(const StagePoint& s, Residual& out, bool derivatives) const override {
     const rbd::Model& m = s.problem.model();
     const int frame = s.problem.end_effector_frame();
+    if (s.reference.end_effector_frame == control::EndEffectorFrame::kWorld) {
+      rbd::Matrix3 R;
+      rbd::Vector3 p;
+      rbd::frame_placement(m, s.data, frame, R, p);
+      out.r = p - s.reference.end_effector_position;
+      if (!derivatives) return;
+      rbd::frame_jacobian(m, s.data, frame, rbd::ReferenceFrame::kLocalWorldAligned, out.scratch);
+      out.dq.noalias() = out.scratch.topRows<3>() * s.T;
+      return;
+    }
     const rbd::Vector3 rel = rbd::frame_position_in_base(m, s.data, frame);
     out.r = rel - s.reference.end_effector_position;
     if (!derivatives) return;

@@ -11,6 +11,7 @@ using namespace concord;
 int main(int argc, char** argv) {
   std::string config_path, subsystem, url = lcmutil::lcm_url();
   int threads = 1;
+  std::int64_t run_id = 0;
   bool quiet = false, check = false;
   solver::SolverOptions options;
   cli::Parser cl("concord_solver", "--config FILE --subsystem NAME [options]",
@@ -23,6 +24,9 @@ int main(int argc, char** argv) {
       .option("--subsystem", subsystem, "NAME", "the subsystem (config's subsystems)")
       .require("--subsystem")
       .option("--lcm-url", url, "URL", "LCM URL (default: $LCM_DEFAULT_URL, else LCM's default)")
+      .option("--run-id", run_id, "N",
+              "the launch's run id (tools/launch.sh sets it): stamped on every answer;\n"
+              "iterates of another run are dropped (default 0)")
       .option("--threads", threads, "T", "OpenMP threads evaluating the stages (default 1)")
       .choice("--linear-solver", options.linear_solver, {"riccati", "mumps-cached", "mumps"},
               "Ipopt's KKT solver (docs/ocp.md; default riccati)")
@@ -43,7 +47,7 @@ int main(int argc, char** argv) {
     lcm::LCM lcm(url);
     if (!lcm.good()) throw std::runtime_error("cannot open LCM at " + url);
     solver::SolverNode node(lcm, core,
-                            cli::line_printer(stderr, "concord_solver[" + subsystem + "]"));
+                            cli::line_printer(stderr, "concord_solver[" + subsystem + "]"), run_id);
     const solver::OcpProblem& p = core.problem();
     char sizes[160];
     std::snprintf(sizes, sizeof sizes, "%d stages, %d variables per stage, n = %d, m = %d",

@@ -7,12 +7,14 @@
 
 namespace concord::solver {
 
-SolverNode::SolverNode(lcm::LCM& lcm, SolverCore& core, Output events)
+SolverNode::SolverNode(lcm::LCM& lcm, SolverCore& core, Output events, std::int64_t run_id)
     : lcm_(lcm),
       core_(core),
       events_(std::move(events)),
+      run_id_(run_id),
       in_channel_(channels::admm_iterate(core.subsystem())),
-      out_channel_(channels::subsystem_solution(core.subsystem())) {
+      out_channel_(channels::subsystem_solution(core.subsystem())),
+      filter_(run_id) {
   subscription_ = lcm_.subscribe(in_channel_, &SolverNode::on_iterate, this);
 }
 
@@ -40,6 +42,11 @@ void SolverNode::on_iterate(const lcm::ReceiveBuffer* rbuf, const std::string&) 
   const int stages = core_.problem().num_stages() + 1;
   const auto verdict = filter_.check(in_channel_, in_msg_, stages, core_.robot_nq(),
                                      core_.robot_nv(), core_.robot_feet());
+  if (verdict == lcmutil::Verdict::kForeign) {
+    dropped("dropped an iterate of another run (seq " + std::to_string(in_msg_.seq) + ", run id " +
+            std::to_string(in_msg_.run_id) + ", this run's " + std::to_string(run_id_) + ")");
+    return;
+  }
   if (verdict != lcmutil::Verdict::kOk) {
     dropped(std::string("dropped a ") + lcmutil::to_string(verdict) + " iterate (seq " +
             std::to_string(in_msg_.seq) + "): " + filter_.counts(in_channel_).last_error);
@@ -51,6 +58,7 @@ void SolverNode::on_iterate(const lcm::ReceiveBuffer* rbuf, const std::string&) 
   messages::to_message(answer, out_msg_);
   out_msg_.utime = clock::wall_utime();
   out_msg_.seq = seq_++;
+  out_msg_.run_id = run_id_;
   // From receiving the iterate to publishing: decoding and encoding included.
   out_msg_.receive_to_send = clock::seconds_since(received);
   out_msg_.receive_to_send_cpu = std::max(0.0, clock::process_cpu_seconds() - received_cpu);
@@ -69,7 +77,8 @@ void SolverNode::run(const std::atomic<bool>& stop) {
 
 std::string SolverNode::summary() const {
   return "answered " + std::to_string(core_.answered()) + " iterates, dropped " +
-         std::to_string(filter_.total_dropped()) + " messages\n" +
+         std::to_string(filter_.total_dropped()) + " messages (" +
+         std::to_string(filter_.total_foreign()) + " of another run)\n" +
          core_.one_iteration_calls().summary() + "\n" +
          kkt_summary(core_.solver().kkt_cache_stats());
 }

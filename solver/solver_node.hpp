@@ -2,7 +2,8 @@
 // The solver process's LCM wiring around SolverCore: answers every admm_iterate_t on
 // ADMM_ITERATE_<NAME> with a subsystem_solution_t on SUBSYSTEM_SOLUTION_<NAME>. Iterates are
 // decoded with lcmutil::decode and counted and dropped by a MessageFilter when undecodable,
-// invalid for the robot's sizes, stale, or addressed to another subsystem. Runs on the caller's
+// invalid for the robot's sizes, stale, of another run (foreign: its run_id is not the node's), or
+// addressed to another subsystem; answers carry the node's run id. Runs on the caller's
 // thread; works on any LCM URL (memq:// in tests).
 
 #include <atomic>
@@ -24,8 +25,9 @@ class SolverNode {
   /// Lines for the process's outputs (events: dropped messages, unusable results).
   using Output = std::function<void(const std::string&)>;
 
-  /// Subscribes on lcm (which must be good() and outlive the node).
-  SolverNode(lcm::LCM& lcm, SolverCore& core, Output events = {});
+  /// Subscribes on lcm (which must be good() and outlive the node). run_id: the launch's run id,
+  /// stamped on every answer; iterates of another run are dropped (foreign).
+  SolverNode(lcm::LCM& lcm, SolverCore& core, Output events = {}, std::int64_t run_id = 0);
   ~SolverNode();
   SolverNode(const SolverNode&) = delete;
   SolverNode& operator=(const SolverNode&) = delete;
@@ -46,6 +48,7 @@ class SolverNode {
   lcm::LCM& lcm_;
   SolverCore& core_;
   Output events_;
+  const std::int64_t run_id_;
   static constexpr std::uint64_t kToldDrops = 10;  ///< drops told one by one
   std::string in_channel_, out_channel_;
   lcm::Subscription* subscription_ = nullptr;

@@ -10,7 +10,8 @@
 
 namespace concord::teleop {
 
-long run_teleop(lcm::LCM& lcm, RawTerminal& terminal, double rate, double deadman) {
+long run_teleop(lcm::LCM& lcm, RawTerminal& terminal, double rate, double deadman,
+                std::int64_t run_id) {
   control::MotionCommand command;
   command.source = "teleop";
   command.deadman_timeout = deadman;
@@ -20,6 +21,7 @@ long run_teleop(lcm::LCM& lcm, RawTerminal& terminal, double rate, double deadma
     messages::to_message(command, 0, msg);
     msg.utime = clock::wall_utime();
     msg.seq = seq++;
+    msg.run_id = run_id;
     lcm.publish(channels::MOTION_COMMAND, &msg);
   };
   const auto period = std::chrono::microseconds(static_cast<long>(1e6 / rate));

@@ -1,6 +1,7 @@
 add_subdirectory(cli)
 add_subdirectory(rbd)
 add_subdirectory(lcm)
+add_subdirectory(fuzz)
 add_subdirectory(messages)
 add_subdirectory(platform)
 add_subdirectory(solver)

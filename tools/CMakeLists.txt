@@ -7,4 +7,9 @@ target_link_libraries(concord_closed_loop PRIVATE concord_in_process concord_cli
 target_compile_definitions(concord_closed_loop PRIVATE CONCORD_CONFIG_DIR="${CONCORD_CONFIG_DIR}")
 concord_warnings(concord_closed_loop)
 
+# A network hop with latency between two namespaces (tools/two_hosts.sh).
+add_executable(concord_delay_relay delay_relay.cpp)
+target_link_libraries(concord_delay_relay PRIVATE concord_cli)
+concord_warnings(concord_delay_relay)
+
 # Log analysis (reader, summary, report, the offline re-solve): analysis/.

@@ -2,7 +2,7 @@
 # Configures and builds concord into build/ (or $CONCORD_BUILD_DIR). Used by tools/run.sh and
 # tools/test.sh; CONCORD_WERROR=ON turns the project's warnings into errors (CI does),
 # CONCORD_SANITIZE=ON builds with AddressSanitizer and UndefinedBehaviorSanitizer
-# (tools/test_sanitizers.sh).
+# (tools/test_sanitizers.sh); CONCORD_BUILD_TARGETS="a b" builds only those targets (default: all).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${CONCORD_BUILD_DIR:-$root/build}
@@ -17,4 +17,6 @@ else
   cmake -S "$root" -B "$build" -DCONCORD_WERROR="${CONCORD_WERROR:-OFF}" \
     -DCONCORD_SANITIZE="${CONCORD_SANITIZE:-OFF}" >/dev/null
 fi
-cmake --build "$build" -j "$jobs"
+targets=()
+for target in ${CONCORD_BUILD_TARGETS:-}; do targets+=(--target "$target"); done
+cmake --build "$build" -j "$jobs" "${targets[@]}"

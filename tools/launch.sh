@@ -17,7 +17,7 @@ usage() {
 usage: tools/launch.sh [--scenario NAME|FILE] [--duration S] [--clock lockstep|realtime]
                        [--lcm-url URL] [--log-dir DIR] [--grace S] [--viewer] [--pin-solvers]
                        [--linear-solver S] [--dispatch parallel|sequential] [--no-restart]
-                       [--help]
+                       [--solver-netns NS] [--help]
 
 Runs lcm-logger, the scenario's solvers, the coordinator and the simulator (started in that order,
 all on the same LCM URL) until the simulator has simulated --duration seconds, then stops them and
@@ -31,7 +31,10 @@ summary.json, the timing report (report.txt, CSVs) and its plots (PNGs).
   --lcm-url URL         default: \$LCM_DEFAULT_URL, else a port of its own,
                         udpm://239.255.76.67:PORT?ttl=0 with the first PORT from 7700 that no
                         live concord process uses (written to the run directory's lcm_url, where
-                        tools/lcm_spy.sh --run finds it); a URL a live run uses is refused
+                        tools/lcm_spy.sh --run finds it); a URL a live run uses is refused.
+                        Each launch also draws a random run id (written to the run directory's
+                        run_id) that every process stamps on what it publishes: messages of
+                        another run (a replayed log, another launch) are dropped as foreign
   --log-dir DIR         where run directories are made (default: <repo>/runs)
   --grace S             when the controller dies early (realtime) or commands the safe stop, keep
                         the simulator (in its safe stop) and the logger running S more seconds
@@ -45,6 +48,8 @@ summary.json, the timing report (report.txt, CSVs) and its plots (PNGs).
                         with a core per subsystem; same iterates, longer ticks)
   --no-restart          a solver that dies is not restarted (by default it is, up to 3 times;
                         meanwhile the coordinator commands its joints from its last plan)
+  --solver-netns NS     start the solvers in the network namespace NS (ip netns exec; needs
+                        root): another "host" (tools/two_hosts.sh sets it up)
   --help                this text
 
 Executables come from \$CONCORD_BUILD_DIR (default: <repo>/build).
@@ -75,6 +80,7 @@ pin_solvers=0
 linear_solver=riccati
 dispatch=parallel
 restart=1
+solver_netns=
 readonly max_restarts=3
 while (($# > 0)); do
   opt=$1
@@ -88,7 +94,7 @@ while (($# > 0)); do
     has_value=0
   fi
   case $opt in
-    --scenario | --duration | --clock | --lcm-url | --log-dir | --grace | --linear-solver | --dispatch)
+    --scenario | --duration | --clock | --lcm-url | --log-dir | --grace | --linear-solver | --dispatch | --solver-netns)
       if ((!has_value)); then
         (($# > 0)) || die_usage "$opt needs a value"
         value=$1
@@ -116,6 +122,7 @@ while (($# > 0)); do
     --linear-solver) linear_solver=$value ;;
     --dispatch) dispatch=$value ;;
     --no-restart) restart=0 ;;
+    --solver-netns) solver_netns=$value ;;
   esac
 done
 
@@ -129,6 +136,9 @@ is_number "$grace" || die_usage "--grace $grace: must be a number of seconds >= 
 [[ $dispatch == parallel || $dispatch == sequential ]] ||
   die_usage "--dispatch $dispatch: must be parallel or sequential"
 [[ -n $log_dir ]] || die_usage "--log-dir: empty directory name"
+if [[ -n $solver_netns ]] && ! ip netns exec "$solver_netns" true 2>/dev/null; then
+  die_usage "--solver-netns $solver_netns: no such network namespace (or not root)"
+fi
 
 if [[ -f $scenario ]]; then
   scenario_file=$(cd "$(dirname "$scenario")" && pwd)/$(basename "$scenario")
@@ -228,6 +238,17 @@ elif [[ -n $(users_of_url "$url") ]] || ! lock_url "$url"; then
   exit 2
 fi
 
+# ---- run id: every process stamps it on what it publishes and drops the messages of another run
+# (a replayed log, another launch on the URL); 62 random bits, never 0 (the processes' default)
+run_id_hex=$(od -An -N8 -tx8 /dev/urandom 2>/dev/null | tr -d ' \n')
+[[ $run_id_hex =~ ^[0-9a-f]{16}$ ]] || {
+  echo "$me: cannot read 8 random bytes from /dev/urandom for the run id" >&2
+  exit 2
+}
+run_id=$((0x$run_id_hex & 0x3FFFFFFFFFFFFFFF))
+((run_id > 0)) || run_id=1
+readonly run_id
+
 # ---- run directory ------------------------------------------------------------------------------
 mkdir -p -- "$log_dir" || exit 2
 stamp=$(date +%Y%m%d-%H%M%S)
@@ -243,6 +264,7 @@ until mkdir -- "$run_dir" 2>/dev/null; do # mkdir is atomic: two launches never 
 done
 run_dir=$(cd "$run_dir" && pwd)
 printf '%s\n' "$url" >"$run_dir/lcm_url"
+printf '%s\n' "$run_id" >"$run_dir/run_id"
 
 say() { printf '%s: %s\n' "$me" "$*" | tee -a "$run_dir/launch.log"; }
 warn() { printf '%s: %s\n' "$me" "$*" | tee -a "$run_dir/launch.log" >&2; }
@@ -382,9 +404,10 @@ settle_or_death() {
 # Starts solver i (its output appended to solver_<name>.log, also after a restart).
 declare -A solver_of=() restarts=()
 start_solver() {
-  local i=$1 s=${solvers[$1]} pin=()
-  ((pin_solvers)) && pin=(taskset -c "${cpu_ids[$((i % ${#cpu_ids[@]}))]}")
-  start "concord_solver[$s]" "solver_$s.log" "${pin[@]}" "$solver_exe" --config "$config_file" --subsystem "$s" --lcm-url "$url" --linear-solver "$linear_solver"
+  local i=$1 s=${solvers[$1]} prefix=()
+  [[ -n $solver_netns ]] && prefix=(ip netns exec "$solver_netns")  # ip execs: the pid stays the solver's
+  ((pin_solvers)) && prefix+=(taskset -c "${cpu_ids[$((i % ${#cpu_ids[@]}))]}")
+  start "concord_solver[$s]" "solver_$s.log" "${prefix[@]}" "$solver_exe" --config "$config_file" --subsystem "$s" --lcm-url "$url" --run-id "$run_id" --linear-solver "$linear_solver"
   solver_of[$started_pid]=$i
 }
 # A dead solver (DESIGN.md section 9): named, restarted (up to max_restarts times) while the
@@ -404,7 +427,7 @@ restart_solver() {
 
 died=
 say "run directory $run_dir"
-say "scenario $scenario_name ($scenario_file), ${#solvers[@]} solver(s): ${solvers[*]} ($linear_solver, $dispatch dispatch); $clock clock, ${duration} s; LCM $url"
+say "scenario $scenario_name ($scenario_file), ${#solvers[@]} solver(s): ${solvers[*]} ($linear_solver, $dispatch dispatch); $clock clock, ${duration} s; LCM $url, run id $run_id"
 
 start lcm-logger lcm-logger.log lcm-logger --lcm-url="$url" "$run_dir/lcm.log"
 logger_pid=$started_pid
@@ -425,13 +448,13 @@ if [[ -z $died ]] && ((interrupts == 0)); then
     start_solver "$i"
     controller+=("$started_pid")
   done
-  start concord_coordinator coordinator.log "$coordinator_exe" --scenario "$scenario_file" --lcm-url "$url" --dispatch "$dispatch" --clock "$clock"
+  start concord_coordinator coordinator.log "$coordinator_exe" --scenario "$scenario_file" --lcm-url "$url" --run-id "$run_id" --dispatch "$dispatch" --clock "$clock"
   coordinator_pid=$started_pid
   controller+=("$started_pid")
   settle_or_death || died=$event_pid
 fi
 if [[ -z $died ]] && ((interrupts == 0)); then
-  sim_args=(--config "$config_file" --clock "$clock" --duration "$duration" --lcm-url "$url")
+  sim_args=(--config "$config_file" --clock "$clock" --duration "$duration" --lcm-url "$url" --run-id "$run_id")
   ((viewer)) && sim_args+=(--viewer)
   start concord_simulator simulator.log "$simulator_exe" "${sim_args[@]}"
   simulator_pid=$started_pid

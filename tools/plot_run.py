@@ -13,6 +13,10 @@
         tracking.png               forward velocity and height against their references, and
                                    the end-effector error (robots with an arm, report --config)
         compute_per_process.png    per-process compute time per tick over time
+        end_effector_spiral.png    with DIR/end_effector_spiral.csv (a triangular spiral, report
+                                   --config): per spiral, the reference (blue) and the actual
+                                   end-effector path (green) in 3-D, world frame (the paper's
+                                   Fig. 1, bottom), and the error over the spiral
 
     tools/plot_run.py --compare DIR_A DIR_B [...] --labels A B [...] --out OUTDIR [--title T]
         writes OUTDIR/solve_time_compare.png: the tick time and the critical-path compute per tick
@@ -73,10 +77,12 @@ class CsvTable:
 
 
 def load_run(directory):
+    spiral = os.path.join(directory, "end_effector_spiral.csv")
     return {
         "ticks": CsvTable(os.path.join(directory, "ticks.csv")),
         "residuals": CsvTable(os.path.join(directory, "residuals.csv")),
         "solves": CsvTable(os.path.join(directory, "solves.csv")),
+        "spiral": CsvTable(spiral) if os.path.exists(spiral) else None,  # only with a spiral
     }
 
 
@@ -281,7 +287,7 @@ def plot_tracking(run, out, title):
     if with_ee:
         fig, (a, b, c) = plt.subplots(3, 1, figsize=(10, 8.5), sharex=True)
         c.plot(t["sim_time"], 1e3 * ee, linewidth=0.9)
-        c.set_title(f"end-effector distance to its target, trunk frame (median "
+        c.set_title(f"end-effector distance to its target, in its frame (median "
                     f"{1e3 * float(np.nanmedian(ee)):.1f} mm over every tick)", fontsize=9)
         c.set_ylabel("end-effector error [mm]")
         c.grid(alpha=0.3)
@@ -339,12 +345,57 @@ def plot_compute_per_process(run, out, title):
     save(fig, os.path.join(out, "compute_per_process.png"))
 
 
+def plot_end_effector_spiral(run, out, title):
+    """The triangular spirals (DESIGN.md section 8): reference blue, actual green, as in Fig. 1."""
+    s = run["spiral"]
+    if s is None:
+        return  # no spiral in this run: no plot
+    from mpl_toolkits.mplot3d import Axes3D  # noqa: F401,E402 (registers the 3-D projection)
+
+    spirals = [int(i) for i in np.unique(finite(s["spiral"]))] if s.rows else []
+    n = max(1, len(spirals))
+    fig = plt.figure(figsize=(6.5 * n, 9))
+    for col, index in enumerate(spirals or [0]):
+        ax = fig.add_subplot(2, n, col + 1, projection="3d")
+        ex = fig.add_subplot(2, n, n + col + 1)
+        if not spirals:
+            no_data(ex, "no robot state in a spiral's window")
+            continue
+        sel = s["spiral"] == index
+        ref = np.stack([s["ref_x"][sel], s["ref_y"][sel], s["ref_z"][sel]])
+        act = np.stack([s["ee_x"][sel], s["ee_y"][sel], s["ee_z"][sel]])
+        err = s["error"][sel]
+        ax.plot(*ref, color="blue", linewidth=1.2, label="reference")
+        ax.plot(*act, color="green", linewidth=0.9, label="actual")
+        ax.set_xlabel("x [m]")
+        ax.set_ylabel("y [m]")
+        ax.set_zlabel("z [m]")
+        # Equal scales, so that the triangle looks like one (the path is flat in x).
+        centre = 0.5 * (np.nanmax(ref, axis=1) + np.nanmin(ref, axis=1))
+        half = 0.55 * float(np.nanmax(np.nanmax(ref, axis=1) - np.nanmin(ref, axis=1)))
+        for setter, c in zip((ax.set_xlim, ax.set_ylim, ax.set_zlim), centre):
+            setter(c - half, c + half)
+        ax.view_init(elev=15, azim=-20)
+        start = float(s["sim_time"][sel][0] - s["tau"][sel][0])
+        ax.set_title(f"spiral {index} (t_s {start:.2f} s): RMS "
+                     f"{1e3 * float(np.sqrt(np.nanmean(err ** 2))):.2f} mm, max "
+                     f"{1e3 * float(np.nanmax(err)):.2f} mm", fontsize=9)
+        ax.legend(fontsize=8)
+        ex.plot(s["tau"][sel], 1e3 * err, color="green", linewidth=0.9)
+        ex.set_xlabel("tau = t - t_s [s]")
+        ex.set_ylabel("world-frame error [mm]")
+        ex.grid(alpha=0.3)
+    fig.suptitle(f"{title}: end effector on the triangular spiral (world frame)")
+    save(fig, os.path.join(out, "end_effector_spiral.png"))
+
+
 PLOTS = [
     ("solve_time_hist.png", plot_solve_time_hist),
     ("residual_vs_iteration.png", plot_residual_vs_iteration),
     ("residual_over_time.png", plot_residual_over_time),
     ("tracking.png", plot_tracking),
     ("compute_per_process.png", plot_compute_per_process),
+    ("end_effector_spiral.png", plot_end_effector_spiral),
 ]
 
 
@@ -404,7 +455,7 @@ def main(argv):
         prog="tools/plot_run.py",
         description="Plots of a concord run from concord_log_report's CSV files (see the module "
         "docstring: solve_time_hist, residual_vs_iteration, residual_over_time, tracking, "
-        "compute_per_process).")
+        "compute_per_process, end_effector_spiral).")
     p.add_argument("dir", nargs="?", help="the report directory (ticks.csv, residuals.csv, "
                    "solves.csv); the PNG files go there too")
     p.add_argument("--title", help="title prefix of every plot (default: the directory's name)")

@@ -20,10 +20,14 @@ recorded timing, through lcm-logplayer (Debian package liblcm-bin), and exits wh
   --force           play even when concord processes run on the URL (see below)
   --help            this text
 
-The log carries ROBOT_STATE and JOINT_COMMAND: played onto a URL where a coordinator or a
-simulator runs, it would drive them. The script refuses when it sees a concord process whose
-command line names the URL (as tools/launch.sh starts them); use a port of your own, e.g.
---lcm-url 'udpm://239.255.76.67:7790?ttl=0', or --force.
+The log carries ROBOT_STATE and JOINT_COMMAND. Every message carries its run's id (tools/launch.sh
+draws one per launch, RUN_DIR/run_id): a live run drops another run's messages as foreign, so a
+replay cannot drive it, but its log then holds both (the summary leaves the replay out). The
+script refuses when it sees a concord process whose command line names the URL (as
+tools/launch.sh starts them); use a port of your own, e.g.
+--lcm-url 'udpm://239.255.76.67:7790?ttl=0', or --force. It refuses even with --force when such a
+process has the log's own run id (the run_id file beside the log): that run would take the replay
+for its own messages.
 
 Exit status: 0 the log was played to its end, 1 lcm-logplayer failed, 2 bad usage or missing
 lcm-logplayer, 130 interrupted.
@@ -95,14 +99,29 @@ command -v lcm-logplayer >/dev/null || {
   exit 2
 }
 
-# Concord processes on the URL would take the replayed states and commands as live ones.
+# The log's run id, when it sits in a run directory of tools/launch.sh.
+log_run_id=
+run_id_file=$(dirname "$log")/run_id
+if [[ -s $run_id_file ]]; then
+  log_run_id=$(head -n 1 "$run_id_file")
+  [[ $log_run_id =~ ^-?[0-9]+$ ]] || die_usage "$run_id_file: '$log_run_id' is not a run id"
+fi
+
+# Concord processes on the URL drop the replay as foreign unless they are of the log's own run.
 url_regex=$(printf '%s' "$url" | sed 's:[][\\.*^$?+(){}|]:\\&:g')
 live=$(pgrep -af -- "$url_regex" 2>/dev/null | grep -E 'concord_(simulator|solver|coordinator)' || true)
+if [[ -n $live && -n $log_run_id ]] && grep -qE -- "--run-id(=| )$log_run_id( |$)" <<<"$live"; then
+  echo "$me: concord processes of the log's own run (run id $log_run_id) run on $url: they would" \
+    "take the replay for their own messages; refusing (even with --force):" >&2
+  printf '%s\n' "$live" | sed 's/^/    /' >&2
+  exit 2
+fi
 if [[ -n $live ]]; then
   if ((force)); then
-    echo "$me: warning: concord processes run on $url and will receive the replay:" >&2
+    echo "$me: warning: concord processes run on $url and will receive the replay (of another" \
+      "run than theirs: dropped as foreign, and recorded in their log):" >&2
   else
-    echo "$me: concord processes run on $url; the replay would drive them (use another" \
+    echo "$me: concord processes run on $url and would receive the replay (use another" \
       "--lcm-url, or --force):" >&2
   fi
   printf '%s\n' "$live" | sed 's/^/    /' >&2
@@ -111,7 +130,7 @@ fi
 
 args=(--lcm-url="$url" --speed="$speed")
 [[ -n $channels ]] && args+=(--regexp="$channels")
-echo "$me: playing $log ($(wc -c <"$log") bytes) on $url at speed $speed${channels:+, channels matching $channels}"
+echo "$me: playing $log ($(wc -c <"$log") bytes${log_run_id:+, run id $log_run_id}) on $url at speed $speed${channels:+, channels matching $channels}"
 
 # In the background (so that this script can forward Ctrl-C and SIGTERM: a background job of a
 # non-interactive shell ignores SIGINT).

@@ -1,6 +1,7 @@
 # What the processes exchange and judge, in Eigen, with neither Ipopt nor LCM: robot state and joint
-# command, stage references, a subsystem's iterate and answer, the fall rule.
-add_library(concord_control fall.cpp)
+# command, stage references, a subsystem's iterate and answer, the fall rule, the end-effector
+# triangular spiral.
+add_library(concord_control fall.cpp triangular_spiral.cpp)
 target_include_directories(concord_control PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(concord_control PUBLIC Eigen3::Eigen)
 concord_warnings(concord_control)

@@ -16,6 +16,7 @@ enum class HealthKind {
   kDropped = 5,       ///< messages dropped on a channel (subject; detail: counts)
   kFloorContact = 6,  ///< the set of geoms other than the feet on the floor changed
   kFall = 7,          ///< the robot fell
+  kLate = 8,          ///< ticks longer than the control period (realtime; detail: how many)
 };
 
 struct HealthEvent {

@@ -19,7 +19,10 @@ struct MotionCommand {
   /// The end effector's target (m, trunk frame; all zero = the robot config's
   /// robot.end_effector.target) and the path it follows from the command's start: "" holds the
   /// target, "circle" goes round it in the trunk's y-z plane (radius, frequency), its radius
-  /// growing from 0 over the first second.
+  /// growing from 0 over the first second; "triangular_spiral"
+  /// (common/control/triangular_spiral.hpp, world frame, radius and frequency unused) moves from
+  /// the target to the spiral's start over 1 s, anchors the spiral there at the trunk's position,
+  /// follows it for 12 s and comes back to the target over 1 s.
   std::array<double, 3> end_effector{0, 0, 0};
   std::string end_effector_trajectory;
   double end_effector_radius = 0;     ///< m
@@ -48,7 +51,7 @@ inline bool is_gait(const std::string& type) {
 
 /// Whether concord has this end-effector trajectory ("" = hold the target).
 inline bool is_end_effector_trajectory(const std::string& name) {
-  return name.empty() || name == "circle";
+  return name.empty() || name == "circle" || name == "triangular_spiral";
 }
 
 /// A timeline entry: the command from time t (s, simulated) on.

@@ -4,9 +4,16 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cstdint>
 #include <vector>
 
 namespace concord::control {
+
+/// The frame an end-effector target is given in (admm_iterate_t.EE_FRAME_*).
+enum class EndEffectorFrame : std::int8_t {
+  kTrunk = 0,  ///< R_base^T (p_ee - p_base) tracks the target: it moves with the trunk
+  kWorld = 1,  ///< p_ee (world) tracks the target
+};
 
 /// The reference of stage k (k = 0..N; contact and forces for k < N).
 struct StageReference {
@@ -17,7 +24,8 @@ struct StageReference {
   std::vector<bool> contact;                   ///< per robot foot (config.robot.feet)
   std::vector<Eigen::Vector3d> foot_position;  ///< m, world; the swing-foot target
   double nominal_force = 0;  ///< N, m g / (number of stance feet of the whole robot)
-  Eigen::Vector3d end_effector_position = Eigen::Vector3d::Zero();  ///< m, trunk frame (an arm's)
+  Eigen::Vector3d end_effector_position = Eigen::Vector3d::Zero();  ///< m, an arm's target
+  EndEffectorFrame end_effector_frame = EndEffectorFrame::kTrunk;   ///< of end_effector_position
 };
 
 }  // namespace concord::control

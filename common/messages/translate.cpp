@@ -50,7 +50,8 @@ static_assert(
     static_cast<int>(control::HealthKind::kSafeStop) == concord::health_t::KIND_SAFE_STOP &&
     static_cast<int>(control::HealthKind::kDropped) == concord::health_t::KIND_DROPPED &&
     static_cast<int>(control::HealthKind::kFloorContact) == concord::health_t::KIND_FLOOR_CONTACT &&
-    static_cast<int>(control::HealthKind::kFall) == concord::health_t::KIND_FALL);
+    static_cast<int>(control::HealthKind::kFall) == concord::health_t::KIND_FALL &&
+    static_cast<int>(control::HealthKind::kLate) == concord::health_t::KIND_LATE);
 
 void to_message(const control::RobotState& s, std::int64_t tick, concord::robot_state_t& msg) {
   msg.tick = tick;
@@ -147,6 +148,7 @@ void to_message(const control::AdmmIterate& it, concord::admm_iterate_t& msg) {
   msg.contact.resize(S);
   msg.foot_position.resize(S);
   msg.end_effector_position.resize(S);
+  msg.end_effector_frame.resize(S);
   for (int k = 0; k < S; ++k) {
     const control::StageReference& r = it.reference[k];
     copy_to(r.base_position, msg.base_position[k]);
@@ -156,6 +158,7 @@ void to_message(const control::AdmmIterate& it, concord::admm_iterate_t& msg) {
     copy_to(r.base_angular_velocity, msg.base_angular_velocity[k]);
     msg.nominal_force[k] = r.nominal_force;
     copy_to(r.end_effector_position, msg.end_effector_position[k]);
+    msg.end_effector_frame[k] = static_cast<std::int8_t>(r.end_effector_frame);
     msg.contact[k].resize(nf);
     msg.foot_position[k].resize(nf);
     for (int f = 0; f < nf; ++f) {
@@ -198,6 +201,9 @@ void from_message(const concord::admm_iterate_t& msg, control::AdmmIterate& it) 
     r.nominal_force = msg.nominal_force[k];
     r.end_effector_position =
         Eigen::Map<const Eigen::Vector3d>(msg.end_effector_position[k].data());
+    r.end_effector_frame = msg.end_effector_frame[k] == concord::admm_iterate_t::EE_FRAME_WORLD
+                               ? control::EndEffectorFrame::kWorld
+                               : control::EndEffectorFrame::kTrunk;
     r.contact.resize(nf);
     r.foot_position.resize(nf);
     for (int f = 0; f < nf; ++f) {

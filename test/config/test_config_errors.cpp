@@ -214,6 +214,37 @@ TEST(ScenarioCommands, TimelineDefaultsErrorsAndCarriedFields) {
   std::filesystem::remove_all(tmp);
 }
 
+TEST(ScenarioCommands, TheTriangularSpiral) {
+  const std::string dir = std::string(CONCORD_CONFIG_DIR) + "/scenarios/";
+  for (const char* name :
+       {"arm_triangular_spiral_centralized.yaml", "arm_triangular_spiral_distributed.yaml"}) {
+    const auto sc = config::load_scenario(dir + name);
+    ASSERT_EQ(sc.commands.size(), 5u) << name;
+    EXPECT_EQ(sc.config.gait.type, "stand");
+    EXPECT_EQ(sc.commands[1].command.end_effector_trajectory, "triangular_spiral");
+    EXPECT_EQ(sc.commands[2].command.gait, "trot");
+    EXPECT_EQ(sc.commands[2].command.forward, 0.0);                                  // in place
+    EXPECT_EQ(sc.commands[2].command.end_effector_trajectory, "triangular_spiral");  // carried
+    EXPECT_EQ(sc.commands[3].command.end_effector_trajectory, "");
+    EXPECT_EQ(sc.commands[4].command.end_effector_trajectory, "triangular_spiral");
+    EXPECT_EQ(sc.commands[4].command.gait, "trot");
+  }
+  const std::string tmp = ::testing::TempDir() + "concord_spiral";
+  const std::string head = "config: " + std::string(CONCORD_CONFIG_DIR) +
+                           "/aliengo_z1.yaml\nsolvers: [whole]\ncommands:\n";
+  const auto radius =
+      write_file(tmp, "radius.yaml",
+                 head + "  - {t: 0, end_effector: {trajectory: triangular_spiral, radius: 0.1}}\n");
+  expect_error([&] { config::load_scenario(radius); },
+               {radius, "commands[0].end_effector", "triangular_spiral", "radius"});
+  const auto square = write_file(tmp, "square.yaml",
+                                 head + "  - {t: 0, end_effector: {trajectory: square_spiral}}\n");
+  expect_error(
+      [&] { config::load_scenario(square); },
+      {square, "commands[0].end_effector.trajectory", "square_spiral", "triangular_spiral"});
+  std::filesystem::remove_all(tmp);
+}
+
 TEST(ScenarioIncludes, MissingAndCyclicIncludesAreNamed) {
   const std::string tmp = ::testing::TempDir() + "concord_includes_bad";
   const auto missing = write_file(tmp, "missing.yaml", "include: nowhere.yaml\n");

@@ -1,5 +1,8 @@
+# Closed loops of the whole controller on the plant, 6 s of trot each: not under the sanitizers
+# (NO_SANITIZE: the longest test there, 139 s in the first, -O3 sanitizer build);
+# test_coordinator_node and the ADMM tests run the same code there.
 concord_add_test(test_in_process_admm SOURCES test_in_process_admm.cpp LIBS concord_in_process
-                 LABELS component TIMEOUT 900)
+                 LABELS component TIMEOUT 900 NO_SANITIZE)
 concord_add_test(test_split_exactness SOURCES test_split_exactness.cpp LIBS concord_admm concord_ocp)
 concord_add_test(test_admm_equivalence SOURCES test_admm_equivalence.cpp LIBS concord_admm concord_ocp)
 concord_add_test(test_admm_update SOURCES test_admm_update.cpp LIBS concord_admm concord_ocp)
@@ -7,3 +10,7 @@ concord_add_test(test_coordinator_node SOURCES test_coordinator_node.cpp
                  LIBS concord_coordinator_node concord_solver_node LABELS component)
 concord_add_test(test_command_follower SOURCES test_command_follower.cpp LIBS concord_admm)
 concord_add_test(test_plan_fallback SOURCES test_plan_fallback.cpp LIBS concord_admm LABELS unit)
+concord_add_test(test_tick_lateness SOURCES test_tick_lateness.cpp LIBS concord_in_process
+                 LABELS component)
+concord_add_test(test_triangular_spiral SOURCES test_triangular_spiral.cpp LIBS concord_admm
+                 LABELS unit)

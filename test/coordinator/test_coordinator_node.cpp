@@ -1,7 +1,8 @@
 // The coordinator and solver nodes on memq:// (LCM's in-process transport), with real Ipopt
 // solves: a tick's messages, a solver that dies (its joints keep their previous command, the tick
 // is reported, the next one starts cold) and rejoins, a repeated tick (the command re-sent), a tick
-// that goes back (a cold start), and hostile answers (counted and dropped).
+// that goes back (a cold start), hostile answers (counted and dropped), and another run's
+// messages (dropped as foreign, never moving a stream's seq).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,16 +17,20 @@
 namespace concord {
 namespace {
 
+constexpr std::int64_t kRun = 77;  ///< the test's run id (every node and message of the test)
+
 class CoordinatorNodeTest : public ::testing::Test {
  protected:
   CoordinatorNodeTest()
       : scenario_(load()),
         coordinator_(scenario_),
         node_(lcm_, coordinator_, coordinator::Dispatch::kParallel,
-              {{}, [this](const std::string& e) { events_.push_back(e); }}) {
+              coordinator::Deadlines::lockstep(scenario_),
+              {{}, [this](const std::string& e) { events_.push_back(e); }}, kRun) {
     for (const auto& name : scenario_.solvers)
       cores_.push_back(std::make_unique<solver::SolverCore>(scenario_.config, name));
-    for (auto& core : cores_) solvers_.push_back(std::make_unique<solver::SolverNode>(lcm_, *core));
+    for (auto& core : cores_)
+      solvers_.push_back(std::make_unique<solver::SolverNode>(lcm_, *core, nullptr, kRun));
     lcm_.subscribe(channels::JOINT_COMMAND, &CoordinatorNodeTest::on_command, this);
     lcm_.subscribe(channels::ADMM_STATUS, &CoordinatorNodeTest::on_status, this);
     lcm_.subscribe(channels::MOTION_COMMAND_ACTIVE, &CoordinatorNodeTest::on_active, this);
@@ -46,6 +51,7 @@ class CoordinatorNodeTest : public ::testing::Test {
     concord::robot_state_t msg;
     messages::to_message(state_, n, msg);
     msg.seq = seq_++;
+    msg.run_id = kRun;
     lcm_.publish(channels::ROBOT_STATE, &msg);
     commands_.clear();
     for (int i = 0; i < 20 && commands_.empty(); ++i) node_.spin_once(10);
@@ -119,7 +125,7 @@ TEST_F(CoordinatorNodeTest, SilentSolverFollowsItsPlanIsReportedAndRejoins) {
 
   // It rejoins: the next tick runs ADMM again (the duals kept) and finishes normally.
   events_.clear();
-  solvers_[1] = std::make_unique<solver::SolverNode>(lcm_, *cores_[1]);
+  solvers_[1] = std::make_unique<solver::SolverNode>(lcm_, *cores_[1], nullptr, kRun);
   tick(3);
   EXPECT_EQ(status_.stop_reason, concord::admm_status_t::STOP_ITERATION_CAP);
   EXPECT_EQ(status_.missing_answers, 0);
@@ -177,6 +183,7 @@ TEST_F(CoordinatorNodeTest, FollowsALiveMotionCommandAndLogsTheOneItFollows) {
   concord::motion_command_t m;
   messages::to_message(live, 0, m);
   m.seq = 0;
+  m.run_id = kRun;
   lcm_.publish(channels::MOTION_COMMAND, &m);
   concord::motion_command_t bad = m;  // out of range: dropped, counted
   bad.seq = 1;
@@ -197,6 +204,7 @@ TEST_F(CoordinatorNodeTest, HostileAnswersAreCountedAndDropped) {
   tick(0);
   concord::subsystem_solution_t bad{};  // well formed, but its cost is not a number: invalid
   bad.seq = 1000;
+  bad.run_id = kRun;
   bad.subsystem = "front";
   bad.tick = 1;
   bad.cost = std::nan("");
@@ -207,6 +215,63 @@ TEST_F(CoordinatorNodeTest, HostileAnswersAreCountedAndDropped) {
   ASSERT_EQ(commands_.size(), 1u);
   EXPECT_EQ(status_.missing_answers, 0);
   EXPECT_EQ(node_.filter().total_dropped(), 2u);
+}
+
+// A replayed log, or another launch on the URL: valid messages with fresh sequence numbers, but of
+// another run. Dropped before the seq rules: nothing follows them, and the run's own next
+// messages (with the very seqs the foreign ones carried) are taken.
+TEST_F(CoordinatorNodeTest, AnotherRunsMessagesAreDroppedAsForeign) {
+  tick(0);
+  tick(1);
+  ASSERT_EQ(commands_.size(), 1u);
+  EXPECT_EQ(commands_.back().run_id, kRun);  // what it publishes carries its run id
+  EXPECT_EQ(status_.run_id, kRun);
+  events_.clear();
+  control::RobotState other = state_;
+  other.q[0] += 0.3;
+  concord::robot_state_t replayed;
+  messages::to_message(other, 7, replayed);
+  replayed.run_id = kRun + 1;
+  replayed.seq = 0;  // a replay starts at seq 0: the restart rule must not see it
+  lcm_.publish(channels::ROBOT_STATE, &replayed);
+  replayed.seq = seq_;  // the seq the run's next state has
+  lcm_.publish(channels::ROBOT_STATE, &replayed);
+  control::MotionCommand live;
+  live.lateral = 0.2;
+  live.source = "teleop";
+  concord::motion_command_t m;
+  messages::to_message(live, 0, m);
+  m.seq = 0;
+  m.run_id = 0;  // a teleop started without --run-id
+  lcm_.publish(channels::MOTION_COMMAND, &m);
+  concord::subsystem_solution_t answer{};  // also not a number: foreign before invalid
+  answer.seq = 100;
+  answer.run_id = kRun + 1;
+  answer.subsystem = "front";
+  answer.tick = 2;
+  answer.cost = std::nan("");
+  lcm_.publish(channels::subsystem_solution("front"), &answer);
+  tick(2);
+  ASSERT_EQ(commands_.size(), 1u);
+  EXPECT_EQ(commands_.back().tick, 2);
+  EXPECT_EQ(node_.runner().ticks(), 3);  // tick 7 never ran
+  EXPECT_EQ(status_.missing_answers, 0);
+  EXPECT_EQ(coordinator_.iterate(0).reference[0].base_linear_velocity.y(), 0.0);
+  const lcmutil::MessageFilter& f = node_.filter();
+  EXPECT_EQ(f.counts(channels::ROBOT_STATE).foreign, 2u);
+  EXPECT_EQ(f.counts(channels::ROBOT_STATE).stale, 0u);
+  EXPECT_EQ(f.counts(channels::ROBOT_STATE).restarts, 0u);
+  EXPECT_EQ(f.counts(channels::ROBOT_STATE).last_seq, seq_ - 1);
+  EXPECT_EQ(f.counts(channels::MOTION_COMMAND).foreign, 1u);
+  EXPECT_EQ(f.counts(channels::subsystem_solution("front")).foreign, 1u);
+  EXPECT_EQ(f.counts(channels::subsystem_solution("front")).invalid, 0u);
+  EXPECT_EQ(f.total_foreign(), 4u);
+  EXPECT_EQ(f.total_dropped(), 4u);
+  int told = 0;
+  for (const auto& e : events_) told += e.find("of another run") != std::string::npos;
+  EXPECT_EQ(told, 4);
+  EXPECT_NE(node_.summary().find("dropped 4 messages (4 of another run)"), std::string::npos)
+      << node_.summary();
 }
 
 }  // namespace

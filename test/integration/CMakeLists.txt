@@ -13,8 +13,9 @@ foreach(script test_launch_lockstep test_launch_sequential_dispatch test_launch_
 endforeach()
 
 # The distributed scenarios (distributed.sh): quadruped (2 solvers) and with the arm (3 solvers, up to
-# a few minutes of wall clock on 2 cores).
-foreach(script test_launch_distributed test_launch_arm_distributed test_launch_motions)
+# a few minutes of wall clock on 2 cores); the motions, and the arm's triangular spiral (28.6 s).
+foreach(script test_launch_distributed test_launch_arm_distributed test_launch_motions
+               test_launch_arm_triangular_spiral)
   add_test(NAME ${script} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script}.sh)
   set_tests_properties(${script} PROPERTIES
     LABELS integration TIMEOUT 600 RUN_SERIAL TRUE
@@ -35,10 +36,25 @@ add_test(NAME test_launch_fuzz COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_lau
 set_tests_properties(test_launch_fuzz PROPERTIES
   LABELS "integration;faults" TIMEOUT 400 RUN_SERIAL TRUE
   ENVIRONMENT "CONCORD_BUILD_DIR=${CMAKE_BINARY_DIR}")
+# A recorded run's log replayed (tools/replay.sh --force) onto a second live run: dropped as
+# foreign (each launch has its run id), the second run as it is alone.
+add_test(NAME test_launch_replay COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_launch_replay.sh)
+set_tests_properties(test_launch_replay PROPERTIES
+  LABELS "integration;faults" TIMEOUT 400 RUN_SERIAL TRUE
+  ENVIRONMENT "CONCORD_BUILD_DIR=${CMAKE_BINARY_DIR}")
 foreach(percent 1 5 20)
   add_test(NAME test_launch_loss_${percent}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_launch_loss.sh ${percent})
   set_tests_properties(test_launch_loss_${percent} PROPERTIES
+    LABELS "integration;faults" TIMEOUT 400 RUN_SERIAL TRUE SKIP_RETURN_CODE 77
+    ENVIRONMENT "CONCORD_BUILD_DIR=${CMAKE_BINARY_DIR}")
+endforeach()
+# Two hosts (two network namespaces, tools/two_hosts.sh): a direct link, and a relay delaying 1 and
+# 5 ms each way (root only: skipped, exit 77, otherwise).
+foreach(mode direct 1 5)
+  add_test(NAME test_launch_two_hosts_${mode}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_launch_two_hosts.sh ${mode})
+  set_tests_properties(test_launch_two_hosts_${mode} PROPERTIES
     LABELS "integration;faults" TIMEOUT 400 RUN_SERIAL TRUE SKIP_RETURN_CODE 77
     ENVIRONMENT "CONCORD_BUILD_DIR=${CMAKE_BINARY_DIR}")
 endforeach()

@@ -6,12 +6,17 @@
 // it publishes, round robin over the channels it heard, RATE messages per second in all (default
 // 500), each one of:
 //   random bytes (0 to 2 KB), a recorded message truncated, a recorded message with a wrong
-//   fingerprint, a recorded message with random bytes written after its seq (a garbled replay),
-//   a recorded message replayed as it was (old seq), and, with the next seq of the stream so that
-//   the stale filter lets them through to the validator: a robot state or joint command with a
-//   NaN or an Inf where finite values belong, and a robot state whose num_joints is huge or
+//   fingerprint, a recorded message with random bytes written after its run id (a garbled
+//   replay), a recorded message replayed as it was (old seq), a recorded message with the next
+//   seq of its stream and another run id than the bus's (a valid-looking message of another run:
+//   dropped as foreign), and, with the next seq of the stream and the run id heard on it so that
+//   the run and stale filters let them through to the validator: a robot state or joint command
+//   with a NaN or an Inf where finite values belong, and a robot state whose num_joints is huge or
 //   negative.
-// It never writes a plausible message with a fresh seq: every message it sends must be dropped.
+// It never writes a plausible message of the bus's run with a fresh seq: every message it sends
+// must be dropped. So it keeps no stream's seq-0 message as a sample: replayed with the run's id,
+// it would be a restarted publisher of the run to the stale filter (accepted, as a restart must
+// be), and nothing but the seq tells the two apart.
 // Prints how many of each kind it sent, at the end of --duration or on SIGTERM/SIGINT. Exit 0, or
 // 2 on bad usage.
 
@@ -41,9 +46,23 @@ namespace {
 using Bytes = std::vector<std::uint8_t>;
 
 struct Stream {
-  std::vector<Bytes> recorded;  ///< the first messages heard (at most kKept)
+  std::vector<Bytes> recorded;  ///< the first messages heard but seq 0 (at most kKept)
   std::int64_t last_seq = -1;   ///< the newest seq heard
+  std::int64_t run_id = 0;      ///< the run id of the last message heard
 };
+
+/// The big-endian int64 at data[at..at+8) (the LCM encoding).
+std::int64_t read_int64(const std::uint8_t* data, std::size_t at) {
+  std::uint64_t v = 0;
+  for (std::size_t i = at; i < at + 8; ++i) v = (v << 8) | data[i];
+  return static_cast<std::int64_t>(v);
+}
+void write_int64(Bytes& out, std::size_t at, std::int64_t value) {
+  const auto v = static_cast<std::uint64_t>(value);
+  for (std::size_t i = 0; i < 8; ++i) out[at + i] = static_cast<std::uint8_t>(v >> (56 - 8 * i));
+}
+// Every concord message starts with fingerprint, utime, seq, run_id (big-endian int64).
+constexpr std::size_t kSeqAt = 16, kRunIdAt = 24, kHeader = 32;
 constexpr std::size_t kKept = 20;
 
 class Fuzzer {
@@ -55,14 +74,14 @@ class Fuzzer {
   void on_message(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
     if (channel == "LCM_SELF_TEST") return;
     const auto* data = static_cast<const std::uint8_t*>(rbuf->data);
-    if (rbuf->data_size < 24) return;
+    if (rbuf->data_size < kHeader) return;
     if (sent_.count(channel) && own(data, rbuf->data_size)) return;
     Stream& s = streams_[channel];
-    if (s.recorded.size() < kKept) s.recorded.emplace_back(data, data + rbuf->data_size);
-    // Every concord message starts with fingerprint, utime, seq (big-endian int64).
-    std::int64_t seq = 0;
-    for (int i = 16; i < 24; ++i) seq = (seq << 8) | data[i];
+    const std::int64_t seq = read_int64(data, kSeqAt);
+    if (s.recorded.size() < kKept && seq != 0)
+      s.recorded.emplace_back(data, data + rbuf->data_size);
     s.last_seq = std::max(s.last_seq, seq);
+    s.run_id = read_int64(data, kRunIdAt);
   }
 
   /// Publishes one hostile message on the next channel heard.
@@ -76,7 +95,7 @@ class Fuzzer {
     const Bytes& sample = s.recorded[pick(s.recorded.size())];
     Bytes out;
     std::string kind;
-    switch (pick(8)) {
+    switch (pick(9)) {
       case 0:
         kind = "random bytes";
         out.resize(pick(2048));
@@ -94,13 +113,24 @@ class Fuzzer {
       case 3:
         kind = "garbled replay";
         out = sample;
+        if (out.size() <= kHeader) return;
         for (int k = 0; k < 4; ++k)
-          out[24 + pick(out.size() - 24)] = static_cast<std::uint8_t>(rng_());
+          out[kHeader + pick(out.size() - kHeader)] = static_cast<std::uint8_t>(rng_());
         break;
       case 4:
         kind = "replay";
         out = sample;
         break;
+      case 5: {
+        // Valid in every field, with the stream's next seq: only its run id gives it away.
+        kind = "another run's message";
+        out = sample;
+        std::int64_t other = s.run_id;
+        while (other == s.run_id) other = static_cast<std::int64_t>(rng_() >> 2);
+        write_int64(out, kSeqAt, s.last_seq + 1);
+        write_int64(out, kRunIdAt, other);
+        break;
+      }
       default:
         kind = fresh_invalid(channel, s, out);
         break;
@@ -133,14 +163,16 @@ class Fuzzer {
       if (m.decode(s.recorded.back().data(), 0, static_cast<int>(s.recorded.back().size())) < 0)
         return "";
       m.seq = s.last_seq + 1;
+      m.run_id = s.run_id;  // the bus's run: past the run filter, to the validator
       if (pick(3) == 0 && !m.q.empty()) {
         // A huge or negative num_joints, written into the encoded bytes (the generated encoder
         // would read past the arrays).
         out.resize(static_cast<std::size_t>(m.getEncodedSize()));
         m.encode(out.data(), 0, static_cast<int>(out.size()));
         const std::int32_t count = pick(2) ? 1 << 30 : -5;
-        // fingerprint, utime, seq, tick, sim_time, then 13 doubles of the base: num_joints
-        const std::size_t at = 8 + 8 * 4 + 8 * (3 + 4 + 3 + 3);
+        // fingerprint, utime, seq, run_id, tick, sim_time, then 13 doubles of the base:
+        // num_joints
+        const std::size_t at = 8 + 8 * 5 + 8 * (3 + 4 + 3 + 3);
         for (int i = 0; i < 4; ++i)
           out[at + static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(count >> (24 - 8 * i));
         return "robot state with a corrupt count";
@@ -161,6 +193,7 @@ class Fuzzer {
           m.tau_ff.empty())
         return "";
       m.seq = s.last_seq + 1;
+      m.run_id = s.run_id;
       m.tau_ff[pick(m.tau_ff.size())] = bad[pick(2)];
       out.resize(static_cast<std::size_t>(m.getEncodedSize()));
       m.encode(out.data(), 0, static_cast<int>(out.size()));

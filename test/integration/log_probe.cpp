@@ -296,14 +296,15 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (what == "motion-commands" && argc == 3) {
-      // One line per live command (MOTION_COMMAND): forward lateral yaw_rate trunk_height stop
-      // deadman_timeout source.
+      // One line per live command (MOTION_COMMAND) of the log's run (log_run_id): forward
+      // lateral yaw_rate trunk_height stop deadman_timeout source run_id.
       concord::analysis::LoadOptions options;
       const concord::analysis::RunLog run = concord::analysis::load_run(log, options);
       for (const auto& c : run.live_commands) {
         const auto& m = c.msg;
-        std::printf("%.3f %.3f %.3f %.3f %d %.3f %s\n", m.forward, m.lateral, m.yaw_rate,
-                    m.trunk_height, m.stop ? 1 : 0, m.deadman_timeout, m.source.c_str());
+        std::printf("%.3f %.3f %.3f %.3f %d %.3f %s %lld\n", m.forward, m.lateral, m.yaw_rate,
+                    m.trunk_height, m.stop ? 1 : 0, m.deadman_timeout, m.source.c_str(),
+                    static_cast<long long>(m.run_id));
       }
       return 0;
     }

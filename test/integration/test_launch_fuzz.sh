@@ -2,10 +2,12 @@
 # Integration (DESIGN.md section 9): a hostile bus. The distributed quadruped trot (lockstep, 4 s)
 # twice: alone, then with integration_fuzz_publisher sending 500 hostile messages per second on
 # every channel it hears (random bytes, truncated, wrong fingerprints, garbled and plain replays,
-# NaN/Inf fields and corrupt counts with fresh sequence numbers). Checks: nothing crashes (exit
+# NaN/Inf fields and corrupt counts with fresh sequence numbers and the run id heard on the bus,
+# valid messages with fresh sequence numbers and another run id). Checks: nothing crashes (exit
 # 0), the processes dropped and counted what they got (the simulator's, the coordinator's and each
-# solver's counts), and the robot walked the same distance as without the fuzzing, within 5 % (in
-# lockstep every dropped message leaves the run as it was: the same, to the digit, is expected).
+# solver's counts, and those of another run among them), and the robot walked the same distance
+# as without the fuzzing, within 5 % (in lockstep every dropped message leaves the run as it was:
+# the same, to the digit, is expected).
 set -uo pipefail
 test_name=test_launch_fuzz
 url='udpm://239.255.76.67:7797?ttl=0'
@@ -53,9 +55,20 @@ sim_dropped=$(sed -n 's/^summary: .*, dropped \([0-9]*\) .*/\1/p' "$fuzzed_dir/s
 coord_dropped=$(sed -n 's/.* \([0-9]*\) iterates re-sent, dropped \([0-9]*\) messages.*/\2/p' "$fuzzed_dir/coordinator.log")
 check "the simulator dropped and counted joint commands ($sim_dropped)" "n > 0" -v n="${sim_dropped:-0}"
 check "the coordinator dropped and counted states and answers ($coord_dropped)" "n > 0" -v n="${coord_dropped:-0}"
+sim_foreign=$(sed -n 's/^summary: .*, dropped [0-9]* (.*foreign \([0-9]*\)).*/\1/p' "$fuzzed_dir/simulator.log")
+coord_foreign=$(sed -n 's/.* dropped [0-9]* messages (\([0-9]*\) of another run).*/\1/p' "$fuzzed_dir/coordinator.log")
+check "the simulator dropped commands of another run as foreign ($sim_foreign)" "n > 0" -v n="${sim_foreign:-0}"
+check "the coordinator dropped messages of another run as foreign ($coord_foreign)" "n > 0" -v n="${coord_foreign:-0}"
 for s in front hind; do
   n=$(sed -n 's/.*answered [0-9]* iterates, dropped \([0-9]*\) messages.*/\1/p' "$fuzzed_dir/solver_$s.log")
   check "solver $s dropped and counted iterates ($n)" "n > 0" -v n="${n:-0}"
+  f=$(sed -n 's/.*answered [0-9]* iterates, dropped [0-9]* messages (\([0-9]*\) of another run).*/\1/p' "$fuzzed_dir/solver_$s.log")
+  check "solver $s dropped iterates of another run as foreign ($f)" "n > 0" -v n="${f:-0}"
 done
+# What the fuzzer sent for the validators carried the run's id: they got to the validator (the
+# coordinator tells its first 10 invalid states), not dropped as foreign before it.
+nan_states=$(grep -cE 'dropped a robot state: robot_state_t\.[^ ]* is (nan|inf)' "$fuzzed_dir/coordinator.log")
+check "NaN/Inf robot states of the run's id reached the coordinator's validator ($nan_states told)" \
+  "n > 0" -v n="${nan_states:-0}"
 note "$(cat "$tmp/fuzzer.out" 2>/dev/null)"
 finish

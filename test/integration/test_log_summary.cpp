@@ -1,5 +1,6 @@
 // The log reader and the run summary on a synthetic lcm-logger log with known figures, garbage
-// events, a foreign channel and a truncated end (no processes, no network).
+// events, a foreign channel and a truncated end, and on a log that holds two runs (no processes,
+// no network).
 
 #include <gtest/gtest.h>
 #include <lcm/lcm-cpp.hpp>
@@ -12,6 +13,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "concord/lcm/channels.hpp"
@@ -25,7 +27,8 @@ namespace fs = std::filesystem;
 
 constexpr int kTicks = 301;  // ticks 0..300 at 100 Hz: 3 s of sim time
 constexpr int kJoints = 12;
-constexpr double kSpeed = 0.3;  // m/s along world x after 1 s
+constexpr double kSpeed = 0.3;     // m/s along world x after 1 s
+constexpr std::int64_t kRun = 31;  // the run id of the synthetic logs
 
 class LogWriter {
  public:
@@ -41,10 +44,14 @@ class LogWriter {
     event.data = const_cast<std::uint8_t*>(bytes.data());
     ASSERT_EQ(log_.writeEvent(&event), 0);
   }
+  /// Stamped on every message(), each run numbered on its own.
+  std::int64_t run_id = kRun;
+
   template <class Msg>
   void message(std::int64_t utime, const std::string& channel, Msg msg) {
     // Numbered per channel as a publisher does (the log reader drops what does not move on).
-    msg.seq = next_seq_[channel]++;
+    msg.seq = next_seq_[{channel, run_id}]++;
+    msg.run_id = run_id;
     std::vector<std::uint8_t> bytes(static_cast<std::size_t>(msg.getEncodedSize()));
     ASSERT_EQ(msg.encode(bytes.data(), 0, static_cast<int>(bytes.size())),
               static_cast<int>(bytes.size()));
@@ -53,7 +60,7 @@ class LogWriter {
 
  private:
   lcm::LogFile log_;
-  std::map<std::string, std::int64_t> next_seq_;
+  std::map<std::pair<std::string, std::int64_t>, std::int64_t> next_seq_;
 };
 
 concord::robot_state_t state_at(int tick) {
@@ -192,7 +199,7 @@ TEST_F(LogSummaryTest, CountsEveryChannelAndTheUndecodableEvents) {
   EXPECT_NEAR(run.index.channels.at("MPC_TIMING").rate(), 50.0, 1e-6);
   EXPECT_NEAR(run.index.duration(), 6.0005, 1e-9);  // first state .. last tick's MPC_TIMING
 
-  const RunLog full = load_run(path_, {true, true});
+  const RunLog full = load_run(path_, {true, true, std::nullopt});
   EXPECT_EQ(full.iterates.at("WHOLE").size(), static_cast<std::size_t>(kTicks));
   EXPECT_EQ(full.solutions.at("WHOLE").size(), static_cast<std::size_t>(kTicks));
 }
@@ -412,6 +419,101 @@ TEST(LoadRun, NamesTheFileItCannotRead) {
     EXPECT_NE(std::string(e.what()).find(missing), std::string::npos) << e.what();
   }
   EXPECT_THROW(load_run(fs::temp_directory_path().string()), std::runtime_error);
+}
+
+// A log that holds two runs (a replay onto a live bus): the live run's states, and interleaved
+// with them a replay of another run, its streams starting at seq 0 again (on their own, the restart
+// rule would take them). Only the run's own messages are kept; the others are counted as foreign.
+class TwoRunsTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("concord_test_log_summary_two_runs_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+    path_ = (dir_ / "lcm.log").string();
+    LogWriter w(path_);
+    ASSERT_TRUE(w.good());
+    std::int64_t t = 1'700'000'000'000'000;
+    for (int tick = 0; tick < 200; ++tick, t += 20'000) {  // the live run: 2 s
+      w.run_id = kRun;
+      w.message(t, channels::ROBOT_STATE, state_at(tick));
+      if (tick >= 50) {  // the replay, from half a second on: 150 states of ticks 120..269
+        w.run_id = kOther;
+        concord::robot_state_t replayed = state_at(tick + 70);
+        replayed.base_position[1] = 5.0;  // far to the side: would show in the distance
+        w.message(t + 100, channels::ROBOT_STATE, replayed);
+      }
+    }
+  }
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+  static constexpr std::int64_t kOther = 4242;
+  fs::path dir_;
+  std::string path_;
+};
+
+TEST_F(TwoRunsTest, KeepsTheFirstRobotStatesRunAndCountsTheOtherAsForeign) {
+  const LogRunId id = log_run_id(path_);
+  EXPECT_EQ(id.id, kRun);
+  EXPECT_EQ(id.source, "the first ROBOT_STATE");
+  const RunLog run = load_run(path_);
+  EXPECT_EQ(run.run_id.id, kRun);
+  ASSERT_EQ(run.robot_states.size(), 200u);
+  for (const auto& s : run.robot_states) EXPECT_EQ(s.msg.run_id, kRun);
+  EXPECT_EQ(run.foreign.at(channels::ROBOT_STATE), 150u);
+  EXPECT_TRUE(run.dropped.empty());  // the foreign seqs never moved the stream: nothing stale
+  EXPECT_EQ(run.index.channels.at(channels::ROBOT_STATE).events, 350u);
+
+  const RunSummary s = summarize(run);
+  EXPECT_EQ(s.ticks, 200u);
+  EXPECT_NEAR(s.forward_distance, kSpeed * 0.99, 1e-9);  // ticks 100..199 of the live run
+  EXPECT_TRUE(s.logger_lost.empty());
+  EXPECT_EQ(s.falls, 0u);  // the replay's states of ticks 250.. fall: left out
+  std::ostringstream text;
+  print_text(text, s);
+  EXPECT_NE(text.str().find("run id      31 (the first ROBOT_STATE)"), std::string::npos)
+      << text.str();
+  EXPECT_NE(text.str().find("left out    150 logged messages the receivers drop (duplicate, "
+                            "replayed or forged seq; 150 foreign: of another run than 31): "
+                            "ROBOT_STATE 150 (150 foreign)"),
+            std::string::npos)
+      << text.str();
+  std::ostringstream json;
+  print_json(json, s);
+  EXPECT_NE(json.str().find("\n  \"run_id\": 31,"), std::string::npos) << json.str();
+  EXPECT_NE(json.str().find("\n  \"log_left_out\": 150,"), std::string::npos) << json.str();
+  EXPECT_NE(json.str().find("\n  \"log_foreign\": 150,"), std::string::npos) << json.str();
+}
+
+TEST_F(TwoRunsTest, TheRunIdGivenOrBesideTheLogDecides) {
+  LoadOptions options;
+  options.run_id = kOther;
+  const RunLog given = load_run(path_, options);
+  EXPECT_EQ(given.run_id.source, "given");
+  ASSERT_EQ(given.robot_states.size(), 150u);
+  EXPECT_EQ(given.robot_states.front().msg.tick, 120);
+  EXPECT_EQ(given.foreign.at(channels::ROBOT_STATE), 200u);
+
+  // In a run directory of tools/launch.sh, RUN_DIR/run_id names the run.
+  std::ofstream(dir_ / "run_id") << kOther << "\n";
+  const LogRunId id = log_run_id(path_);
+  EXPECT_EQ(id.id, kOther);
+  EXPECT_EQ(id.source, (dir_ / "run_id").string());
+  EXPECT_EQ(load_run(path_).robot_states.size(), 150u);
+
+  std::ofstream(dir_ / "run_id") << "not a number\n";
+  try {
+    log_run_id(path_);
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find((dir_ / "run_id").string() + ": 'not a number' is not a "
+                                                                      "run id"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(LoadRun, AnEmptyLogHasNothing) {

@@ -18,6 +18,7 @@ namespace concord::test {
 inline void expect_same(const concord::robot_state_t& a, const concord::robot_state_t& b) {
   EXPECT_EQ(a.utime, b.utime);
   EXPECT_EQ(a.seq, b.seq);
+  EXPECT_EQ(a.run_id, b.run_id);
   EXPECT_EQ(a.tick, b.tick);
   EXPECT_EQ(a.sim_time, b.sim_time);
   for (int i = 0; i < 3; ++i) {
@@ -39,6 +40,7 @@ inline void expect_same(const concord::robot_state_t& a, const concord::robot_st
 inline void expect_same(const concord::joint_command_t& a, const concord::joint_command_t& b) {
   EXPECT_EQ(a.utime, b.utime);
   EXPECT_EQ(a.seq, b.seq);
+  EXPECT_EQ(a.run_id, b.run_id);
   EXPECT_EQ(a.tick, b.tick);
   EXPECT_EQ(a.num_joints, b.num_joints);
   EXPECT_EQ(a.tau_ff, b.tau_ff);
@@ -52,6 +54,7 @@ inline void expect_same(const concord::joint_command_t& a, const concord::joint_
 inline void expect_same(const concord::admm_iterate_t& a, const concord::admm_iterate_t& b) {
   EXPECT_EQ(a.utime, b.utime);
   EXPECT_EQ(a.seq, b.seq);
+  EXPECT_EQ(a.run_id, b.run_id);
   EXPECT_EQ(a.tick, b.tick);
   EXPECT_EQ(a.iteration, b.iteration);
   EXPECT_EQ(a.subsystem, b.subsystem);
@@ -70,6 +73,7 @@ inline void expect_same(const concord::admm_iterate_t& a, const concord::admm_it
   EXPECT_EQ(a.contact, b.contact);
   EXPECT_EQ(a.foot_position, b.foot_position);
   EXPECT_EQ(a.end_effector_position, b.end_effector_position);
+  EXPECT_EQ(a.end_effector_frame, b.end_effector_frame);
   EXPECT_EQ(a.rho, b.rho);
   EXPECT_EQ(a.sigma, b.sigma);
   for (int i = 0; i < 6; ++i) {
@@ -88,6 +92,7 @@ inline void expect_same(const concord::subsystem_solution_t& a,
                         const concord::subsystem_solution_t& b) {
   EXPECT_EQ(a.utime, b.utime);
   EXPECT_EQ(a.seq, b.seq);
+  EXPECT_EQ(a.run_id, b.run_id);
   EXPECT_EQ(a.tick, b.tick);
   EXPECT_EQ(a.iteration, b.iteration);
   EXPECT_EQ(a.subsystem, b.subsystem);
@@ -117,6 +122,7 @@ inline void expect_same(const concord::subsystem_solution_t& a,
 inline void expect_same(const concord::admm_status_t& a, const concord::admm_status_t& b) {
   EXPECT_EQ(a.utime, b.utime);
   EXPECT_EQ(a.seq, b.seq);
+  EXPECT_EQ(a.run_id, b.run_id);
   EXPECT_EQ(a.tick, b.tick);
   EXPECT_EQ(a.iteration, b.iteration);
   EXPECT_EQ(a.num_subsystems, b.num_subsystems);
@@ -134,6 +140,7 @@ inline void expect_same(const concord::admm_status_t& a, const concord::admm_sta
 inline void expect_same(const concord::mpc_timing_t& a, const concord::mpc_timing_t& b) {
   EXPECT_EQ(a.utime, b.utime);
   EXPECT_EQ(a.seq, b.seq);
+  EXPECT_EQ(a.run_id, b.run_id);
   EXPECT_EQ(a.tick, b.tick);
   EXPECT_EQ(a.iteration, b.iteration);
   EXPECT_EQ(a.sim_time, b.sim_time);
@@ -153,6 +160,7 @@ inline void expect_same(const concord::mpc_timing_t& a, const concord::mpc_timin
 inline void expect_same(const concord::sim_control_t& a, const concord::sim_control_t& b) {
   EXPECT_EQ(a.utime, b.utime);
   EXPECT_EQ(a.seq, b.seq);
+  EXPECT_EQ(a.run_id, b.run_id);
   EXPECT_EQ(a.action, b.action);
   EXPECT_EQ(a.keyframe, b.keyframe);
   for (int i = 0; i < 3; ++i) {

@@ -64,6 +64,9 @@ inline std::string random_subsystem(std::mt19937_64& rng) {
   return kNames[rng() % 4];
 }
 
+/// The run id of every sample (all bytes distinct: a byte-order slip shows in a round trip).
+inline constexpr std::int64_t kSampleRunId = 0x0123456789abcdef;
+
 inline std::int64_t random_int64(std::mt19937_64& rng) {
   return static_cast<std::int64_t>(rng() >> 1);
 }
@@ -74,6 +77,7 @@ inline concord::robot_state_t random_robot_state(std::mt19937_64& rng, int num_j
   concord::robot_state_t msg;
   msg.utime = static_cast<std::int64_t>(rng() >> 1);
   msg.seq = static_cast<std::int64_t>(rng() >> 1);
+  msg.run_id = kSampleRunId;
   msg.tick = static_cast<std::int64_t>(rng() >> 1);
   msg.sim_time = uniform(rng, 0.0, 100.0);
   double norm2 = 0.0;
@@ -116,6 +120,7 @@ inline concord::joint_command_t random_joint_command(std::mt19937_64& rng, int n
   concord::joint_command_t msg;
   msg.utime = static_cast<std::int64_t>(rng() >> 1);
   msg.seq = static_cast<std::int64_t>(rng() >> 1);
+  msg.run_id = kSampleRunId;
   msg.tick = static_cast<std::int64_t>(rng() >> 1);
   msg.num_joints = num_joints;
   msg.tau_ff.resize(num_joints);
@@ -143,6 +148,7 @@ inline concord::admm_iterate_t random_admm_iterate(std::mt19937_64& rng,
   concord::admm_iterate_t msg;
   msg.utime = random_int64(rng);
   msg.seq = random_int64(rng);
+  msg.run_id = kSampleRunId;
   msg.tick = random_int64(rng);
   msg.iteration = static_cast<std::int32_t>(rng() % 20);
   msg.subsystem = random_subsystem(rng);
@@ -174,6 +180,10 @@ inline concord::admm_iterate_t random_admm_iterate(std::mt19937_64& rng,
     msg.foot_position[k] = random_rows(rng, num_feet, 3, -10.0, 10.0);
   }
   msg.end_effector_position = random_rows(rng, num_stages, 3, -1.0, 1.0);
+  msg.end_effector_frame.resize(static_cast<std::size_t>(num_stages));
+  for (auto& f : msg.end_effector_frame) {
+    f = static_cast<std::int8_t>(rng() & 1);  // EE_FRAME_TRUNK or EE_FRAME_WORLD
+  }
   msg.rho = uniform(rng, 0.0, 100.0);
   msg.sigma = uniform(rng, 0.0, 1.0);
   for (double& w : msg.twist_weight) {
@@ -197,6 +207,7 @@ inline concord::subsystem_solution_t random_subsystem_solution(std::mt19937_64& 
   concord::subsystem_solution_t msg;
   msg.utime = random_int64(rng);
   msg.seq = random_int64(rng);
+  msg.run_id = kSampleRunId;
   msg.tick = random_int64(rng);
   msg.iteration = static_cast<std::int32_t>(rng() % 20);
   msg.subsystem = random_subsystem(rng);
@@ -241,6 +252,7 @@ inline concord::admm_status_t random_admm_status(std::mt19937_64& rng, int num_s
   concord::admm_status_t msg;
   msg.utime = random_int64(rng);
   msg.seq = random_int64(rng);
+  msg.run_id = kSampleRunId;
   msg.tick = random_int64(rng);
   msg.iteration = num_iterations;
   msg.num_subsystems = num_subsystems;
@@ -265,6 +277,7 @@ inline concord::mpc_timing_t random_mpc_timing(std::mt19937_64& rng, int num_sub
   concord::mpc_timing_t msg;
   msg.utime = random_int64(rng);
   msg.seq = random_int64(rng);
+  msg.run_id = kSampleRunId;
   msg.tick = random_int64(rng);
   msg.iteration = num_iterations;
   msg.sim_time = uniform(rng, 0.0, 100.0);
@@ -290,6 +303,7 @@ inline concord::sim_control_t random_sim_control(std::mt19937_64& rng) {
   concord::sim_control_t msg;
   msg.utime = random_int64(rng);
   msg.seq = random_int64(rng);
+  msg.run_id = kSampleRunId;
   const bool push = (rng() & 1) != 0;
   msg.action = push ? concord::sim_control_t::ACTION_PUSH : concord::sim_control_t::ACTION_RESET;
   msg.keyframe = push ? "" : "stand";

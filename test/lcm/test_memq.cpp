@@ -41,7 +41,7 @@ class CommandReceiver {
     accepted_.push_back(msg);
   }
 
-  lcmutil::MessageFilter filter_;
+  lcmutil::MessageFilter filter_{kSampleRunId};  // the samples' run
   std::vector<concord::joint_command_t> accepted_;
 };
 
@@ -62,6 +62,7 @@ TEST(LcmMemq, PublishSubscribeOneMessage) {
   const concord::joint_command_t& got = receiver.accepted_.front();
   EXPECT_EQ(got.utime, sent.utime);
   EXPECT_EQ(got.seq, sent.seq);
+  EXPECT_EQ(got.run_id, sent.run_id);
   EXPECT_EQ(got.tick, sent.tick);
   EXPECT_EQ(got.num_joints, sent.num_joints);
   EXPECT_EQ(got.tau_ff, sent.tau_ff);
@@ -121,7 +122,7 @@ class Receiver {
   }
 
   Check check_;
-  lcmutil::MessageFilter filter_;
+  lcmutil::MessageFilter filter_{kSampleRunId};  // the samples' run
   std::vector<Msg> accepted_;
 };
 

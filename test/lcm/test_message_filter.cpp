@@ -1,4 +1,5 @@
-// MessageFilter: stale and duplicate sequence numbers and invalid messages are dropped and counted.
+// MessageFilter: stale and duplicate sequence numbers, invalid messages and messages of another run
+// (foreign) are dropped and counted.
 
 #include <limits>
 #include <optional>
@@ -17,16 +18,19 @@ namespace {
 using lcmutil::MessageFilter;
 using lcmutil::Verdict;
 
+constexpr std::int64_t kRun = kSampleRunId;  ///< the run every filter of these tests accepts
+constexpr std::int64_t kOther = 0x3f00000000000001;  ///< another launch's run id
+
 TEST(MessageFilter, DropsDuplicatesAndStaleSeqs) {
-  MessageFilter filter;
+  MessageFilter filter(kRun);
   const char* channel = channels::ROBOT_STATE;
   // The first message is accepted whatever its seq.
-  EXPECT_EQ(filter.classify(channel, 5, std::nullopt), Verdict::kOk);
-  EXPECT_EQ(filter.classify(channel, 6, std::nullopt), Verdict::kOk);
-  EXPECT_EQ(filter.classify(channel, 6, std::nullopt), Verdict::kStale);  // duplicate
-  EXPECT_EQ(filter.classify(channel, 4, std::nullopt), Verdict::kStale);  // out of order
-  EXPECT_EQ(filter.classify(channel, 9, std::nullopt), Verdict::kOk);     // gaps: lossy UDP
-  EXPECT_EQ(filter.classify(channel, 8, std::nullopt), Verdict::kStale);
+  EXPECT_EQ(filter.classify(channel, kRun, 5, std::nullopt), Verdict::kOk);
+  EXPECT_EQ(filter.classify(channel, kRun, 6, std::nullopt), Verdict::kOk);
+  EXPECT_EQ(filter.classify(channel, kRun, 6, std::nullopt), Verdict::kStale);  // duplicate
+  EXPECT_EQ(filter.classify(channel, kRun, 4, std::nullopt), Verdict::kStale);  // out of order
+  EXPECT_EQ(filter.classify(channel, kRun, 9, std::nullopt), Verdict::kOk);     // gaps: lossy UDP
+  EXPECT_EQ(filter.classify(channel, kRun, 8, std::nullopt), Verdict::kStale);
 
   const lcmutil::StreamCounts& counts = filter.counts(channel);
   EXPECT_EQ(counts.ok, 3u);
@@ -38,14 +42,15 @@ TEST(MessageFilter, DropsDuplicatesAndStaleSeqs) {
 }
 
 TEST(MessageFilter, InvalidMessagesAreCountedAndDoNotMoveTheSeq) {
-  MessageFilter filter;
+  MessageFilter filter(kRun);
   const char* channel = channels::JOINT_COMMAND;
-  EXPECT_EQ(filter.classify(channel, 1, std::nullopt), Verdict::kOk);
-  EXPECT_EQ(filter.classify(channel, 100, std::string("joint_command_t.kp[0] is nan")),
+  EXPECT_EQ(filter.classify(channel, kRun, 1, std::nullopt), Verdict::kOk);
+  EXPECT_EQ(filter.classify(channel, kRun, 100, std::string("joint_command_t.kp[0] is nan")),
             Verdict::kInvalid);
-  EXPECT_EQ(filter.classify(channel, 2, std::nullopt), Verdict::kOk);  // not stale: 100 was dropped
+  // Not stale: 100 was dropped.
+  EXPECT_EQ(filter.classify(channel, kRun, 2, std::nullopt), Verdict::kOk);
   // Invalid takes precedence over stale: a message is counted once.
-  EXPECT_EQ(filter.classify(channel, 1, std::string("bad")), Verdict::kInvalid);
+  EXPECT_EQ(filter.classify(channel, kRun, 1, std::string("bad")), Verdict::kInvalid);
   EXPECT_EQ(filter.reject(channel, "joint_command_t: cannot decode"), Verdict::kInvalid);
 
   const lcmutil::StreamCounts& counts = filter.counts(channel);
@@ -57,10 +62,10 @@ TEST(MessageFilter, InvalidMessagesAreCountedAndDoNotMoveTheSeq) {
 }
 
 TEST(MessageFilter, StreamsAreIndependent) {
-  MessageFilter filter;
-  EXPECT_EQ(filter.classify("SUBSYSTEM_SOLUTION/front", 3, std::nullopt), Verdict::kOk);
-  EXPECT_EQ(filter.classify("SUBSYSTEM_SOLUTION/back", 3, std::nullopt), Verdict::kOk);
-  EXPECT_EQ(filter.classify("SUBSYSTEM_SOLUTION/back", 3, std::nullopt), Verdict::kStale);
+  MessageFilter filter(kRun);
+  EXPECT_EQ(filter.classify("SUBSYSTEM_SOLUTION/front", kRun, 3, std::nullopt), Verdict::kOk);
+  EXPECT_EQ(filter.classify("SUBSYSTEM_SOLUTION/back", kRun, 3, std::nullopt), Verdict::kOk);
+  EXPECT_EQ(filter.classify("SUBSYSTEM_SOLUTION/back", kRun, 3, std::nullopt), Verdict::kStale);
   EXPECT_EQ(filter.counts("SUBSYSTEM_SOLUTION/front").stale, 0u);
   EXPECT_EQ(filter.counts("SUBSYSTEM_SOLUTION/back").stale, 1u);
 
@@ -70,42 +75,43 @@ TEST(MessageFilter, StreamsAreIndependent) {
 }
 
 TEST(MessageFilter, ARestartedPublisherIsHeardAgain) {
-  MessageFilter filter;
-  EXPECT_EQ(filter.classify(channels::ROBOT_STATE, 50, std::nullopt), Verdict::kOk);
+  MessageFilter filter(kRun);
+  EXPECT_EQ(filter.classify(channels::ROBOT_STATE, kRun, 50, std::nullopt), Verdict::kOk);
   // Every concord publisher counts from 0: seq 0 after a later seq is a restart, not a duplicate.
-  EXPECT_EQ(filter.classify(channels::ROBOT_STATE, 0, std::nullopt), Verdict::kOk);
-  EXPECT_EQ(filter.classify(channels::ROBOT_STATE, 0, std::nullopt),
+  EXPECT_EQ(filter.classify(channels::ROBOT_STATE, kRun, 0, std::nullopt), Verdict::kOk);
+  EXPECT_EQ(filter.classify(channels::ROBOT_STATE, kRun, 0, std::nullopt),
             Verdict::kStale);  // a duplicate
-  EXPECT_EQ(filter.classify(channels::ROBOT_STATE, 1, std::nullopt), Verdict::kOk);
+  EXPECT_EQ(filter.classify(channels::ROBOT_STATE, kRun, 1, std::nullopt), Verdict::kOk);
   EXPECT_EQ(filter.counts(channels::ROBOT_STATE).restarts, 1u);
   // Another backward jump stays stale until reset_seq() says the publisher restarted.
-  EXPECT_EQ(filter.classify(channels::ROBOT_STATE, 30, std::nullopt), Verdict::kOk);
-  EXPECT_EQ(filter.classify(channels::ROBOT_STATE, 3, std::nullopt), Verdict::kStale);
+  EXPECT_EQ(filter.classify(channels::ROBOT_STATE, kRun, 30, std::nullopt), Verdict::kOk);
+  EXPECT_EQ(filter.classify(channels::ROBOT_STATE, kRun, 3, std::nullopt), Verdict::kStale);
   filter.reset_seq(channels::ROBOT_STATE);
-  EXPECT_EQ(filter.classify(channels::ROBOT_STATE, 3, std::nullopt), Verdict::kOk);
+  EXPECT_EQ(filter.classify(channels::ROBOT_STATE, kRun, 3, std::nullopt), Verdict::kOk);
   EXPECT_EQ(filter.counts(channels::ROBOT_STATE).ok, 5u);  // counters are kept
 }
 
 // One valid-looking message far ahead (seq 2^62) must not silence the real publisher; a jump that
 // persists (three in a row continuing one another) is a publisher that really jumped.
 TEST(MessageFilter, AJumpFarAheadIsAcceptedOnlyWhenItPersists) {
-  MessageFilter filter;
+  MessageFilter filter(kRun);
   const std::string key = channels::JOINT_COMMAND;
-  EXPECT_EQ(filter.classify(key, 500, std::nullopt), Verdict::kOk);
-  EXPECT_EQ(filter.classify(key, std::int64_t{1} << 62, std::nullopt), Verdict::kStale);
+  EXPECT_EQ(filter.classify(key, kRun, 500, std::nullopt), Verdict::kOk);
+  EXPECT_EQ(filter.classify(key, kRun, std::int64_t{1} << 62, std::nullopt), Verdict::kStale);
   for (std::int64_t seq = 501; seq < 600; ++seq)
-    EXPECT_EQ(filter.classify(key, seq, std::nullopt), Verdict::kOk) << seq;
+    EXPECT_EQ(filter.classify(key, kRun, seq, std::nullopt), Verdict::kOk) << seq;
   EXPECT_EQ(filter.counts(key).jumps, 1u);
-  EXPECT_EQ(filter.classify(key, 100000, std::nullopt), Verdict::kStale);
-  EXPECT_EQ(filter.classify(key, 100001, std::nullopt), Verdict::kStale);
-  EXPECT_EQ(filter.classify(key, 100002, std::nullopt), Verdict::kOk);
-  EXPECT_EQ(filter.classify(key, 600, std::nullopt), Verdict::kStale);  // the old sequence now
+  EXPECT_EQ(filter.classify(key, kRun, 100000, std::nullopt), Verdict::kStale);
+  EXPECT_EQ(filter.classify(key, kRun, 100001, std::nullopt), Verdict::kStale);
+  EXPECT_EQ(filter.classify(key, kRun, 100002, std::nullopt), Verdict::kOk);
+  // The old sequence now.
+  EXPECT_EQ(filter.classify(key, kRun, 600, std::nullopt), Verdict::kStale);
   EXPECT_EQ(filter.counts(key).jumps, 3u);
 }
 
 TEST(MessageFilter, CheckValidatesAndClassifies) {
   std::mt19937_64 rng(11);
-  MessageFilter filter;
+  MessageFilter filter(kRun);
   concord::robot_state_t state = random_robot_state(rng, 12, 4);
   state.seq = 10;
   EXPECT_EQ(filter.check(channels::ROBOT_STATE, state, 12), Verdict::kOk);
@@ -125,7 +131,7 @@ TEST(MessageFilter, CheckValidatesAndClassifies) {
 // counted and never move the seq; a duplicate is stale.
 TEST(MessageFilter, CheckAdmmIterate) {
   std::mt19937_64 rng(12);
-  MessageFilter filter;
+  MessageFilter filter(kRun);
   const std::string channel = channels::admm_iterate("front");
   auto check = [&](const concord::admm_iterate_t& msg) {
     return filter.check(channel, msg, kSampleStages, kSampleQ, kSampleV, kSampleFeet);
@@ -173,7 +179,7 @@ TEST(MessageFilter, CheckAdmmIterate) {
 
 TEST(MessageFilter, CheckSubsystemSolution) {
   std::mt19937_64 rng(13);
-  MessageFilter filter;
+  MessageFilter filter(kRun);
   const std::string front = channels::subsystem_solution("front");
   const std::string back = channels::subsystem_solution("back");
   concord::subsystem_solution_t msg = random_subsystem_solution(rng);
@@ -214,7 +220,7 @@ TEST(MessageFilter, CheckSubsystemSolution) {
 
 TEST(MessageFilter, CheckLogAndControlMessages) {
   std::mt19937_64 rng(14);
-  MessageFilter filter;
+  MessageFilter filter(kRun);
   concord::admm_status_t status = random_admm_status(rng);
   status.seq = 1;
   EXPECT_EQ(filter.check(channels::ADMM_STATUS, status), Verdict::kOk);
@@ -241,10 +247,102 @@ TEST(MessageFilter, CheckLogAndControlMessages) {
   EXPECT_EQ(filter.total_dropped(), 4u);
 }
 
+// Another run's messages (a replayed log, another launch on the URL) are dropped before the seq
+// rules: counted as foreign, whatever else is wrong with them, and they never move the stream.
+TEST(MessageFilter, ForeignMessagesAreDroppedCountedAndNeverMoveTheSeq) {
+  MessageFilter filter(kRun);
+  EXPECT_EQ(filter.run_id(), kRun);
+  const char* channel = channels::JOINT_COMMAND;
+  EXPECT_EQ(filter.classify(channel, kRun, 10, std::nullopt), Verdict::kOk);
+  EXPECT_EQ(filter.classify(channel, kOther, 11, std::nullopt), Verdict::kForeign);  // fresh seq
+  EXPECT_EQ(filter.classify(channel, kOther, 5, std::nullopt), Verdict::kForeign);   // old seq
+  EXPECT_EQ(filter.classify(channel, kOther, 12, std::string("joint_command_t.kp[0] is nan")),
+            Verdict::kForeign);  // foreign before invalid
+  EXPECT_EQ(filter.classify(channel, 0, 12, std::nullopt), Verdict::kForeign);  // no --run-id
+  // The run's own next message takes the seq the foreign ones carried: not stale.
+  EXPECT_EQ(filter.classify(channel, kRun, 11, std::nullopt), Verdict::kOk);
+  // A foreign jump far ahead, continued three times, arms nothing.
+  for (std::int64_t seq = 100000; seq < 100005; ++seq)
+    EXPECT_EQ(filter.classify(channel, kOther, seq, std::nullopt), Verdict::kForeign) << seq;
+  EXPECT_EQ(filter.classify(channel, kRun, 12, std::nullopt), Verdict::kOk);
+
+  const lcmutil::StreamCounts& counts = filter.counts(channel);
+  EXPECT_EQ(counts.ok, 3u);
+  EXPECT_EQ(counts.foreign, 9u);
+  EXPECT_EQ(counts.stale, 0u);
+  EXPECT_EQ(counts.invalid, 0u);
+  EXPECT_EQ(counts.jumps, 0u);
+  EXPECT_EQ(counts.restarts, 0u);
+  EXPECT_EQ(counts.last_seq, 12);
+  EXPECT_EQ(counts.last_foreign_run_id, kOther);
+  EXPECT_TRUE(counts.last_error.empty());
+  EXPECT_EQ(filter.total_ok(), 3u);
+  EXPECT_EQ(filter.total_foreign(), 9u);
+  EXPECT_EQ(filter.total_dropped(), 9u);  // foreign ones are dropped ones
+}
+
+// A publisher of this run that restarted (launch.sh restarts a dead solver with the run's id)
+// counts from 0 again: heard again.
+TEST(MessageFilter, ARestartOfTheSameRunIsAccepted) {
+  MessageFilter filter(kRun);
+  const std::string key = channels::subsystem_solution("front");
+  EXPECT_EQ(filter.classify(key, kRun, 250, std::nullopt), Verdict::kOk);
+  EXPECT_EQ(filter.classify(key, kRun, 0, std::nullopt), Verdict::kOk);
+  EXPECT_EQ(filter.classify(key, kRun, 1, std::nullopt), Verdict::kOk);
+  EXPECT_EQ(filter.counts(key).restarts, 1u);
+  EXPECT_EQ(filter.counts(key).foreign, 0u);
+}
+
+// A replayed log of another run starts its streams at seq 0 again: without the run id the restart
+// rule would take it for the live publisher restarting (and then its 1, 2, ... as new messages).
+TEST(MessageFilter, AReplaysSeqZeroWithAnotherRunIdIsDropped) {
+  MessageFilter filter(kRun);
+  const char* channel = channels::ROBOT_STATE;
+  EXPECT_EQ(filter.classify(channel, kRun, 500, std::nullopt), Verdict::kOk);
+  for (std::int64_t seq = 0; seq < 50; ++seq) {  // the replay, interleaved with the live run
+    EXPECT_EQ(filter.classify(channel, kOther, seq, std::nullopt), Verdict::kForeign) << seq;
+    EXPECT_EQ(filter.classify(channel, kRun, 501 + seq, std::nullopt), Verdict::kOk) << seq;
+  }
+  EXPECT_EQ(filter.counts(channel).restarts, 0u);
+  EXPECT_EQ(filter.counts(channel).foreign, 50u);
+  EXPECT_EQ(filter.counts(channel).last_seq, 550);
+
+  // The same for a process started without --run-id (run id 0) listening to a launched run.
+  MessageFilter unlaunched;
+  EXPECT_EQ(unlaunched.run_id(), 0);
+  EXPECT_EQ(unlaunched.classify(channel, 0, 7, std::nullopt), Verdict::kOk);
+  EXPECT_EQ(unlaunched.classify(channel, kRun, 0, std::nullopt), Verdict::kForeign);
+  unlaunched.set_run_id(kRun);  // from now on that run's
+  EXPECT_EQ(unlaunched.classify(channel, kRun, 8, std::nullopt), Verdict::kOk);
+  EXPECT_EQ(unlaunched.classify(channel, 0, 9, std::nullopt), Verdict::kForeign);
+}
+
+// check() reads msg.run_id; a foreign message is not validated (its error is not recorded).
+TEST(MessageFilter, CheckDropsAnotherRunsMessagesUnvalidated) {
+  std::mt19937_64 rng(15);
+  MessageFilter filter(kRun);
+  concord::robot_state_t state = random_robot_state(rng, 12, 4);
+  state.seq = 3;
+  EXPECT_EQ(filter.check(channels::ROBOT_STATE, state, 12, 4), Verdict::kOk);
+  concord::robot_state_t replayed = state;
+  replayed.run_id = kOther;
+  replayed.seq = 0;
+  EXPECT_EQ(filter.check(channels::ROBOT_STATE, replayed, 12, 4), Verdict::kForeign);
+  replayed.seq = 4;
+  replayed.q[0] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(filter.check(channels::ROBOT_STATE, replayed, 12, 4), Verdict::kForeign);
+  EXPECT_TRUE(filter.counts(channels::ROBOT_STATE).last_error.empty());
+  state.seq = 4;
+  EXPECT_EQ(filter.check(channels::ROBOT_STATE, state, 12, 4), Verdict::kOk);
+  EXPECT_EQ(filter.counts(channels::ROBOT_STATE).foreign, 2u);
+  EXPECT_EQ(filter.counts(channels::ROBOT_STATE).restarts, 0u);
+}
+
 TEST(MessageFilter, VerdictNames) {
   EXPECT_STREQ(lcmutil::to_string(Verdict::kOk), "ok");
   EXPECT_STREQ(lcmutil::to_string(Verdict::kStale), "stale");
   EXPECT_STREQ(lcmutil::to_string(Verdict::kInvalid), "invalid");
+  EXPECT_STREQ(lcmutil::to_string(Verdict::kForeign), "foreign");
 }
 
 }  // namespace

@@ -211,8 +211,8 @@ TEST(LcmMessages, NegativeCountIsReportedNotThrown) {
   concord::joint_command_t sent{};
   sent.num_joints = 0;
   std::vector<std::uint8_t> buffer = encode(sent);
-  // Big-endian int32 num_joints after the 8-byte fingerprint and utime, seq, tick.
-  constexpr std::size_t kNumJointsOffset = 8 + 3 * 8;
+  // Big-endian int32 num_joints after the 8-byte fingerprint and utime, seq, run_id, tick.
+  constexpr std::size_t kNumJointsOffset = 8 + 4 * 8;
   ASSERT_GE(buffer.size(), kNumJointsOffset + 4);
   for (std::size_t i = 0; i < 4; ++i) {
     buffer[kNumJointsOffset + i] = 0xff;  // -1

@@ -305,6 +305,18 @@ TEST_F(ValidateAdmmIterate, ContactNotBoolean) {
   expect_error(check(), {"admm_iterate_t.contact[0][0] is -1"});
 }
 
+TEST_F(ValidateAdmmIterate, EndEffectorFrameCountAndValue) {
+  msg_.end_effector_frame.pop_back();
+  expect_error(check(), {"admm_iterate_t.end_effector_frame", "15 entries", "num_stages is 16"});
+  reset();
+  msg_.end_effector_frame[4] = 2;
+  expect_error(check(), {"admm_iterate_t.end_effector_frame[4] is 2", "EE_FRAME_WORLD"});
+  reset();
+  msg_.end_effector_frame.assign(msg_.end_effector_frame.size(),
+                                 concord::admm_iterate_t::EE_FRAME_WORLD);
+  EXPECT_EQ(check(), std::nullopt);
+}
+
 TEST_F(ValidateAdmmIterate, NegativeWeightsBudgetsAndIterations) {
   msg_.rho = -1.0;
   expect_error(check(), {"admm_iterate_t.rho is -1", "negative"});
@@ -604,6 +616,44 @@ TEST(Validate, AcceptingAllocatesNothing) {
   const long before_bad = allocations();
   EXPECT_TRUE(find_error(bad).has_value());
   EXPECT_GT(allocations() - before_bad, 0);
+}
+
+// A string with a NUL inside decodes (the length prefix counts it) but cannot be encoded again:
+// encode() stops at the NUL while getEncodedSize() counts the whole string (test/fuzz found it).
+TEST(Validate, StringsWithANulByteAreRejected) {
+  const std::string nul("te\0leop", 7);
+  std::mt19937_64 rng(17);
+  concord::robot_state_t state = random_robot_state(rng, kJoints, kFeet);
+  state.num_floor_contacts = 2;
+  state.floor_contacts = {"trunk", nul};
+  expect_error(find_error(state, kJoints, kFeet), {"robot_state_t.floor_contacts[1]", "NUL"});
+  concord::admm_iterate_t iterate = random_admm_iterate(rng);
+  iterate.subsystem = nul;
+  expect_error(find_error(iterate), {"admm_iterate_t.subsystem has a NUL byte at 2"});
+  concord::subsystem_solution_t solution = random_subsystem_solution(rng);
+  solution.subsystem = nul;
+  expect_error(find_error(solution), {"subsystem_solution_t.subsystem", "NUL"});
+  concord::admm_status_t status = random_admm_status(rng);
+  status.subsystems[1] = nul;
+  expect_error(find_error(status), {"admm_status_t.subsystems[1]", "NUL"});
+  concord::mpc_timing_t timing = random_mpc_timing(rng);
+  timing.subsystems[0] = nul;
+  expect_error(find_error(timing), {"mpc_timing_t.subsystems[0]", "NUL"});
+  concord::sim_control_t control = random_sim_control(rng);
+  control.keyframe = nul;
+  expect_error(find_error(control), {"sim_control_t.keyframe", "NUL"});
+  concord::motion_command_t motion{};
+  motion.source = nul;
+  expect_error(find_error(motion), {"motion_command_t.source", "NUL"});
+  concord::health_t health{};
+  health.kind = concord::health_t::KIND_FALL;
+  EXPECT_EQ(find_error(health), std::nullopt);
+  for (std::string concord::health_t::*field :
+       {&concord::health_t::source, &concord::health_t::subject, &concord::health_t::detail}) {
+    concord::health_t bad = health;
+    bad.*field = nul;
+    expect_error(find_error(bad), {"health_t.", "NUL"});
+  }
 }
 
 // --- sim_control_t ---

@@ -87,6 +87,8 @@ control::AdmmIterate iterate(Random& r, const Sizes& s) {
     }
     ref.nominal_force = 100 + r();
     ref.end_effector_position = r.vector(3);
+    ref.end_effector_frame =
+        r.coin() ? control::EndEffectorFrame::kWorld : control::EndEffectorFrame::kTrunk;
   }
   it.admm.rho = 2;
   it.admm.sigma = 0.1;
@@ -195,6 +197,7 @@ TEST(Translate, IterateRoundTrip) {
     EXPECT_EQ(b.foot_position, a.foot_position);
     EXPECT_EQ(b.nominal_force, a.nominal_force);
     EXPECT_EQ(b.end_effector_position, a.end_effector_position);
+    EXPECT_EQ(b.end_effector_frame, a.end_effector_frame);
   }
   EXPECT_EQ(back.admm.rho, it.admm.rho);
   EXPECT_EQ(back.admm.sigma, it.admm.sigma);

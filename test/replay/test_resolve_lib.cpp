@@ -14,6 +14,8 @@
 namespace concord {
 namespace {
 
+constexpr int64_t kRun = 5;  ///< the synthetic logs' run id
+
 config::Scenario scenario(const std::string& name) {
   return config::load_scenario(std::string(CONCORD_CONFIG_DIR) + "/scenarios/" + name + ".yaml");
 }
@@ -24,6 +26,7 @@ robot_state_t standing(const config::Scenario& sc, const rbd::Model& robot, int6
   robot_state_t s;
   s.utime = 0;
   s.seq = seq;
+  s.run_id = kRun;
   s.tick = tick;
   s.sim_time = 0.01 * static_cast<double>(tick);
   s.base_position[0] = 0.001 * static_cast<double>(tick);  // inputs differ from tick to tick
@@ -50,6 +53,7 @@ TEST(SelectTicks, TakesTheStatesTheCoordinatorWouldTake) {
   analysis::Resolver resolver(sc);
   const rbd::Model& robot = resolver.controller().coordinator().robot();
   analysis::RunLog log;
+  log.run_id = {kRun, "given"};
   int64_t utime = 1000;
   auto add = [&](robot_state_t s) { log.robot_states.push_back({utime++, s}); };
   add(standing(sc, robot, 0, 0));
@@ -62,11 +66,17 @@ TEST(SelectTicks, TakesTheStatesTheCoordinatorWouldTake) {
   add(standing(sc, robot, 2, 4));
   add(standing(sc, robot, 0, 5));  // the simulator was reset: the tick goes back
   add(standing(sc, robot, 1, 6));
+  robot_state_t replayed = standing(sc, robot, 0, 0);  // another run's, replayed onto the bus
+  replayed.run_id = kRun + 1;
+  add(replayed);
+  replayed.seq = 7;  // with the seq the run's next state has
+  add(replayed);
+  add(standing(sc, robot, 2, 7));
 
   analysis::SelectCounts counts;
   const int nj = robot.num_joints(), nf = static_cast<int>(sc.config.robot.feet.size());
   const auto ticks = analysis::select_ticks(log, nj, nf, {}, &counts);
-  ASSERT_EQ(ticks.size(), 5u);
+  ASSERT_EQ(ticks.size(), 6u);
   EXPECT_EQ(ticks[0].state.tick, 0);
   EXPECT_EQ(ticks[0].state.seq, 0);  // the first state of a tick, not its repetition
   EXPECT_EQ(ticks[1].state.tick, 1);
@@ -75,7 +85,10 @@ TEST(SelectTicks, TakesTheStatesTheCoordinatorWouldTake) {
   EXPECT_EQ(ticks[3].state.tick, 0);
   EXPECT_TRUE(ticks[3].reset_before);
   EXPECT_FALSE(ticks[4].reset_before);
-  EXPECT_EQ(counts.robot_states, 8u);
+  EXPECT_EQ(ticks[5].state.tick, 2);  // not stale: the foreign states did not take seq 7
+  EXPECT_FALSE(ticks[5].reset_before);
+  EXPECT_EQ(counts.robot_states, 11u);
+  EXPECT_EQ(counts.foreign, 2u);
   EXPECT_EQ(counts.repeated, 1u);
   EXPECT_EQ(counts.invalid, 1u);
   EXPECT_EQ(counts.stale, 1u);
@@ -88,15 +101,15 @@ TEST(SelectTicks, TakesTheStatesTheCoordinatorWouldTake) {
   analysis::SelectOptions only;
   only.answered_only = true;
   EXPECT_EQ(analysis::select_ticks(log, nj, nf, only, &counts).size(), 2u);
-  EXPECT_EQ(counts.unanswered, 3u);
-  EXPECT_EQ(analysis::select_ticks(log, nj, nf, {}, &counts).size(), 5u);
-  EXPECT_EQ(counts.unanswered, 3u);  // counted, not left out
+  EXPECT_EQ(counts.unanswered, 4u);
+  EXPECT_EQ(analysis::select_ticks(log, nj, nf, {}, &counts).size(), 6u);
+  EXPECT_EQ(counts.unanswered, 4u);  // counted, not left out
   analysis::SelectOptions capped;
   capped.max_ticks = 2;
   EXPECT_EQ(analysis::select_ticks(log, nj, nf, capped).size(), 2u);
   // A robot with other sizes: every state invalid.
   EXPECT_TRUE(analysis::select_ticks(log, nj + 7, nf, {}, &counts).empty());
-  EXPECT_EQ(counts.invalid, 8u);
+  EXPECT_EQ(counts.invalid, 9u);  // the foreign ones are foreign still
 }
 
 TEST(TorqueDifference, MaxAndRms) {
@@ -116,6 +129,7 @@ TEST(TorqueDifference, MaxAndRms) {
 analysis::RunLog make_log(const config::Scenario& sc, int ticks, int calls_on_first = 1) {
   analysis::RunLog log;
   log.index.path = "synthetic";
+  log.run_id = {kRun, "given"};
   analysis::Resolver first(sc);
   int64_t utime = 1;
   for (int64_t k = 0; k < ticks; ++k) {

@@ -39,6 +39,7 @@
 
 namespace {
 
+constexpr std::int64_t kRunId = 7;  // one run: the log reader keeps the first state's
 constexpr int kTicks = 200;
 constexpr int kStandTicks = 100;
 constexpr int kStages = 3;
@@ -57,6 +58,7 @@ class Writer {
   bool write(std::int64_t utime, const std::string& channel, Msg msg) {
     // Numbered per channel as a publisher does (the log reader drops what does not move on).
     msg.seq = next_seq_[channel]++;
+    msg.run_id = kRunId;
     std::vector<std::uint8_t> bytes(static_cast<std::size_t>(msg.getEncodedSize()));
     if (msg.encode(bytes.data(), 0, static_cast<int>(bytes.size())) !=
         static_cast<int>(bytes.size())) {
@@ -174,6 +176,7 @@ int main(int argc, char** argv) {
         m.contact = std::vector<std::vector<std::int8_t>>(1);
         m.foot_position = std::vector<std::vector<std::vector<double>>>(1);
         m.end_effector_position = rows(1, 3);
+        m.end_effector_frame = {concord::admm_iterate_t::EE_FRAME_TRUNK};
         m.z = rows(1, 6);
         m.y = rows(1, 6);
         m.wrench = rows(1, 6);

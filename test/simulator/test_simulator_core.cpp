@@ -46,6 +46,7 @@ TEST(SimulatorCommandLine, Defaults) {
   EXPECT_FALSE(cl.viewer);
   EXPECT_FALSE(cl.options.quiet);
   EXPECT_TRUE(cl.lcm_url.empty());
+  EXPECT_EQ(cl.run_id, 0);
   EXPECT_FALSE(cl.help);
 }
 
@@ -65,6 +66,9 @@ TEST(SimulatorCommandLine, EveryOption) {
   EXPECT_TRUE(cl.viewer);
   EXPECT_EQ(cl.lcm_url, "memq://");
   EXPECT_TRUE(cl.options.quiet);
+  // 2^62 - 1: the largest run id launch.sh draws.
+  EXPECT_EQ(parse({"--config", "a", "--run-id", "4611686018427387903"}).run_id,
+            4611686018427387903);
   EXPECT_TRUE(parse({"--help"}).help);  // no --config needed
 }
 
@@ -290,17 +294,23 @@ TEST_F(SimulatorCoreTest, DropsAreCountedAndToldOncePerKind) {
   core.drop(Drop::kInvalid, "joint_command_t.num_joints is 3");
   core.drop(Drop::kStale, "seq 4 after seq 4");
   core.drop(Drop::kMismatched, "tick 3 while awaiting tick 4");
+  core.drop(Drop::kForeign, "run id 8, this run's 9");
+  core.drop(Drop::kForeign, "run id 0, this run's 9");
   core.drop_control("sim_control_t.action is 9");
   const simulator::Statistics& st = core.statistics();
   EXPECT_EQ(st.invalid, 2u);
   EXPECT_EQ(st.stale, 1u);
   EXPECT_EQ(st.mismatched, 1u);
-  EXPECT_EQ(st.dropped(), 4u);
+  EXPECT_EQ(st.foreign, 2u);
+  EXPECT_EQ(st.dropped(), 6u);
   EXPECT_EQ(st.controls_dropped, 1u);
-  ASSERT_EQ(events_.size(), 4u);
+  ASSERT_EQ(events_.size(), 5u);
   EXPECT_NE(events_[0].find("invalid joint command"), std::string::npos);
   EXPECT_NE(events_[0].find("q_des[0] is nan"), std::string::npos);
-  EXPECT_NE(core.summary_line().find("dropped 4 (invalid 2, stale 1, mismatched 1, ignored 0)"),
+  EXPECT_NE(events_[3].find("dropped a foreign joint command"), std::string::npos) << events_[3];
+  EXPECT_NE(events_[3].find("run id 8, this run's 9"), std::string::npos) << events_[3];
+  EXPECT_NE(core.summary_line().find(
+                "dropped 6 (invalid 2, stale 1, mismatched 1, ignored 0, foreign 2)"),
             std::string::npos)
       << core.summary_line();
 }

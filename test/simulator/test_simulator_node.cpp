@@ -57,6 +57,14 @@ class Peer {
 
   void send(concord::joint_command_t msg) {
     msg.seq = ++seq_;
+    msg.run_id = run_id;
+    ASSERT_EQ(lcm_.publish(channels::JOINT_COMMAND, &msg), 0);
+  }
+  /// Sends msg as of run `other` with the seq the next send() takes (a foreign message must not
+  /// take it).
+  void send_foreign(concord::joint_command_t msg, std::int64_t other) {
+    msg.seq = seq_ + 1;
+    msg.run_id = other;
     ASSERT_EQ(lcm_.publish(channels::JOINT_COMMAND, &msg), 0);
   }
   void send_same_seq(const concord::joint_command_t& msg) {
@@ -65,15 +73,23 @@ class Peer {
   void control(concord::sim_control_t msg) {
     msg.utime = clock::wall_utime();
     msg.seq = ++control_seq_;
+    msg.run_id = run_id;
+    ASSERT_EQ(lcm_.publish(channels::SIM_CONTROL, &msg), 0);
+  }
+  /// Publishes msg with its own seq and run id.
+  void send_control_as_is(const concord::sim_control_t& msg) {
     ASSERT_EQ(lcm_.publish(channels::SIM_CONTROL, &msg), 0);
   }
   /// The last command sent (with its seq).
   concord::joint_command_t stand_sent(std::int64_t tick) {
     concord::joint_command_t msg = stand(tick);
     msg.seq = ++seq_;
+    msg.run_id = run_id;
     EXPECT_EQ(lcm_.publish(channels::JOINT_COMMAND, &msg), 0);
     return msg;
   }
+
+  std::int64_t run_id = 0;  ///< stamped on what send(), control() and stand_sent() publish
 
   std::vector<concord::robot_state_t> states;
   /// Called once per new tick (not for re-published states of a tick already seen), or for every
@@ -118,9 +134,10 @@ class SimulatorNodeTest : public ::testing::Test {
     peer_ = std::make_unique<Peer>(lcm_);
     peer_->reply = [this, reply](const concord::robot_state_t& s) { reply(*peer_, s); };
     peer_->every_state = every_state;
+    peer_->run_id = run_id_;
     int code = 0;
     {
-      SimulatorNode node(lcm_, *core_);
+      SimulatorNode node(lcm_, *core_, run_id_);
       code = node.run();
       published_ = node.published();
     }
@@ -150,6 +167,7 @@ class SimulatorNodeTest : public ::testing::Test {
   std::unique_ptr<Peer> peer_;
   std::vector<std::string> infos_, events_;
   std::int64_t published_ = 0;
+  std::int64_t run_id_ = 0;  ///< the node's run id (and the peer's)
 };
 
 Eigen::VectorXd base_and_joints(const concord::robot_state_t& s) {
@@ -245,7 +263,8 @@ TEST_F(SimulatorNodeTest, BadCommandsAreDroppedAndCountedAndChangeNothing) {
   EXPECT_EQ(st.invalid, 3u);
   EXPECT_EQ(st.stale, 1u);
   EXPECT_EQ(st.mismatched, 1u);
-  EXPECT_NE(core_->summary_line().find("dropped 5 (invalid 3, stale 1, mismatched 1, ignored 0)"),
+  EXPECT_NE(core_->summary_line().find(
+                "dropped 5 (invalid 3, stale 1, mismatched 1, ignored 0, foreign 0)"),
             std::string::npos)
       << core_->summary_line();
   // Told when each kind first occurs, once.
@@ -254,6 +273,53 @@ TEST_F(SimulatorNodeTest, BadCommandsAreDroppedAndCountedAndChangeNothing) {
   EXPECT_EQ(count_events("is nan"), 1);
   EXPECT_EQ(count_events("dropped a stale joint command"), 1);
   EXPECT_EQ(count_events("dropped a mismatched joint command"), 1);
+}
+
+// Another run's commands and controls (a replayed log, another launch on the URL), valid and with
+// the seq the run's next command takes, are dropped as foreign: the trajectory is the one of the
+// clean run, bit for bit, and what the node publishes carries its run id.
+TEST_F(SimulatorNodeTest, AnotherRunsMessagesAreDroppedAsForeign) {
+  run_id_ = 99;
+  options_.duration = 0.3;
+  ASSERT_EQ(run([](Peer& p, const concord::robot_state_t& s) { p.send(Peer::stand(s.tick)); }), 0);
+  const auto clean = by_tick();
+  ASSERT_EQ(clean.size(), 31u);
+  for (const auto& s : peer_->states) EXPECT_EQ(s.run_id, 99);
+
+  plant_.reset("stand");
+  events_.clear();
+  ASSERT_EQ(run([](Peer& p, const concord::robot_state_t& s) {
+              if (s.tick == 10) {
+                concord::joint_command_t other = Peer::stand(s.tick);
+                other.kp.assign(12, 0.0);  // valid, but not the standing command
+                p.send_foreign(other, 98);
+                p.send_foreign(other, 0);  // a process started without --run-id
+                concord::sim_control_t reset{};
+                reset.action = concord::sim_control_t::ACTION_RESET;
+                reset.seq = 0;
+                reset.run_id = 98;  // a replay of another run's reset
+                p.send_control_as_is(reset);
+              }
+              p.send(Peer::stand(s.tick));
+            }),
+            0);
+  const auto dirty = by_tick();
+  ASSERT_EQ(dirty.size(), clean.size());
+  for (const auto& [tick, s] : clean) {
+    EXPECT_EQ(base_and_joints(dirty.at(tick)), base_and_joints(s)) << "tick " << tick;
+  }
+  const simulator::Statistics& st = core_->statistics();
+  EXPECT_EQ(st.applied, 30u);
+  EXPECT_EQ(st.foreign, 2u);
+  EXPECT_EQ(st.stale, 0u);  // the foreign commands did not take the seq of the next one
+  EXPECT_EQ(st.controls_dropped, 1u);
+  EXPECT_EQ(st.resets, 0u);
+  EXPECT_NE(core_->summary_line().find("dropped 2 (invalid 0, stale 0, mismatched 0, ignored 0, "
+                                       "foreign 2)"),
+            std::string::npos)
+      << core_->summary_line();
+  EXPECT_EQ(count_events("dropped a foreign joint command"), 1);
+  EXPECT_EQ(count_events("run id 98, this run's 99"), 2);  // the command's and the control's
 }
 
 // An undecodable message (another type) on JOINT_COMMAND is invalid too.

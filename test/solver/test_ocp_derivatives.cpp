@@ -237,6 +237,65 @@ TEST_P(OcpDerivatives, EveryCostTermMatchesFiniteDifferences) {
   }
 }
 
+// The end-effector term with world-frame targets (the triangular spiral's: r = p_ee - target,
+// the world-aligned frame Jacobian) on some stages and trunk-frame ones on the others, for the
+// arm robot's whole problem and its arm subsystem (whose trunk is its own copy), against central
+// differences of its own value.
+TEST(OcpDerivativesEndEffector, WorldFrameTargetMatchesFiniteDifferences) {
+  for (const char* subsystem : {"whole", "arm"}) {
+    const auto config = testing::aliengo_z1_config();
+    OcpProblem p(config, subsystem);
+    VectorX q, v;
+    standing_state(p, q, v);
+    p.set_initial_state(q, v);
+    auto ref = standing_reference(p, {0, 3}, 2, 9);
+    for (int k = 0; k <= p.num_stages(); ++k) {
+      if (k % 3 == 2) continue;  // trunk frame, as before
+      ref[k].end_effector_frame = control::EndEffectorFrame::kWorld;
+      ref[k].end_effector_position =
+          Vector3(0.45, 0, 0.3748 + 0.30) + 0.01 * k * Vector3(0.2, -0.5, 0.7);
+    }
+    p.set_reference(ref);
+    std::mt19937 rng(31);
+    add_admm(p, std::string(subsystem) == "arm", rng);
+    const VectorX x = random_point(p, rng);
+    int t = 0;
+    while (t < p.num_cost_terms() && p.cost_term(t).name() != "end_effector") ++t;
+    ASSERT_LT(t, p.num_cost_terms()) << subsystem;
+    p.derivatives_of_term(t);
+    p.evaluate(x.data());
+    const VectorX grad = p.gradient();
+    const double value = p.term_costs()[t];
+    EXPECT_GT(value, 0) << subsystem;
+    // The world residual differs from the trunk one: the same point with every stage in the
+    // trunk frame costs something else.
+    auto trunk = standing_reference(p, {0, 3}, 2, 9);
+    for (int k = 0; k <= p.num_stages(); ++k)
+      trunk[k].end_effector_position = ref[k].end_effector_position;
+    OcpProblem other(config, subsystem);
+    other.set_initial_state(q, v);
+    other.set_reference(trunk);
+    std::mt19937 same(31);
+    add_admm(other, std::string(subsystem) == "arm", same);
+    other.evaluate_values(x.data());
+    EXPECT_GT(std::abs(other.term_costs()[t] - value), 1e-6 * value) << subsystem;
+    const int n = p.num_variables();
+    VectorX fd(n);
+    const double h = 1e-6;
+    for (int i = 0; i < n; ++i) {
+      VectorX xp = x, xm = x;
+      xp[i] += h;
+      xm[i] -= h;
+      p.evaluate_values(xp.data());
+      const double fp = p.term_costs()[t];
+      p.evaluate_values(xm.data());
+      fd[i] = (fp - p.term_costs()[t]) / (2 * h);
+    }
+    const double err = (grad - fd).cwiseAbs().maxCoeff() / std::max(1.0, fd.cwiseAbs().maxCoeff());
+    EXPECT_LT(err, 1e-6) << subsystem << ": gradient off by " << err << " (relative)";
+  }
+}
+
 // The value-only evaluation (Ipopt's trial points) gives the full evaluation's cost and
 // constraints, from scratch and after a full evaluation at another point.
 TEST_P(OcpDerivatives, ValuesAloneMatchTheFullEvaluation) {

@@ -1,6 +1,7 @@
 // The solver node on memq://, with a real Ipopt solve: an iterate from the coordinator's logic is
 // answered on the subsystem's channel with a valid solution for the same tick and iteration;
-// iterates of the wrong size, stale ones and undecodable bytes are counted and dropped unanswered.
+// iterates of the wrong size, stale ones, undecodable bytes and another run's iterates are counted
+// and dropped unanswered.
 #include <gtest/gtest.h>
 
 #include "../fixtures/standing_state.hpp"
@@ -14,19 +15,23 @@
 namespace concord {
 namespace {
 
+constexpr std::int64_t kRun = 4711;  ///< the test's run id
+
 class SolverNodeTest : public ::testing::Test {
  protected:
   SolverNodeTest()
       : scenario_(config::load_scenario(std::string(CONCORD_CONFIG_DIR) +
                                         "/scenarios/quadruped_trot_distributed.yaml")),
         core_(scenario_.config, "front"),
-        node_(lcm_, core_, [this](const std::string& e) { events_.push_back(e); }) {
+        node_(
+            lcm_, core_, [this](const std::string& e) { events_.push_back(e); }, kRun) {
     lcm_.subscribe(channels::subsystem_solution("front"), &SolverNodeTest::on_answer, this);
     coordinator::Coordinator coordinator(scenario_);
     const control::RobotState s = test::standing_state(scenario_, coordinator.robot());
     coordinator.begin_tick(s, 3);
     messages::to_message(coordinator.iterate(0), iterate_);
     iterate_.utime = clock::wall_utime();
+    iterate_.run_id = kRun;
   }
 
   void on_answer(const lcm::ReceiveBuffer*, const std::string&,
@@ -57,6 +62,7 @@ TEST_F(SolverNodeTest, AnswersAnIterateWithAValidSolution) {
   EXPECT_EQ(a.tick, 3);
   EXPECT_EQ(a.iteration, 0);
   EXPECT_EQ(a.subsystem, "front");
+  EXPECT_EQ(a.run_id, kRun);
   EXPECT_TRUE(a.usable);
   EXPECT_EQ(lcmutil::find_error(a, iterate_.num_stages, 6), std::nullopt);
   EXPECT_GE(a.receive_to_send, a.solve_time);
@@ -93,6 +99,30 @@ TEST_F(SolverNodeTest, DropsBadIteratesUnanswered) {
   ASSERT_EQ(events_.size(), 3u);
   EXPECT_NE(events_[1].find("num_stages"), std::string::npos) << events_[1];
   EXPECT_EQ(core_.answered(), 1);
+}
+
+TEST_F(SolverNodeTest, DropsAnotherRunsIteratesWithoutMovingTheSeq) {
+  iterate_.seq = 5;
+  send(iterate_);
+  ASSERT_EQ(answers_.size(), 1u);
+  concord::admm_iterate_t replayed = iterate_;  // valid, but of another run
+  replayed.run_id = kRun + 1;
+  replayed.seq = 0;  // a replayed log starts at seq 0: not a restart of this run's coordinator
+  send(replayed);
+  replayed.seq = 6;
+  send(replayed);
+  EXPECT_EQ(answers_.size(), 1u);
+  EXPECT_EQ(node_.filter().counts(channels::admm_iterate("front")).foreign, 2u);
+  ASSERT_EQ(events_.size(), 2u);
+  EXPECT_NE(events_[0].find("dropped an iterate of another run (seq 0, run id 4712, this run's "
+                            "4711)"),
+            std::string::npos)
+      << events_[0];
+  iterate_.seq = 6;  // the run's own next iterate: not stale
+  send(iterate_);
+  EXPECT_EQ(answers_.size(), 2u);  // (the same tick and iteration: its last answer again)
+  EXPECT_NE(node_.summary().find("dropped 2 messages (2 of another run)"), std::string::npos)
+      << node_.summary();
 }
 
 }  // namespace

@@ -2,7 +2,8 @@
 """concord_teleop driven through a pseudo-terminal, as a user at a keyboard would: w w w (forward
 0.3 m/s), a (lateral 0.1 m/s), space (stop), x (quit). lcm-logger records MOTION_COMMAND on a
 private LCM port; the log must hold those commands in that order, sent at the tool's rate between
-key presses (the dead-man's heartbeat), each with the dead-man timeout, the last one a stop.
+key presses (the dead-man's heartbeat), each with the dead-man timeout and the run id given, the
+last one a stop.
 Usage: test_teleop.py BUILD_DIR"""
 import os, pty, select, signal, subprocess, sys, tempfile, time
 
@@ -25,7 +26,8 @@ time.sleep(0.5)
 pid, fd = pty.fork()
 if pid == 0:
     os.execv(os.path.join(build, "tools/concord_teleop"),
-             ["concord_teleop", "--lcm-url", url, "--rate", "20", "--deadman", "0.5"])
+             ["concord_teleop", "--lcm-url", url, "--rate", "20", "--deadman", "0.5",
+              "--run-id", "4242"])
 output = b""
 
 
@@ -70,6 +72,8 @@ check("sent at the rate between keys (%d messages)" % len(commands), len(command
 check("every command carries the dead-man timeout 0.5 s and source teleop",
       all(c[5] == "0.500" and c[6] == "teleop" for c in commands))
 check("the last command is a stop", bool(commands) and commands[-1][4] == "1")
+check("every command carries the run id given (--run-id 4242)",
+      all(len(c) > 7 and c[7] == "4242" for c in commands))
 if failures:
     print("test_teleop: %d check(s) failed; the log is in %s" % (len(failures), tmp))
     sys.exit(1)

@@ -12,6 +12,8 @@ const char* to_string(Verdict verdict) {
       return "stale";
     case Verdict::kInvalid:
       return "invalid";
+    case Verdict::kForeign:
+      return "foreign";
   }
   return "unknown";
 }
@@ -24,9 +26,16 @@ StreamCounts& MessageFilter::stream(std::string_view key) {
   return it->second;
 }
 
-Verdict MessageFilter::classify(std::string_view key, std::int64_t seq,
+Verdict MessageFilter::classify(std::string_view key, std::int64_t run_id, std::int64_t seq,
                                 const std::optional<std::string>& validation_error) {
   StreamCounts& s = stream(key);
+  if (run_id != run_id_) {
+    // Another run's message (a replayed log restarts its streams at seq 0, which the restart
+    // rule below would take for this run's publisher restarting): never let it near the seqs.
+    ++s.foreign;
+    s.last_foreign_run_id = run_id;
+    return Verdict::kForeign;
+  }
   if (validation_error) {
     ++s.invalid;
     s.last_error = *validation_error;
@@ -93,8 +102,14 @@ std::uint64_t MessageFilter::total_ok() const {
 std::uint64_t MessageFilter::total_dropped() const {
   std::uint64_t total = 0;
   for (const auto& entry : streams_) {
-    total += entry.second.stale + entry.second.invalid;
+    total += entry.second.stale + entry.second.invalid + entry.second.foreign;
   }
+  return total;
+}
+
+std::uint64_t MessageFilter::total_foreign() const {
+  std::uint64_t total = 0;
+  for (const auto& entry : streams_) total += entry.second.foreign;
   return total;
 }
 

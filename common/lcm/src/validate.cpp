@@ -235,6 +235,30 @@ std::string quaternion_error(std::string name, double norm) {
          format(QUATERNION_NORM_TOLERANCE);
 }
 
+// LCM's encode() writes a string up to its first NUL byte (strlen) while getEncodedSize() counts
+// the whole std::string, so a decoded string with a NUL inside could not be sent on as received
+// (the coordinator re-publishes a motion command's source): its encoding would come out shorter
+// than the buffer LCM publishes, the rest of that buffer uninitialized.
+std::string nul_error(std::string name, std::size_t at) {
+  return name + " has a NUL byte at " + std::to_string(at) + ", LCM cannot encode it";
+}
+
+std::optional<std::string> check_string(const char* type, const char* field,
+                                        const std::string& value) {
+  const std::size_t at = value.find('\0');
+  if (at != std::string::npos) return nul_error(std::string(type) + "." + field, at);
+  return std::nullopt;
+}
+
+std::optional<std::string> check_strings(const char* type, const char* field,
+                                         const std::vector<std::string>& values) {
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const std::size_t at = values[i].find('\0');
+    if (at != std::string::npos) return nul_error(element(type, field, {i}), at);
+  }
+  return std::nullopt;
+}
+
 // Every row rows[k][offset .. offset + 3] of unit norm (rows already checked for size and values).
 // suffix is appended to the name of the faulty row, e.g. "[3..6]".
 std::optional<std::string> check_unit_quaternions(const char* type, const char* field,
@@ -276,6 +300,7 @@ std::optional<std::string> find_error(const concord::robot_state_t& msg, int exp
   CONCORD_RETURN_IF_ERROR(check_count(type, "num_floor_contacts", msg.num_floor_contacts, -1));
   CONCORD_RETURN_IF_ERROR(check_size(type, "floor_contacts", msg.floor_contacts,
                                      "num_floor_contacts", msg.num_floor_contacts));
+  CONCORD_RETURN_IF_ERROR(check_strings(type, "floor_contacts", msg.floor_contacts));
   if (msg.mode < concord::robot_state_t::MODE_HOLD ||
       msg.mode > concord::robot_state_t::MODE_SAFE_STOP) {
     return std::string(type) + ".mode is " + std::to_string(msg.mode) +
@@ -291,11 +316,14 @@ std::optional<std::string> find_error(const concord::robot_state_t& msg, int exp
 
 std::optional<std::string> find_error(const concord::health_t& msg) {
   constexpr const char* type = "health_t";
+  CONCORD_RETURN_IF_ERROR(check_string(type, "source", msg.source));
   CONCORD_RETURN_IF_ERROR(check_scalar(type, "sim_time", msg.sim_time));
-  if (msg.kind < concord::health_t::KIND_PEER_SILENT || msg.kind > concord::health_t::KIND_FALL) {
+  if (msg.kind < concord::health_t::KIND_PEER_SILENT || msg.kind > concord::health_t::KIND_LATE) {
     return std::string(type) + ".kind is " + std::to_string(msg.kind) +
-           ", must be one of KIND_* (1..7)";
+           ", must be one of KIND_* (1..8)";
   }
+  CONCORD_RETURN_IF_ERROR(check_string(type, "subject", msg.subject));
+  CONCORD_RETURN_IF_ERROR(check_string(type, "detail", msg.detail));
   return std::nullopt;
 }
 
@@ -350,6 +378,8 @@ std::optional<std::string> find_error(const concord::admm_iterate_t& msg, int ex
       check_rows(type, "foot_position", msg.foot_position, "num_stages", n, "num_feet", nf, 3));
   CONCORD_RETURN_IF_ERROR(check_rows(type, "end_effector_position", msg.end_effector_position,
                                      "num_stages", n, nullptr, 3));
+  CONCORD_RETURN_IF_ERROR(
+      check_size(type, "end_effector_frame", msg.end_effector_frame, "num_stages", n));
   CONCORD_RETURN_IF_ERROR(check_rows(type, "z", msg.z, "num_stages", n, nullptr, 6));
   CONCORD_RETURN_IF_ERROR(check_rows(type, "y", msg.y, "num_stages", n, nullptr, 6));
   CONCORD_RETURN_IF_ERROR(
@@ -359,6 +389,7 @@ std::optional<std::string> find_error(const concord::admm_iterate_t& msg, int ex
 
   // Values, in the order of the fields.
   CONCORD_RETURN_IF_ERROR(check_not_negative(type, "iteration", msg.iteration));
+  CONCORD_RETURN_IF_ERROR(check_string(type, "subsystem", msg.subsystem));
   CONCORD_RETURN_IF_ERROR(check_scalar(type, "sim_time", msg.sim_time));
   CONCORD_RETURN_IF_ERROR(check_values(type, "q", msg.q));
   if (msg.q.size() >= 7) {
@@ -378,6 +409,14 @@ std::optional<std::string> find_error(const concord::admm_iterate_t& msg, int ex
   CONCORD_RETURN_IF_ERROR(check_booleans(type, "contact", msg.contact));
   CONCORD_RETURN_IF_ERROR(check_values(type, "foot_position", msg.foot_position));
   CONCORD_RETURN_IF_ERROR(check_values(type, "end_effector_position", msg.end_effector_position));
+  for (std::size_t k = 0; k < msg.end_effector_frame.size(); ++k) {
+    const std::int8_t f = msg.end_effector_frame[k];
+    if (f != concord::admm_iterate_t::EE_FRAME_TRUNK &&
+        f != concord::admm_iterate_t::EE_FRAME_WORLD) {
+      return element(type, "end_effector_frame", {k}) + " is " + std::to_string(f) +
+             ", must be EE_FRAME_TRUNK (0) or EE_FRAME_WORLD (1)";
+    }
+  }
   CONCORD_RETURN_IF_ERROR(check_scalar(type, "rho", msg.rho, Sign::kNotNegative));
   CONCORD_RETURN_IF_ERROR(check_scalar(type, "sigma", msg.sigma, Sign::kNotNegative));
   CONCORD_RETURN_IF_ERROR(
@@ -427,6 +466,7 @@ std::optional<std::string> find_error(const concord::subsystem_solution_t& msg, 
 
   // Values, in the order of the fields.
   CONCORD_RETURN_IF_ERROR(check_not_negative(type, "iteration", msg.iteration));
+  CONCORD_RETURN_IF_ERROR(check_string(type, "subsystem", msg.subsystem));
   CONCORD_RETURN_IF_ERROR(check_not_negative(type, "ipopt_iterations", msg.ipopt_iterations));
   CONCORD_RETURN_IF_ERROR(check_boolean(type, "usable", msg.usable));
   CONCORD_RETURN_IF_ERROR(check_boolean(type, "cold_start", msg.cold_start));
@@ -473,6 +513,7 @@ std::optional<std::string> find_error(const concord::admm_status_t& msg) {
   CONCORD_RETURN_IF_ERROR(check_count(type, "num_subsystems", msg.num_subsystems, -1));
   CONCORD_RETURN_IF_ERROR(
       check_size(type, "subsystems", msg.subsystems, "num_subsystems", msg.num_subsystems));
+  CONCORD_RETURN_IF_ERROR(check_strings(type, "subsystems", msg.subsystems));
   CONCORD_RETURN_IF_ERROR(check_count(type, "num_iterations", ni, -1));
   CONCORD_RETURN_IF_ERROR(
       check_size(type, "primal_residual", msg.primal_residual, "num_iterations", ni));
@@ -503,6 +544,7 @@ std::optional<std::string> find_error(const concord::mpc_timing_t& msg) {
   const int ni = msg.num_iterations;
   CONCORD_RETURN_IF_ERROR(check_count(type, "num_subsystems", ns, -1));
   CONCORD_RETURN_IF_ERROR(check_size(type, "subsystems", msg.subsystems, "num_subsystems", ns));
+  CONCORD_RETURN_IF_ERROR(check_strings(type, "subsystems", msg.subsystems));
   CONCORD_RETURN_IF_ERROR(check_size(type, "solve_time", msg.solve_time, "num_subsystems", ns));
   CONCORD_RETURN_IF_ERROR(
       check_size(type, "solver_busy_time", msg.solver_busy_time, "num_subsystems", ns));
@@ -536,6 +578,7 @@ std::optional<std::string> find_error(const concord::sim_control_t& msg) {
     return std::string(type) + ".action is " + std::to_string(msg.action) +
            ", must be ACTION_RESET (0) or ACTION_PUSH (1)";
   }
+  CONCORD_RETURN_IF_ERROR(check_string(type, "keyframe", msg.keyframe));
   CONCORD_RETURN_IF_ERROR(check_values(type, "force", msg.force, 3));
   CONCORD_RETURN_IF_ERROR(
       check_scalar(type, "duration", msg.duration, push ? Sign::kNotNegative : Sign::kAny));
@@ -569,13 +612,14 @@ std::optional<std::string> find_error(const concord::motion_command_t& msg) {
   }
   if (!control::is_end_effector_trajectory(msg.end_effector_trajectory))
     return std::string(type) + ".end_effector_trajectory is '" + msg.end_effector_trajectory +
-           "', not a trajectory concord has (\"\" or circle)";
+           "', not a trajectory concord has (\"\", circle or triangular_spiral)";
   CONCORD_RETURN_IF_ERROR(
       check_scalar(type, "end_effector_radius", msg.end_effector_radius, Sign::kNotNegative));
   CONCORD_RETURN_IF_ERROR(
       check_scalar(type, "end_effector_frequency", msg.end_effector_frequency, Sign::kNotNegative));
   CONCORD_RETURN_IF_ERROR(
       check_scalar(type, "deadman_timeout", msg.deadman_timeout, Sign::kNotNegative));
+  CONCORD_RETURN_IF_ERROR(check_string(type, "source", msg.source));
   return std::nullopt;
 }
 

@@ -7,7 +7,7 @@
 
 namespace concord::lcmutil {
 
-/// While it lives, single allocations on this thread above 64 MiB plus 64 bytes per message byte
+/// While it lives, single allocations on this thread above 1 MiB plus 64 bytes per message byte
 /// (at most 1 GiB) throw std::bad_alloc: the guard against corrupt array counts that overflow the
 /// generated code's bounds check (src/decode_guard.cpp). decode() sets it up itself.
 class DecodeAllocationCap {

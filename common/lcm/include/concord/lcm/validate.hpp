@@ -7,10 +7,16 @@
 /// e.g. "admm_iterate_t.base_position[5] has 2 entries, must have 3" or "robot_state_t.q[3] is
 /// nan". Structure (counts and array sizes, at every nesting level) is checked before values, so a
 /// message is never indexed beyond its arrays. They allocate nothing unless they fail, so they can
-/// run on every message. utime, seq and tick are not checked: seq is MessageFilter's business.
+/// run on every message. utime, seq, run_id and tick are not checked: seq and run_id are
+/// MessageFilter's business.
 ///
 /// Check before publishing too: the generated encode() reads `count` entries from every array (and
 /// row) whatever its size, so an unchecked message can read out of bounds.
+///
+/// Every find_error() also rejects a string field (or string array entry) with a NUL byte inside:
+/// the generated encode() writes a string only up to its first NUL while getEncodedSize() counts
+/// all of it, so such a message, decoded from a datagram, could not be published again as it is
+/// (a shorter encoding in a longer, partly uninitialized buffer). test/fuzz found it.
 
 #include <optional>
 #include <string>
