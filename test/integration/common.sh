@@ -77,6 +77,14 @@ require_build() {
   fi
 }
 
+# Skips the test (exit 77, ctest's SKIP_RETURN_CODE) unless it runs as root; why: what needs it.
+require_root() {
+  if ((EUID != 0)); then
+    echo "$test_name: SKIPPED: $1 need root"
+    exit 77
+  fi
+}
+
 # launch_lockstep SCENARIO DURATION TIMEOUT [LAUNCH OPTION...]: one run of tools/launch.sh in
 # lockstep on the test's URL into $tmp (made by the caller); checks its exit status and that no
 # process is left, prints its output, and sets run_dir to the run's directory (empty if none). The

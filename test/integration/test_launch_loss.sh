@@ -22,10 +22,7 @@ url="udpm://239.255.76.67:$port?ttl=0"
 # shellcheck source=test/integration/common.sh
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 require_build
-if ((EUID != 0)); then
-  echo "$test_name: SKIPPED: network namespaces and nftables need root"
-  exit 77
-fi
+require_root "network namespaces and nftables"
 
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/concord_$test_name.XXXXXX")
 trap kill_run_processes EXIT
