@@ -194,6 +194,24 @@ TEST_P(OcpDerivatives, GaussNewtonHessianIsExactWhenResidualsAreLinear) {
   EXPECT_LT(err, 1e-6);
 }
 
+/// The relative max-norm difference between grad, term t's gradient at x, and central differences
+/// of the term's own value (value-only evaluations).
+double term_gradient_error(OcpProblem& p, int t, const VectorX& x, const VectorX& grad) {
+  const int n = p.num_variables();
+  VectorX fd(n);
+  const double h = 1e-6;
+  for (int i = 0; i < n; ++i) {
+    VectorX xp = x, xm = x;
+    xp[i] += h;
+    xm[i] -= h;
+    p.evaluate_values(xp.data());
+    const double fp = p.term_costs()[t];
+    p.evaluate_values(xm.data());
+    fd[i] = (fp - p.term_costs()[t]) / (2 * h);
+  }
+  return (grad - fd).cwiseAbs().maxCoeff() / std::max(1.0, fd.cwiseAbs().maxCoeff());
+}
+
 // Each cost term's gradient alone against central differences of its own value, at a point with
 // swing feet and, in the admm cases, every ADMM term on; each listed term costs something there.
 TEST_P(OcpDerivatives, EveryCostTermMatchesFiniteDifferences) {
@@ -208,7 +226,6 @@ TEST_P(OcpDerivatives, EveryCostTermMatchesFiniteDifferences) {
   std::mt19937 rng(17);
   add_admm(p, GetParam().admm, rng);
   const VectorX x = random_point(p, rng);
-  const int n = p.num_variables();
   ASSERT_GE(p.num_cost_terms(), static_cast<int>(config.ocp.costs.size()));
   for (int t = 0; t < p.num_cost_terms(); ++t) {
     const std::string name = p.cost_term(t).name();
@@ -221,18 +238,7 @@ TEST_P(OcpDerivatives, EveryCostTermMatchesFiniteDifferences) {
     if (components > 0 && !(name == "admm" && !GetParam().admm)) {
       EXPECT_GT(value, 0) << name;
     }
-    VectorX fd(n);
-    const double h = 1e-6;
-    for (int i = 0; i < n; ++i) {
-      VectorX xp = x, xm = x;
-      xp[i] += h;
-      xm[i] -= h;
-      p.evaluate_values(xp.data());
-      const double fp = p.term_costs()[t];
-      p.evaluate_values(xm.data());
-      fd[i] = (fp - p.term_costs()[t]) / (2 * h);
-    }
-    const double err = (grad - fd).cwiseAbs().maxCoeff() / std::max(1.0, fd.cwiseAbs().maxCoeff());
+    const double err = term_gradient_error(p, t, x, grad);
     EXPECT_LT(err, 1e-6) << "term " << name << ": gradient off by " << err << " (relative)";
   }
 }
@@ -279,19 +285,7 @@ TEST(OcpDerivativesEndEffector, WorldFrameTargetMatchesFiniteDifferences) {
     add_admm(other, std::string(subsystem) == "arm", same);
     other.evaluate_values(x.data());
     EXPECT_GT(std::abs(other.term_costs()[t] - value), 1e-6 * value) << subsystem;
-    const int n = p.num_variables();
-    VectorX fd(n);
-    const double h = 1e-6;
-    for (int i = 0; i < n; ++i) {
-      VectorX xp = x, xm = x;
-      xp[i] += h;
-      xm[i] -= h;
-      p.evaluate_values(xp.data());
-      const double fp = p.term_costs()[t];
-      p.evaluate_values(xm.data());
-      fd[i] = (fp - p.term_costs()[t]) / (2 * h);
-    }
-    const double err = (grad - fd).cwiseAbs().maxCoeff() / std::max(1.0, fd.cwiseAbs().maxCoeff());
+    const double err = term_gradient_error(p, t, x, grad);
     EXPECT_LT(err, 1e-6) << subsystem << ": gradient off by " << err << " (relative)";
   }
 }
