@@ -13,3 +13,6 @@ target_link_libraries(concord_delay_relay PRIVATE concord_cli)
 concord_warnings(concord_delay_relay)
 
 # Log analysis (reader, summary, report, the offline re-solve): analysis/.
+
+# A run's pictures from its log (snapshots, strip, video): concord_render, tools/render/.
+add_subdirectory(render)

@@ -17,7 +17,7 @@ usage() {
 usage: tools/launch.sh [--scenario NAME|FILE] [--duration S] [--clock lockstep|realtime]
                        [--lcm-url URL] [--log-dir DIR] [--grace S] [--viewer] [--pin-solvers]
                        [--linear-solver S] [--dispatch parallel|sequential] [--no-restart]
-                       [--solver-netns NS] [--help]
+                       [--solver-netns NS] [--pictures] [--help]
 
 Runs lcm-logger, the scenario's solvers, the coordinator and the simulator (started in that order,
 all on the same LCM URL) until the simulator has simulated --duration seconds, then stops them and
@@ -50,6 +50,9 @@ summary.json, the timing report (report.txt, CSVs) and its plots (PNGs).
                         meanwhile the coordinator commands its joints from its last plan)
   --solver-netns NS     start the solvers in the network namespace NS (ip netns exec; needs
                         root): another "host" (tools/two_hosts.sh sets it up)
+  --pictures            after the run, render its pictures (tools/render.sh: snapshot PNGs,
+                        strip.png, video.mp4 where ffmpeg is on PATH; its own Xvfb when there is
+                        no display); off by default
   --help                this text
 
 Executables come from \$CONCORD_BUILD_DIR (default: <repo>/build).
@@ -81,6 +84,7 @@ linear_solver=riccati
 dispatch=parallel
 restart=1
 solver_netns=
+pictures=0
 readonly max_restarts=3
 while (($# > 0)); do
   opt=$1
@@ -101,7 +105,7 @@ while (($# > 0)); do
         shift
       fi
       ;;
-    --help | -h | --viewer | --pin-solvers | --no-restart)
+    --help | -h | --viewer | --pin-solvers | --no-restart | --pictures)
       ((has_value)) && die_usage "$opt takes no value"
       ;;
     *) die_usage "unknown argument '$opt'" ;;
@@ -123,6 +127,7 @@ while (($# > 0)); do
     --dispatch) dispatch=$value ;;
     --no-restart) restart=0 ;;
     --solver-netns) solver_netns=$value ;;
+    --pictures) pictures=1 ;;
   esac
 done
 
@@ -562,6 +567,15 @@ if [[ -s $run_dir/lcm.log ]]; then
     else
       warn "warning: tools/plot_run.py failed (needs /usr/bin/python3 with python3-matplotlib; see report.log):"
       tail -n 5 "$run_dir/report.log" | sed 's/^/    /' >&2
+    fi
+  fi
+  if ((pictures)); then # tools/render.sh: concord_render, under its own Xvfb without a display
+    if "$root/tools/render.sh" "$run_dir" --config "$config_file" >"$run_dir/pictures.log" 2>&1; then
+      say "pictures: $run_dir/snapshot_*.png, strip.png$([[ -f $run_dir/video.mp4 ]] && echo ', video.mp4')"
+      grep -h 'no video' "$run_dir/pictures.log" | sed 's/^concord_render: //' | while read -r l; do say "$l"; done
+    else
+      warn "warning: tools/render.sh failed (see pictures.log); no pictures:"
+      tail -n 3 "$run_dir/pictures.log" | sed 's/^/    /' >&2
     fi
   fi
 fi

@@ -182,6 +182,23 @@ def plot_solve_time_hist(run, out, title):
     save(fig, os.path.join(out, "solve_time_hist.png"))
 
 
+def subsystems(run):
+    """The run's subsystems (solver names), from solves.csv, else ticks.csv's solve_time_ columns."""
+    solves = run["solves"]
+    if solves.rows and "subsystem" in solves:
+        return sorted(set(solves["subsystem"]))
+    return sorted(run["ticks"].prefixed("solve_time_"))
+
+
+def subsystems_text(names):
+    if not names:
+        return "no subsystem logged"
+    return f"{len(names)} subsystem{'s' if len(names) != 1 else ''}: {', '.join(names)}"
+
+
+CENTRALIZED = "centralized ({}): no consensus residual\n(a single subsystem has nothing to agree on)"
+
+
 def positive(x, y):
     x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
     keep = np.isfinite(x) & np.isfinite(y) & (y > 0)
@@ -190,8 +207,11 @@ def positive(x, y):
 
 def plot_residual_vs_iteration(run, out, title, max_ticks=8):
     r = run["residuals"]
+    names = subsystems(run)
     fig, ax = plt.subplots(figsize=(7, 4.5))
-    if r.rows == 0:
+    if len(names) == 1:
+        no_data(ax, CENTRALIZED.format(subsystems_text(names)))
+    elif r.rows == 0:
         no_data(ax, "no ADMM iteration logged (no ADMM_STATUS)")
     else:
         tick, it, primal, dual = r["tick"], r["iteration"], r["primal"], r["dual"]
@@ -226,7 +246,8 @@ def plot_residual_vs_iteration(run, out, title, max_ticks=8):
     ax.set_xlabel("ADMM iteration")
     ax.set_ylabel("residual (weighted)")
     ax.grid(alpha=0.3, which="both")
-    fig.suptitle(f"{title}: residual against ADMM iteration")
+    fig.suptitle(f"{title}: residual against ADMM iteration\n({subsystems_text(names)})",
+                 fontsize=10)
     save(fig, os.path.join(out, "residual_vs_iteration.png"))
 
 
@@ -239,18 +260,20 @@ def gaps(y):
 
 def plot_residual_over_time(run, out, title):
     t = run["ticks"]
+    names = subsystems(run)
     fig, (ax, hx) = plt.subplots(2, 1, figsize=(10, 6.5), sharex=True)
     drawn = 0
-    if t.rows:
+    if t.rows and len(names) != 1:
         for column, width, label in (("primal_last", 0.9, "primal"), ("dual_last", 0.7, "dual")):
             y = gaps(t[column])
             if np.isfinite(y).any():
                 ax.semilogy(t["sim_time"], y, linewidth=width,
                             label=f"{label} (last iteration of the tick)")
                 drawn += 1
-    if drawn == 0:
-        no_data(ax, "no positive residual logged\n(centralized: a single subsystem has nothing"
-                " to agree on)")
+    if len(names) == 1:
+        no_data(ax, CENTRALIZED.format(subsystems_text(names)))
+    elif drawn == 0:
+        no_data(ax, f"no positive residual logged ({subsystems_text(names)})")
     else:
         ax.legend(fontsize=8)
     ax.set_ylabel("residual (weighted)")
@@ -265,12 +288,15 @@ def plot_residual_over_time(run, out, title):
         hx.set_title(f"end-of-horizon base position disagreement of the subsystems, last ADMM "
                      f"iteration (median {1e3 * med:.2f} mm, first tick left out)", fontsize=9)
         hx.legend(fontsize=8)
+    elif len(names) == 1:
+        no_data(hx, f"no end-of-horizon disagreement: one subsystem ({names[0]})")
     else:
-        no_data(hx, "no end-of-horizon disagreement (one subsystem)")
+        no_data(hx, f"no end-of-horizon disagreement logged ({subsystems_text(names)}: no tick "
+                "with two usable answers, or a ticks.csv without the column)")
     hx.set_xlabel("sim time [s]")
     hx.set_ylabel("disagreement [mm]")
     hx.grid(alpha=0.3)
-    fig.suptitle(f"{title}: residual over time")
+    fig.suptitle(f"{title}: residual over time ({subsystems_text(names)})", fontsize=10)
     save(fig, os.path.join(out, "residual_over_time.png"))
 
 

@@ -22,6 +22,15 @@ foreach(script test_launch_distributed test_launch_arm_distributed test_launch_m
     ENVIRONMENT "CONCORD_BUILD_DIR=${CMAKE_BINARY_DIR}")
 endforeach()
 
+# A run's pictures (tools/launch.sh --pictures, docs/running.md): skipped (exit 77) where no OpenGL
+# context can be made.
+if(TARGET concord_render)
+  add_test(NAME test_launch_pictures COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_launch_pictures.sh)
+  set_tests_properties(test_launch_pictures PROPERTIES
+    LABELS integration TIMEOUT 120 RUN_SERIAL TRUE SKIP_RETURN_CODE 77
+    ENVIRONMENT "CONCORD_BUILD_DIR=${CMAKE_BINARY_DIR}")
+endif()
+
 # Faults (DESIGN.md section 9, docs/faults.md): each process killed in a realtime run, and the
 # launch inside a network namespace that drops 1, 5 and 20 % of the datagrams (root only: skipped,
 # exit 77, otherwise).
