@@ -2,7 +2,7 @@
 # run report it writes (docs/running.md), on one statistics type. The programs land in
 # ${CMAKE_BINARY_DIR}/tools, where tools/launch.sh and the tests look for them.
 add_library(concord_analysis statistics.cpp log_reader.cpp run_summary.cpp run_report.cpp
-            end_effector_spiral.cpp)
+            end_effector_spiral.cpp two_foot_walk.cpp)
 target_include_directories(concord_analysis PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(concord_analysis
   PUBLIC concord::lcmtypes concord::lcm_util concord::lcm concord_rbd

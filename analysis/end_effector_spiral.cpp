@@ -211,12 +211,13 @@ std::vector<std::string> spiral_json_lines(const std::vector<SpiralScore>& spira
   return lines;
 }
 
-void add_to_json_file(const std::string& path, const std::vector<std::string>& lines) {
+void add_to_json_file(const std::string& path, const std::vector<std::string>& lines,
+                      const std::string& key_prefix) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error("cannot read " + path + ": " + std::strerror(errno));
   std::vector<std::string> kept;
   for (std::string line; std::getline(in, line);) {
-    if (line.rfind("  \"end_effector_spiral", 0) == 0) continue;  // an earlier report's
+    if (line.rfind("  \"" + key_prefix, 0) == 0) continue;  // an earlier report's
     kept.push_back(line);
   }
   // The object's body: from the line "{" to the line "}" (concord_log_summary --json's shape).

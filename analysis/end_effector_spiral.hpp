@@ -84,8 +84,10 @@ std::vector<std::string> spiral_json_lines(const std::vector<SpiralScore>& spira
                                            std::uint64_t falls);
 
 /// Adds the lines to the flat JSON object of the file at path (concord_log_summary --json's
-/// summary.json), replacing earlier end_effector_spiral keys. Throws std::runtime_error naming
-/// the file when it cannot be read or written, or holds no JSON object.
-void add_to_json_file(const std::string& path, const std::vector<std::string>& lines);
+/// summary.json), replacing earlier keys that start with key_prefix (an earlier report's).
+/// Throws std::runtime_error naming the file when it cannot be read or written, or holds no JSON
+/// object.
+void add_to_json_file(const std::string& path, const std::vector<std::string>& lines,
+                      const std::string& key_prefix);
 
 }  // namespace concord::analysis

@@ -26,7 +26,8 @@ int main(int argc, char** argv) {
               "frame, the distance of that frame (in the trunk frame) to its target per\n"
               "robot state, reported after the stand phase (from the first tick whose\n"
               "forward velocity reference is not zero; every state if none is); and each\n"
-              "triangular spiral, in the world frame against its definition")
+              "triangular spiral, in the world frame against its definition; and a\n"
+              "two-foot walk by DESIGN.md section 8's definitions")
       .option("--run-id", run_id, "N",
               "keep the messages of run N only (default: RUN_DIR/run_id beside the log,\n"
               "else the run id of its first robot state); other runs' are left out")
@@ -46,8 +47,9 @@ int main(int argc, char** argv) {
     options.keep_iterates = true;  // the stage-0 references
     if (cli.given("--run-id")) options.run_id = run_id;
     concord::analysis::EndEffector ee(config_path);  // before the log: a bad config fails fast
+    concord::analysis::FeetKinematics feet(config_path);
     const concord::analysis::RunLog run = concord::analysis::load_run(path, options);
-    concord::analysis::RunReport(run, mpc_rate, ee).write_files(out_dir);
+    concord::analysis::RunReport(run, mpc_rate, ee, feet).write_files(out_dir);
   } catch (const std::exception& e) {
     std::cerr << "concord_log_report: " << e.what() << "\n";
     return 1;

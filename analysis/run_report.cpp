@@ -243,11 +243,13 @@ bool EndEffector::world_position(const concord::robot_state_t& s, concord::rbd::
   return true;
 }
 
-RunReport::RunReport(const RunLog& run, double mpc_rate, EndEffector& ee) : run_(run) {
+RunReport::RunReport(const RunLog& run, double mpc_rate, EndEffector& ee, FeetKinematics& feet)
+    : run_(run) {
   collect_subsystems();
   index_ticks(ee);
   budget_from(mpc_rate);
   spirals_ = score_spirals(run, ee, &spiral_samples_);
+  two_foot_ = score_two_foot_walk(run, feet);
 }
 
 void RunReport::collect_subsystems() {
@@ -397,6 +399,7 @@ void RunReport::write_text(std::ostream& out) const {
   write_horizon(o, summary);
   write_end_effector(o);
   write_spiral_text(o, spirals_, summary.falls);
+  write_two_foot_text(o, two_foot_);
   write_walked_and_falls(o, summary);
   out << o.str();
 }
@@ -778,13 +781,17 @@ void RunReport::write_files(const std::string& dir) const {
   write_file(dir + "/ticks.csv", [&](std::ostream& o) { write_ticks_csv(o); });
   write_file(dir + "/residuals.csv", [&](std::ostream& o) { write_residuals_csv(o); });
   write_file(dir + "/solves.csv", [&](std::ostream& o) { write_solves_csv(o); });
+  const std::string summary_json = dir + "/summary.json";
+  struct stat st {};
+  const bool json = ::stat(summary_json.c_str(), &st) == 0;
+  if (json && two_foot_.commanded)
+    add_to_json_file(summary_json, two_foot_json_lines(two_foot_), "two_foot_");
   if (spirals_.empty()) return;
   write_file(dir + "/end_effector_spiral.csv",
              [&](std::ostream& o) { write_spiral_csv(o, spiral_samples_); });
-  const std::string summary_json = dir + "/summary.json";
-  struct stat st {};
-  if (::stat(summary_json.c_str(), &st) == 0) {
-    add_to_json_file(summary_json, spiral_json_lines(spirals_, summarize(run_).falls));
+  if (json) {
+    add_to_json_file(summary_json, spiral_json_lines(spirals_, summarize(run_).falls),
+                     "end_effector_spiral");
   }
 }
 

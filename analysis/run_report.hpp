@@ -16,6 +16,7 @@
 #include "analysis/log_reader.hpp"
 #include "analysis/run_summary.hpp"
 #include "analysis/end_effector_spiral.hpp"
+#include "analysis/two_foot_walk.hpp"
 #include "common/rbd/algorithms.hpp"
 #include "common/rbd/model.hpp"
 
@@ -82,8 +83,9 @@ class RunReport {
  public:
   /// mpc_rate: Hz, the rate whose period is the tick budget; 0 or less: from the log (the median
   /// sim-time step between MPC ticks; 100 Hz if the log has under 2 ticks). ee: the end-effector
-  /// task (EndEffector{""} for none).
-  RunReport(const RunLog& run, double mpc_rate, EndEffector& ee);
+  /// task (EndEffector{""} for none). feet: the feet of the run's robot, for a two-foot walk
+  /// (two_foot_walk.hpp; FeetKinematics{""} for none).
+  RunReport(const RunLog& run, double mpc_rate, EndEffector& ee, FeetKinematics& feet);
 
   /// report.txt.
   void write_text(std::ostream& out) const;
@@ -95,7 +97,8 @@ class RunReport {
   void write_solves_csv(std::ostream& out) const;
   /// The four files into dir (made if missing); with a triangular spiral in the run
   /// (end_effector_spiral.hpp), end_effector_spiral.csv too, and its end_effector_spiral* keys
-  /// added to dir/summary.json when that file is there (the launch's run directory). Throws
+  /// added to dir/summary.json when that file is there (the launch's run directory); with a
+  /// two-foot walk, its two_foot_* keys the same way. Throws
   /// std::runtime_error naming the path that cannot be made or written.
   void write_files(const std::string& dir) const;
 
@@ -169,6 +172,8 @@ class RunReport {
   // Triangular spirals (end_effector_spiral.hpp), in the world frame against their definition.
   std::vector<SpiralScore> spirals_;
   std::vector<SpiralSample> spiral_samples_;
+  // A two-foot walk (two_foot_walk.hpp), by DESIGN.md section 8's definitions.
+  TwoFootScore two_foot_;
 };
 
 }  // namespace concord::analysis

@@ -13,7 +13,7 @@ constexpr int kExitSafeStop = 4;
 
 int main(int argc, char** argv) {
   std::string scenario_path, url = lcmutil::lcm_url(), dispatch = "parallel", clock = "lockstep";
-  bool quiet = false, list = false, print_config = false, check = false;
+  bool quiet = false, list = false, print_config = false, print_duration = false, check = false;
   std::int64_t run_id = 0;
   cli::Parser cl("concord_coordinator", "--scenario FILE [options]",
                  "On every ROBOT_STATE: the references, each solver's admm_iterate_t "
@@ -38,6 +38,8 @@ int main(int argc, char** argv) {
       .flag("--quiet", quiet, "no start-up and progress lines")
       .flag("--list-solvers", list, "print the scenario's solver subsystems and exit")
       .flag("--print-config", print_config, "print the scenario's robot config file and exit")
+      .flag("--print-duration", print_duration,
+            "print the scenario's run length (its `duration`, s; default 10) and exit")
       .flag("--check", check,
             "load the scenario, its robot config and URDF (joints, feet), then exit 0 (2 with\n"
             "the error)")
@@ -51,8 +53,9 @@ int main(int argc, char** argv) {
     namespace fs = std::filesystem;
     if (print_config)
       std::printf("%s\n", fs::absolute(scenario.config_path).lexically_normal().c_str());
+    if (print_duration) std::printf("%g\n", scenario.duration);
     for (const auto& s : scenario.solvers) std::printf("%s", list ? (s + "\n").c_str() : "");
-    if (list || print_config) return 0;
+    if (list || print_config || print_duration) return 0;
     coordinator::Coordinator coordinator(scenario);
     if (check) return 0;
     lcm::LCM lcm(url);

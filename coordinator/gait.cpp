@@ -12,17 +12,23 @@ namespace concord::coordinator {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 
+bool two_foot(const std::string& type) {
+  return type == "two_foot_stand" || type == "two_foot_walk";
+}
+
 double gait_offset(const std::string& type, const std::string& foot) {
   const std::string leg = foot.substr(0, 2);
   const std::vector<std::string> legs = {"FL", "FR", "RL", "RR"};
   double trot[] = {0.0, 0.5, 0.5, 0.0}, pace[] = {0.0, 0.5, 0.0, 0.5},
-         crawl[] = {0.0, 0.5, 0.75, 0.25}, bound[] = {0.0, 0.0, 0.5, 0.5};
+         crawl[] = {0.0, 0.5, 0.75, 0.25}, bound[] = {0.0, 0.0, 0.5, 0.5},
+         two_foot_walk[] = {0.0, 0.0, 0.0, 0.5};
   for (int i = 0; i < 4; ++i) {
     if (legs[i] != leg) continue;
     if (type == "trot") return trot[i];
     if (type == "pace") return pace[i];
     if (type == "crawl") return crawl[i];
     if (type == "bound") return bound[i];
+    if (type == "two_foot_walk") return two_foot_walk[i];
     return 0.0;
   }
   throw std::runtime_error("gait: cannot place foot '" + foot +
@@ -44,8 +50,11 @@ ContactScheduler::ContactScheduler(const config::GaitConfig& gait,
                                    const std::vector<std::string>& feet)
     : duty_(gait.type == "crawl" ? std::max(gait.duty, 0.75) : gait.duty),
       frequency_(gait.frequency),
-      stand_(gait.type == "stand") {
-  for (const auto& f : feet) offset_.push_back(gait_offset(gait.type, f));
+      stand_(gait.type == "stand" || gait.type == "two_foot_stand") {
+  for (const auto& f : feet) {
+    offset_.push_back(gait_offset(gait.type, f));
+    off_.push_back(two_foot(gait.type) && f.front() == 'F');
+  }
 }
 
 double ContactScheduler::phase(int foot, double t) const {
@@ -53,13 +62,18 @@ double ContactScheduler::phase(int foot, double t) const {
   return p - std::floor(p);
 }
 
+bool ContactScheduler::holds_a_foot_up() const {
+  return std::find(off_.begin(), off_.end(), true) != off_.end();
+}
+
 bool ContactScheduler::stance(int foot, double t) const {
+  if (off(foot, t)) return false;
   if (stand_ || t < t_start_) return true;
   return phase(foot, t) < duty_;
 }
 
 double ContactScheduler::swing_phase(int foot, double t) const {
-  if (stance(foot, t)) return 0.0;
+  if (stance(foot, t) || off(foot, t)) return 0.0;
   return (phase(foot, t) - duty_) / (1.0 - duty_);
 }
 
@@ -88,15 +102,26 @@ ReferenceGenerator::ReferenceGenerator(const config::Config& config, const rbd::
     nominal_foot_base_.push_back(p);
   }
   liftoff_.assign(foot_frames_.size(), Vector3::Zero());
+  landing_start_.assign(foot_frames_.size(), -1e9);
   was_stance_.assign(foot_frames_.size(), true);
   weight_ = robot.total_mass() * 9.81;
 }
 
 void ReferenceGenerator::set_gait(const std::string& type, double t) {
   if (type == gait_.type) return;
+  const ContactScheduler before = scheduler_;
   gait_.type = type;
   scheduler_ = ContactScheduler(gait_, config_.robot.feet);
-  scheduler_.start(t);
+  scheduler_.start(t, !before.holds_a_foot_up() ? kWeightShiftTime : 0.0);
+  // A foot held up comes down onto the floor first, before the new gait has it.
+  for (int i = 0; i < scheduler_.num_feet(); ++i) {
+    if (before.off(i, t) && !scheduler_.off(i, t)) landing_start_[i] = t;
+  }
+}
+
+bool ReferenceGenerator::landing(int foot, double t) const {
+  const double t0 = landing_start_[foot];
+  return t >= t0 && t < t0 + kLandingTime;
 }
 
 std::vector<Vector3> ReferenceGenerator::foot_positions(const VectorX& q) const {
@@ -202,9 +227,23 @@ std::vector<control::StageReference> ReferenceGenerator::make(double t, const Ve
     }
   }
   for (int i = 0; i < nf; ++i) {
-    const bool s = scheduler_.stance(i, t);
-    if (s || was_stance_[i]) liftoff_[i] = feet_now[i];  // last position on the ground
+    const bool s = scheduler_.stance(i, t) && !landing(i, t);
+    // The last position on the ground, or where a foot held up is.
+    if (s || was_stance_[i] || scheduler_.off(i, t)) liftoff_[i] = feet_now[i];
     was_stance_[i] = s;
+  }
+  // On the hind feet alone the centre of mass must stay over them: standing, the trunk's (x, y)
+  // reference is their midpoint; walking, the footholds are under the trunk, not the hips.
+  const bool on_two_feet = two_foot(gait_.type);
+  if (gait_.type == "two_foot_stand" && v_cmd.isZero()) {
+    Vector3 centre = Vector3::Zero();
+    int n = 0;
+    for (int i = 0; i < nf; ++i) {
+      if (scheduler_.holds_up(i)) continue;
+      centre += feet_now[i];
+      ++n;
+    }
+    if (n > 0) base_origin.head<2>() = (centre / n).head<2>();
   }
 
   auto base_at = [&](double tk, Vector3& p, double& yaw) {
@@ -231,21 +270,34 @@ std::vector<control::StageReference> ReferenceGenerator::make(double t, const Ve
     s.foot_position.resize(nf);
     int stance = 0;
     for (int i = 0; i < nf; ++i) {
-      s.contact[i] = scheduler_.stance(i, tk);
+      s.contact[i] = scheduler_.stance(i, tk) && !landing(i, tk);
       stance += s.contact[i];
       if (s.contact[i]) {
         s.foot_position[i] = feet_now[i];
         continue;
       }
-      // Raibert foothold: under the hip at touchdown, ahead by half a stance of travel.
-      const double td = scheduler_.next_touchdown(i, tk);
+      if (scheduler_.off(i, tk)) {  // held up where the nominal posture puts it on the trunk
+        s.foot_position[i] = s.base_position + s.base_orientation * nominal_foot_base_[i];
+        continue;
+      }
+      // Raibert foothold: under the hip at touchdown (on two feet: under the trunk), ahead by
+      // half a stance of travel.
+      const double td =
+          landing(i, tk) ? landing_start_[i] + kLandingTime : scheduler_.next_touchdown(i, tk);
       Vector3 p_td;
       double yaw_td;
       base_at(td, p_td, yaw_td);
+      Vector3 under = nominal_foot_base_[i];
+      if (on_two_feet) under.x() = 0;
       Vector3 foothold =
-          p_td + yaw_rotation(yaw_td) *
-                     (nominal_foot_base_[i] + 0.5 * scheduler_.stance_duration() * v_cmd +
-                      config_.gait.raibert_gain * (v_heading - v_cmd));
+          p_td + yaw_rotation(yaw_td) * (under + 0.5 * scheduler_.stance_duration() * v_cmd +
+                                         config_.gait.raibert_gain * (v_heading - v_cmd));
+      if (landing(i, tk)) {  // from where it is held straight down onto its foothold
+        const double f = std::clamp((tk - landing_start_[i]) / kLandingTime, 0.0, 1.0);
+        foothold.z() = radius;
+        s.foot_position[i] = liftoff_[i] + f * f * (3 - 2 * f) * (foothold - liftoff_[i]);
+        continue;
+      }
       const double s_phase = scheduler_.swing_phase(i, tk);
       const double blend = s_phase * s_phase * (3 - 2 * s_phase);  // smoothstep
       s.foot_position[i] = liftoff_[i] + blend * (foothold - liftoff_[i]);

@@ -20,11 +20,19 @@ using rbd::VectorX;
 class ContactScheduler {
  public:
   /// Offsets by foot name prefix (FL, FR, RL, RR): trot pairs diagonals, pace pairs sides, crawl
-  /// moves one foot at a time; stand keeps every foot down. Throws on a foot it cannot place.
+  /// moves one foot at a time; stand keeps every foot down. The two-foot gaits keep the front
+  /// feet up (off: never in contact, no swing) on the hind ones: two_foot_stand keeps both hind
+  /// feet down, two_foot_walk alternates them. Throws on a foot it cannot place.
   ContactScheduler(const config::GaitConfig& gait, const std::vector<std::string>& feet);
-  /// The gait starts at t_start; before that every foot is in stance.
-  void start(double t_start) { t_start_ = t_start; }
+  /// The gait starts at t_start + delay (the time to shift the weight onto the feet it keeps
+  /// down); before that every foot is in stance.
+  void start(double t_start, double delay = 0) { t_start_ = t_start + delay; }
   bool stance(int foot, double t) const;
+  /// Whether the foot is held up, out of the gait, at time t.
+  bool off(int foot, double t) const { return off_[foot] && t >= t_start_; }
+  /// Whether the gait holds this foot up (from lift_delay after its start), or any foot.
+  bool holds_up(int foot) const { return off_[foot]; }
+  bool holds_a_foot_up() const;
   /// Progress through the current swing in [0, 1) (0 when in stance).
   double swing_phase(int foot, double t) const;
   /// Time of the next touchdown of a swinging foot (t itself when in stance).
@@ -35,6 +43,7 @@ class ContactScheduler {
  private:
   double phase(int foot, double t) const;
   std::vector<double> offset_;
+  std::vector<bool> off_;
   double duty_, frequency_, t_start_ = 0;
   bool stand_;
 };
@@ -45,6 +54,12 @@ struct VelocityCommand {
   double lateral = 0;   ///< m/s
   double yaw_rate = 0;  ///< rad/s
 };
+
+/// s: how long a foot held up takes to come down onto the floor when a gait switch puts it back.
+inline constexpr double kLandingTime = 1.5;
+/// s: on a switch from four feet to two, how long the front feet stay down while the trunk
+/// shifts its weight back over the hind feet (and the horizon sees the lift coming).
+inline constexpr double kWeightShiftTime = 1.0;
 
 /// Builds the N + 1 stage references of the OCP from the measured state of the whole robot.
 class ReferenceGenerator {
@@ -99,6 +114,9 @@ class ReferenceGenerator {
   void end_effector_at(double t, const Vector3& trunk_p, const rbd::Matrix3& trunk_R,
                        control::StageReference& s) const;
   std::vector<bool> was_stance_;
+  /// s: when each foot held up (ContactScheduler::off) started coming down, on a gait switch.
+  std::vector<double> landing_start_;
+  bool landing(int foot, double t) const;
   double weight_;  ///< N
   double height_, roll_ = 0, pitch_ = 0;
 };

@@ -116,12 +116,21 @@ void MujocoPlant::push(const Eigen::Vector3d& force, double duration) {
   push_until_ = d_->time + duration;
 }
 
+double MujocoPlant::damping_limit(int i) const {
+  return d_->qM[m_->dof_Madr[dof_adr_[i]]] / m_->opt.timestep;
+}
+
 void MujocoPlant::apply_control() {
   for (int i = 0; i < num_joints(); ++i) {
     const double q = d_->qpos[qpos_adr_[i]], v = d_->qvel[dof_adr_[i]];
-    double tau = command_.damping ? -command_.kd[i] * v
+    // The drives damp continuously; one explicit step of damping kd on a joint of inertia M
+    // multiplies its velocity by 1 - kd dt / M, which flips sign above M / dt and diverges
+    // above 2 M / dt (the Z1's wrist roll: M = 1.8e-4 kg m^2, so kd 3 is 16 M / dt and it chatters
+    // from limit to limit). Above M / dt the step can only stop the joint, so kd is capped there.
+    const double kd = std::min(command_.kd[i], damping_limit(i));
+    double tau = command_.damping ? -kd * v
                                   : command_.tau_ff[i] + command_.kp[i] * (command_.q_des[i] - q) +
-                                        command_.kd[i] * (command_.v_des[i] - v);
+                                        kd * (command_.v_des[i] - v);
     const int a = actuator_[i];
     if (m_->actuator_ctrllimited[a]) {
       tau = std::clamp(tau, m_->actuator_ctrlrange[2 * a], m_->actuator_ctrlrange[2 * a + 1]);

@@ -50,6 +50,10 @@ class MujocoPlant {
   double time() const;
   double timestep() const;
   int num_joints() const { return static_cast<int>(qpos_adr_.size()); }
+  /// N m s/rad: the largest damping the plant applies to joint i (config order), M_ii / timestep
+  /// with M_ii the joint's mass-matrix diagonal of the last step; a commanded kd above it is
+  /// capped.
+  double damping_limit(int i) const;
   const mjModel_* model() const { return m_; }
   /// MuJoCo's data (read-only, e.g. for a viewer); valid as long as the plant.
   const mjData_* data() const { return d_; }

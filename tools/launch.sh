@@ -26,7 +26,7 @@ DIR/<YYYYmmdd-HHMMSS>_<scenario>/: lcm.log, one output log per process, launch.l
 summary.json, the timing report (report.txt, CSVs) and its plots (PNGs).
 
   --scenario NAME|FILE  config/scenarios/NAME.yaml, or a scenario file (default: quadruped_trot_distributed)
-  --duration S          simulated seconds (default: 10)
+  --duration S          simulated seconds (default: the scenario's `duration`, else 10)
   --clock C             lockstep (wait for every command: deterministic; default) or realtime
   --lcm-url URL         default: \$LCM_DEFAULT_URL, else a port of its own,
                         udpm://239.255.76.67:PORT?ttl=0 with the first PORT from 7700 that no
@@ -70,7 +70,7 @@ is_number() { [[ $1 =~ ^([0-9]+([.][0-9]*)?|[.][0-9]+)$ ]]; }
 
 # ---- command line -------------------------------------------------------------------------------
 scenario=quadruped_trot_distributed
-duration=10
+duration= # the scenario's `duration` (10 s unless it says), read once the scenario is known
 clock=lockstep
 url=${LCM_DEFAULT_URL:-}
 log_dir=$root/runs
@@ -126,7 +126,7 @@ while (($# > 0)); do
   esac
 done
 
-if ! is_number "$duration" || [[ $(awk -v d="$duration" 'BEGIN { print (d > 0) }') != 1 ]]; then
+if [[ -n $duration ]] && { ! is_number "$duration" || [[ $(awk -v d="$duration" 'BEGIN { print (d > 0) }') != 1 ]]; }; then
   die_usage "--duration $duration: must be a number of seconds > 0"
 fi
 is_number "$grace" || die_usage "--grace $grace: must be a number of seconds >= 0"
@@ -191,6 +191,7 @@ if ! config_file=$("$coordinator_exe" --scenario "$scenario_file" --print-config
   echo "$config_file" >&2
   exit 2
 fi
+[[ -n $duration ]] || duration=$("$coordinator_exe" --scenario "$scenario_file" --print-duration)
 # Every process checks what it will load (scenario, config, URDF, MJCF, each subsystem's OCP) before
 # anything starts: a bad file is one line and exit 2, not a process dying after the others started.
 precheck() {

@@ -3,16 +3,17 @@
 # and _distributed) under both controllers, lockstep, at full length, and writes the table of
 # DESIGN.md section 8's figures (falls, command tracking, tick time, ADMM iterations) into
 # docs/motions_table.md, each run's tracking plot beside it (docs/images/motions/<scenario>.png).
+# Each runs for its scenario's `duration` (10 s unless it says), or --duration S for all.
 # Usage: tools/motion_table.sh [--duration S] [--out FILE]
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-duration=10
+duration=
 out=$root/docs/motions_table.md
 while (($# > 0)); do
   case $1 in
     --duration) duration=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
-    --help|-h) sed -n '2,5p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --help|-h) sed -n '2,6p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "motion_table.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -24,8 +25,8 @@ for motion_file in "$root"/config/motions/*.yaml; do
   for controller in centralized distributed; do
     scenario=${motion}_$controller
     [[ -f $root/config/scenarios/$scenario.yaml ]] || continue
-    echo "motion_table.sh: $scenario, $duration s" >&2
-    "$root/tools/launch.sh" --scenario "$scenario" --duration "$duration" --lcm-url "$url" \
+    echo "motion_table.sh: $scenario${duration:+, $duration s}" >&2
+    "$root/tools/launch.sh" --scenario "$scenario" ${duration:+--duration "$duration"} --lcm-url "$url" \
       --log-dir "$runs" >"$runs/$scenario.out" 2>&1 || echo "motion_table.sh: $scenario: launch failed" >&2
     json=$(find "$runs" -maxdepth 2 -path "*_$scenario/summary.json" | head -n 1)
     rows+=("$scenario $json")
@@ -37,18 +38,35 @@ done
 python3 - "$out" "$duration" "${rows[@]}" <<'PY'
 import json, sys
 out, duration, rows = sys.argv[1], sys.argv[2], sys.argv[3:]
-lines = [f"# Motions: measured ({duration} s each, lockstep; `tools/motion_table.sh`)", "",
+each = f"{duration} s each" if duration else "each for its scenario's duration"
+lines = [f"# Motions: measured ({each}, lockstep; `tools/motion_table.sh`)", "",
          "Tracking: RMS error of the instantaneous heading-frame velocity against the last command,",
          "from 2 s after it to the end (DESIGN.md section 8; `concord_log_summary`'s tracking line).",
-         "The gait switch and the pose are scored per segment instead: docs/motions.md.", "",
-         "| scenario | falls | command (fwd, lat m/s; yaw rad/s) | RMS error fwd / lat / yaw | mean fwd / lat / yaw | tick median ms | ADMM it/tick | plot |",
-         "|---|---|---|---|---|---|---|---|"]
+         "The gait switch and the pose are scored per segment instead: docs/motions.md. Fig. 1's",
+         "motions by DESIGN.md section 8's own conditions (report.txt's spiral and two-foot lines).", "",
+         "| scenario | s | falls | command (fwd, lat m/s; yaw rad/s) | RMS error fwd / lat / yaw | mean fwd / lat / yaw | Fig. 1 conditions | tick median ms | ADMM it/tick | plot |",
+         "|---|---|---|---|---|---|---|---|---|---|"]
+
+def fig1(d):
+    """The spiral's or the two-foot walk's section-8 figures, when the run had one."""
+    n = d.get('end_effector_spirals', 0)
+    if n:
+        parts = [f"spiral {i}: RMS {1e3 * d[f'end_effector_spiral{i}_rms_error_m']:.1f} mm, max "
+                 f"{1e3 * d[f'end_effector_spiral{i}_max_error_m']:.1f} mm" for i in range(1, n + 1)]
+        return "; ".join(parts) + (": pass" if d.get('end_effector_spirals_pass') else ": miss")
+    if 'two_foot_pass' in d:
+        steps = "/".join(str(v) for k, v in sorted(d.items()) if k.startswith('two_foot_steps_'))
+        fwd = d.get('two_foot_forward_m')
+        return (f"two feet {d['two_foot_window_s']:.2f} s, forward {fwd if fwd is None else round(fwd, 3)} m, "
+                f"steps {steps}, ends on four feet: {'yes' if d['two_foot_four_feet_at_end'] else 'no'}: "
+                + ("pass" if d['two_foot_pass'] else "miss"))
+    return ""
 for row in rows:
     name, _, path = row.partition(" ")
     try:
         d = json.load(open(path))
     except Exception:
-        lines.append(f"| {name} | run failed | | | | | | |")
+        lines.append(f"| {name} | | run failed | | | | | | | |")
         continue
     cmd = f"{d['command_forward_mps']:.2f}, {d['command_lateral_mps']:.2f}; {d['command_yaw_rate_radps']:.2f}"
     if d.get('tracking_window_s', 0) < 1:  # the last command came within 3 s of the end
@@ -59,7 +77,8 @@ for row in rows:
     tick = 1e3 * d.get('tick_time_median_s', float('nan'))
     admm = d.get('admm_iterations_mean', float('nan'))
     plot = f"[tracking](images/motions/{name}.png)"
-    lines.append(f"| {name} | {d['falls']} | {cmd} | {err} | {mean} | {tick:.2f} | {admm:.2f} | {plot} |")
+    secs = f"{d.get('duration_s', float('nan')):.1f}"
+    lines.append(f"| {name} | {secs} | {d['falls']} | {cmd} | {err} | {mean} | {fig1(d)} | {tick:.2f} | {admm:.2f} | {plot} |")
 open(out, "w").write("\n".join(lines) + "\n")
 print("\n".join(lines))
 PY

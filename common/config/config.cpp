@@ -10,6 +10,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/config/yaml_include.hpp"
+
 namespace concord::config {
 namespace {
 
@@ -127,15 +129,9 @@ const SubsystemConfig& Config::subsystem(const std::string& name) const {
 }
 
 Config load(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) {
-    throw std::runtime_error(path + ": configuration file not found");
-  }
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error(path + ": malformed YAML: " + e.what());
-  }
+  // An included config's model paths are its own (yaml_include.hpp).
+  const YAML::Node root =
+      load_with_includes(path, "configuration file", {"robot.urdf", "robot.mjcf"});
   const Reader r(path);
   Config c;
   c.source = path;
@@ -199,7 +195,8 @@ Config load(const std::string& path) {
   const YAML::Node gait = r.child(root, "", "gait");
   c.gait.type = r.text(gait, "gait", "type");
   if (!known_gait(c.gait.type)) {
-    r.fail("gait.type", "unknown gait '" + c.gait.type + "' (stand, trot, pace, crawl, bound)");
+    r.fail("gait.type", "unknown gait '" + c.gait.type +
+                            "' (stand, trot, pace, crawl, bound, two_foot_stand, two_foot_walk)");
   }
   c.gait.frequency = r.positive(gait, "gait", "frequency");
   c.gait.duty = r.positive(gait, "gait", "duty");

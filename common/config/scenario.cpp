@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "common/config/yaml_include.hpp"
+
 namespace concord::config {
 namespace {
 
@@ -18,65 +20,6 @@ double number(const YAML::Node& n, const std::string& file, const std::string& k
     throw std::runtime_error(file + ": " + key + ": expected a number, got '" + n[key].Scalar() +
                              "'");
   }
-}
-
-namespace fs = std::filesystem;
-
-/// Merges `over` into `base`: maps key by key (recursively), anything else replaced.
-void merge_into(YAML::Node base, const YAML::Node& over) {
-  for (const auto& kv : over) {
-    const std::string key = kv.first.as<std::string>();
-    const YAML::Node& existing = static_cast<const YAML::Node&>(base)[key];
-    if (existing && existing.IsMap() && kv.second.IsMap()) {
-      merge_into(base[key], kv.second);
-    } else {
-      base[key] = YAML::Clone(kv.second);
-    }
-  }
-}
-
-/// A scenario file with its includes: `include: FILE` or a list of files, each merged in order
-/// before the including file's own keys (which win). Paths (`config`, `include`) are relative to
-/// the file that writes them; `config` comes back resolved. chain: the files being read (cycles).
-YAML::Node load_with_includes(const std::string& path, std::vector<std::string>& chain) {
-  if (!fs::is_regular_file(path)) throw std::runtime_error(path + ": scenario file not found");
-  const std::string canonical = fs::weakly_canonical(path).string();
-  if (std::find(chain.begin(), chain.end(), canonical) != chain.end())
-    throw std::runtime_error(path + ": includes itself (through " + chain.back() + ")");
-  YAML::Node node;
-  try {
-    node = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error(path + ": malformed YAML: " + e.what());
-  }
-  if (!node.IsMap()) throw std::runtime_error(path + ": expected a map of scenario keys");
-  const fs::path dir = fs::path(path).parent_path();
-  if (node["config"]) {
-    const fs::path cfg(node["config"].as<std::string>());
-    node["config"] = cfg.is_absolute() ? cfg.string() : (dir / cfg).lexically_normal().string();
-  }
-  YAML::Node merged(YAML::NodeType::Map);
-  if (const YAML::Node inc = node["include"]) {
-    if (!inc.IsScalar() && !inc.IsSequence())
-      throw std::runtime_error(path + ": include: expected a file or a list of files");
-    std::vector<std::string> files;
-    if (inc.IsScalar()) files.push_back(inc.as<std::string>());
-    for (const auto& f : inc) {
-      if (inc.IsSequence()) files.push_back(f.as<std::string>());
-    }
-    chain.push_back(canonical);
-    for (const auto& f : files) {
-      const fs::path file(f);
-      const std::string p = file.is_absolute() ? f : (dir / file).lexically_normal().string();
-      if (!fs::is_regular_file(p))
-        throw std::runtime_error(path + ": include: " + f + ": no such file (" + p + ")");
-      merge_into(merged, load_with_includes(p, chain));
-    }
-    chain.pop_back();
-    node.remove("include");
-  }
-  merge_into(merged, node);
-  return merged;
 }
 
 /// The `commands` timeline (see Scenario::commands), or the stand-then-trot default.
@@ -158,8 +101,7 @@ double AdmmConfig::wrench_weight_of(const std::string& subsystem) const {
 }
 
 Scenario load_scenario(const std::string& path) {
-  std::vector<std::string> chain;
-  const YAML::Node root = load_with_includes(path, chain);
+  const YAML::Node root = load_with_includes(path, "scenario file", {"config"});
   Scenario s;
   s.source = path;
   s.name = std::filesystem::path(path).stem().string();
@@ -186,6 +128,8 @@ Scenario load_scenario(const std::string& path) {
     s.config.subsystem(s.solvers.back());  // throws naming the known subsystems
   }
   s.stand = number(root, path, "stand", s.stand);
+  s.duration = number(root, path, "duration", s.duration);
+  if (!(s.duration > 0)) throw std::runtime_error(path + ": duration must be > 0 s");
   s.speed = number(root, path, "speed", s.speed);
   s.commands = command_timeline(root, path, s.stand, s.speed);
   if (const YAML::Node list = root["pushes"]) {

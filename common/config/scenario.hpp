@@ -73,7 +73,8 @@ struct Scenario {
   Config config;
   std::vector<std::string> solvers;  ///< subsystems with a solver process each
   double stand = 1.0;                ///< s standing before the gait starts
-  double speed = 0.3;                ///< m/s forward command (without a `commands` timeline)
+  double duration = 10.0;  ///< s: how long a run of it lasts (tools/launch.sh's default --duration)
+  double speed = 0.3;      ///< m/s forward command (without a `commands` timeline)
   /// The motion's commands in time order, each from its t on (key `commands`: a list of maps with
   /// t and the fields that change; each entry starts from the one before). Without the key: stand
   /// still until `stand`, then forward at `speed`.

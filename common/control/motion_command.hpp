@@ -44,9 +44,11 @@ struct MotionCommand {
   }
 };
 
-/// Whether concord has this gait: stand, trot, pace, crawl (one foot at a time), bound.
+/// Whether concord has this gait: stand, trot, pace, crawl (one foot at a time), bound, and on
+/// the hind feet alone two_foot_stand and two_foot_walk (the front feet up).
 inline bool is_gait(const std::string& type) {
-  return type == "stand" || type == "trot" || type == "pace" || type == "crawl" || type == "bound";
+  return type == "stand" || type == "trot" || type == "pace" || type == "crawl" ||
+         type == "bound" || type == "two_foot_stand" || type == "two_foot_walk";
 }
 
 /// Whether concord has this end-effector trajectory ("" = hold the target).

@@ -7,7 +7,8 @@
 # re-anchored at the trunk's position then; a pause of 2.5 s) and runs until 28.5 s. Passes when
 # the world-frame end-effector error over each 12 s spiral has an RMS below 5 mm standing and 1 cm
 # trotting, a maximum below 2 cm, and nothing falls (concord_log_report's spiral lines, the
-# end_effector_spiral* keys of summary.json). Run for 29 s.
+# end_effector_spiral* keys of summary.json).
+duration: 28.6      # s, the run's length (tools/launch.sh's default)
 config: ../aliengo_z1.yaml
 mpc_rate: 100         # Hz
 gait: {type: stand}   # until the timeline switches to the trot

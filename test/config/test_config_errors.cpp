@@ -257,6 +257,34 @@ TEST(ScenarioIncludes, MissingAndCyclicIncludesAreNamed) {
   std::filesystem::remove_all(tmp);
 }
 
+// A robot config may include another and override its keys; the included file's model paths stay
+// its own (config/aliengo_two_foot.yaml: aliengo.yaml with a longer horizon).
+TEST(ConfigIncludes, TheTwoFootConfigIsTheQuadrupedWithALongerHorizon) {
+  const config::Config base = config::load(std::string(CONCORD_CONFIG_DIR) + "/aliengo.yaml");
+  const config::Config two =
+      config::load(std::string(CONCORD_CONFIG_DIR) + "/aliengo_two_foot.yaml");
+  EXPECT_EQ(two.robot.urdf, base.robot.urdf);
+  EXPECT_EQ(two.robot.mjcf, base.robot.mjcf);
+  EXPECT_EQ(two.robot.feet, base.robot.feet);
+  EXPECT_EQ(two.ocp.stage_dt.size(), 27u);
+  EXPECT_EQ(base.ocp.stage_dt.size(), 15u);
+  EXPECT_EQ(two.ocp.friction_mu, base.ocp.friction_mu);  // kept from the included file
+  EXPECT_EQ(two.gait.frequency, base.gait.frequency);
+  const std::string tmp = ::testing::TempDir() + "concord_config_includes";
+  std::filesystem::create_directories(tmp + "/sub");
+  const std::string inc = tmp + "/sub/over.yaml";
+  std::ofstream(inc) << "include: " << CONCORD_CONFIG_DIR << "/aliengo.yaml\n"
+                     << "gait: {frequency: 2.0}\n";
+  const config::Config over = config::load(inc);
+  EXPECT_EQ(over.robot.urdf, base.robot.urdf);  // resolved beside aliengo.yaml, not sub/
+  EXPECT_EQ(over.gait.frequency, 2.0);
+  EXPECT_EQ(over.gait.duty, base.gait.duty);
+  const std::string loop = tmp + "/loop.yaml";
+  std::ofstream(loop) << "include: loop.yaml\n";
+  expect_error([&] { config::load(loop); }, {loop, "includes itself"});
+  std::filesystem::remove_all(tmp);
+}
+
 TEST(ScenarioErrors, UnknownCouplingAndBadWrenchWeight) {
   const auto good = scenario_variant("good", "coupling", "coupling: sharing");
   EXPECT_EQ(config::load_scenario(good).admm.coupling, config::AdmmConfig::Coupling::kSharing);

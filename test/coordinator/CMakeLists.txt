@@ -14,3 +14,4 @@ concord_add_test(test_tick_lateness SOURCES test_tick_lateness.cpp LIBS concord_
                  LABELS component)
 concord_add_test(test_triangular_spiral SOURCES test_triangular_spiral.cpp LIBS concord_admm
                  LABELS unit)
+concord_add_test(test_two_foot_gait SOURCES test_two_foot_gait.cpp LIBS concord_admm LABELS unit)

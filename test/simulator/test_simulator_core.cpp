@@ -1,6 +1,7 @@
 // The simulator's logic without LCM: command line, ticks and sim time, the hold, the realtime
 // watchdog (driven with made-up wall times), counters, resets, falls, determinism.
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -392,6 +393,39 @@ TEST(SimulatorDeterminism, SameCommandsGiveTheSameTrajectory) {
   const auto a = run(), b = run();
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t k = 0; k < a.size(); ++k) EXPECT_EQ(a[k], b[k]) << "tick " << k;
+}
+
+// The Z1's wrist roll has 1.8e-4 kg m^2 about its axis: one explicit step of the hold's kd 5 at
+// the 1 ms step would reverse and amplify its velocity 26-fold (it chattered from limit to limit
+// at +-10 N m and its reaction tipped the centralized stand). The plant caps kd at M_ii / dt.
+TEST(MujocoPlantDamping, TheArmsWristHeldWithTheHoldGainsStaysStill) {
+  const config::Config arm = config::load(CONCORD_CONFIG_DIR "/aliengo_z1.yaml");
+  const std::vector<std::string> joints = rbd::build_model(arm.robot.urdf).joint_names();
+  simulator::MujocoPlant plant(arm.robot.mjcf, joints, arm.robot.feet);
+  const int n = plant.num_joints(), wrist = n - 1;
+  ASSERT_EQ(joints[static_cast<std::size_t>(wrist)], "arm_joint6");
+  EXPECT_LT(plant.damping_limit(wrist), 0.2);  // 1.8e-4 / 1e-3
+  EXPECT_GT(plant.damping_limit(0), kHoldKd);  // a leg's joints are far from the limit
+  simulator::JointCommand c;
+  c.tau_ff.setZero(n);
+  c.q_des = plant.state().q.tail(n);
+  c.v_des.setZero(n);
+  c.kp.setConstant(n, kHoldKp);
+  c.kd.setConstant(n, kHoldKd);
+  c.q_des[wrist] += 0.1;  // a step for the wrist to follow
+  plant.set_command(c);
+  double late_tau = 0, late_v = 0;
+  for (int k = 0; k < 500; ++k) {
+    plant.step(1);
+    const simulator::PlantState s = plant.state();
+    if (k >= 250) {
+      late_tau = std::max(late_tau, std::abs(s.tau[wrist]));
+      late_v = std::max(late_v, std::abs(s.v[6 + wrist]));
+    }
+  }
+  EXPECT_NEAR(plant.state().q[7 + wrist], c.q_des[wrist], 0.01);
+  EXPECT_LT(late_tau, 1.0) << "N m: the wrist chatters";
+  EXPECT_LT(late_v, 0.05) << "rad/s: the wrist chatters";
 }
 
 }  // namespace

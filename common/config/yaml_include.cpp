@@ -1,0 +1,83 @@
+#include "common/config/yaml_include.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <stdexcept>
+
+namespace concord::config {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// Merges `over` into `base`: maps key by key (recursively), anything else replaced.
+void merge_into(YAML::Node base, const YAML::Node& over) {
+  for (const auto& kv : over) {
+    const std::string key = kv.first.as<std::string>();
+    const YAML::Node& existing = static_cast<const YAML::Node&>(base)[key];
+    if (existing && existing.IsMap() && kv.second.IsMap()) {
+      merge_into(base[key], kv.second);
+    } else {
+      base[key] = YAML::Clone(kv.second);
+    }
+  }
+}
+
+/// The node's dotted key ("robot.urdf") made relative to dir, when it is there as a scalar.
+void resolve_path(YAML::Node node, const std::string& dotted, const fs::path& dir) {
+  const auto dot = dotted.find('.');
+  const std::string key = dotted.substr(0, dot);
+  if (!node.IsMap() || !node[key]) return;
+  if (dot != std::string::npos) return resolve_path(node[key], dotted.substr(dot + 1), dir);
+  if (!node[key].IsScalar()) return;
+  const fs::path p(node[key].as<std::string>());
+  node[key] = p.is_absolute() ? p.string() : (dir / p).lexically_normal().string();
+}
+
+YAML::Node load(const std::string& path, const std::string& kind,
+                const std::vector<std::string>& path_keys, std::vector<std::string>& chain) {
+  if (!fs::is_regular_file(path)) throw std::runtime_error(path + ": " + kind + " not found");
+  const std::string canonical = fs::weakly_canonical(path).string();
+  if (std::find(chain.begin(), chain.end(), canonical) != chain.end())
+    throw std::runtime_error(path + ": includes itself (through " + chain.back() + ")");
+  YAML::Node node;
+  try {
+    node = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error(path + ": malformed YAML: " + e.what());
+  }
+  if (!node.IsMap()) throw std::runtime_error(path + ": expected a map of keys");
+  const fs::path dir = fs::path(path).parent_path();
+  for (const auto& k : path_keys) resolve_path(node, k, dir);
+  YAML::Node merged(YAML::NodeType::Map);
+  if (const YAML::Node inc = node["include"]) {
+    if (!inc.IsScalar() && !inc.IsSequence())
+      throw std::runtime_error(path + ": include: expected a file or a list of files");
+    std::vector<std::string> files;
+    if (inc.IsScalar()) files.push_back(inc.as<std::string>());
+    for (const auto& f : inc) {
+      if (inc.IsSequence()) files.push_back(f.as<std::string>());
+    }
+    chain.push_back(canonical);
+    for (const auto& f : files) {
+      const fs::path file(f);
+      const std::string p = file.is_absolute() ? f : (dir / file).lexically_normal().string();
+      if (!fs::is_regular_file(p))
+        throw std::runtime_error(path + ": include: " + f + ": no such file (" + p + ")");
+      merge_into(merged, load(p, kind, path_keys, chain));
+    }
+    chain.pop_back();
+    node.remove("include");
+  }
+  merge_into(merged, node);
+  return merged;
+}
+
+}  // namespace
+
+YAML::Node load_with_includes(const std::string& path, const std::string& kind,
+                              const std::vector<std::string>& path_keys) {
+  std::vector<std::string> chain;
+  return load(path, kind, path_keys, chain);
+}
+
+}  // namespace concord::config

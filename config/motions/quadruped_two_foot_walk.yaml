@@ -1,0 +1,18 @@
+# The paper's Fig. 1 top, DESIGN.md section 8 (quadruped_two_foot_walk): stand 1 s, rear up onto
+# the hind feet (the weight shift of quadruped_two_foot_stand.yaml, then the front feet up), balance,
+# walk on the hind feet at 0.15 m/s for 4 s (two_foot_walk: they alternate), stop, come back down
+# onto four feet, stand. Passes by section 8's conditions (concord_log_report's "two feet" lines).
+# NOT REACHED YET: the rear-up and the balance work under the centralized MPC, but no hind foot
+# leaves the floor in the walk (on one point foot the trunk would tip sideways within the swing) and
+# the robot falls about 0.5 s into it (docs/motions.md, "On two feet").
+duration: 13      # s, the run's length (tools/launch.sh's default)
+config: ../aliengo_two_foot.yaml
+mpc_rate: 100
+gait: {type: stand}
+command_limits: {height_rate: 0.1, angle_rate: 0.4, linear_acceleration: 0.3}
+commands:
+  - {t: 0}                                                                  # stand
+  - {t: 1.0, gait: two_foot_stand, pitch: -0.7, trunk_height: 0.50}         # rear up, balance
+  - {t: 5.0, gait: two_foot_walk, pitch: -0.7, trunk_height: 0.50, forward: 0.15}  # walk
+  - {t: 9.0, gait: two_foot_stand, pitch: -0.7, trunk_height: 0.50}         # stop
+  - {t: 9.4, gait: stand, pitch: 0, trunk_height: 0.375}                    # down onto four feet

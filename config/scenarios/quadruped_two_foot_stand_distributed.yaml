@@ -1,0 +1,3 @@
+# The motion motions/quadruped_two_foot_stand.yaml under the controller
+# controllers/quadruped_distributed.yaml.
+include: [../motions/quadruped_two_foot_stand.yaml, ../controllers/quadruped_distributed.yaml]

@@ -1,0 +1,78 @@
+// The two-foot gaits (coordinator/gait.hpp): the front feet stay down while the weight shifts,
+// then are held up riding with the trunk; the hind feet alternate in two_foot_walk; a switch back
+// to four feet brings the front feet down onto the floor before they are in stance again.
+
+#include <gtest/gtest.h>
+
+#include "common/config/config.hpp"
+#include "common/rbd/model.hpp"
+#include "coordinator/gait.hpp"
+#include "test/fixtures/standing_state.hpp"
+
+namespace concord::test {
+namespace {
+
+using coordinator::ContactScheduler;
+using coordinator::ReferenceGenerator;
+
+const config::Config& quadruped() {
+  static const config::Config c = config::load(CONCORD_CONFIG_DIR "/aliengo.yaml");
+  return c;
+}
+
+TEST(TwoFootGait, FrontFeetUpAfterTheWeightShiftAndTheHindFeetAlternateWalking) {
+  config::GaitConfig gait = quadruped().gait;
+  gait.type = "two_foot_walk";
+  ContactScheduler s(gait, quadruped().robot.feet);  // FL FR RL RR
+  s.start(1.0, coordinator::kWeightShiftTime);
+  for (int f = 0; f < 4; ++f) EXPECT_TRUE(s.stance(f, 1.5)) << f;  // shifting the weight
+  const double up = 1.0 + coordinator::kWeightShiftTime;
+  EXPECT_TRUE(s.off(0, up) && s.off(1, up));
+  EXPECT_FALSE(s.off(2, up) || s.off(3, up));
+  int rl_only = 0, rr_only = 0, both_up = 0;
+  for (double t = up; t < up + 2.0; t += 0.005) {
+    EXPECT_FALSE(s.stance(0, t) || s.stance(1, t));
+    EXPECT_EQ(s.swing_phase(0, t), 0.0);
+    rl_only += s.stance(2, t) && !s.stance(3, t);
+    rr_only += s.stance(3, t) && !s.stance(2, t);
+    both_up += !s.stance(2, t) && !s.stance(3, t);
+  }
+  EXPECT_GT(rl_only, 0);
+  EXPECT_GT(rr_only, 0);
+  EXPECT_EQ(both_up, 0);  // duty 0.65 > 0.5: never both hind feet up
+  gait.type = "two_foot_stand";
+  ContactScheduler stand(gait, quadruped().robot.feet);
+  stand.start(0.0);
+  EXPECT_TRUE(stand.off(0, 0.0) && stand.stance(2, 5.0) && stand.stance(3, 5.0));
+}
+
+TEST(TwoFootGait, ReferencesHoldTheFrontFeetUpAndBringThemDownOnTheWayBack) {
+  const config::Config& c = quadruped();
+  const rbd::Model robot = rbd::build_model(c.robot.urdf);
+  ReferenceGenerator g(c, robot);
+  config::Scenario sc;
+  sc.config = c;
+  const control::RobotState st = standing_state(sc, robot);
+  const Eigen::VectorXd& q = st.q;
+  const Eigen::VectorXd& v = st.v;
+  g.set_gait("two_foot_stand", 0.0);
+  const double up = coordinator::kWeightShiftTime + 0.1;
+  const auto ref = g.make(up, q, v);
+  const auto feet = g.foot_positions(q);
+  for (const auto& s : ref) {
+    EXPECT_FALSE(s.contact[0] || s.contact[1]);
+    EXPECT_TRUE(s.contact[2] && s.contact[3]);
+    EXPECT_NEAR(s.nominal_force, robot.total_mass() * 9.81 / 2, 1e-9);
+    // Standing on two feet: the trunk's (x, y) over the hind feet.
+    EXPECT_NEAR(s.base_position.x(), 0.5 * (feet[2].x() + feet[3].x()), 1e-9);
+  }
+  g.set_gait("stand", 5.0);  // back onto four feet: the front feet come down first
+  const auto down = g.make(5.0, q, v);
+  EXPECT_FALSE(down.front().contact[0] || down.front().contact[1]);
+  EXPECT_TRUE(down.front().contact[2] && down.front().contact[3]);
+  const auto later = g.make(5.0 + coordinator::kLandingTime + 0.01, q, v);
+  for (int f = 0; f < 4; ++f) EXPECT_TRUE(later.front().contact[static_cast<std::size_t>(f)]) << f;
+}
+
+}  // namespace
+}  // namespace concord::test
