@@ -211,15 +211,8 @@ bool EndEffector::kinematics(const concord::robot_state_t& s) {
     ++mismatched_;
     return false;
   }
-  concord::rbd::VectorX q(model_.nq);
-  for (int i = 0; i < 3; ++i) q[i] = s.base_position[i];
-  double n = 0;
-  for (int i = 0; i < 4; ++i) n += s.base_quaternion[i] * s.base_quaternion[i];
-  n = std::sqrt(n);
-  if (!(n > 0) || !std::isfinite(n)) return false;
-  for (int i = 0; i < 4; ++i) q[3 + i] = s.base_quaternion[i] / n;
-  for (int i = 0; i < s.num_joints; ++i) q[7 + i] = s.q[static_cast<std::size_t>(i)];
-  if (!q.allFinite()) return false;
+  concord::rbd::VectorX q;
+  if (!state_configuration(s, model_.num_joints(), q)) return false;
   concord::rbd::forward_kinematics(model_, *data_, q);
   return true;
 }

@@ -60,21 +60,25 @@ const std::vector<std::string>& FeetKinematics::names() const {
   return impl_ ? impl_->names : none;
 }
 
-bool FeetKinematics::heights(const concord::robot_state_t& s, std::vector<double>& z,
-                             std::vector<double>& x) {
-  if (!impl_ || s.num_joints != impl_->model.num_joints() ||
-      s.q.size() != static_cast<std::size_t>(s.num_joints)) {
+bool state_configuration(const concord::robot_state_t& s, int num_joints,
+                         concord::rbd::VectorX& q) {
+  if (s.num_joints != num_joints || s.q.size() != static_cast<std::size_t>(num_joints))
     return false;
-  }
-  concord::rbd::VectorX q(impl_->model.nq);
+  q.resize(7 + num_joints);
   for (int i = 0; i < 3; ++i) q[i] = s.base_position[i];
   double n = 0;
   for (int i = 0; i < 4; ++i) n += s.base_quaternion[i] * s.base_quaternion[i];
   n = std::sqrt(n);
   if (!(n > 0) || !std::isfinite(n)) return false;
   for (int i = 0; i < 4; ++i) q[3 + i] = s.base_quaternion[i] / n;
-  for (int i = 0; i < s.num_joints; ++i) q[7 + i] = s.q[static_cast<std::size_t>(i)];
-  if (!q.allFinite()) return false;
+  for (int i = 0; i < num_joints; ++i) q[7 + i] = s.q[static_cast<std::size_t>(i)];
+  return q.allFinite();
+}
+
+bool FeetKinematics::heights(const concord::robot_state_t& s, std::vector<double>& z,
+                             std::vector<double>& x) {
+  concord::rbd::VectorX q;
+  if (!impl_ || !state_configuration(s, impl_->model.num_joints(), q)) return false;
   concord::rbd::forward_kinematics(impl_->model, *impl_->data, q);
   z.clear();
   x.clear();

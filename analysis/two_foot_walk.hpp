@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "analysis/log_reader.hpp"
+#include "common/rbd/spatial.hpp"
 
 namespace concord::analysis {
 
@@ -32,6 +33,11 @@ inline constexpr double kTwoFootFinalWindow = 0.5;      ///< s at the end of the
 inline constexpr double kTwoFootFinalHeight = 0.3748;   ///< m, trunk
 inline constexpr double kTwoFootFinalTolerance = 0.03;  ///< m
 inline constexpr double kTwoFootMaxRoll = 45.0;         ///< degrees: beyond, a fall
+
+/// The configuration [p, unit quaternion, joints] of a logged robot state for a model of
+/// num_joints joints (q resized); false when its joints are not num_joints or a value is not
+/// finite (the quaternion is normalized here: the log keeps what the simulator sent).
+bool state_configuration(const concord::robot_state_t& s, int num_joints, concord::rbd::VectorX& q);
 
 /// Forward kinematics of the feet of a robot config's model.
 class FeetKinematics {

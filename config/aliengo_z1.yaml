@@ -70,10 +70,11 @@ ocp:
     - {term: swing_foot, weight: [0, 0, 2000]}           # swing feet toward their trajectory (m)
     - {term: end_effector, weight: 1000}                 # in the trunk frame, toward its target (m)
     - {term: torque, weight: 1.0e-3, stages: running}   # toward 0 (N m)
-    - {term: contact_force, weight: 3.0e-3, stages: running}  # toward m g / n_stance (N): the
+    - {term: contact_force, weight: 5.0e-3, stages: running}  # toward m g / n_stance (N): the
       # arm puts the centre of mass 3 cm ahead, so the front feet carry about 9 N more than that
-      # each; pulled toward equal shares at the quadruped's 1e-2, the centralized stand leaned
-      # sideways and fell within 5 s (docs/motions.md, "Why the centralized arm robot could not stand")
+      # each; pulled toward equal shares at the quadruped's 1e-2 (or 7e-3), the centralized
+      # stand leaned sideways and fell (docs/motions.md, "Why the centralized arm robot could
+      # not stand"); lower, the distributed trot slows (0.254 m/s at 3e-3 for 0.3)
 
 gait:
   type: trot                               # stand | trot | pace | crawl

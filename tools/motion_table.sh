@@ -44,7 +44,7 @@ lines = [f"# Motions: measured ({each}, lockstep; `tools/motion_table.sh`)", "",
          "from 2 s after it to the end (DESIGN.md section 8; `concord_log_summary`'s tracking line).",
          "The gait switch and the pose are scored per segment instead: docs/motions.md. Fig. 1's",
          "motions by DESIGN.md section 8's own conditions (report.txt's spiral and two-foot lines).", "",
-         "| scenario | s | falls | command (fwd, lat m/s; yaw rad/s) | RMS error fwd / lat / yaw | mean fwd / lat / yaw | Fig. 1 conditions | tick median ms | ADMM it/tick | plot |",
+         "| scenario | wall s | falls | command (fwd, lat m/s; yaw rad/s) | RMS error fwd / lat / yaw | mean fwd / lat / yaw | Fig. 1 conditions | tick median ms | ADMM it/tick | plot |",
          "|---|---|---|---|---|---|---|---|---|---|"]
 
 def fig1(d):
