@@ -112,7 +112,9 @@ void ReferenceGenerator::set_gait(const std::string& type, double t) {
   const ContactScheduler before = scheduler_;
   gait_.type = type;
   scheduler_ = ContactScheduler(gait_, config_.robot.feet);
-  scheduler_.start(t, !before.holds_a_foot_up() ? kWeightShiftTime : 0.0);
+  // From four feet onto fewer, the weight shifts first; between four-foot gaits nothing waits.
+  const bool lifts = scheduler_.holds_a_foot_up() && !before.holds_a_foot_up();
+  scheduler_.start(t, lifts ? kWeightShiftTime : 0.0);
   // A foot held up comes down onto the floor first, before the new gait has it.
   for (int i = 0; i < scheduler_.num_feet(); ++i) {
     if (before.off(i, t) && !scheduler_.off(i, t)) landing_start_[i] = t;

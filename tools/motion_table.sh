@@ -3,17 +3,20 @@
 # and _distributed) under both controllers, lockstep, at full length, and writes the table of
 # DESIGN.md section 8's figures (falls, command tracking, tick time, ADMM iterations) into
 # docs/motions_table.md, each run's tracking plot beside it (docs/images/motions/<scenario>.png).
-# Each runs for its scenario's `duration` (10 s unless it says), or --duration S for all.
-# Usage: tools/motion_table.sh [--duration S] [--out FILE]
+# Each runs for its scenario's `duration` (10 s unless it says), or --duration S for all; --only
+# REGEX runs the scenarios it matches and replaces just their rows. Usage:
+# tools/motion_table.sh [--duration S] [--only REGEX] [--out FILE]
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 duration=
+only=
 out=$root/docs/motions_table.md
 while (($# > 0)); do
   case $1 in
     --duration) duration=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
-    --help|-h) sed -n '2,6p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --only) only=$2; shift 2 ;;
+    --help|-h) sed -n '2,8p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "motion_table.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -25,6 +28,7 @@ for motion_file in "$root"/config/motions/*.yaml; do
   for controller in centralized distributed; do
     scenario=${motion}_$controller
     [[ -f $root/config/scenarios/$scenario.yaml ]] || continue
+    [[ -z $only || $scenario =~ $only ]] || continue
     echo "motion_table.sh: $scenario${duration:+, $duration s}" >&2
     "$root/tools/launch.sh" --scenario "$scenario" ${duration:+--duration "$duration"} --lcm-url "$url" \
       --log-dir "$runs" >"$runs/$scenario.out" 2>&1 || echo "motion_table.sh: $scenario: launch failed" >&2
@@ -35,8 +39,8 @@ for motion_file in "$root"/config/motions/*.yaml; do
       cp "$(dirname "$json")/tracking.png" "$(dirname "$out")/images/motions/$scenario.png"
   done
 done
-python3 - "$out" "$duration" "${rows[@]}" <<'PY'
-import json, sys
+CONCORD_TABLE_ONLY=$only python3 - "$out" "$duration" "${rows[@]}" <<'PY'
+import json, os, sys
 out, duration, rows = sys.argv[1], sys.argv[2], sys.argv[3:]
 each = f"{duration} s each" if duration else "each for its scenario's duration"
 lines = [f"# Motions: measured ({each}, lockstep; `tools/motion_table.sh`)", "",
@@ -79,6 +83,10 @@ for row in rows:
     plot = f"[tracking](images/motions/{name}.png)"
     secs = f"{d.get('duration_s', float('nan')):.1f}"
     lines.append(f"| {name} | {secs} | {d['falls']} | {cmd} | {err} | {mean} | {fig1(d)} | {tick:.2f} | {admm:.2f} | {plot} |")
+if len(sys.argv) > 3 and os.environ.get("CONCORD_TABLE_ONLY"):  # --only: the other rows as they were
+    fresh = {l.split(" | ")[0]: l for l in lines if l.startswith("| ") and not l.startswith("| scenario")}
+    old = open(out).read().splitlines()
+    lines = [fresh.get(l.split(" | ")[0], l) for l in old]
 open(out, "w").write("\n".join(lines) + "\n")
 print("\n".join(lines))
 PY

@@ -74,5 +74,15 @@ TEST(TwoFootGait, ReferencesHoldTheFrontFeetUpAndBringThemDownOnTheWayBack) {
   for (int f = 0; f < 4; ++f) EXPECT_TRUE(later.front().contact[static_cast<std::size_t>(f)]) << f;
 }
 
+TEST(TwoFootGait, ASwitchBetweenFourFootGaitsDoesNotWait) {
+  const config::Config& c = quadruped();
+  const rbd::Model robot = rbd::build_model(c.robot.urdf);
+  ReferenceGenerator g(c, robot);
+  g.set_gait("stand", 0.0);
+  g.set_gait("trot", 1.0);  // trot offsets: FL 0, RR 0 start in stance, FR and RL at phase 0.5
+  const double t = 1.0 + 0.9 / c.gait.frequency;  // FL's phase 0.9: past the duty, in swing
+  EXPECT_FALSE(g.scheduler().stance(0, t));
+}
+
 }  // namespace
 }  // namespace concord::test
