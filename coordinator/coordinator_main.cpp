@@ -1,5 +1,6 @@
 // concord_coordinator: the MPC's coordinator as a process on LCM (thin main: the rules are in
 // tick_runner and coordinator, the LCM wiring in coordinator_node).
+#include <cstdio>
 #include <filesystem>
 
 #include "common/cli/cli.hpp"
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
   std::string scenario_path, url = lcmutil::lcm_url(), dispatch = "parallel", clock = "lockstep";
   bool quiet = false, list = false, print_config = false, print_duration = false, check = false;
   std::int64_t run_id = 0;
+  double real_time_factor = 1;
   cli::Parser cl("concord_coordinator", "--scenario FILE [options]",
                  "On every ROBOT_STATE: the references, each solver's admm_iterate_t "
                  "(ADMM_ITERATE_<NAME>), its\nanswer (SUBSYSTEM_SOLUTION_<NAME>) within the "
@@ -35,6 +37,9 @@ int main(int argc, char** argv) {
       .choice("--clock", clock, {"lockstep", "realtime"},
               "the simulator's clock, for the waits: lockstep (default; the scenario's\n"
               "solver_timeout and resend_period) or realtime (1.5 and 0.5 control periods)")
+      .option("--real-time-factor", real_time_factor, "F",
+              "realtime: the simulator's simulated seconds per wall-clock second (default 1);\n"
+              "the waits and the lateness rule scale with it")
       .flag("--quiet", quiet, "no start-up and progress lines")
       .flag("--list-solvers", list, "print the scenario's solver subsystems and exit")
       .flag("--print-config", print_config, "print the scenario's robot config file and exit")
@@ -60,16 +65,20 @@ int main(int argc, char** argv) {
     if (check) return 0;
     lcm::LCM lcm(url);
     if (!lcm.good()) throw std::runtime_error("cannot open LCM at " + url);
-    const coordinator::Deadlines deadlines = clock == "realtime"
-                                                 ? coordinator::Deadlines::realtime(scenario)
-                                                 : coordinator::Deadlines::lockstep(scenario);
+    const coordinator::Deadlines deadlines =
+        clock == "realtime" ? coordinator::Deadlines::realtime(scenario, real_time_factor)
+                            : coordinator::Deadlines::lockstep(scenario);
     coordinator::CoordinatorNode node(
         lcm, coordinator, coordinator::dispatch_from(dispatch), deadlines,
         {quiet ? nullptr : out, cli::line_printer(stderr, "concord_coordinator")}, run_id);
     node.set_stop_flag(&cli::stop_on_signals());
-    if (!quiet)
-      out("scenario " + scenario.name + ", " + dispatch + " dispatch, " + clock + " clock, LCM " +
-          url + ", run id " + std::to_string(run_id));
+    if (!quiet) {
+      char factor[48] = "";
+      if (clock == "realtime" && real_time_factor != 1)
+        std::snprintf(factor, sizeof factor, " (real-time factor %g)", real_time_factor);
+      out("scenario " + scenario.name + ", " + dispatch + " dispatch, " + clock + " clock" +
+          factor + ", LCM " + url + ", run id " + std::to_string(run_id));
+    }
     node.run();
     out(node.summary());
     return node.safe_stopped() ? kExitSafeStop : 0;

@@ -21,8 +21,11 @@ Deadlines Deadlines::lockstep(const config::Scenario& s) {
   return {s.solver_timeout, s.startup_timeout, s.resend_period, 0.0};
 }
 
-Deadlines Deadlines::realtime(const config::Scenario& s) {
-  const double period = 1.0 / s.mpc_rate;
+Deadlines Deadlines::realtime(const config::Scenario& s, double real_time_factor) {
+  if (!(std::isfinite(real_time_factor) && real_time_factor > 0))
+    throw std::invalid_argument("real-time factor " + std::to_string(real_time_factor) +
+                                ": must be > 0");
+  const double period = 1.0 / (s.mpc_rate * real_time_factor);
   return {1.5 * period, s.startup_timeout, 0.5 * period, period};
 }
 

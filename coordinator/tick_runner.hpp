@@ -49,11 +49,11 @@ struct Deadlines {
   double period = 0;
   /// Lockstep: the scenario's solver_timeout, startup_timeout and resend_period.
   static Deadlines lockstep(const config::Scenario& scenario);
-  /// Realtime: sized to the control period T = 1 / mpc_rate: answer 1.5 T, re-send 0.5 T (a lost
-  /// datagram costs a re-send, a lost re-send one tick's fallback; an answer a little late is
-  /// better than the plan, and the simulator applies the last command meanwhile); startup as in
-  /// lockstep; period T.
-  static Deadlines realtime(const config::Scenario& scenario);
+  /// Realtime: sized to the control period T = 1 / mpc_rate in wall-clock time, T / f at the
+  /// simulator's real-time factor f: answer 1.5 T, re-send 0.5 T (a lost datagram costs a
+  /// re-send, a lost re-send one tick's fallback; an answer a little late is better than the plan,
+  /// and the simulator applies the last command meanwhile); startup as in lockstep; period T.
+  static Deadlines realtime(const config::Scenario& scenario, double real_time_factor = 1);
 };
 
 class TickRunner {

@@ -12,7 +12,7 @@ namespace {
 cli::Parser make_parser(CommandLine& cl, std::string& clock) {
   cli::Parser p("concord_simulator",
                 "--config FILE [--clock lockstep|realtime] [--rate HZ]\n"
-                "                         [--duration S] [--deadline S]\n"
+                "                         [--duration S] [--real-time-factor F] [--deadline S]\n"
                 "                         [--hold-kp K] [--hold-kd K] [--command-timeout S]\n"
                 "                         [--viewer] [--lcm-url URL] [--run-id N] [--quiet]",
                 "Steps the robot's MuJoCo scene (config's robot.mjcf) at its timestep, publishes\n"
@@ -26,9 +26,13 @@ cli::Parser make_parser(CommandLine& cl, std::string& clock) {
       .option("--rate", cl.options.rate, "HZ", "control rate (default 100)")
       .option("--duration", cl.options.duration, "S",
               "simulated seconds to run; 0 runs until killed (default 0)")
+      .option("--real-time-factor", cl.options.real_time_factor, "F",
+              "realtime: simulated seconds per wall-clock second (default 1;\n"
+              "0.5 runs at half speed, every realtime wait twice as long)")
       .option("--deadline", cl.options.deadline, "S",
-              "realtime: command staleness before the safe stop (default 0.1:\n"
-              "ten control periods; a lost datagram or a slow tick is not a fault)")
+              "realtime: command staleness before the safe stop, in simulated\n"
+              "seconds (default 0.1: ten control periods; a lost datagram or a\n"
+              "slow tick is not a fault)")
       .option("--hold-kp", cl.options.hold_kp, "K",
               "posture hold before the first command and after a reset,\nN m/rad (default 200)")
       .option("--hold-kd", cl.options.hold_kd, "K", "its damping, N m s/rad (default 5)")

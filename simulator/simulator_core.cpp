@@ -65,6 +65,8 @@ SimulatorCore::SimulatorCore(MujocoPlant& plant, const SimulatorOptions& options
                format("--rate %g: must be a positive number of Hz", options_.rate));
   check_option(std::isfinite(options_.duration) && options_.duration >= 0,
                format("--duration %g: must be >= 0 s (0: until stopped)", options_.duration));
+  check_option(std::isfinite(options_.real_time_factor) && options_.real_time_factor > 0,
+               format("--real-time-factor %g: must be > 0", options_.real_time_factor));
   check_option(std::isfinite(options_.deadline) && options_.deadline > 0,
                format("--deadline %g: must be > 0 s", options_.deadline));
   const SafeStopOptions& ss = options_.safe_stop;

@@ -43,9 +43,14 @@ const char* to_string(Clock clock);
 
 struct SimulatorOptions {
   Clock clock = Clock::kLockstep;
-  double rate = 100;      ///< Hz, control rate: states published, commands expected
-  double duration = 0;    ///< s simulated; 0 runs until stopped
-  double deadline = 0.1;  ///< s wall clock, realtime: command staleness before the safe stop
+  double rate = 100;    ///< Hz, control rate: states published, commands expected
+  double duration = 0;  ///< s simulated; 0 runs until stopped
+  /// Realtime: simulated seconds per wall-clock second (1: real time; 0.5: half speed, so that a
+  /// slower machine keeps the control period; every realtime wait scales with it).
+  double real_time_factor = 1;
+  /// s of the realtime clock (wall clock times real_time_factor): command staleness before the
+  /// safe stop
+  double deadline = 0.1;
   /// Gains of the keyframe posture hold before the first command and after a reset (N m/rad,
   /// N m s/rad). The plant's own default (kp 20, kd 3) lets the trunk sink to 0.20 m in 0.5 s.
   double hold_kp = 200, hold_kd = 5;

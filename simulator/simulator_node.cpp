@@ -51,7 +51,9 @@ bool SimulatorNode::stopping() const {
   return frame_stop_ || (stop_ && stop_->load(std::memory_order_relaxed));
 }
 
-double SimulatorNode::wall_now() const { return clock::seconds_since(start_); }
+double SimulatorNode::clock_now() const {
+  return core_.options().real_time_factor * clock::seconds_since(start_);
+}
 
 void SimulatorNode::on_command(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
   concord::joint_command_t msg;
@@ -88,7 +90,7 @@ void SimulatorNode::on_command(const lcm::ReceiveBuffer* rbuf, const std::string
   }
   JointCommand command;
   messages::from_message(msg, command);
-  core_.apply(command, wall_now(), msg.tick);
+  core_.apply(command, clock_now(), msg.tick);
 }
 
 void SimulatorNode::on_control(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
@@ -244,7 +246,8 @@ int SimulatorNode::run_lockstep() {
 }
 
 int SimulatorNode::run_realtime() {
-  const double dt = core_.timestep();
+  // Wall-clock seconds per timestep: the timestep slowed (or sped up) by the real-time factor.
+  const double dt = core_.timestep() / core_.options().real_time_factor;
   const SteadyClock::duration period = seconds(core_.substeps() * dt);
   // The clock starts with the first command: the controller's cold first tick (seconds) must not
   // eat into the run.
@@ -266,7 +269,7 @@ int SimulatorNode::run_realtime() {
       if (behind_count_++ == 0) {
         char line[160];
         std::snprintf(line, sizeof(line),
-                      "running behind real time (%.0f ms late at t = %.3f s); continuing at the "
+                      "running behind its clock (%.0f ms late at t = %.3f s); continuing at the "
                       "pace the machine allows",
                       std::chrono::duration<double, std::milli>(now - due).count(),
                       core_.sim_time());
@@ -274,7 +277,7 @@ int SimulatorNode::run_realtime() {
       }
       t0 += now - due;  // do not race to catch up
     }
-    core_.check_deadline(wall_now());
+    core_.check_deadline(clock_now());
     if (core_.step()) publish_state();
     ++i;
     maybe_frame();

@@ -70,7 +70,8 @@ class SimulatorNode {
   void on_control(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
   void publish_state();
   bool stopping() const;
-  double wall_now() const;
+  /// s of the realtime clock: wall-clock seconds since the start times the real-time factor.
+  double clock_now() const;
   /// Handles messages until `until` (wall clock), or earlier once done() is true or a stop.
   void pump(SteadyClock::time_point until, const std::function<bool()>& done = {});
   /// Calls the frame callback when due; false when it asked to stop.

@@ -15,6 +15,7 @@ readonly drain=0.5          # s after the simulator's end, so that the last mess
 usage() {
   cat <<EOF
 usage: tools/launch.sh [--scenario NAME|FILE] [--duration S] [--clock lockstep|realtime]
+                       [--real-time-factor F]
                        [--lcm-url URL] [--log-dir DIR] [--grace S] [--viewer] [--pin-solvers]
                        [--linear-solver S] [--dispatch parallel|sequential] [--no-restart]
                        [--solver-netns NS] [--pictures] [--help]
@@ -28,6 +29,10 @@ summary.json, the timing report (report.txt, CSVs) and its plots (PNGs).
   --scenario NAME|FILE  config/scenarios/NAME.yaml, or a scenario file (default: quadruped_trot_distributed)
   --duration S          simulated seconds (default: the scenario's `duration`, else 10)
   --clock C             lockstep (wait for every command: deterministic; default) or realtime
+  --real-time-factor F  realtime: simulated seconds per wall-clock second (default 1); 0.5 runs
+                        at half speed, and every realtime wait (the coordinator's, the
+                        simulator's, --grace) is twice as long: a slower machine keeps the
+                        control period
   --lcm-url URL         default: \$LCM_DEFAULT_URL, else a port of its own,
                         udpm://239.255.76.67:PORT?ttl=0 with the first PORT from 7700 that no
                         live concord process uses (written to the run directory's lcm_url, where
@@ -37,8 +42,8 @@ summary.json, the timing report (report.txt, CSVs) and its plots (PNGs).
                         another run (a replayed log, another launch) are dropped as foreign
   --log-dir DIR         where run directories are made (default: <repo>/runs)
   --grace S             when the controller dies early (realtime) or commands the safe stop, keep
-                        the simulator (in its safe stop) and the logger running S more seconds
-                        (default: 3)
+                        the simulator (in its safe stop) and the logger running S more simulated
+                        seconds (default: 3)
   --viewer              open the simulator's MuJoCo window
   --pin-solvers         pin solver i to the i-th allowed CPU (modulo their number) with taskset, so
                         that each keeps its core (and its cache) when the solvers fit on the cores
@@ -78,6 +83,7 @@ clock=lockstep
 url=${LCM_DEFAULT_URL:-}
 log_dir=$root/runs
 grace=3
+real_time_factor=1
 viewer=0
 pin_solvers=0
 linear_solver=riccati
@@ -98,7 +104,7 @@ while (($# > 0)); do
     has_value=0
   fi
   case $opt in
-    --scenario | --duration | --clock | --lcm-url | --log-dir | --grace | --linear-solver | --dispatch | --solver-netns)
+    --scenario | --duration | --clock | --real-time-factor | --lcm-url | --log-dir | --grace | --linear-solver | --dispatch | --solver-netns)
       if ((!has_value)); then
         (($# > 0)) || die_usage "$opt needs a value"
         value=$1
@@ -118,6 +124,7 @@ while (($# > 0)); do
     --scenario) scenario=$value ;;
     --duration) duration=$value ;;
     --clock) clock=$value ;;
+    --real-time-factor) real_time_factor=$value ;;
     --lcm-url) url=$value ;;
     --log-dir) log_dir=$value ;;
     --grace) grace=$value ;;
@@ -135,6 +142,11 @@ if [[ -n $duration ]] && { ! is_number "$duration" || [[ $(awk -v d="$duration" 
   die_usage "--duration $duration: must be a number of seconds > 0"
 fi
 is_number "$grace" || die_usage "--grace $grace: must be a number of seconds >= 0"
+{ is_number "$real_time_factor" && [[ $(awk -v f="$real_time_factor" 'BEGIN { print (f > 0) }') == 1 ]]; } ||
+  die_usage "--real-time-factor $real_time_factor: must be a number > 0"
+# Wall-clock seconds of the grace: simulated seconds at the real-time factor (lockstep: 1).
+grace_wall=$grace
+[[ $clock == realtime ]] && grace_wall=$(awk -v g="$grace" -v f="$real_time_factor" 'BEGIN { print g / f }')
 [[ $clock == lockstep || $clock == realtime ]] || die_usage "--clock $clock: must be lockstep or realtime"
 [[ $linear_solver == riccati || $linear_solver == mumps-cached || $linear_solver == mumps ]] ||
   die_usage "--linear-solver $linear_solver: must be riccati, mumps-cached or mumps"
@@ -433,7 +445,7 @@ restart_solver() {
 
 died=
 say "run directory $run_dir"
-say "scenario $scenario_name ($scenario_file), ${#solvers[@]} solver(s): ${solvers[*]} ($linear_solver, $dispatch dispatch); $clock clock, ${duration} s; LCM $url, run id $run_id"
+say "scenario $scenario_name ($scenario_file), ${#solvers[@]} solver(s): ${solvers[*]} ($linear_solver, $dispatch dispatch); $clock clock$([[ $clock == realtime && $real_time_factor != 1 ]] && echo " at real-time factor $real_time_factor"), ${duration} s; LCM $url, run id $run_id"
 
 start lcm-logger lcm-logger.log lcm-logger --lcm-url="$url" "$run_dir/lcm.log"
 logger_pid=$started_pid
@@ -454,13 +466,13 @@ if [[ -z $died ]] && ((interrupts == 0)); then
     start_solver "$i"
     controller+=("$started_pid")
   done
-  start concord_coordinator coordinator.log "$coordinator_exe" --scenario "$scenario_file" --lcm-url "$url" --run-id "$run_id" --dispatch "$dispatch" --clock "$clock"
+  start concord_coordinator coordinator.log "$coordinator_exe" --scenario "$scenario_file" --lcm-url "$url" --run-id "$run_id" --dispatch "$dispatch" --clock "$clock" --real-time-factor "$real_time_factor"
   coordinator_pid=$started_pid
   controller+=("$started_pid")
   settle_or_death || died=$event_pid
 fi
 if [[ -z $died ]] && ((interrupts == 0)); then
-  sim_args=(--config "$config_file" --clock "$clock" --duration "$duration" --lcm-url "$url" --run-id "$run_id")
+  sim_args=(--config "$config_file" --clock "$clock" --real-time-factor "$real_time_factor" --duration "$duration" --lcm-url "$url" --run-id "$run_id")
   ((viewer)) && sim_args+=(--viewer)
   start concord_simulator simulator.log "$simulator_exe" "${sim_args[@]}"
   simulator_pid=$started_pid
@@ -482,8 +494,8 @@ elif [[ -n $died && $died == "$coordinator_pid" && ${exit_status[$died]} == 4 ]]
   say "the coordinator commanded the safe stop (see HEALTH in summary.txt) and exited"
   if [[ -n ${live[$simulator_pid]:-} && -n ${live[$logger_pid]:-} ]]; then
     stop "${controller[@]}"
-    say "recording the safe stop for up to $grace s"
-    wait_any "$grace" "$simulator_pid" "$logger_pid"
+    say "recording the safe stop for up to $grace_wall s"
+    wait_any "$grace_wall" "$simulator_pid" "$logger_pid"
   fi
   stop_all
 elif [[ -n $died ]]; then
@@ -494,8 +506,8 @@ elif [[ -n $died ]]; then
     # The controller is broken: stop it, and record for a while how the plant takes it (its
     # watchdog starts the safe stop when the commands stop).
     stop "${controller[@]}"
-    say "recording the simulator's reaction for up to $grace s"
-    wait_any "$grace" "$simulator_pid" "$logger_pid"
+    say "recording the simulator's reaction for up to $grace_wall s"
+    wait_any "$grace_wall" "$simulator_pid" "$logger_pid"
   fi
   stop_all
 else

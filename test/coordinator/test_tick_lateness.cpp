@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
+#include <stdexcept>
 
 #include "../fixtures/standing_state.hpp"
 #include "in_process/direct_link.hpp"
@@ -86,6 +88,27 @@ TEST(TickLateness, InLockstepNoTickIsLate) {
   }
   EXPECT_EQ(runner.late_ticks(), 0);
   EXPECT_FALSE(f.coordinator.safe_stop());
+}
+
+// At a real-time factor f every realtime wait is 1 / f times as long in wall-clock time: ticks
+// that were all late at 1 are on time at a factor that gives them a second each.
+TEST(TickLateness, ARealTimeFactorScalesTheWaitsAndThePeriod) {
+  LatenessFixture f;
+  const auto half = coordinator::Deadlines::realtime(f.scenario, 0.5);
+  EXPECT_DOUBLE_EQ(half.period, 2e-3);
+  EXPECT_DOUBLE_EQ(half.answer, 3e-3);
+  EXPECT_DOUBLE_EQ(half.resend, 1e-3);
+  EXPECT_THROW(coordinator::Deadlines::realtime(f.scenario, 0), std::invalid_argument);
+  EXPECT_THROW(coordinator::Deadlines::realtime(f.scenario, std::nan("")), std::invalid_argument);
+  coordinator::TickRunner runner(f.coordinator, *f.link, coordinator::Dispatch::kParallel,
+                                 coordinator::Deadlines::realtime(f.scenario, 1e-3));
+  control::RobotState state = test::standing_state(f.scenario, f.coordinator.robot());
+  for (std::int64_t n = 0; n < 20; ++n) {
+    state.time = 1e-3 * static_cast<double>(n);
+    runner.on_state(state, n);
+  }
+  EXPECT_EQ(runner.late_ticks(), 0);
+  EXPECT_FALSE(f.has(control::HealthKind::kLate));
 }
 
 }  // namespace

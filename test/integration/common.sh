@@ -11,6 +11,13 @@ export CONCORD_BUILD_DIR=$build
 # shellcheck disable=SC2034 # used by the scripts that source this file
 probe=$build/test/integration/integration_log_probe
 failures=0
+# The realtime fault tests run the simulator's clock at half speed (launch.sh --real-time-factor):
+# they test what a fault does, and a machine at half this one's speed, or one shared with other
+# work, must still keep the control period (at full speed a tick took 4.5 ms on one day and 9.4
+# ms on a CI machine, against 10 ms). CONCORD_TEST_REAL_TIME_FACTOR=1 runs them in real time.
+real_time_factor=${CONCORD_TEST_REAL_TIME_FACTOR:-0.5}
+# shellcheck disable=SC2034 # used by the scripts that source this file
+realtime=(--clock realtime --real-time-factor "$real_time_factor")
 
 note() { printf '%s: %s\n' "$test_name" "$*"; }
 fail() {

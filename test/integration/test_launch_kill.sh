@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Integration (DESIGN.md section 9): one process of the distributed quadruped trot (tools/launch.sh,
-# realtime clock, 8 s) killed with SIGKILL at a seeded random time 2-4 s after the simulator
-# started (the seed is printed; CONCORD_FAULT_SEED sets it). Usage: test_launch_kill.sh
+# realtime clock at common.sh's real-time factor, 8 s) killed with SIGKILL at a seeded random time
+# 2-4 simulated seconds after the simulator started (the seed is printed; CONCORD_FAULT_SEED sets it). Usage: test_launch_kill.sh
 # solver|coordinator|simulator|logger. Every branch: launch.sh finishes on its own and names the
 # dead process, the log is readable, no process is left. Then, per process:
 #   solver       restarted by launch.sh and rejoins (the gap in its answers shorter than plan_hold),
@@ -30,14 +30,16 @@ source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 require_build
 
 seed=${CONCORD_FAULT_SEED:-$(date +%s%N)}
+# Simulated seconds after the start, slept as wall-clock seconds at the real-time factor.
 kill_after=$(awk -v s="$seed" 'BEGIN { srand(s % 2147483647); printf "%.2f", 2 + 2 * rand() }')
-note "seed $seed: killing the $process ${kill_after} s after the simulator started"
+kill_sleep=$(awk -v t="$kill_after" -v f="$real_time_factor" 'BEGIN { printf "%.2f", t / f }')
+note "seed $seed: killing the $process about ${kill_after} s of simulated time (${kill_sleep} s) after the simulator started"
 duration=8
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/concord_$test_name.XXXXXX")
 trap kill_run_processes EXIT
 
 timeout --signal=TERM --kill-after=30 150 "$root/tools/launch.sh" --scenario quadruped_trot_distributed \
-  --duration "$duration" --clock realtime --lcm-url "$url" --log-dir "$tmp" >"$tmp/launch.out" 2>&1 &
+  --duration "$duration" "${realtime[@]}" --lcm-url "$url" --log-dir "$tmp" >"$tmp/launch.out" 2>&1 &
 launch=$!
 regex=$(url_regex)
 simulator=
@@ -48,7 +50,7 @@ for _ in $(seq 600); do # up to 60 s for the processes to start
   sleep 0.1
 done
 [[ -n $simulator ]] || fail "the simulator never started"
-sleep "$kill_after"
+sleep "$kill_sleep"
 case $process in
   solver) pattern="concord_solver.*--subsystem hind.*$regex" name='concord_solver\[hind\]' ;;
   coordinator) pattern="concord_coordinator.*$regex" name=concord_coordinator ;;

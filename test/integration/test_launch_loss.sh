@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Integration (DESIGN.md section 9): the distributed quadruped trot (tools/launch.sh, realtime
-# clock, 8 s) inside a network namespace that drops PERCENT % of every UDP datagram
+# clock at common.sh's real-time factor, 8 s) inside a network namespace that drops PERCENT % of every UDP datagram
 # (tools/lossy_netns.sh). Usage: test_launch_loss.sh PERCENT. Checks: the robot never falls; at
 # 1 % and 5 % it walks (forward > 1.5 m, no safe stop, exit 0); at 20 % it walks or comes to a safe
 # stop at rest on its belly (exit 0 or 4). Prints walking, fallbacks and the dropped counts. Skipped
@@ -27,7 +27,7 @@ require_root "network namespaces and nftables"
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/concord_$test_name.XXXXXX")
 trap kill_run_processes EXIT
 timeout --signal=TERM --kill-after=30 240 "$root/tools/lossy_netns.sh" --loss "$percent" -- \
-  "$root/tools/launch.sh" --scenario quadruped_trot_distributed --duration 8 --clock realtime \
+  "$root/tools/launch.sh" --scenario quadruped_trot_distributed --duration 8 "${realtime[@]}" \
   --lcm-url "$url" --log-dir "$tmp" >"$tmp/launch.out" 2>&1
 rc=$?
 sed 's/^/  | /' "$tmp/launch.out"

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Integration (DESIGN.md section 9, more than one host): the distributed quadruped trot (realtime,
-# 6 s) across two network namespaces (tools/two_hosts.sh): the solvers on "host B", the rest on
+# Integration (DESIGN.md section 9, more than one host): the distributed quadruped trot (realtime
+# at common.sh's real-time factor, 6 s) across two network namespaces (tools/two_hosts.sh): the solvers on "host B", the rest on
 # "host A". Usage: test_launch_two_hosts.sh direct|1|5 (a veth link, or a relay delaying 1 or 5 ms
 # each way). Checks: the solvers ran on host B; the robot never falls; over the direct link it
 # walks (exit 0, forward > 1.0 m, no safe stop). With a delay, which of the two defined outcomes
@@ -29,7 +29,7 @@ require_root "network namespaces"
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/concord_$test_name.XXXXXX")
 trap kill_run_processes EXIT
 timeout --signal=TERM --kill-after=30 240 "$root/tools/two_hosts.sh" --port "$port" "${delay[@]}" \
-  --scenario quadruped_trot_distributed --duration 6 --clock realtime --log-dir "$tmp" \
+  --scenario quadruped_trot_distributed --duration 6 "${realtime[@]}" --log-dir "$tmp" \
   >"$tmp/launch.out" 2>&1
 rc=$?
 sed 's/^/  | /' "$tmp/launch.out"

@@ -52,14 +52,31 @@ TEST(SimulatorCommandLine, Defaults) {
 }
 
 TEST(SimulatorCommandLine, EveryOption) {
-  const CommandLine cl =
-      parse({"--config=a.yaml", "--clock", "realtime", "--rate", "200", "--duration=2.5",
-             "--deadline", "0.2", "--hold-kp", "150", "--hold-kd", "6", "--command-timeout", "5",
-             "--viewer", "--lcm-url", "memq://", "--quiet"});
+  const CommandLine cl = parse({"--config=a.yaml",
+                                "--clock",
+                                "realtime",
+                                "--rate",
+                                "200",
+                                "--duration=2.5",
+                                "--real-time-factor",
+                                "0.5",
+                                "--deadline",
+                                "0.2",
+                                "--hold-kp",
+                                "150",
+                                "--hold-kd",
+                                "6",
+                                "--command-timeout",
+                                "5",
+                                "--viewer",
+                                "--lcm-url",
+                                "memq://",
+                                "--quiet"});
   EXPECT_EQ(cl.config, "a.yaml");
   EXPECT_EQ(cl.options.clock, Clock::kRealtime);
   EXPECT_EQ(cl.options.rate, 200);
   EXPECT_EQ(cl.options.duration, 2.5);
+  EXPECT_EQ(cl.options.real_time_factor, 0.5);
   EXPECT_EQ(cl.options.deadline, 0.2);
   EXPECT_EQ(cl.options.hold_kp, 150);
   EXPECT_EQ(cl.options.hold_kd, 6);
@@ -126,6 +143,9 @@ TEST_F(SimulatorCoreTest, OptionsOutOfRangeAreRejected) {
   o = {};
   o.duration = -1;
   rejects(o, "--duration");
+  o = {};
+  o.real_time_factor = 0;
+  rejects(o, "--real-time-factor 0");
   o = {};
   o.deadline = 0;
   rejects(o, "--deadline");

@@ -455,6 +455,21 @@ TEST_F(SimulatorNodeTest, RealtimeStartsWithTheFirstCommand) {
   EXPECT_GT(by_tick().rbegin()->second.base_position[2], 0.34);
 }
 
+// Realtime at a real-time factor of 0.5: the same ticks take twice the wall-clock time (a lower
+// bound: the clock sleeps to each timestep's due time).
+TEST_F(SimulatorNodeTest, RealtimeAtHalfSpeedTakesTwiceTheWallClockTime) {
+  options_.clock = Clock::kRealtime;
+  options_.real_time_factor = 0.5;
+  options_.duration = 0.3;
+  options_.quiet = true;
+  const auto start = clock::Steady::now();
+  ASSERT_EQ(run([](Peer& p, const concord::robot_state_t& s) { p.send(Peer::stand(s.tick)); }), 0);
+  const double wall = clock::seconds_since(start);
+  EXPECT_EQ(core_->tick(), 30);
+  EXPECT_EQ(count_events("safe stop"), 0);  // the 0.1 s deadline is in the slowed clock's seconds
+  EXPECT_GE(wall, 0.6);
+}
+
 // (d) A push of 100 N for 0.2 s moves the trunk; a reset brings it back to the keyframe, the
 // ticks and the sim time going on.
 TEST_F(SimulatorNodeTest, PushMovesTheTrunkAndResetBringsItBack) {
