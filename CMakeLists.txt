@@ -8,6 +8,11 @@ option(CONCORD_BUILD_TESTS "Build the ctest suite" ON)
 option(CONCORD_BUILD_BENCHMARKS "Build the benchmarks (never part of ctest)" ON)
 option(CONCORD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer; the unit and \
 component tests get the label sanitize (tools/test_sanitizers.sh)" OFF)
+option(CONCORD_NATIVE "Compile for this machine's instruction set (-march=native); tools/build.sh \
+turns it on for the local build" OFF)
+option(CONCORD_IPOPT_FREE_TIMERS "Define Ipopt::CpuTime() and Ipopt::SysTime() in the solver library \
+as returning 0, so that Ipopt's timers make no getrusage calls; Ipopt's max_cpu_time then never \
+triggers (the wall-clock budget stays; docs/ocp.md)" ON)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -36,8 +41,15 @@ if(CONCORD_SANITIZE)
   add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
 endif()
 
+if(CONCORD_NATIVE)
+  # Every target, as EIGEN_DONT_PARALLELIZE above: Eigen's alignment and vector types follow the
+  # instruction set, so translation units built with and without it must never be mixed.
+  add_compile_options(-march=native)
+endif()
+
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(ConcordDependencies)
+include(ConcordIpoptAlgorithm)
 include(ConcordWarnings)
 include(ConcordLcmTypes)
 include(ConcordTesting)

@@ -412,14 +412,18 @@ void summarize_pushes(const RunLog& run, const std::vector<const concord::robot_
     p.time = span.front()->sim_time;
     for (int d = 0; d < 3; ++d) p.force[d] = m.force[d];
     p.duration = m.duration;
-    const double yaw = yaw_of(*span.front());
-    const Eigen::Vector3d lateral(-std::sin(yaw), std::cos(yaw), 0);
-    const Eigen::Vector3d p0(span.front()->base_position[0], span.front()->base_position[1], 0);
     std::vector<std::pair<double, double>> velocity;  // (sim time, lateral velocity)
+    double drift = 0;  // m, the lateral velocity integrated (trapezoid) since the push
     for (const auto* st : span) {
-      const Eigen::Vector3d pos(st->base_position[0], st->base_position[1], 0);
-      p.max_lateral_drift = std::max(p.max_lateral_drift, std::abs((pos - p0).dot(lateral)));
-      velocity.emplace_back(st->sim_time, world_velocity(*st).dot(lateral));
+      // The robot's own lateral velocity (its heading now): a push that also turned the robot
+      // leaves it trotting forward along a new heading, which is not a lateral drift.
+      const double heading = yaw_of(*st);
+      const double v =
+          world_velocity(*st).dot(Eigen::Vector3d(-std::sin(heading), std::cos(heading), 0));
+      if (!velocity.empty())
+        drift += 0.5 * (v + velocity.back().second) * (st->sim_time - velocity.back().first);
+      p.max_lateral_drift = std::max(p.max_lateral_drift, std::abs(drift));
+      velocity.emplace_back(st->sim_time, v);
     }
     // The trailing one-cycle mean at each state from the push's end; recovered from the last
     // state after which every mean is within the bound.

@@ -140,12 +140,13 @@ struct RunSummary {
 
   /// A push on the trunk (SIM_CONTROL ACTION_PUSH, DESIGN.md section 8), against the robot from
   /// the push to the next one or the end of the log: lateral is along the heading frame's y axis
-  /// at the push.
+  /// of each state, so that a push that also turns the robot (it then trots on along its new
+  /// heading, as commanded) is not counted as drifting sideways.
   struct Push {
     double time = 0;               ///< s, sim time of the first robot state after it
     double force[3] = {0, 0, 0};   ///< N, world
     double duration = 0;           ///< s
-    double max_lateral_drift = 0;  ///< m, largest lateral displacement from where it began
+    double max_lateral_drift = 0;  ///< m, largest |integral of the lateral velocity| since it
     /// s from the push's end until the lateral velocity, averaged over the last kPushCycle s,
     /// stays within kPushSettled of zero; NaN if it never does.
     double recovery_time = std::nan("");

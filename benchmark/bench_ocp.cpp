@@ -1,7 +1,11 @@
 // Ipopt on the subsystem OCP: per-call time of a warm-started one-iteration call (one MPC tick)
 // split into our evaluation and the rest (Ipopt's per-call work, MUMPS), and a full solve from
-// cold, for the whole quadruped and its front half at the default horizon.
+// cold, for the whole quadruped and its front half at the default horizon. The variants (Ipopt
+// call x contact encoding x linear solver) run interleaved, call by call, each on its own copy of
+// the problem, so that all see the same machine load; the lean call is compared with the stock
+// ReOptimizeTNLP call of the same problem (same encoding and linear solver).
 // Run: build/benchmark/bench_ocp [--calls N] [--threads T] [--only quadruped/front]
+//      [--ipopt-call lean|stock]... [--contact-encoding constant|bounds]...
 //      [--linear-solver riccati|mumps-cached|mumps]... [--ipopt NAME VALUE]... [--evict-cache MB]
 //      [--value-only-trials] (docs/benchmarks.md; --help lists the options)
 // --evict-cache writes MB megabytes of other memory before every call: the caches a solver
@@ -64,7 +68,32 @@ void evict_caches() {
   ++round;
   for (std::size_t i = 0; i < g_evict.size(); i += 64) g_evict[i] = round;
 }
-std::vector<std::string> g_linear_solvers = {"riccati", "mumps-cached", "mumps"};
+std::vector<std::string> g_linear_solvers = {"riccati"};
+std::vector<std::string> g_calls = {"lean", "stock"};
+std::vector<std::string> g_encodings = {"constant", "bounds"};
+
+struct Variant {
+  std::string call, encoding, linear_solver;
+  std::string name() const { return call + "/" + encoding + "/" + linear_solver; }
+};
+
+/// The cross product of the calls, encodings and linear solvers asked for, without the
+/// combinations that do not exist (the lean call needs the constant encoding and a KKT solve of
+/// kkt_factor_cache.hpp).
+std::vector<Variant> variants() {
+  std::vector<Variant> out;
+  for (const auto& c : g_calls) {
+    for (const auto& e : g_encodings) {
+      for (const auto& ls : g_linear_solvers) {
+        const std::string base = ls.substr(0, ls.find(':'));
+        if (c == "lean" && (e != "constant" || base == "mumps" || !solver::lean_ipopt_available()))
+          continue;
+        out.push_back({c, e, ls});
+      }
+    }
+  }
+  return out;
+}
 
 /// "mumps-cached" or "mumps", optionally followed by MUMPS ICNTL settings: "mumps-cached:6=5,7=6".
 void set_linear_solver(const std::string& spec, solver::SolverOptions& o) {
@@ -139,14 +168,13 @@ void run(const config::Config& cfg, const std::string& name, int calls, int thre
     std::printf("  full solve from cold: median %.2f ms, %d iterations\n", 1e3 * percentile(t, 0.5),
                 iters);
   }
-  // The warm one-iteration call with the KKT analysis cached (the default) and with Ipopt's own
-  // MUMPS interface (analysis on every call), interleaved so that both see the same machine load.
-  // Each variant has its own copy of the problem: the evaluation skips stages unchanged since the
-  // problem's last evaluation, which must be its own solver's last point.
-  const std::vector<std::string>& solvers = g_linear_solvers;
+  // The warm one-iteration calls of every variant, interleaved so that all see the same machine
+  // load. Each variant has its own copy of the problem: the evaluation skips stages unchanged since
+  // the problem's last evaluation, which must be its own solver's last point.
+  const std::vector<Variant> solvers = variants();
   std::vector<std::unique_ptr<solver::OcpProblem>> problems;
   std::vector<std::unique_ptr<solver::SubsystemSolver>> s;
-  for (const auto& ls : solvers) {
+  for (const auto& variant : solvers) {
     problems.push_back(std::make_unique<solver::OcpProblem>(cfg, name, threads));
     solver::OcpProblem& copy = *problems.back();
     standing(copy);
@@ -154,7 +182,9 @@ void run(const config::Config& cfg, const std::string& name, int calls, int thre
     solver::SolverOptions rti;
     rti.extra = g_extra;
     rti.value_only_trials = g_value_only_trials;
-    set_linear_solver(ls, rti);
+    rti.ipopt_call = variant.call;
+    rti.contact_encoding = variant.encoding;
+    set_linear_solver(variant.linear_solver, rti);
     s.push_back(std::make_unique<solver::SubsystemSolver>(copy, rti));
   }
   std::vector<std::vector<double>> wall(solvers.size()), eval(solvers.size()),
@@ -174,10 +204,11 @@ void run(const config::Config& cfg, const std::string& name, int calls, int thre
       points[j] += r.evaluations;
     }
   }
+  std::vector<double> own(solvers.size(), 0);
   for (std::size_t j = 0; j < solvers.size(); ++j) {
     const double w50 = percentile(wall[j], 0.5), e50 = percentile(eval[j], 0.5);
-    std::printf("  one-iteration warm call, linear solver %s: median %.3f ms, p90 %.3f ms\n",
-                solvers[j].c_str(), 1e3 * w50, 1e3 * percentile(wall[j], 0.9));
+    std::printf("  one-iteration warm call, %s: median %.3f ms, p90 %.3f ms\n",
+                solvers[j].name().c_str(), 1e3 * w50, 1e3 * percentile(wall[j], 0.9));
     std::printf(
         "    evaluation (model, derivatives, assembly): median %.3f ms (%.0f %%), %.2f points "
         "per call\n",
@@ -192,14 +223,33 @@ void run(const config::Config& cfg, const std::string& name, int calls, int thre
         "    KKT factorization: median %.3f ms (%.0f %%); back-solves: median %.3f ms "
         "(%.0f %%)\n",
         1e3 * f50, 100 * f50 / w50, 1e3 * b50, 100 * b50 / w50);
-    std::printf("    Ipopt's own work (the rest): %.3f ms (%.0f %%)\n",
-                1e3 * (w50 - e50 - f50 - b50), 100 * (w50 - e50 - f50 - b50) / w50);
+    own[j] = w50 - e50 - f50 - b50;
+    std::printf("    Ipopt's own work (the rest): %.3f ms (%.0f %%)\n", 1e3 * own[j],
+                100 * own[j] / w50);
     std::printf("    %s", solver::kkt_summary(st).c_str());
     if (st.last_flops > 0) {
       std::printf("; last MUMPS factorization %.2f Mflop, %ld factor entries, %ld delayed pivots",
                   1e-6 * st.last_flops, st.last_factor_entries, st.last_delayed_pivots);
     }
     std::printf("\n");
+  }
+  // The lean call against the stock call of the same problem (same encoding and linear solver):
+  // the ratio of the medians, and of Ipopt's own work.
+  for (std::size_t j = 0; j < solvers.size(); ++j) {
+    if (solvers[j].call != "lean") continue;
+    for (std::size_t i = 0; i < solvers.size(); ++i) {
+      if (solvers[i].call != "stock" || solvers[i].encoding != solvers[j].encoding ||
+          solvers[i].linear_solver != solvers[j].linear_solver)
+        continue;
+      const double lean = percentile(wall[j], 0.5), stock = percentile(wall[i], 0.5);
+      std::printf("  lean / stock (%s/%s): call %.3f / %.3f ms = %.2f", solvers[j].encoding.c_str(),
+                  solvers[j].linear_solver.c_str(), 1e3 * lean, 1e3 * stock, lean / stock);
+      if (own[i] > 0) {
+        std::printf("; Ipopt's own work %.3f / %.3f ms = %.2f", 1e3 * own[j], 1e3 * own[i],
+                    own[j] / own[i]);
+      }
+      std::printf("\n");
+    }
   }
 }
 
@@ -209,7 +259,7 @@ int main(int argc, char** argv) {
   int calls = 200, threads = 1;
   std::string only;  // --only ROBOT/SUBSYSTEM, e.g. quadruped/front (for profiling one problem)
   double evict_mb = 0;
-  std::vector<std::string> linear_solvers, ipopt;
+  std::vector<std::string> linear_solvers, ipopt, calls_list, encodings;
   cli::Parser parser("bench_ocp", "[options]",
                      "One Ipopt call on the subsystem OCP: per-call time of warm-started "
                      "one-iteration calls and a\nfull solve from cold, per problem and linear "
@@ -219,8 +269,13 @@ int main(int argc, char** argv) {
       .option("--only", only, "ROBOT/SUBSYSTEM",
               "one problem only: quadruped/whole, quadruped/front, arm/whole,\narm/front or "
               "arm/arm")
+      .list("--ipopt-call", calls_list, "CALL",
+            "lean or stock (SolverOptions::ipopt_call); repeatable\n(default: both; lean only "
+            "where built)")
+      .list("--contact-encoding", encodings, "ENCODING",
+            "constant or bounds (SolverOptions::contact_encoding);\nrepeatable (default: both)")
       .list("--linear-solver", linear_solvers, "SOLVER",
-            "riccati, mumps-cached[:ICNTL=V,...] or mumps; repeatable\n(default: all three)")
+            "riccati, mumps-cached[:ICNTL=V,...] or mumps; repeatable\n(default: riccati)")
       .list("--ipopt", ipopt, "NAME VALUE", "an Ipopt option for every call; repeatable", 2)
       .option("--evict-cache", evict_mb, "MB",
               "write MB megabytes of other memory before every call, > 0 and <= 4096")
@@ -238,11 +293,21 @@ int main(int argc, char** argv) {
     g_evict.assign(static_cast<std::size_t>(evict_mb * (1 << 20)), 0);
   }
   if (!linear_solvers.empty()) g_linear_solvers = linear_solvers;
+  if (!calls_list.empty()) g_calls = calls_list;
+  if (!encodings.empty()) g_encodings = encodings;
+  if (variants().empty()) {
+    std::fprintf(stderr,
+                 "bench_ocp: no variant to run (the lean call needs the constant "
+                 "encoding, a linear solver other than mumps and a build with it)\n");
+    return 2;
+  }
   for (std::size_t i = 0; i + 1 < ipopt.size(); i += 2)
     g_extra.emplace_back(ipopt[i], ipopt[i + 1]);
   const auto cfg = config::load(std::string(CONCORD_CONFIG_DIR) + "/aliengo.yaml");
   const auto arm = config::load(std::string(CONCORD_CONFIG_DIR) + "/aliengo_z1.yaml");
-  std::printf("bench_ocp: %d warm calls per problem, %d evaluation thread(s)", calls, threads);
+  std::printf(
+      "bench_ocp: %d warm calls per problem, %d evaluation thread(s); Ipopt's CPU timers %s", calls,
+      threads, solver::ipopt_timers_free() ? "free (ipopt_timers.cpp)" : "Ipopt's");
   if (!g_evict.empty()) {
     std::printf(", %.1f MB written before every call",
                 static_cast<double>(g_evict.size()) / (1 << 20));

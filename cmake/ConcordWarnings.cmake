@@ -7,6 +7,15 @@ function(concord_warnings target)
     # on in the normal build, which is where it means something.
     target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
   endif()
+  if(CONCORD_NATIVE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # With AVX (-march=native), GCC 12 flags Eigen's vectorized assignment of a 3-vector into a
+    # dynamic vector's segment (solver/cost_terms.cpp) as reading 32 bytes of a 24-byte object:
+    # the packet loop it sees never runs for 3 elements (a known false positive of GCC 12 with
+    # Eigen 3.4); and, as under the sanitizers, its flow analysis reports fixed-size Eigen vectors
+    # assigned in a loop's first pass as maybe uninitialized (test/coordinator/test_admm_update.cpp).
+    # Both warnings stay on in the default build, where they mean something.
+    target_compile_options(${target} PRIVATE -Wno-array-bounds -Wno-maybe-uninitialized)
+  endif()
   if(CONCORD_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()

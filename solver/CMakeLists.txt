@@ -8,6 +8,27 @@ target_link_libraries(concord_ocp PUBLIC concord_control concord_rbd concord_con
                       concord::ipopt PRIVATE concord::mumps OpenMP::OpenMP_CXX)
 concord_warnings(concord_ocp)
 
+# Ipopt's CPU-time functions, defined here (ipopt_timers.cpp says why). SubsystemSolver calls
+# ipopt_timers_free(), so every executable that runs Ipopt through it links this object from the
+# static library; the linker exports the two symbols from the executable because libipopt's
+# dynamic symbol table has them, and the option below makes sure of it.
+if(CONCORD_IPOPT_FREE_TIMERS)
+  target_sources(concord_ocp PRIVATE ipopt_timers.cpp)
+  target_link_options(concord_ocp INTERFACE "LINKER:--export-dynamic-symbol=_ZN5Ipopt7CpuTimeEv"
+                      "LINKER:--export-dynamic-symbol=_ZN5Ipopt7SysTimeEv")
+else()
+  target_sources(concord_ocp PRIVATE ipopt_timers_stock.cpp)
+endif()
+
+# The lean Ipopt call (lean_ipopt.hpp), with the algorithm-level headers of the installed Ipopt
+# (cmake/ConcordIpoptAlgorithm.cmake); without them, the stock ReOptimizeTNLP path only.
+if(CONCORD_HAVE_IPOPT_ALGORITHM)
+  target_sources(concord_ocp PRIVATE lean_ipopt.cpp)
+  target_link_libraries(concord_ocp PRIVATE concord::ipopt_algorithm)
+else()
+  target_sources(concord_ocp PRIVATE lean_ipopt_unavailable.cpp)
+endif()
+
 add_library(concord_solver_node solver_node.cpp)
 target_link_libraries(concord_solver_node PUBLIC concord_ocp concord_messages concord::lcm_util
                       concord::lcm PRIVATE concord_clock)

@@ -130,6 +130,8 @@ class Torque final : public ConfiguredTerm {
 // --- Feet and end effector ---
 
 /// Each stance foot's force toward (0, 0, m g / n_stance), each swing foot's toward 0 (N); k < N.
+/// A swing foot's placeholder (ContactEncoding::kConstantStructure) toward its own value, where
+/// its no-slip rows hold it: it costs nothing, as the fixed zero force of the bounds encoding.
 class ContactForce final : public ConfiguredTerm {
  public:
   explicit ContactForce(const config::CostTermConfig& c) : ConfiguredTerm(c, false) {}
@@ -138,8 +140,10 @@ class ContactForce final : public ConfiguredTerm {
     return k < p.num_stages() ? 3 * p.num_feet() : 0;
   }
   void residual(const StagePoint& s, Residual& out, bool derivatives) const override {
+    const bool placeholders = s.problem.contact_encoding() == ContactEncoding::kConstantStructure;
     select(s, s.problem.idx_lambda(s.k), 3 * s.problem.num_feet(), out, derivatives, [&](int i) {
       const bool stance = s.reference.contact[s.problem.robot_foot(i / 3)];
+      if (!stance && placeholders) return s.problem.placeholder_force(s.k)[i % 3];
       return (stance && i % 3 == 2) ? s.reference.nominal_force : 0.0;
     });
   }

@@ -155,15 +155,49 @@ class IpoptTnlp : public Ipopt::TNLP {
   VectorX last_x_;
 };
 
+SolverOptions resolved(SolverOptions o) {
+  if (o.ipopt_call.empty()) {
+    o.ipopt_call = lean_ipopt_available() && o.linear_solver != "mumps" ? "lean" : "stock";
+  }
+  if (o.ipopt_call != "lean" && o.ipopt_call != "stock") {
+    throw std::invalid_argument("unknown ipopt_call '" + o.ipopt_call + "' (lean or stock)");
+  }
+  if (o.contact_encoding.empty())
+    o.contact_encoding = o.ipopt_call == "lean" ? "constant" : "bounds";
+  if (o.contact_encoding != "constant" && o.contact_encoding != "bounds") {
+    throw std::invalid_argument("unknown contact_encoding '" + o.contact_encoding +
+                                "' (constant or bounds)");
+  }
+  if (o.ipopt_call == "lean") {
+    if (!lean_ipopt_available()) {
+      throw std::invalid_argument(
+          "ipopt_call lean: this build has no lean Ipopt call (no Ipopt algorithm headers at "
+          "configure time: tools/setup.sh fetches them)");
+    }
+    if (o.contact_encoding != "constant") {
+      throw std::invalid_argument("ipopt_call lean needs contact_encoding constant");
+    }
+    if (o.linear_solver == "mumps") {
+      throw std::invalid_argument("ipopt_call lean needs linear_solver riccati or mumps-cached");
+    }
+  }
+  return o;
+}
+
 SubsystemSolver::SubsystemSolver(OcpProblem& problem, const SolverOptions& options)
     : problem_(problem),
       admm_(add_admm_terms(problem)),
       warm_start_(problem),
-      options_(options),
+      options_(resolved(options)),
       app_(IpoptApplicationFactory()),
       tnlp_(new IpoptTnlp(problem, options.value_only_trials)),
       kkt_cache_(options.kkt_cache_capacity, options.mumps_icntl,
                  options.linear_solver == "riccati") {
+  problem_.set_contact_encoding(options_.contact_encoding == "constant"
+                                    ? ContactEncoding::kConstantStructure
+                                    : ContactEncoding::kBounds);
+  // Links solver/ipopt_timers.cpp into every executable that runs Ipopt through this class.
+  timers_free_ = ipopt_timers_free();
   auto o = app_->Options();
   o->SetStringValue("sb", "yes");  // no banner
   o->SetIntegerValue("print_level", options.print_level);
@@ -216,6 +250,7 @@ SubsystemSolver::SubsystemSolver(OcpProblem& problem, const SolverOptions& optio
   if (app_->Initialize("") != Ipopt::Solve_Succeeded) {
     throw std::runtime_error("Ipopt failed to initialize");
   }
+  if (options_.ipopt_call == "lean") lean_ = std::make_unique<LeanIpopt>(app_, tnlp_);
 }
 
 SubsystemSolver::~SubsystemSolver() = default;
@@ -237,6 +272,18 @@ void SubsystemSolver::warm_start_from(const VectorX& x) {
   tnlp_->has_solution_ = true;
 }
 
+void SubsystemSolver::warm_start_from(const SubsystemSolver& other) {
+  const IpoptTnlp& o = *other.tnlp_;
+  if (o.x_.size() != tnlp_->x_.size() || o.lambda_.size() != tnlp_->lambda_.size()) {
+    throw std::invalid_argument("warm_start_from: the other solver's problem has another layout");
+  }
+  tnlp_->x_ = o.x_;
+  tnlp_->z_l_ = o.z_l_;
+  tnlp_->z_u_ = o.z_u_;
+  tnlp_->lambda_ = o.lambda_;
+  tnlp_->has_solution_ = o.has_solution_;
+}
+
 const VectorX& SubsystemSolver::x() const { return tnlp_->x_; }
 VectorX& SubsystemSolver::mutable_x() { return tnlp_->x_; }
 const VectorX& SubsystemSolver::constraint_multipliers() const { return tnlp_->lambda_; }
@@ -252,17 +299,25 @@ SolveResult SubsystemSolver::solve() {
     t.lambda_.setZero();
   }
   warm_start_.prepare(t.x_, t.z_l_, t.z_u_, t.lambda_);
-  app_->Options()->SetStringValue("warm_start_init_point", cold ? "no" : "yes");
   t.begin_call(options_.time_budget);
   const auto t0 = Clock::now();
   const KktFactorCache::Activation active_cache(kkt_cache_);
   if (kkt_cache_.uses_riccati()) {
-    kkt_layout_ = kkt_stage_layout(problem_);
+    // With the constant-structure encoding the layout never changes (only x_0's values do).
+    const bool constant = problem_.contact_encoding() == ContactEncoding::kConstantStructure;
+    if (!constant || first_call_) kkt_layout_ = kkt_stage_layout(problem_);
     kkt_cache_.set_stage_layout(&kkt_layout_);
   }
-  const Ipopt::ApplicationReturnStatus status =
-      first_call_ ? app_->OptimizeTNLP(tnlp_) : app_->ReOptimizeTNLP(tnlp_);
+  Ipopt::ApplicationReturnStatus status;
+  const long raised_before = kkt_cache_.stats().raised_pivot_tolerance;
+  if (lean_) {
+    status = lean_->optimize(!cold, last_call_raised_pivot_tolerance_);
+  } else {
+    app_->Options()->SetStringValue("warm_start_init_point", cold ? "no" : "yes");
+    status = first_call_ ? app_->OptimizeTNLP(tnlp_) : app_->ReOptimizeTNLP(tnlp_);
+  }
   first_call_ = false;
+  last_call_raised_pivot_tolerance_ = kkt_cache_.stats().raised_pivot_tolerance != raised_before;
   SolveResult r;
   r.wall_time = seconds_since(t0);
   r.status = status;

@@ -1,6 +1,7 @@
 #pragma once
 // Ipopt on one OcpProblem: one IpoptApplication and one TNLP for the solver's lifetime, the first
-// call cold, every later call warm-started (primal and all multipliers) through ReOptimizeTNLP.
+// call cold, every later call warm-started (primal and all multipliers): through the lean call
+// (lean_ipopt.hpp: Ipopt's algorithm objects kept) where the build has it, else ReOptimizeTNLP.
 // Two uses: solve to tolerance, or a fixed number of iterations per call (one, for ADMM).
 
 #include <IpIpoptApplication.hpp>
@@ -10,6 +11,7 @@
 
 #include "solver/admm_terms.hpp"
 #include "solver/kkt_factor_cache.hpp"
+#include "solver/lean_ipopt.hpp"
 #include "solver/ocp.hpp"
 #include "solver/warm_start.hpp"
 
@@ -40,7 +42,20 @@ struct SolverOptions {
   std::vector<std::pair<int, int>> mumps_icntl;
   /// Any further Ipopt options, name -> value (parsed as integer, number or string, in that order).
   std::vector<std::pair<std::string, std::string>> extra;
+  /// How each call runs Ipopt: "lean" (lean_ipopt.hpp: the algorithm objects kept, each call one
+  /// run of Ipopt's iteration from the warm start; needs a build with the algorithm headers and the
+  /// "constant" contact encoding), "stock" (ReOptimizeTNLP, everything re-initialized), or empty:
+  /// lean where the build has it (lean_ipopt_available()) and linear_solver is not "mumps".
+  std::string ipopt_call;
+  /// The contact encoding (ocp.hpp, ContactEncoding): "constant" (kConstantStructure), "bounds"
+  /// (kBounds), or empty: constant with the lean call, bounds with the stock one.
+  std::string contact_encoding;
 };
+
+/// The options with ipopt_call and contact_encoding resolved (never empty); throws
+/// std::invalid_argument on an unknown value, "lean" in a build without it, or "lean" with the
+/// "bounds" encoding or Ipopt's own MUMPS interface.
+SolverOptions resolved(SolverOptions options);
 
 struct SolveResult {
   int status = 0;  ///< Ipopt::ApplicationReturnStatus
@@ -74,6 +89,9 @@ class SubsystemSolver {
   void reset();
   /// The next solve starts warm from x (multipliers zero), e.g. from another solver's solution.
   void warm_start_from(const VectorX& x);
+  /// The next solve starts warm from other's last iterate, its multipliers included (other's
+  /// problem must have this one's layout).
+  void warm_start_from(const SubsystemSolver& other);
   /// The last iterate (all variables) and its multipliers.
   const VectorX& x() const;
   VectorX& mutable_x();
@@ -84,6 +102,8 @@ class SubsystemSolver {
   AdmmTerms& admm() { return admm_; }
   /// The KKT pattern cache's counters (all zero with linear_solver "mumps").
   const KktFactorCacheStats& kkt_cache_stats() const { return kkt_cache_.stats(); }
+  /// The lean call, null with ipopt_call "stock".
+  const LeanIpopt* lean_call() const { return lean_.get(); }
 
  private:
   OcpProblem& problem_;
@@ -93,8 +113,11 @@ class SubsystemSolver {
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app_;
   Ipopt::SmartPtr<IpoptTnlp> tnlp_;
   KktFactorCache kkt_cache_;
-  KktStageLayout kkt_layout_;  // of the current call's KKT systems (riccati)
+  KktStageLayout kkt_layout_;                      // of the current call's KKT systems (riccati)
+  std::unique_ptr<LeanIpopt> lean_;                // with ipopt_call "lean"
+  bool last_call_raised_pivot_tolerance_ = false;  // Ipopt asked for a more accurate solve
   bool first_call_ = true;
+  bool timers_free_ = false;  // ipopt_timers_free()
 };
 
 /// The stage layout of Ipopt's KKT systems for the problem's current bounds, by Ipopt 3.11's rules
@@ -103,5 +126,13 @@ KktStageLayout kkt_stage_layout(const OcpProblem& problem);
 
 /// Ipopt's status as text, e.g. "Maximum_Iterations_Exceeded".
 std::string status_name(int status);
+
+/// True when this build defines Ipopt's CPU-time functions as returning 0
+/// (CONCORD_IPOPT_FREE_TIMERS, solver/ipopt_timers.cpp): Ipopt's timers then make no system calls,
+/// and its max_cpu_time never triggers.
+bool ipopt_timers_free();
+/// True when this build has the lean Ipopt call (the algorithm-level headers of the installed
+/// Ipopt were found at configure time: cmake/ConcordIpoptAlgorithm.cmake).
+bool lean_ipopt_available();
 
 }  // namespace concord::solver

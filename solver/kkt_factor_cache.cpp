@@ -236,6 +236,7 @@ int KktFactorCache::factorize(int handle, int n, int nz, const double* values,
   const ScopedTimer timer(&stats_.factorize_seconds);
   *rank = n;
   ++stats_.factorizations;
+  if (pivot_tolerance > kInitialPivotTolerance) ++stats_.raised_pivot_tolerance;
   p->riccati_factors = false;
   if (p->riccati) {
     if (pivot_tolerance > kInitialPivotTolerance) {

@@ -29,7 +29,10 @@ struct KktFactorCacheStats {
   long analyses = 0;        ///< MUMPS analyses (at a pattern's first MUMPS factorization)
   long reuses = 0;          ///< Ipopt calls that found their pattern in the cache
   long factorizations = 0;  ///< numeric factorizations (including retries for wrong inertia)
-  long evictions = 0;       ///< patterns dropped because the cache was full
+  /// Of those, with a pivot tolerance Ipopt raised above kInitialPivotTolerance (after an
+  /// inaccurate solve; the lean call then re-initializes the linear solver, lean_ipopt.hpp).
+  long raised_pivot_tolerance = 0;
+  long evictions = 0;  ///< patterns dropped because the cache was full
   // Of the last MUMPS factorization (its RINFOG(3), INFOG(9), INFOG(13)):
   double last_flops = 0;         ///< floating-point operations of the elimination
   long last_factor_entries = 0;  ///< entries of the factors

@@ -108,6 +108,7 @@ struct OcpProblem::StageCache {
   // The stage's own variables at the last evaluation, and what was computed there: 0 nothing,
   // 1 values, 2 values and derivatives (see evaluate_stage).
   VectorX input;
+  unsigned contact_mask = 0;  // the stance feet (bit i: foot i) when the forces depend on them
   bool input_valid = false;
   int level = 0;
 };
@@ -241,6 +242,21 @@ double OcpProblem::stage_weight(int k) const {
 
 OcpProblem::~OcpProblem() = default;
 
+void OcpProblem::set_contact_encoding(ContactEncoding encoding) {
+  if (encoding == encoding_) return;
+  encoding_ = encoding;
+  int count = 0;
+  emit_jacobian([&](int, int, double) { ++count; });
+  nnz_jac_ = count;
+  jac_.setZero(nnz_jac_);
+  for (auto& c : cache_) c->input_valid = false;  // the dynamics' forces follow the encoding
+}
+
+Vector3 OcpProblem::placeholder_force(int k) const {
+  // Well inside the pyramid (its apex is where the Newton step degenerates, docs/ocp.md).
+  return Vector3(0, 0, std::max(ref_[k].nominal_force, 1.0));
+}
+
 void OcpProblem::set_initial_state(const VectorX& q, const VectorX& v) {
   if (q.size() != nq_ || v.size() != nv_) {
     throw std::invalid_argument("subsystem '" + sub_.name + "': initial state has sizes " +
@@ -310,7 +326,10 @@ void OcpProblem::bounds(double* x_l, double* x_u, double* g_l, double* g_u) cons
     const int off = constraint_offset(k);
     for (int r = 0; r < nv_ + nq_; ++r) g_l[off + r] = g_u[off + r] = 0.0;
     for (int i = 0; i < nf_; ++i) {
-      const bool stance = ref_[k].contact[foot_robot_index_[i]];
+      // The constant-structure encoding: every foot keeps the stance bounds and rows; a swing
+      // foot's no-slip rows hold its placeholder force instead (fill_constraints).
+      const bool stance =
+          ref_[k].contact[foot_robot_index_[i]] || encoding_ == ContactEncoding::kConstantStructure;
       const int il = idx_lambda(k) + 3 * i;
       for (int d = 0; d < 3; ++d) {
         x_l[il + d] = stance ? (d == 2 ? 0.0 : -mu * fmax) : 0.0;
@@ -352,7 +371,10 @@ void OcpProblem::emit_jacobian(Emit&& emit) const {
       if (r >= 6) emit(off + r, idx_tau(k) + r - 6, -dt);
       for (int i = 0; i < nf_; ++i) {
         if (!foot_chain_v_[i][r]) continue;
-        for (int d = 0; d < 3; ++d) emit(off + r, idx_lambda(k) + 3 * i + d, -dt * c.Jc[i](d, r));
+        const double acts = placeholder(k, i) ? 0.0 : 1.0;  // a placeholder is not a force
+        for (int d = 0; d < 3; ++d) {
+          emit(off + r, idx_lambda(k) + 3 * i + d, -acts * dt * c.Jc[i](d, r));
+        }
       }
       if (r < nw_) emit(off + r, idx_wrench(k) + r, -dt);
     }
@@ -383,17 +405,22 @@ void OcpProblem::emit_jacobian(Emit&& emit) const {
         emit(of + 4 * i + r, il + 2, -mu);
       }
     }
-    // No slip: the stance foot's velocity at (q_k, v_{k+1}) is zero.
+    // No slip: the stance foot's velocity at (q_k, v_{k+1}) is zero. With the constant-structure
+    // encoding the rows also have entries on the foot's force, for a swing foot's placeholder
+    // (force - placeholder_force = 0, its velocity entries then zero).
     const int os = of + 4 * nf_;
+    const bool constant = encoding_ == ContactEncoding::kConstantStructure;
     for (int i = 0; i < nf_; ++i) {
+      const double moving = placeholder(k, i) ? 0.0 : 1.0;
       for (int d = 0; d < 3; ++d) {
         for (int col = 0; col < nq_; ++col) {
           if (col < 7 || foot_chain_v_[i][col - 1])
-            emit(os + 3 * i + d, iq + col, c.slip_qc[i](d, col));
+            emit(os + 3 * i + d, iq + col, moving * c.slip_qc[i](d, col));
         }
         for (int col = 0; col < nv_; ++col) {
-          if (foot_chain_v_[i][col]) emit(os + 3 * i + d, ivn + col, c.Jc[i](d, col));
+          if (foot_chain_v_[i][col]) emit(os + 3 * i + d, ivn + col, moving * c.Jc[i](d, col));
         }
+        if (constant) emit(os + 3 * i + d, idx_lambda(k) + 3 * i + d, 1.0 - moving);
       }
     }
   }
@@ -454,6 +481,13 @@ bool OcpProblem::stage_inputs_unchanged(int k, const double* x) {
     take(idx_tau(k), nj_);
     take(idx_lambda(k), 3 * nf_);
     if (nw_ > 0) take(idx_wrench(k), nw_);
+    // With placeholders the dynamics' forces depend on the contacts too.
+    unsigned mask = 0;
+    for (int i = 0; i < nf_; ++i) mask |= placeholder(k, i) ? 0u : (1u << i);
+    if (mask != c.contact_mask) {
+      same = false;
+      c.contact_mask = mask;
+    }
   }
   c.input_valid = true;
   return same;
@@ -480,7 +514,10 @@ void OcpProblem::evaluate_stage(int k, const double* x, bool derivatives) {
     const double dt = dt_[k];
     const Eigen::Map<const VectorX> v(x + idx_v(k), nv_), vn(x + idx_v(k + 1), nv_);
     const Eigen::Map<const VectorX> tau(x + idx_tau(k), nj_), lambda(x + idx_lambda(k), 3 * nf_);
-    for (int i = 0; i < nf_; ++i) c.forces[i] = {foot_frame_[i], lambda.segment<3>(3 * i)};
+    for (int i = 0; i < nf_; ++i) {
+      c.forces[i] = {foot_frame_[i], placeholder(k, i) ? Vector3::Zero().eval()
+                                                       : Vector3(lambda.segment<3>(3 * i))};
+    }
     c.a = (vn - v) / dt;
     if (derivatives) {
       rbd::rnea_derivatives(model_, c.data, c.q, v, c.a, c.forces);
@@ -586,7 +623,8 @@ void OcpProblem::fill_constraints(const double* x) {
       g_[of + 1] = -l.x() - mu * l.z();
       g_[of + 2] = l.y() - mu * l.z();
       g_[of + 3] = -l.y() - mu * l.z();
-      g_.segment<3>(off + nv_ + nq_ + 4 * nf_ + 3 * i) = c.slip[i];
+      g_.segment<3>(off + nv_ + nq_ + 4 * nf_ + 3 * i) =
+          placeholder(k, i) ? Vector3(l - placeholder_force(k)) : c.slip[i];
     }
   }
 }

@@ -5,8 +5,9 @@
 // [v_k (nv), q_k (nq, quaternion coordinates), tau_k (joints), lambda_k (3 per foot), and for a
 // subsystem with an interface F_k (6, the interface wrench)], then the terminal [v_N, q_N].
 // Constraints per stage: implicit dynamics (nv rows), integration (nq rows), friction pyramid (4
-// per foot), no-slip (3 per foot). The contact schedule acts through bounds only, so the structure
-// never changes. The cost is a list of terms (solver/cost_terms.hpp, listed in ocp.costs; the
+// per foot), no-slip (3 per foot). The contact schedule acts through bounds only, or with
+// ContactEncoding::kConstantStructure through placeholder forces; the problem's sparsity never
+// changes. The cost is a list of terms (solver/cost_terms.hpp, listed in ocp.costs; the
 // solver side adds the ADMM terms); its Hessian is Gauss-Newton (docs/ocp.md says why).
 
 #include <memory>
@@ -26,6 +27,21 @@ using rbd::Vector6;
 using rbd::VectorX;
 
 using control::StageReference;
+
+/// How the contact schedule enters the problem (docs/ocp.md, "Constraints"). Both have the
+/// same solutions; they differ in what Ipopt's problem looks like.
+enum class ContactEncoding {
+  /// A swing foot's force is fixed at zero by its bounds, its friction and no-slip rows are
+  /// relaxed to (-inf, inf): which variables Ipopt keeps and which rows are equalities change
+  /// with the contacts.
+  kBounds,
+  /// A swing foot's force is a placeholder that does not enter the dynamics, held at
+  /// placeholder_force(k) by the foot's no-slip rows (stance: the foot's velocity is zero; swing:
+  /// the force equals the placeholder), under the stance bounds and friction rows: every
+  /// variable stays a variable and every row keeps its kind, so the structure of Ipopt's problem
+  /// never changes (the lean Ipopt call needs that, solver/lean_ipopt.hpp).
+  kConstantStructure,
+};
 
 class OcpProblem {
  public:
@@ -92,6 +108,19 @@ class OcpProblem {
   void set_reference(const std::vector<StageReference>& reference);
   const std::vector<StageReference>& reference() const { return ref_; }
 
+  /// Changes the contact encoding (default kBounds); changes nnz_jacobian(). Only before the
+  /// problem is handed to a solver (SubsystemSolver sets it from its options).
+  void set_contact_encoding(ContactEncoding encoding);
+  ContactEncoding contact_encoding() const { return encoding_; }
+  /// The force (N, world) a swing foot's placeholder is held at in stage k < N with
+  /// kConstantStructure: (0, 0, the stage's nominal force), inside the friction pyramid.
+  Vector3 placeholder_force(int k) const;
+  /// True when the subsystem's foot i is in stance at stage k (the reference's contact flags).
+  bool stance(int k, int i) const { return ref_[k].contact[foot_robot_index_[i]]; }
+  /// First constraint rows of foot i's friction pyramid (4 rows) and no-slip rows (3) at stage k.
+  int friction_row(int k, int i) const { return constraint_offset(k) + nv_ + nq_ + 4 * i; }
+  int no_slip_row(int k, int i) const { return constraint_offset(k) + nv_ + nq_ + 4 * nf_ + 3 * i; }
+
   // Ipopt's view.
   void bounds(double* x_l, double* x_u, double* g_l, double* g_u) const;
   void jacobian_structure(int* rows, int* cols) const;
@@ -127,6 +156,10 @@ class OcpProblem {
   void add_costs(const double* x, bool derivatives);
   void fill_constraints(const double* x);
   bool related(int r, int c) const { return related_(r, c) != 0; }
+  /// Foot i's force at stage k < N is a placeholder (kConstantStructure, swing).
+  bool placeholder(int k, int i) const {
+    return encoding_ == ContactEncoding::kConstantStructure && !stance(k, i);
+  }
 
   config::Config config_;
   config::SubsystemConfig sub_;
@@ -147,6 +180,7 @@ class OcpProblem {
   std::vector<std::vector<Residual>> residuals_;  ///< [term][stage], sized by add_cost
   VectorX term_cost_;
   int only_term_ = -1;
+  ContactEncoding encoding_ = ContactEncoding::kBounds;
   double cost_ = 0;
   VectorX grad_, g_, jac_, hess_, hess_diag_;
 };

@@ -30,6 +30,12 @@ int main(int argc, char** argv) {
       .option("--threads", threads, "T", "OpenMP threads evaluating the stages (default 1)")
       .choice("--linear-solver", options.linear_solver, {"riccati", "mumps-cached", "mumps"},
               "Ipopt's KKT solver (docs/ocp.md; default riccati)")
+      .choice("--ipopt-call", options.ipopt_call, {"lean", "stock"},
+              "how the solver runs each Ipopt call: lean (Ipopt's algorithm objects kept;\n"
+              "the default where the build has it) or stock (ReOptimizeTNLP; docs/ocp.md)")
+      .choice("--contact-encoding", options.contact_encoding, {"constant", "bounds"},
+              "the contact schedule as placeholder forces (constant, the lean call's) or\n"
+              "as bounds (the stock call's default; docs/ocp.md)")
       .flag("--quiet", quiet, "no start-up line")
       .flag("--check", check, "build the subsystem's OCP, then exit 0 (2 with the error)")
       .epilog(

@@ -34,8 +34,14 @@ VectorX restrict_from(const OcpProblem& sub, const OcpProblem& whole, const Vect
     for (std::size_t j = 0; j < joints.size(); ++j)
       x[sub.idx_tau(k) + j] = xc[whole.idx_tau(k) + joints[j]];
     for (int f = 0; f < sub.num_feet(); ++f) {
+      // A placeholder of whole's (ContactEncoding::kConstantStructure) is no force: zero, as in
+      // the bounds encoding (sub's own placeholders are set by WarmStart::prepare).
+      const int foot = sub.robot_foot(f);
+      const bool placeholder = whole.contact_encoding() == ContactEncoding::kConstantStructure &&
+                               !whole.reference()[k].contact[foot];
       x.segment<3>(sub.idx_lambda(k) + 3 * f) =
-          xc.segment<3>(whole.idx_lambda(k) + 3 * sub.robot_foot(f));
+          placeholder ? Vector3::Zero().eval()
+                      : Vector3(xc.segment<3>(whole.idx_lambda(k) + 3 * foot));
     }
     if (sub.has_interface() && !wrench.empty()) x.segment<6>(sub.idx_wrench(k)) = wrench[k];
   }
@@ -47,7 +53,8 @@ WarmStart::WarmStart(const OcpProblem& p)
       lower_(p.num_variables()),
       upper_(p.num_variables()),
       g_lower_(p.num_constraints()),
-      g_upper_(p.num_constraints()) {}
+      g_upper_(p.num_constraints()),
+      was_stance_(static_cast<std::size_t>(p.num_stages() * p.num_feet()), 1) {}
 
 void WarmStart::prepare(VectorX& x, VectorX& z_l, VectorX& z_u, VectorX& lambda) {
   const int nv = p_.model().nv, nq = p_.model().nq;
@@ -57,7 +64,19 @@ void WarmStart::prepare(VectorX& x, VectorX& z_l, VectorX& z_u, VectorX& lambda)
     const auto& ref = p_.reference()[k];
     for (int i = 0; i < p_.num_feet(); ++i) {
       const int il = p_.idx_lambda(k) + 3 * i;
-      if (!ref.contact[p_.robot_foot(i)] || x[il + 2] >= 1.0) continue;
+      char& was_stance = was_stance_[static_cast<std::size_t>(k * p_.num_feet() + i)];
+      const bool stance = ref.contact[p_.robot_foot(i)];
+      if (!stance && p_.contact_encoding() == ContactEncoding::kConstantStructure) {
+        x.segment<3>(il) = p_.placeholder_force(k);
+        if (was_stance) {  // its rows' multipliers were those of the stance rows
+          z_l.segment<3>(il).setZero();
+          z_u.segment<3>(il).setZero();
+          lambda.segment<4>(p_.friction_row(k, i)).setZero();
+          lambda.segment<3>(p_.no_slip_row(k, i)).setZero();
+        }
+      }
+      was_stance = stance;
+      if (!stance || x[il + 2] >= 1.0) continue;
       // A foot that just became a stance foot: away from the pyramid's apex (docs/ocp.md).
       x.segment<3>(il) = Vector3(0, 0, ref.nominal_force);
       z_l.segment<3>(il).setZero();

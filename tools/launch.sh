@@ -17,7 +17,8 @@ usage() {
 usage: tools/launch.sh [--scenario NAME|FILE] [--duration S] [--clock lockstep|realtime]
                        [--real-time-factor F]
                        [--lcm-url URL] [--log-dir DIR] [--grace S] [--viewer] [--pin-solvers]
-                       [--linear-solver S] [--dispatch parallel|sequential] [--no-restart]
+                       [--linear-solver S] [--ipopt-call lean|stock]
+                       [--dispatch parallel|sequential] [--no-restart]
                        [--solver-netns NS] [--pictures] [--help]
 
 Runs lcm-logger, the scenario's solvers, the coordinator and the simulator (started in that order,
@@ -48,6 +49,8 @@ summary.json, the timing report (report.txt, CSVs) and its plots (PNGs).
   --pin-solvers         pin solver i to the i-th allowed CPU (modulo their number) with taskset, so
                         that each keeps its core (and its cache) when the solvers fit on the cores
   --linear-solver S     every solver's KKT solver: riccati (default), mumps-cached or mumps
+  --ipopt-call C        every solver's Ipopt call: lean (Ipopt's algorithm objects kept, the
+                        default where the build has it) or stock (ReOptimizeTNLP); docs/ocp.md
   --dispatch D          the coordinator's dispatch: parallel (default) or sequential (a
                         measurement mode: one solver at a time, so that each computes alone, as
                         with a core per subsystem; same iterates, longer ticks)
@@ -87,6 +90,7 @@ real_time_factor=1
 viewer=0
 pin_solvers=0
 linear_solver=riccati
+ipopt_call= # the solver's default
 dispatch=parallel
 restart=1
 solver_netns=
@@ -104,7 +108,7 @@ while (($# > 0)); do
     has_value=0
   fi
   case $opt in
-    --scenario | --duration | --clock | --real-time-factor | --lcm-url | --log-dir | --grace | --linear-solver | --dispatch | --solver-netns)
+    --scenario | --duration | --clock | --real-time-factor | --lcm-url | --log-dir | --grace | --linear-solver | --ipopt-call | --dispatch | --solver-netns)
       if ((!has_value)); then
         (($# > 0)) || die_usage "$opt needs a value"
         value=$1
@@ -131,6 +135,7 @@ while (($# > 0)); do
     --viewer) viewer=1 ;;
     --pin-solvers) pin_solvers=1 ;;
     --linear-solver) linear_solver=$value ;;
+    --ipopt-call) ipopt_call=$value ;;
     --dispatch) dispatch=$value ;;
     --no-restart) restart=0 ;;
     --solver-netns) solver_netns=$value ;;
@@ -150,6 +155,8 @@ grace_wall=$grace
 [[ $clock == lockstep || $clock == realtime ]] || die_usage "--clock $clock: must be lockstep or realtime"
 [[ $linear_solver == riccati || $linear_solver == mumps-cached || $linear_solver == mumps ]] ||
   die_usage "--linear-solver $linear_solver: must be riccati, mumps-cached or mumps"
+[[ -z $ipopt_call || $ipopt_call == lean || $ipopt_call == stock ]] ||
+  die_usage "--ipopt-call $ipopt_call: must be lean or stock"
 [[ $dispatch == parallel || $dispatch == sequential ]] ||
   die_usage "--dispatch $dispatch: must be parallel or sequential"
 [[ -n $log_dir ]] || die_usage "--log-dir: empty directory name"
@@ -425,7 +432,7 @@ start_solver() {
   local i=$1 s=${solvers[$1]} prefix=()
   [[ -n $solver_netns ]] && prefix=(ip netns exec "$solver_netns")  # ip execs: the pid stays the solver's
   ((pin_solvers)) && prefix+=(taskset -c "${cpu_ids[$((i % ${#cpu_ids[@]}))]}")
-  start "concord_solver[$s]" "solver_$s.log" "${prefix[@]}" "$solver_exe" --config "$config_file" --subsystem "$s" --lcm-url "$url" --run-id "$run_id" --linear-solver "$linear_solver"
+  start "concord_solver[$s]" "solver_$s.log" "${prefix[@]}" "$solver_exe" --config "$config_file" --subsystem "$s" --lcm-url "$url" --run-id "$run_id" --linear-solver "$linear_solver" ${ipopt_call:+--ipopt-call "$ipopt_call"}
   solver_of[$started_pid]=$i
 }
 # A dead solver (DESIGN.md section 9): named, restarted (up to max_restarts times) while the
@@ -445,7 +452,7 @@ restart_solver() {
 
 died=
 say "run directory $run_dir"
-say "scenario $scenario_name ($scenario_file), ${#solvers[@]} solver(s): ${solvers[*]} ($linear_solver, $dispatch dispatch); $clock clock$([[ $clock == realtime && $real_time_factor != 1 ]] && echo " at real-time factor $real_time_factor"), ${duration} s; LCM $url, run id $run_id"
+say "scenario $scenario_name ($scenario_file), ${#solvers[@]} solver(s): ${solvers[*]} ($linear_solver${ipopt_call:+, $ipopt_call Ipopt call}, $dispatch dispatch); $clock clock$([[ $clock == realtime && $real_time_factor != 1 ]] && echo " at real-time factor $real_time_factor"), ${duration} s; LCM $url, run id $run_id"
 
 start lcm-logger lcm-logger.log lcm-logger --lcm-url="$url" "$run_dir/lcm.log"
 logger_pid=$started_pid

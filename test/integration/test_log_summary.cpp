@@ -6,6 +6,7 @@
 #include <lcm/lcm-cpp.hpp>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <cstdint>
@@ -524,6 +525,57 @@ TEST(LoadRun, AnEmptyLogHasNothing) {
   EXPECT_EQ(s.ticks, 0u);
   EXPECT_EQ(s.falls, 0u);
   fs::remove(p);
+}
+
+// A push scored in the robot's own heading frame: pushed sideways and turned by 20 degrees, the
+// robot trots on along its new heading. Lateral velocity (heading frame) 0.4 m/s from the push at
+// t = 1 s to 1.5 s, then down linearly to 0 at 2 s; heading from 0 to 20 degrees over 1..2 s;
+// forward 0.3 m/s throughout. Drift: the integral, 0.2 + 0.1 m. Recovery: the trailing one-cycle
+// mean (kPushCycle) is within kPushSettled once 0.4 (2 - a)^2 <= kPushSettled kPushCycle, a the
+// window's start; from the push's end at 1.2 s. Measured along the heading at the push instead,
+// the forward speed's 0.1 m/s share would never settle.
+TEST(PushScore, TheLateralVelocityIsTheRobotsOwnAndTheDriftItsIntegral) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("concord_test_push_score_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string path = (dir / "lcm.log").string();
+  {
+    LogWriter w(path);
+    ASSERT_TRUE(w.good());
+    const std::int64_t t0 = 1'700'000'000'000'000;
+    for (int tick = 0; tick <= 600; ++tick) {
+      const double t = 0.01 * tick;
+      const std::int64_t utime = t0 + 10'000 * tick;
+      concord::robot_state_t s = state_at(0);
+      s.tick = tick;
+      s.sim_time = t;
+      s.utime = utime;
+      const double yaw = (20 * M_PI / 180) * std::clamp(t - 1.0, 0.0, 1.0);
+      s.base_quaternion[0] = std::cos(yaw / 2);
+      s.base_quaternion[3] = std::sin(yaw / 2);
+      const double lateral = t < 1.0 ? 0.0 : t < 1.5 ? 0.4 : t < 2.0 ? 0.8 * (2.0 - t) : 0.0;
+      s.base_linear_velocity[0] = 0.3;  // base frame
+      s.base_linear_velocity[1] = lateral;
+      s.v.assign(kJoints, 0.0);
+      if (tick == 100) {
+        concord::sim_control_t push{};
+        push.utime = utime;
+        push.action = concord::sim_control_t::ACTION_PUSH;
+        push.force[1] = 100;
+        push.duration = 0.2;
+        w.message(utime, channels::SIM_CONTROL, push);
+      }
+      w.message(utime + 1, channels::ROBOT_STATE, s);
+    }
+  }
+  const RunSummary s = summarize(load_run(path));
+  ASSERT_EQ(s.pushes.size(), 1u);
+  EXPECT_NEAR(s.pushes[0].time, 1.0, 1e-9);
+  EXPECT_NEAR(s.pushes[0].max_lateral_drift, 0.3, 0.005);
+  const double a = 2.0 - std::sqrt(kPushSettled * kPushCycle / 0.4);
+  EXPECT_NEAR(s.pushes[0].recovery_time, a + kPushCycle - 1.2, 0.03);
+  std::error_code ec;
+  fs::remove_all(dir, ec);
 }
 
 }  // namespace

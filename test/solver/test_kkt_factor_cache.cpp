@@ -123,6 +123,9 @@ TEST(KktFactorCache, IpoptIteratesMatchIpoptsOwnMumpsInterface) {
   SolverOptions cached_options, ipopt_options;
   cached_options.linear_solver = "mumps-cached";
   ipopt_options.linear_solver = "mumps";
+  // The bounds encoding, whose KKT pattern follows the contacts (ReOptimizeTNLP: the lean call
+  // needs the constant structure, test_lean_ipopt).
+  cached_options.ipopt_call = ipopt_options.ipopt_call = "stock";
   SubsystemSolver cached(problem, cached_options), reference(problem, ipopt_options);
   const int calls = 24;
   double worst = 0;
@@ -154,6 +157,7 @@ void expect_riccati_matches_mumps(const config::Config& config, const std::strin
   SolverOptions riccati_options, mumps_options;
   riccati_options.linear_solver = "riccati";
   mumps_options.linear_solver = "mumps-cached";
+  riccati_options.ipopt_call = mumps_options.ipopt_call = "stock";  // the bounds encoding
   SubsystemSolver riccati(problem, riccati_options), mumps(problem, mumps_options);
   const int calls = 24;
   double worst = 0;
