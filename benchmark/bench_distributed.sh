@@ -13,29 +13,32 @@
 # each computes alone: its critical path is the one-core-per-subsystem figure without the solvers
 # slowing each other down or waiting for a core).
 # Usage: benchmark/bench_distributed.sh [--duration S] [--out DIR] [--linear-solver S] [--repeat N]
-#                                       [--dispatch parallel|sequential|both]
+#                                       [--dispatch parallel|sequential|both] [--ipopt-call C]
 #        (docs/benchmarks.md; --linear-solver: riccati, the default, mumps-cached or mumps;
+#        --ipopt-call: lean or stock, every solver's Ipopt call (default: the solver's own);
 #        --repeat: the runs N times in turn, the tables of the last, the ratios of each and their
 #        medians; --dispatch: which distributed runs, default both)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 duration=6
 linear_solver=riccati
+ipopt_call=
 repeat=1
 dispatch=both
 out=$root/runs/bench_distributed_$(date +%Y%m%d-%H%M%S)
 while [[ $# -gt 0 ]]; do
   case $1 in
-    --duration|--out|--linear-solver|--repeat|--dispatch)
+    --duration|--out|--linear-solver|--repeat|--dispatch|--ipopt-call)
       [[ $# -ge 2 ]] || { echo "bench_distributed: $1 needs a value (see --help)" >&2; exit 2; } ;;
   esac
   case $1 in
     --duration) duration=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
     --linear-solver) linear_solver=$2; shift 2 ;;
+    --ipopt-call) ipopt_call=$2; shift 2 ;;
     --repeat) repeat=$2; shift 2 ;;
     --dispatch) dispatch=$2; shift 2 ;;
-    --help|-h) sed -n 2,19p "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --help|-h) sed -n 2,20p "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "bench_distributed: unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -57,7 +60,7 @@ for ((rep = 1; rep <= repeat; ++rep)); do
     [[ $run == *_sequential ]] && mode=sequential
     echo "bench_distributed: $scenario, $mode dispatch, $duration s (run $rep of $repeat) ..."
     "$root/tools/launch.sh" --scenario "$scenario" --duration "$duration" --clock lockstep --dispatch "$mode" \
-      --linear-solver "$linear_solver" --lcm-url "udpm://239.255.76.67:$port?ttl=0" --log-dir "$out/$run" >> "$out/$run.out" 2>&1 || \
+      --linear-solver "$linear_solver" ${ipopt_call:+--ipopt-call "$ipopt_call"} --lcm-url "udpm://239.255.76.67:$port?ttl=0" --log-dir "$out/$run" >> "$out/$run.out" 2>&1 || \
       echo "bench_distributed: $run ended with status $? (see $out/$run.out)"
     port=$((port + 1))
   done

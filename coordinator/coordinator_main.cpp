@@ -14,7 +14,8 @@ constexpr int kExitSafeStop = 4;
 
 int main(int argc, char** argv) {
   std::string scenario_path, url = lcmutil::lcm_url(), dispatch = "parallel", clock = "lockstep";
-  bool quiet = false, list = false, print_config = false, print_duration = false, check = false;
+  bool quiet = false, list = false, print_config = false, print_duration = false,
+       print_rate = false, check = false;
   std::int64_t run_id = 0;
   double real_time_factor = 1;
   cli::Parser cl("concord_coordinator", "--scenario FILE [options]",
@@ -45,6 +46,8 @@ int main(int argc, char** argv) {
       .flag("--print-config", print_config, "print the scenario's robot config file and exit")
       .flag("--print-duration", print_duration,
             "print the scenario's run length (its `duration`, s; default 10) and exit")
+      .flag("--print-rate", print_rate,
+            "print the scenario's control rate (its `mpc_rate`, Hz; default 100) and exit")
       .flag("--check", check,
             "load the scenario, its robot config and URDF (joints, feet), then exit 0 (2 with\n"
             "the error)")
@@ -59,8 +62,9 @@ int main(int argc, char** argv) {
     if (print_config)
       std::printf("%s\n", fs::absolute(scenario.config_path).lexically_normal().c_str());
     if (print_duration) std::printf("%g\n", scenario.duration);
+    if (print_rate) std::printf("%g\n", scenario.mpc_rate);
     for (const auto& s : scenario.solvers) std::printf("%s", list ? (s + "\n").c_str() : "");
-    if (list || print_config || print_duration) return 0;
+    if (list || print_config || print_duration || print_rate) return 0;
     coordinator::Coordinator coordinator(scenario);
     if (check) return 0;
     lcm::LCM lcm(url);

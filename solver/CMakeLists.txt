@@ -34,6 +34,11 @@ target_link_libraries(concord_solver_node PUBLIC concord_ocp concord_messages co
                       concord::lcm PRIVATE concord_clock)
 concord_warnings(concord_solver_node)
 
+# The solver options of the command lines (concord_solver, concord_closed_loop).
+add_library(concord_solver_cli solver_cli.cpp)
+target_link_libraries(concord_solver_cli PUBLIC concord_ocp concord_cli)
+concord_warnings(concord_solver_cli)
+
 add_executable(concord_solver solver_main.cpp)
-target_link_libraries(concord_solver PRIVATE concord_solver_node concord_cli)
+target_link_libraries(concord_solver PRIVATE concord_solver_node concord_solver_cli concord_cli)
 concord_warnings(concord_solver)

@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "common/cli/cli.hpp"
+#include "solver/solver_cli.hpp"
 #include "concord/lcm/lcm_url.hpp"
 #include "solver/solver_node.hpp"
 
@@ -28,19 +29,12 @@ int main(int argc, char** argv) {
               "the launch's run id (tools/launch.sh sets it): stamped on every answer;\n"
               "iterates of another run are dropped (default 0)")
       .option("--threads", threads, "T", "OpenMP threads evaluating the stages (default 1)")
-      .choice("--linear-solver", options.linear_solver, {"riccati", "mumps-cached", "mumps"},
-              "Ipopt's KKT solver (docs/ocp.md; default riccati)")
-      .choice("--ipopt-call", options.ipopt_call, {"lean", "stock"},
-              "how the solver runs each Ipopt call: lean (Ipopt's algorithm objects kept;\n"
-              "the default where the build has it) or stock (ReOptimizeTNLP; docs/ocp.md)")
-      .choice("--contact-encoding", options.contact_encoding, {"constant", "bounds"},
-              "the contact schedule as placeholder forces (constant, the lean call's) or\n"
-              "as bounds (the stock call's default; docs/ocp.md)")
       .flag("--quiet", quiet, "no start-up line")
       .flag("--check", check, "build the subsystem's OCP, then exit 0 (2 with the error)")
       .epilog(
           "Exit codes: 0 stopped by SIGINT/SIGTERM (or --check passed), 2 bad command line, "
           "configuration or LCM URL.");
+  solver::add_solver_options(cl, options, "the solver's");
   if (int code = 0; !cli::parse_or_exit(cl, argc, argv, code)) return code;
   if (threads < 1) {
     std::fprintf(stderr, "concord_solver: --threads %d: must be at least 1\n", threads);

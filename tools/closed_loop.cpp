@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "common/cli/cli.hpp"
+#include "solver/solver_cli.hpp"
 #include "common/control/fall.hpp"
 #include "common/rbd/algorithms.hpp"
 #include "in_process/closed_loop.hpp"
@@ -27,15 +28,8 @@ int main(int argc, char** argv) {
       .option("--trace-every", trace_every, "N", "ticks between trace lines, 0: none (default 100)")
       .flag("--trace-state", trace_state,
             "each trace line with the trunk's roll, pitch and yaw (deg), then each foot's\n"
-            "x and height (m, its sphere's lowest point) and contact, then the joints (rad)")
-      .choice("--linear-solver", options.linear_solver, {"riccati", "mumps-cached", "mumps"},
-              "every solver's KKT solver (docs/ocp.md; default riccati)")
-      .choice("--ipopt-call", options.ipopt_call, {"lean", "stock"},
-              "how every solver runs each Ipopt call: lean (Ipopt's algorithm objects kept;\n"
-              "the default where the build has it) or stock (ReOptimizeTNLP; docs/ocp.md)")
-      .choice("--contact-encoding", options.contact_encoding, {"constant", "bounds"},
-              "the contact schedule as placeholder forces (constant, the lean call's) or\n"
-              "as bounds (the stock call's default; docs/ocp.md)");
+            "x and height (m, its sphere's lowest point) and contact, then the joints (rad)");
+  solver::add_solver_options(cl, options, "every solver's");
   if (int code = 0; !cli::parse_or_exit(cl, argc, argv, code)) return code;
   try {
     const config::Scenario sc =

@@ -216,6 +216,7 @@ if ! config_file=$("$coordinator_exe" --scenario "$scenario_file" --print-config
   exit 2
 fi
 [[ -n $duration ]] || duration=$("$coordinator_exe" --scenario "$scenario_file" --print-duration)
+rate=$("$coordinator_exe" --scenario "$scenario_file" --print-rate) # the simulator's control rate
 # Every process checks what it will load (scenario, config, URDF, MJCF, each subsystem's OCP) before
 # anything starts: a bad file is one line and exit 2, not a process dying after the others started.
 precheck() {
@@ -479,7 +480,7 @@ if [[ -z $died ]] && ((interrupts == 0)); then
   settle_or_death || died=$event_pid
 fi
 if [[ -z $died ]] && ((interrupts == 0)); then
-  sim_args=(--config "$config_file" --clock "$clock" --real-time-factor "$real_time_factor" --duration "$duration" --lcm-url "$url" --run-id "$run_id")
+  sim_args=(--config "$config_file" --clock "$clock" --real-time-factor "$real_time_factor" --rate "$rate" --duration "$duration" --lcm-url "$url" --run-id "$run_id")
   ((viewer)) && sim_args+=(--viewer)
   start concord_simulator simulator.log "$simulator_exe" "${sim_args[@]}"
   simulator_pid=$started_pid
