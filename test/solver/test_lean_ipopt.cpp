@@ -31,9 +31,10 @@ double relative_difference(const VectorX& a, const VectorX& b) {
   return (a - b).cwiseAbs().maxCoeff() / std::max(1e-300, b.cwiseAbs().maxCoeff());
 }
 
-// The encoding's constraint Jacobian against central differences of its constraints, at a point
-// with forces on every foot (the placeholders' rows included), for a reference with swing feet.
-TEST(ConstantStructure, JacobianMatchesFiniteDifferences) {
+// A swing foot's placeholder (its derivatives: test_ocp_derivatives, the constant_structure
+// cases): its no-slip rows are force - placeholder_force, and its force does not enter the
+// dynamics.
+TEST(ConstantStructure, APlaceholderIsHeldByItsRowsAndIsNoForce) {
   const config::Config config = testing::aliengo_config();
   OcpProblem p(config, "front");
   p.set_contact_encoding(ContactEncoding::kConstantStructure);
@@ -48,28 +49,6 @@ TEST(ConstantStructure, JacobianMatchesFiniteDifferences) {
   for (int k = 0; k < p.num_stages(); ++k) {
     for (int i = 0; i < p.num_feet(); ++i) x[p.idx_lambda(k) + 3 * i + 2] += 60 + 20 * u(rng);
   }
-  p.evaluate(x.data());
-  const VectorX jac = p.jacobian_values();
-  std::vector<int> rows(p.nnz_jacobian()), cols(p.nnz_jacobian());
-  p.jacobian_structure(rows.data(), cols.data());
-  Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(p.num_constraints(), p.num_variables());
-  for (int e = 0; e < p.nnz_jacobian(); ++e) dense(rows[e], cols[e]) += jac[e];
-  const double h = 1e-6;
-  double worst = 0;
-  for (int j = 0; j < p.num_variables(); ++j) {
-    VectorX xp = x, xm = x;
-    xp[j] += h;
-    xm[j] -= h;
-    p.evaluate_values(xp.data());
-    const VectorX gp = p.constraints();
-    p.evaluate_values(xm.data());
-    const VectorX fd = (gp - p.constraints()) / (2 * h);
-    worst = std::max(worst, (fd - dense.col(j)).cwiseAbs().maxCoeff() /
-                                (1.0 + dense.col(j).cwiseAbs().maxCoeff()));
-  }
-  EXPECT_LT(worst, 1e-5);
-  // A swing foot's placeholder: its no-slip rows are force - placeholder_force, and its force
-  // does not enter the dynamics.
   p.evaluate(x.data());
   const int k = 3, foot = 0;  // FL swings over stages 2..6
   ASSERT_FALSE(p.stance(k, foot));

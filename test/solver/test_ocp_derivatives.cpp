@@ -41,6 +41,8 @@ struct Case {
   const char* subsystem;
   bool admm;
   const char* config = "aliengo.yaml";
+  /// The contact schedule as placeholder forces (ContactEncoding::kConstantStructure), else bounds.
+  bool constant_structure = false;
 };
 
 config::Config load(const Case& c) {
@@ -67,6 +69,7 @@ class OcpDerivatives : public ::testing::TestWithParam<Case> {};
 TEST_P(OcpDerivatives, JacobianAndGradientMatchFiniteDifferences) {
   const auto config = load(GetParam());
   OcpProblem p(config, GetParam().subsystem);
+  if (GetParam().constant_structure) p.set_contact_encoding(ContactEncoding::kConstantStructure);
   VectorX q, v;
   standing_state(p, q, v);
   p.set_initial_state(q, v);
@@ -353,11 +356,14 @@ TEST_P(OcpDerivatives, ReevaluationMatchesAFreshEvaluation) {
 INSTANTIATE_TEST_SUITE_P(Subsystems, OcpDerivatives,
                          ::testing::Values(Case{"whole", false}, Case{"front", true},
                                            Case{"whole", false, "aliengo_z1.yaml"},
-                                           Case{"arm", true, "aliengo_z1.yaml"}),
+                                           Case{"arm", true, "aliengo_z1.yaml"},
+                                           Case{"whole", false, "aliengo.yaml", true},
+                                           Case{"front", true, "aliengo.yaml", true}),
                          [](const ::testing::TestParamInfo<Case>& param) {
                            const std::string file = param.param.config;
                            return file.substr(0, file.find('.')) + "_" + param.param.subsystem +
-                                  (param.param.admm ? "_admm" : "");
+                                  (param.param.admm ? "_admm" : "") +
+                                  (param.param.constant_structure ? "_constant_structure" : "");
                          });
 
 // The paper's counts (x plus u); a subsystem with an interface has its wrench F (6) on top.
