@@ -211,9 +211,10 @@ for robot in ["quadruped", "arm"]:
         print("%-9s over %d runs: one core per subsystem (sequential dispatch) %s" % (robot, len(alone), fmt(alone)))
 PY
 for robot in quadruped arm; do
-  a=$(ls -d "$out/${robot}_trot_centralized"/*/ 2>/dev/null | tail -1)
-  b=$(ls -d "$out/${robot}_trot_distributed"/*/ 2>/dev/null | tail -1)
-  [[ -n "$b" ]] || b=$(ls -d "$out/${robot}_trot_distributed_sequential"/*/ 2>/dev/null | tail -1)
+  # (|| true: with one dispatch only, the other's directory does not exist)
+  a=$(ls -d "$out/${robot}_trot_centralized"/*/ 2>/dev/null | tail -1 || true)
+  b=$(ls -d "$out/${robot}_trot_distributed"/*/ 2>/dev/null | tail -1 || true)
+  [[ -n "$b" ]] || b=$(ls -d "$out/${robot}_trot_distributed_sequential"/*/ 2>/dev/null | tail -1 || true)
   if [[ -n "$a" && -n "$b" ]]; then
     "$root/tools/plot_run.py" --compare "$a" "$b" --labels centralized distributed --out "$out/$robot" > /dev/null 2>&1 || true
   fi

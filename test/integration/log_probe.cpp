@@ -29,9 +29,11 @@
 //                                                 state's sim time (exit 1 without a safe stop)
 //   integration_log_probe LOG answer-gap SUB      the longest run of ticks (ADMM_STATUS) without
 //                                                 an answer of subsystem SUB (its channel suffix,
-//                                                 e.g. HIND): "<t_last_answer> <t_first_status
-//                                                 with missing answers> <ticks>" (sim times;
-//                                                 exit 1 without a gap)
+//                                                 e.g. HIND) in time, i.e. logged before the
+//                                                 tick's status (a late answer was not used):
+//                                                 "<t_last_answer> <t_first_status with missing
+//                                                 answers> <ticks>" (sim times; exit 1 without
+//                                                 a gap)
 //
 // Prints "<value> <count>" on one line; exit 1 when no state falls in the window or the log cannot
 // be read, 2 on bad usage.
@@ -185,16 +187,20 @@ class Ticks : public concord::analysis::LogVisitor {
   }
   void on_admm_status(std::int64_t, const concord::admm_status_t& m) override {
     status[m.tick] = std::max(status[m.tick], static_cast<int>(m.missing_answers));
+    for (auto& [sub, ticks] : seen) {
+      if (ticks.count(m.tick)) answered[sub].insert(m.tick);
+    }
   }
   void on_subsystem_solution(std::int64_t, const std::string& sub,
                              const concord::subsystem_solution_t& m) override {
-    answered[sub].insert(m.tick);
+    seen[sub].insert(m.tick);
   }
   std::map<std::int64_t, double> time;
   std::int64_t safe_stop_tick = -1;
   std::vector<std::int64_t> commands;
-  std::map<std::int64_t, int> status;  ///< per tick, missing answers
-  std::map<std::string, std::set<std::int64_t>> answered;
+  std::map<std::int64_t, int> status;                      ///< per tick, missing answers
+  std::map<std::string, std::set<std::int64_t>> seen;      ///< answers logged, per tick
+  std::map<std::string, std::set<std::int64_t>> answered;  ///< of those, logged before the status
 };
 
 }  // namespace
