@@ -140,10 +140,9 @@ class ContactForce final : public ConfiguredTerm {
     return k < p.num_stages() ? 3 * p.num_feet() : 0;
   }
   void residual(const StagePoint& s, Residual& out, bool derivatives) const override {
-    const bool placeholders = s.problem.contact_encoding() == ContactEncoding::kConstantStructure;
     select(s, s.problem.idx_lambda(s.k), 3 * s.problem.num_feet(), out, derivatives, [&](int i) {
+      if (s.problem.placeholder(s.k, i / 3)) return s.problem.placeholder_force(s.k)[i % 3];
       const bool stance = s.reference.contact[s.problem.robot_foot(i / 3)];
-      if (!stance && placeholders) return s.problem.placeholder_force(s.k)[i % 3];
       return (stance && i % 3 == 2) ? s.reference.nominal_force : 0.0;
     });
   }

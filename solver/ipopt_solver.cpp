@@ -197,7 +197,7 @@ SubsystemSolver::SubsystemSolver(OcpProblem& problem, const SolverOptions& optio
                                     ? ContactEncoding::kConstantStructure
                                     : ContactEncoding::kBounds);
   // Links solver/ipopt_timers.cpp into every executable that runs Ipopt through this class.
-  timers_free_ = ipopt_timers_free();
+  static_cast<void>(ipopt_timers_free());
   auto o = app_->Options();
   o->SetStringValue("sb", "yes");  // no banner
   o->SetIntegerValue("print_level", options.print_level);

@@ -117,7 +117,6 @@ class SubsystemSolver {
   std::unique_ptr<LeanIpopt> lean_;                // with ipopt_call "lean"
   bool last_call_raised_pivot_tolerance_ = false;  // Ipopt asked for a more accurate solve
   bool first_call_ = true;
-  bool timers_free_ = false;  // ipopt_timers_free()
 };
 
 /// The stage layout of Ipopt's KKT systems for the problem's current bounds, by Ipopt 3.11's rules

@@ -117,6 +117,10 @@ class OcpProblem {
   Vector3 placeholder_force(int k) const;
   /// True when the subsystem's foot i is in stance at stage k (the reference's contact flags).
   bool stance(int k, int i) const { return ref_[k].contact[foot_robot_index_[i]]; }
+  /// Foot i's force at stage k < N is a placeholder (kConstantStructure, swing).
+  bool placeholder(int k, int i) const {
+    return encoding_ == ContactEncoding::kConstantStructure && !stance(k, i);
+  }
   /// First constraint rows of foot i's friction pyramid (4 rows) and no-slip rows (3) at stage k.
   int friction_row(int k, int i) const { return constraint_offset(k) + nv_ + nq_ + 4 * i; }
   int no_slip_row(int k, int i) const { return constraint_offset(k) + nv_ + nq_ + 4 * nf_ + 3 * i; }
@@ -156,10 +160,6 @@ class OcpProblem {
   void add_costs(const double* x, bool derivatives);
   void fill_constraints(const double* x);
   bool related(int r, int c) const { return related_(r, c) != 0; }
-  /// Foot i's force at stage k < N is a placeholder (kConstantStructure, swing).
-  bool placeholder(int k, int i) const {
-    return encoding_ == ContactEncoding::kConstantStructure && !stance(k, i);
-  }
 
   config::Config config_;
   config::SubsystemConfig sub_;

@@ -36,12 +36,10 @@ VectorX restrict_from(const OcpProblem& sub, const OcpProblem& whole, const Vect
     for (int f = 0; f < sub.num_feet(); ++f) {
       // A placeholder of whole's (ContactEncoding::kConstantStructure) is no force: zero, as in
       // the bounds encoding (sub's own placeholders are set by WarmStart::prepare).
-      const int foot = sub.robot_foot(f);
-      const bool placeholder = whole.contact_encoding() == ContactEncoding::kConstantStructure &&
-                               !whole.reference()[k].contact[foot];
+      const int foot = sub.robot_foot(f);  // also whole's foot index: it has every foot
       x.segment<3>(sub.idx_lambda(k) + 3 * f) =
-          placeholder ? Vector3::Zero().eval()
-                      : Vector3(xc.segment<3>(whole.idx_lambda(k) + 3 * foot));
+          whole.placeholder(k, foot) ? Vector3::Zero().eval()
+                                     : Vector3(xc.segment<3>(whole.idx_lambda(k) + 3 * foot));
     }
     if (sub.has_interface() && !wrench.empty()) x.segment<6>(sub.idx_wrench(k)) = wrench[k];
   }
@@ -66,7 +64,7 @@ void WarmStart::prepare(VectorX& x, VectorX& z_l, VectorX& z_u, VectorX& lambda)
       const int il = p_.idx_lambda(k) + 3 * i;
       char& was_stance = was_stance_[static_cast<std::size_t>(k * p_.num_feet() + i)];
       const bool stance = ref.contact[p_.robot_foot(i)];
-      if (!stance && p_.contact_encoding() == ContactEncoding::kConstantStructure) {
+      if (p_.placeholder(k, i)) {
         x.segment<3>(il) = p_.placeholder_force(k);
         if (was_stance) {  // its rows' multipliers were those of the stance rows
           z_l.segment<3>(il).setZero();

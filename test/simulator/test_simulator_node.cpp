@@ -466,7 +466,7 @@ TEST_F(SimulatorNodeTest, RealtimeAtHalfSpeedTakesTwiceTheWallClockTime) {
   ASSERT_EQ(run([](Peer& p, const concord::robot_state_t& s) { p.send(Peer::stand(s.tick)); }), 0);
   const double wall = clock::seconds_since(start);
   EXPECT_EQ(core_->tick(), 30);
-  EXPECT_EQ(count_events("safe stop"), 0);  // the 0.1 s deadline is in the slowed clock's seconds
+  EXPECT_EQ(count_events("safe stop"), 0);  // every tick commanded
   EXPECT_GE(wall, 0.6);
 }
 
