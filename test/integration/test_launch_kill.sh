@@ -6,8 +6,8 @@
 # dead process, the log is readable, no process is left. Then, per process:
 #   solver       restarted by launch.sh and rejoins (the gap in its answers shorter than plan_hold),
 #                the fault seen in the next tick (the first status with a missing answer one control
-#                period after its last answer), or, when the new process answered the next tick in
-#                time, its cold start named on HEALTH; the robot never falls, exit 0;
+#                period after its last answer), or, when the new process answered (nearly) in time,
+#                the fallback or its cold start named on HEALTH; the robot never falls, exit 0;
 #   coordinator  the simulator's safe stop within its deadline (0.1 s) and two control periods of the
 #                last command, in simulated time; the robot ends at rest on its belly, never falls;
 #   simulator    launch.sh stops the rest (exit 1);
@@ -96,13 +96,14 @@ case $process in
         "s - l <= 0.0101" -v s="$t_seen" -v l="$t_last"
       check "the restarted solver rejoined within plan_hold (0.3 s): $gap ticks without its answers" \
         "g < 30" -v g="$gap"
-    elif line=$(grep -m 1 'hind: a cold start, on probation' "$run_dir/summary.txt"); then
+    elif line=$(grep -m 1 -E 'hind: (a cold start, on probation|no answer)' "$run_dir/summary.txt"); then
       # At the slowed clock a restart can be quick enough that the new process answers the next
-      # tick's iterate (cold) within the deadline: no tick misses its answer, and the coordinator
-      # names the fresh start instead.
-      pass "no tick missed the hind solver's answer: the restarted solver answered in time, and the coordinator named its cold start:$line"
+      # tick's iterate (cold) within the deadline, or its late answer is logged just before the
+      # tick's status: no tick of the log lacks the answer, and the coordinator's HEALTH line (the
+      # fresh start, or the one tick's fallback) is the detection.
+      pass "no tick of the log lacks the hind solver's answer; the coordinator named the fault:$line"
     else
-      fail "no gap in the hind solver's answers, and no cold start named on HEALTH"
+      fail "no gap in the hind solver's answers, and no fallback or cold start of it named on HEALTH"
     fi
     ;;
   coordinator)
