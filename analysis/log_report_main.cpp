@@ -2,17 +2,20 @@
 // log (issue 6): report.txt, and the CSV files tools/plot_run.py draws (docs/running.md).
 
 #include <exception>
+#include <stdexcept>
 #include <iostream>
 #include <string>
 
 #include "analysis/log_reader.hpp"
 #include "analysis/run_report.hpp"
 #include "common/cli/cli.hpp"
+#include "common/control/fall.hpp"
 
 int main(int argc, char** argv) {
   std::string path, out_dir, config_path;
   double mpc_rate = 0;
   std::int64_t run_id = 0;
+  std::string fall_rule = concord::control::to_string({});
   concord::cli::Parser cli("concord_log_report",
                            "LOG --out DIR [--mpc-rate HZ] [--config FILE] [--run-id N]",
                            concord::analysis::kReportFiles);
@@ -28,6 +31,10 @@ int main(int argc, char** argv) {
               "forward velocity reference is not zero; every state if none is); and each\n"
               "triangular spiral, in the world frame against its definition; and a\n"
               "two-foot walk by DESIGN.md section 8's definitions")
+      .option("--fall-rule", fall_rule, "H,ROLL,PITCH",
+              "a fall: trunk below H m, roll beyond ROLL or pitch beyond PITCH degrees, or\n"
+              "a link on the floor (default: docs/conventions.md's " + fall_rule + "; a\n"
+              "scenario's own: concord_coordinator --scenario S --print-fall-rule)")
       .option("--run-id", run_id, "N",
               "keep the messages of run N only (default: RUN_DIR/run_id beside the log,\n"
               "else the run id of its first robot state); other runs' are left out")
@@ -37,6 +44,13 @@ int main(int argc, char** argv) {
           "2 bad usage.");
   int code = 0;
   if (!concord::cli::parse_or_exit(cli, argc, argv, code)) return code;
+  concord::control::FallRule fall;
+  try {
+    fall = concord::control::parse_fall_rule(fall_rule);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "concord_log_report: --fall-rule: " << e.what() << "\n";
+    return 2;
+  }
   if (cli.given("--mpc-rate") && !(mpc_rate > 0)) {
     std::cerr << "concord_log_report: --mpc-rate " << mpc_rate << ": must be a rate in Hz > 0\n";
     return 2;
@@ -49,7 +63,8 @@ int main(int argc, char** argv) {
     concord::analysis::EndEffector ee(config_path);  // before the log: a bad config fails fast
     concord::analysis::FeetKinematics feet(config_path);
     const concord::analysis::RunLog run = concord::analysis::load_run(path, options);
-    concord::analysis::RunReport(run, mpc_rate, ee, feet).write_files(out_dir);
+    concord::analysis::RunReport(run, mpc_rate, ee, feet, fall)
+        .write_files(out_dir);
   } catch (const std::exception& e) {
     std::cerr << "concord_log_report: " << e.what() << "\n";
     return 1;

@@ -1,39 +1,54 @@
 // concord_log_summary: what a run did, read offline from its lcm-logger log (docs/running.md).
 
 #include <exception>
+#include <stdexcept>
 #include <iostream>
 #include <string>
 
 #include "analysis/log_reader.hpp"
 #include "analysis/run_summary.hpp"
 #include "common/cli/cli.hpp"
+#include "common/control/fall.hpp"
 
 int main(int argc, char** argv) {
   std::string path;
   bool json = false;
   std::int64_t run_id = 0;
+  std::string fall_rule = concord::control::to_string({});
   concord::cli::Parser cli(
       "concord_log_summary", "LOG [--json] [--run-id N]",
       "Reads an lcm-logger log of a concord run (e.g. runs/<run>/lcm.log), decodes every concord\n"
       "channel, and prints: duration; message counts and rates per channel; ticks, commands and\n"
-      "ticks without a command (missed); distance walked and mean forward speed; falls (trunk\n"
-      "below 0.20 m or roll/pitch beyond 45 deg); tick time median/p90/max (MPC_TIMING); solve\n"
+      "ticks without a command (missed); distance walked and mean forward speed; falls (--fall-rule);\n"
+      "tick time median/p90/max (MPC_TIMING); solve\n"
       "time median/p90 per solver (SUBSYSTEM_SOLUTION_*); ADMM iterations, fallbacks and missing\n"
       "answers (ADMM_STATUS); dropped messages. Events that do not decode are counted, not fatal.\n"
       "A log can hold several runs (a replay onto a live bus): one run's messages are summarized.");
   cli.positional("LOG", path, "the lcm-logger log")
       .flag("--json", json, "print the same as one JSON object with flat keys (units in the keys)")
+      .option("--fall-rule", fall_rule, "H,ROLL,PITCH",
+              "a fall: trunk below H m, roll beyond ROLL or pitch beyond PITCH degrees, or\n"
+              "a link on the floor (default: docs/conventions.md's " + fall_rule + "; a\n"
+              "scenario's own: concord_coordinator --scenario S --print-fall-rule)")
       .option("--run-id", run_id, "N",
               "keep the messages of run N only (default: RUN_DIR/run_id beside the log,\n"
               "else the run id of its first robot state); other runs' are left out")
       .epilog("Exit status: 0 summary printed, 1 the log cannot be read, 2 bad usage.");
   int code = 0;
   if (!concord::cli::parse_or_exit(cli, argc, argv, code)) return code;
+  concord::control::FallRule fall;
+  try {
+    fall = concord::control::parse_fall_rule(fall_rule);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "concord_log_summary: --fall-rule: " << e.what() << "\n";
+    return 2;
+  }
 
   try {
     concord::analysis::LoadOptions options;
     if (cli.given("--run-id")) options.run_id = run_id;
-    const auto summary = concord::analysis::summarize(concord::analysis::load_run(path, options));
+    const auto summary =
+        concord::analysis::summarize(concord::analysis::load_run(path, options), fall);
     if (json) {
       concord::analysis::print_json(std::cout, summary);
     } else {

@@ -236,8 +236,9 @@ bool EndEffector::world_position(const concord::robot_state_t& s, concord::rbd::
   return true;
 }
 
-RunReport::RunReport(const RunLog& run, double mpc_rate, EndEffector& ee, FeetKinematics& feet)
-    : run_(run) {
+RunReport::RunReport(const RunLog& run, double mpc_rate, EndEffector& ee, FeetKinematics& feet,
+                     const control::FallRule& fall)
+    : run_(run), fall_(fall) {
   collect_subsystems();
   index_ticks(ee);
   budget_from(mpc_rate);
@@ -378,7 +379,7 @@ void RunReport::budget_from(double mpc_rate_option) {
 }
 
 void RunReport::write_text(std::ostream& out) const {
-  const RunSummary summary = summarize(run_);
+  const RunSummary summary = summarize(run_, fall_);
   const TickTimes times = tick_times();
   std::ostringstream o;
   write_header(o);
@@ -783,7 +784,7 @@ void RunReport::write_files(const std::string& dir) const {
   write_file(dir + "/end_effector_spiral.csv",
              [&](std::ostream& o) { write_spiral_csv(o, spiral_samples_); });
   if (json) {
-    add_to_json_file(summary_json, spiral_json_lines(spirals_, summarize(run_).falls),
+    add_to_json_file(summary_json, spiral_json_lines(spirals_, summarize(run_, fall_).falls),
                      "end_effector_spiral");
   }
 }

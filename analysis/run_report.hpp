@@ -85,7 +85,9 @@ class RunReport {
   /// sim-time step between MPC ticks; 100 Hz if the log has under 2 ticks). ee: the end-effector
   /// task (EndEffector{""} for none). feet: the feet of the run's robot, for a two-foot walk
   /// (two_foot_walk.hpp; FeetKinematics{""} for none).
-  RunReport(const RunLog& run, double mpc_rate, EndEffector& ee, FeetKinematics& feet);
+  /// fall: what counts as a fall (the scenario's).
+  RunReport(const RunLog& run, double mpc_rate, EndEffector& ee, FeetKinematics& feet,
+            const control::FallRule& fall = {});
 
   /// report.txt.
   void write_text(std::ostream& out) const;
@@ -155,6 +157,7 @@ class RunReport {
   void write_walked_and_falls(std::ostream& o, const RunSummary& summary) const;
 
   const RunLog& run_;
+  control::FallRule fall_;
   std::vector<std::string> subsystems_;  ///< upper case, MPC_TIMING order then the channels'
   std::vector<TickRow> rows_;
   std::uint64_t status_several_ = 0;  ///< ticks with more than one ADMM_STATUS

@@ -286,7 +286,8 @@ void summarize_end(const RunLog& run, const std::vector<const concord::robot_sta
 }
 
 /// Falls (concord::control::fallen), trunk height and tilt, final joint speed (states not empty).
-void summarize_falls(const std::vector<const concord::robot_state_t*>& states, RunSummary& s) {
+void summarize_falls(const std::vector<const concord::robot_state_t*>& states,
+                     const control::FallRule& fall, RunSummary& s) {
   const auto& last = *states.back();
   s.min_height = states.front()->base_position[2];
   bool fallen = false;
@@ -301,7 +302,7 @@ void summarize_falls(const std::vector<const concord::robot_state_t*>& states, R
     s.max_abs_pitch = std::max(s.max_abs_pitch, std::abs(pitch) * kDeg);
     const bool now = control::fallen(
         st->base_position[2], st->base_quaternion, static_cast<control::PlantMode>(st->mode),
-        static_cast<control::FloorContact>(st->floor_contact));  // validated
+        static_cast<control::FloorContact>(st->floor_contact), fall);  // validated
     if (now && !fallen) {
       ++s.falls;
       if (s.first_fall_time < 0) s.first_fall_time = st->sim_time;
@@ -511,7 +512,7 @@ void summarize_consensus(const RunLog& run, RunSummary& s) {
 
 }  // namespace
 
-RunSummary summarize(const RunLog& run) {
+RunSummary summarize(const RunLog& run, const control::FallRule& fall) {
   RunSummary s;
   s.path = run.index.path;
   s.run_id = run.run_id;
@@ -524,7 +525,7 @@ RunSummary summarize(const RunLog& run) {
   const std::vector<const concord::robot_state_t*> states = summarize_ticks(run, s, state_ticks);
   if (!states.empty()) {
     summarize_walking(states, s);
-    summarize_falls(states, s);
+    summarize_falls(states, fall, s);
     summarize_end(run, states, s);
     summarize_tracking(run, states, s);
     summarize_holds(run, states, s);

@@ -16,6 +16,7 @@
 
 #include "analysis/log_reader.hpp"
 #include "analysis/statistics.hpp"
+#include "common/control/fall.hpp"
 
 namespace concord::analysis {
 
@@ -176,7 +177,7 @@ struct RunSummary {
 };
 
 /// Computes the summary of a loaded log.
-RunSummary summarize(const RunLog& run);
+RunSummary summarize(const RunLog& run, const control::FallRule& fall = {});
 
 /// Human-readable summary (about twenty lines).
 void print_text(std::ostream& out, const RunSummary& summary);

@@ -15,7 +15,7 @@ constexpr int kExitSafeStop = 4;
 int main(int argc, char** argv) {
   std::string scenario_path, url = lcmutil::lcm_url(), dispatch = "parallel", clock = "lockstep";
   bool quiet = false, list = false, print_config = false, print_duration = false,
-       print_rate = false, check = false;
+       print_rate = false, print_fall_rule = false, check = false;
   std::int64_t run_id = 0;
   double real_time_factor = 1;
   cli::Parser cl("concord_coordinator", "--scenario FILE [options]",
@@ -48,6 +48,9 @@ int main(int argc, char** argv) {
             "print the scenario's run length (its `duration`, s; default 10) and exit")
       .flag("--print-rate", print_rate,
             "print the scenario's control rate (its `mpc_rate`, Hz; default 100) and exit")
+      .flag("--print-fall-rule", print_fall_rule,
+            "print the scenario's fall rule (its `fall`) as MIN_HEIGHT,MAX_ROLL,MAX_PITCH (m,\n"
+            "deg, deg; the --fall-rule of concord_simulator and concord_log_summary) and exit")
       .flag("--check", check,
             "load the scenario, its robot config and URDF (joints, feet), then exit 0 (2 with\n"
             "the error)")
@@ -63,8 +66,9 @@ int main(int argc, char** argv) {
       std::printf("%s\n", fs::absolute(scenario.config_path).lexically_normal().c_str());
     if (print_duration) std::printf("%g\n", scenario.duration);
     if (print_rate) std::printf("%g\n", scenario.mpc_rate);
+    if (print_fall_rule) std::printf("%s\n", control::to_string(scenario.fall).c_str());
     for (const auto& s : scenario.solvers) std::printf("%s", list ? (s + "\n").c_str() : "");
-    if (list || print_config || print_duration || print_rate) return 0;
+    if (list || print_config || print_duration || print_rate || print_fall_rule) return 0;
     coordinator::Coordinator coordinator(scenario);
     if (check) return 0;
     lcm::LCM lcm(url);

@@ -24,7 +24,7 @@ LoopResult run_closed_loop(InProcessController& controller, simulator::MujocoPla
       result.non_finite = true;
       break;
     }
-    if (control::fallen(s)) {  // the one rule: height, tilt and what touches the floor
+    if (control::fallen(s, sc.fall)) {  // the one rule: height, tilt, what touches the floor
       result.fell = true;
       result.fall_time = s.time;
       break;

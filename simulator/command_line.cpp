@@ -14,7 +14,8 @@ cli::Parser make_parser(CommandLine& cl, std::string& clock) {
                 "--config FILE [--clock lockstep|realtime] [--rate HZ]\n"
                 "                         [--duration S] [--real-time-factor F] [--deadline S]\n"
                 "                         [--hold-kp K] [--hold-kd K] [--command-timeout S]\n"
-                "                         [--viewer] [--lcm-url URL] [--run-id N] [--quiet]",
+                "                         [--fall-rule H,ROLL,PITCH] [--viewer] [--lcm-url URL]\n"
+                "                         [--run-id N] [--quiet]",
                 "Steps the robot's MuJoCo scene (config's robot.mjcf) at its timestep, publishes\n"
                 "robot_state_t on ROBOT_STATE at the control rate and applies joint_command_t "
                 "from\nJOINT_COMMAND; sim_control_t on SIM_CONTROL resets or pushes the robot.");
@@ -39,6 +40,10 @@ cli::Parser make_parser(CommandLine& cl, std::string& clock) {
       .option("--command-timeout", cl.options.command_timeout, "S",
               "lockstep: wall-clock wait for a command before the safe stop\n"
               "and exit 3 (default 60)")
+      .option("--fall-rule", cl.fall_rule, "H,ROLL,PITCH",
+              "a fall (counted, on HEALTH): trunk below H m, roll beyond ROLL\n"
+              "or pitch beyond PITCH degrees, or a link on the floor (default\n"
+              "0.2,45,45; a scenario's `fall`: concord_coordinator --print-fall-rule)")
       .flag("--viewer", cl.viewer,
             "open a MuJoCo window (headless when there is no display);\n"
             "closing it ends the run")
@@ -74,6 +79,7 @@ CommandLine parse_command_line(int argc, const char* const* argv) {
     return cl;
   }
   cl.options.clock = clock == "realtime" ? Clock::kRealtime : Clock::kLockstep;
+  if (!cl.fall_rule.empty()) cl.options.fall = control::parse_fall_rule(cl.fall_rule);
   return cl;
 }
 

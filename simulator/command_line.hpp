@@ -10,6 +10,7 @@ namespace concord::simulator {
 
 struct CommandLine {
   std::string config;        ///< --config FILE (required unless --help)
+  std::string fall_rule;     ///< --fall-rule H,ROLL,PITCH (into options.fall)
   SimulatorOptions options;  ///< --clock, --rate, --duration, --deadline, --damping-kd, ...
   bool viewer = false;       ///< --viewer
   bool check = false;        ///< --check: load the config and the scene, then exit

@@ -105,7 +105,7 @@ SimulatorCore::SimulatorCore(MujocoPlant& plant, const SimulatorOptions& options
   safe_command_.kd.setConstant(nj, ss.kd);
   safe_command_.q_des = safe_stand_;
   next_progress_step_ = std::max<std::int64_t>(1, std::llround(options_.progress_period / dt));
-  is_fallen_ = fallen(state());
+  is_fallen_ = fallen(state(), options_.fall);
 }
 
 bool SimulatorCore::finished() const {
@@ -252,7 +252,7 @@ void SimulatorCore::reset(const std::string& keyframe) {
   mode_ = Mode::kHold;
   have_command_ = false;
   command_tick_ = -1;
-  is_fallen_ = fallen(state());
+  is_fallen_ = fallen(state(), options_.fall);
   ++stats_.resets;
   ++stats_.controls;
   event(format("reset to keyframe '%s' at t = %.3f s (tick %lld)", key.c_str(), sim_time(),
@@ -291,7 +291,7 @@ void SimulatorCore::end_of_tick() {
     health(control::HealthKind::kFloorContact, geoms,
            geoms.empty() ? "only the feet touch the floor" : "on the floor: " + geoms);
   }
-  const bool now_fallen = fallen(s);
+  const bool now_fallen = fallen(s, options_.fall);
   if (now_fallen && !is_fallen_) {
     ++stats_.falls;
     double roll = 0, pitch = 0;

@@ -59,6 +59,7 @@ struct SimulatorOptions {
   SafeStopOptions safe_stop;
   double progress_period = 1.0;  ///< s simulated between progress lines
   bool quiet = false;            ///< no progress lines (events and the summary still printed)
+  control::FallRule fall;        ///< what counts as a fall (the scenario's `fall`)
 };
 
 /// What the plant applies (robot_state_t.mode).

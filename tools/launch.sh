@@ -217,6 +217,7 @@ if ! config_file=$("$coordinator_exe" --scenario "$scenario_file" --print-config
 fi
 [[ -n $duration ]] || duration=$("$coordinator_exe" --scenario "$scenario_file" --print-duration)
 rate=$("$coordinator_exe" --scenario "$scenario_file" --print-rate) # the simulator's control rate
+fall_rule=$("$coordinator_exe" --scenario "$scenario_file" --print-fall-rule) # what counts as a fall
 # Every process checks what it will load (scenario, config, URDF, MJCF, each subsystem's OCP) before
 # anything starts: a bad file is one line and exit 2, not a process dying after the others started.
 precheck() {
@@ -480,7 +481,7 @@ if [[ -z $died ]] && ((interrupts == 0)); then
   settle_or_death || died=$event_pid
 fi
 if [[ -z $died ]] && ((interrupts == 0)); then
-  sim_args=(--config "$config_file" --clock "$clock" --real-time-factor "$real_time_factor" --rate "$rate" --duration "$duration" --lcm-url "$url" --run-id "$run_id")
+  sim_args=(--config "$config_file" --clock "$clock" --real-time-factor "$real_time_factor" --rate "$rate" --fall-rule "$fall_rule" --duration "$duration" --lcm-url "$url" --run-id "$run_id")
   ((viewer)) && sim_args+=(--viewer)
   start concord_simulator simulator.log "$simulator_exe" "${sim_args[@]}"
   simulator_pid=$started_pid
@@ -537,8 +538,8 @@ rc=0
 [[ $outcome == died ]] && rc=1
 [[ $outcome == safe_stop ]] && rc=4
 if [[ -s $run_dir/lcm.log ]]; then
-  if "$summary_exe" "$run_dir/lcm.log" >"$run_dir/summary.txt" 2>&1 &&
-    "$summary_exe" "$run_dir/lcm.log" --json >"$run_dir/summary.json" 2>/dev/null; then
+  if "$summary_exe" "$run_dir/lcm.log" --fall-rule "$fall_rule" >"$run_dir/summary.txt" 2>&1 &&
+    "$summary_exe" "$run_dir/lcm.log" --fall-rule "$fall_rule" --json >"$run_dir/summary.json" 2>/dev/null; then
     echo
     cat "$run_dir/summary.txt"
     echo
@@ -578,7 +579,7 @@ if [[ -s $run_dir/lcm.log ]]; then
   report_exe=$build/tools/concord_log_report
   if [[ ! -x $report_exe ]]; then
     warn "warning: $report_exe is missing: no report.txt nor plots (build it)"
-  elif ! "$report_exe" "$run_dir/lcm.log" --out "$run_dir" --config "$config_file" >"$run_dir/report.log" 2>&1; then
+  elif ! "$report_exe" "$run_dir/lcm.log" --out "$run_dir" --config "$config_file" --fall-rule "$fall_rule" >"$run_dir/report.log" 2>&1; then
     warn "warning: concord_log_report failed (see report.log); no report.txt nor plots:"
     tail -n 5 "$run_dir/report.log" | sed 's/^/    /' >&2
   else

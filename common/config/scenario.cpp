@@ -159,6 +159,18 @@ Scenario load_scenario(const std::string& path) {
         c.angle_rate < 0)
       throw std::runtime_error(f + ": limits must be >= 0 (0: a step)");
   }
+  if (const YAML::Node l = root["fall"]) {
+    const std::string f = path + ": fall";
+    control::FallRule& r = s.fall;
+    r.min_height = number(l, f, "min_height", r.min_height);
+    r.max_roll = number(l, f, "max_roll", r.max_roll);
+    r.max_pitch = number(l, f, "max_pitch", r.max_pitch);
+    try {
+      control::check_fall_rule(r);
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error(f + ": " + e.what());
+    }
+  }
   s.mpc_rate = number(root, path, "mpc_rate", s.mpc_rate);
   s.solver_timeout = number(root, path, "solver_timeout", s.solver_timeout);
   s.startup_timeout = number(root, path, "startup_timeout", s.startup_timeout);

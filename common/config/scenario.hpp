@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "common/config/config.hpp"
+#include "common/control/fall.hpp"
 #include "common/control/motion_command.hpp"
 
 namespace concord::config {
@@ -82,6 +83,9 @@ struct Scenario {
   /// Pushes in time order (key `pushes`: a list of {t, force: [x, y, z], duration}).
   std::vector<Push> pushes;
   CommandLimits command_limits;  ///< key `command_limits`
+  /// key `fall`: {min_height (m), max_roll, max_pitch (degrees)}; without it docs/conventions.md's
+  /// rule (DESIGN.md section 8: a motion may have its own, the two-foot ones roll alone).
+  control::FallRule fall;
   double mpc_rate = 100;         ///< Hz (the simulator's control rate must match)
   double solver_timeout =
       2.0;  ///< s to wait for an answer per ADMM iteration, after the first tick

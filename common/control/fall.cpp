@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <stdexcept>
 
 namespace concord::control {
 
@@ -22,8 +25,38 @@ bool fallen(double height, const double* quaternion_wxyz, const FallRule& rule) 
   double roll = 0, pitch = 0;
   const double* q = quaternion_wxyz;
   roll_pitch(q[0], q[1], q[2], q[3], roll, pitch);
-  const double limit = rule.max_tilt * M_PI / 180.0;
-  return height < rule.min_height || std::abs(roll) > limit || std::abs(pitch) > limit;
+  constexpr double kRad = M_PI / 180.0;
+  return height < rule.min_height || std::abs(roll) > rule.max_roll * kRad ||
+         std::abs(pitch) > rule.max_pitch * kRad;
+}
+
+void check_fall_rule(const FallRule& rule) {
+  auto angle = [](double a) { return a > 0 && a <= 90; };
+  if (!std::isfinite(rule.min_height) || !angle(rule.max_roll) || !angle(rule.max_pitch)) {
+    throw std::invalid_argument("fall rule '" + to_string(rule) +
+                                "': min_height must be finite, max_roll and max_pitch in (0, 90] "
+                                "degrees");
+  }
+}
+
+FallRule parse_fall_rule(const std::string& text) {
+  FallRule rule;
+  std::istringstream in(text);
+  char c1 = 0, c2 = 0;
+  std::string rest;
+  if (!(in >> rule.min_height >> c1 >> rule.max_roll >> c2 >> rule.max_pitch) || c1 != ',' ||
+      c2 != ',' || (in >> rest)) {
+    throw std::invalid_argument("fall rule '" + text +
+                                "': expected MIN_HEIGHT,MAX_ROLL,MAX_PITCH (m, deg, deg)");
+  }
+  check_fall_rule(rule);
+  return rule;
+}
+
+std::string to_string(const FallRule& rule) {
+  char text[96];
+  std::snprintf(text, sizeof text, "%g,%g,%g", rule.min_height, rule.max_roll, rule.max_pitch);
+  return text;
 }
 
 bool fallen(const Eigen::VectorXd& q, const FallRule& rule) {
@@ -37,7 +70,7 @@ bool fallen(double height, const double* quaternion_wxyz, PlantMode mode, FloorC
   }
   FallRule at_rest = rule;
   at_rest.min_height = -1.0;
-  at_rest.max_tilt = rule.rest_tilt;
+  at_rest.max_roll = at_rest.max_pitch = rule.rest_tilt;
   return floor == FloorContact::kLinks || fallen(height, quaternion_wxyz, at_rest);
 }
 

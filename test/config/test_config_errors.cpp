@@ -311,5 +311,27 @@ TEST(ScenarioErrors, OverRelaxationOutOfRangeAndTheConsensusShiftSwitch) {
   for (const auto& f : {bad, off, good}) std::filesystem::remove(f);
 }
 
+TEST(ScenarioFallRule, TheKeyItsDefaultAndItsErrors) {
+  // Without the key, docs/conventions.md's rule; the two-foot motions fall by roll alone.
+  const auto plain = scenario_variant("fall_default", "coupling", "coupling: sharing");
+  const control::FallRule d = config::load_scenario(plain).fall;
+  EXPECT_EQ(control::to_string(d), "0.2,45,45");
+  const std::string two_foot =
+      std::string(CONCORD_CONFIG_DIR) + "/scenarios/quadruped_two_foot_walk_distributed.yaml";
+  const control::FallRule r = config::load_scenario(two_foot).fall;
+  EXPECT_EQ(r.max_roll, 45);
+  EXPECT_EQ(r.max_pitch, 90);  // never: asin's range
+  EXPECT_EQ(r.min_height, 0);
+  const auto bad = scenario_variant("fall_bad", "coupling", "coupling: sharing");
+  std::ofstream(bad, std::ios::app) << "fall: {max_roll: 0, max_pitch: 90}\n";
+  expect_error([&] { config::load_scenario(bad); }, {bad, "fall", "(0, 90]"});
+  // The programs' form of it (--fall-rule), and what it refuses.
+  EXPECT_EQ(control::to_string(control::parse_fall_rule("0,45,90")), "0,45,90");
+  for (const char* text : {"0.2,45", "0.2,45,45,1", "a,b,c", "0.2;45;45", "0.2,45,120", ""}) {
+    EXPECT_THROW(control::parse_fall_rule(text), std::invalid_argument) << text;
+  }
+  for (const auto& f : {plain, bad}) std::filesystem::remove(f);
+}
+
 }  // namespace
 }  // namespace concord

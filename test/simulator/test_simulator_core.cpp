@@ -392,6 +392,17 @@ TEST(SimulatorFall, ThresholdsOfTheConventions) {
   EXPECT_TRUE(simulator::fallen(q));
   rotate(170, Eigen::Vector3d::UnitZ());  // yaw alone is no fall
   EXPECT_FALSE(simulator::fallen(q));
+  // A scenario's own rule (the two-foot motions: roll alone): pitched 60 degrees is no fall,
+  // rolled 46 still is.
+  const control::FallRule roll_only = control::parse_fall_rule("0,45,90");
+  rotate(-60, Eigen::Vector3d::UnitY());
+  EXPECT_TRUE(simulator::fallen(q));
+  EXPECT_FALSE(simulator::fallen(q, roll_only));
+  rotate(46, Eigen::Vector3d::UnitX());
+  EXPECT_TRUE(simulator::fallen(q, roll_only));
+  q[2] = 0.1;
+  rotate(0, Eigen::Vector3d::UnitX());
+  EXPECT_FALSE(simulator::fallen(q, roll_only));  // no height limit
 }
 
 TEST(SimulatorDeterminism, SameCommandsGiveTheSameTrajectory) {
