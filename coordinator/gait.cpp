@@ -113,12 +113,42 @@ void ReferenceGenerator::set_gait(const std::string& type, double t) {
   gait_.type = type;
   scheduler_ = ContactScheduler(gait_, config_.robot.feet);
   // From four feet onto fewer, the weight shifts first; between four-foot gaits nothing waits.
+  // Onto the hind feet walking, the trunk's sway builds up for a lead-in before the first lift,
+  // the front feet staying up.
   const bool lifts = scheduler_.holds_a_foot_up() && !before.holds_a_foot_up();
-  scheduler_.start(t, lifts ? kWeightShiftTime : 0.0);
+  const bool walks_on_two = type == "two_foot_walk";
+  scheduler_.start(
+      t, lifts ? kWeightShiftTime : (walks_on_two ? kSwayLeadCycles / gait_.frequency : 0.0));
+  if (!lifts && before.holds_a_foot_up()) scheduler_.hold_from(t);
+  sway_start_ = lifts ? t + kWeightShiftTime : t;
   // A foot held up comes down onto the floor first, before the new gait has it.
   for (int i = 0; i < scheduler_.num_feet(); ++i) {
     if (before.off(i, t) && !scheduler_.off(i, t)) landing_start_[i] = t;
   }
+}
+
+double ReferenceGenerator::lateral_sway(double t, double& rate) const {
+  rate = 0;
+  if (gait_.type != "two_foot_walk") return 0;
+  // The first foot walking: its swing is centred at phase (1 + duty) / 2, the centre of mass then
+  // over the other foot (on the side opposite to it).
+  int foot = 0;
+  while (foot < scheduler_.num_feet() && scheduler_.holds_up(foot)) ++foot;
+  if (foot == scheduler_.num_feet()) return 0;
+  const double half_width = std::abs(nominal_foot_base_[foot].y());
+  const double omega = 2 * kPi * scheduler_.frequency();
+  // A sinusoid y = A cos(omega t) of the centre of mass puts the pendulum's centre of pressure
+  // at y - y'' h / g = A (1 + omega^2 h / g) cos(omega t): at the stance foot when that is the
+  // feet's half width.
+  const double amplitude = half_width / (1 + omega * omega * height_ / 9.81);
+  const double lead = kSwayLeadCycles / scheduler_.frequency();
+  const double grow = std::clamp((t - sway_start_) / lead, 0.0, 1.0);
+  const double g = grow * grow * (3 - 2 * grow),
+               dg = t - sway_start_ < lead ? 6 * grow * (1 - grow) / lead : 0.0;
+  const double side = nominal_foot_base_[foot].y() > 0 ? -1.0 : 1.0;  // away from the foot
+  const double angle = 2 * kPi * (scheduler_.phase(foot, t) - 0.5 * (1 + scheduler_.duty()));
+  rate = side * amplitude * (dg * std::cos(angle) - g * omega * std::sin(angle));
+  return side * amplitude * g * std::cos(angle);
 }
 
 bool ReferenceGenerator::landing(int foot, double t) const {
@@ -247,11 +277,28 @@ std::vector<control::StageReference> ReferenceGenerator::make(double t, const Ve
     }
     if (n > 0) base_origin.head<2>() = (centre / n).head<2>();
   }
+  // Walking on them, the trunk sways about the centre of the hind feet (laterally; forward it
+  // follows the command from where it is).
+  if (gait_.type == "two_foot_walk") {
+    Vector3 centre = Vector3::Zero();
+    int n = 0;
+    for (int i = 0; i < nf; ++i) {
+      if (scheduler_.holds_up(i)) continue;
+      centre += liftoff_[i];
+      ++n;
+    }
+    const Vector3 lateral_axis = yaw_rotation(yaw0) * Vector3::UnitY();
+    if (n > 0) base_origin += lateral_axis * lateral_axis.dot(centre / n - p0);
+  }
 
-  auto base_at = [&](double tk, Vector3& p, double& yaw) {
+  // The trunk's reference at time tk (with its sway, or without for the footholds).
+  auto base_at = [&](double tk, Vector3& p, double& yaw, bool with_sway = true) {
     const double h = tk - t;
     yaw = yaw0 + command_.yaw_rate * h;
-    p = base_origin + yaw_rotation(yaw0 + 0.5 * command_.yaw_rate * h) * v_cmd * h;
+    double rate;
+    const Vector3 sway(0, with_sway ? lateral_sway(tk, rate) : 0.0, 0);
+    p = base_origin + yaw_rotation(yaw0 + 0.5 * command_.yaw_rate * h) * v_cmd * h +
+        yaw_rotation(yaw) * sway;
     p.z() = height_;
   };
 
@@ -266,8 +313,13 @@ std::vector<control::StageReference> ReferenceGenerator::make(double t, const Ve
       s.base_orientation = s.base_orientation * Eigen::AngleAxisd(pitch_, Vector3::UnitY()) *
                            Eigen::AngleAxisd(roll_, Vector3::UnitX());
     }
-    s.base_linear_velocity = v_cmd;
-    s.base_angular_velocity = Vector3(0, 0, command_.yaw_rate);
+    // The velocities are in the base frame: with a pitched or rolled trunk, the heading frame's
+    // velocity turned into it.
+    double sway_rate;
+    lateral_sway(tk, sway_rate);
+    const Eigen::Quaterniond tilt = yaw_rotation(yaw).conjugate() * s.base_orientation;
+    s.base_linear_velocity = tilt.conjugate() * (v_cmd + Vector3(0, sway_rate, 0));
+    s.base_angular_velocity = tilt.conjugate() * Vector3(0, 0, command_.yaw_rate);
     s.contact.resize(nf);
     s.foot_position.resize(nf);
     int stance = 0;
@@ -288,7 +340,7 @@ std::vector<control::StageReference> ReferenceGenerator::make(double t, const Ve
           landing(i, tk) ? landing_start_[i] + kLandingTime : scheduler_.next_touchdown(i, tk);
       Vector3 p_td;
       double yaw_td;
-      base_at(td, p_td, yaw_td);
+      base_at(td, p_td, yaw_td, /*with_sway=*/false);
       Vector3 under = nominal_foot_base_[i];
       if (on_two_feet) under.x() = 0;
       Vector3 foothold =

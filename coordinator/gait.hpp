@@ -25,11 +25,21 @@ class ContactScheduler {
   /// feet down, two_foot_walk alternates them. Throws on a foot it cannot place.
   ContactScheduler(const config::GaitConfig& gait, const std::vector<std::string>& feet);
   /// The gait starts at t_start + delay (the time to shift the weight onto the feet it keeps
-  /// down); before that every foot is in stance.
-  void start(double t_start, double delay = 0) { t_start_ = t_start + delay; }
+  /// down); before that every foot is in stance, and a foot the gait holds up is held up from
+  /// then on.
+  void start(double t_start, double delay = 0) { t_start_ = hold_from_ = t_start + delay; }
+  /// Holds the feet the gait holds up from time t on, before its start too (a switch between
+  /// two gaits that both hold them up: they stay up through the new gait's lead-in).
+  void hold_from(double t) { hold_from_ = t; }
   bool stance(int foot, double t) const;
   /// Whether the foot is held up, out of the gait, at time t.
-  bool off(int foot, double t) const { return off_[foot] && t >= t_start_; }
+  bool off(int foot, double t) const { return off_[foot] && t >= hold_from_; }
+  /// s: when the gait's cycle starts (its feet alternate from then on).
+  double start_time() const { return t_start_; }
+  double frequency() const { return frequency_; }
+  double duty() const { return duty_; }
+  /// Phase in [0, 1) of foot i's cycle at time t (stance while below duty()).
+  double phase(int foot, double t) const;
   /// Whether the gait holds this foot up (from lift_delay after its start), or any foot.
   bool holds_up(int foot) const { return off_[foot]; }
   bool holds_a_foot_up() const;
@@ -41,10 +51,9 @@ class ContactScheduler {
   int num_feet() const { return static_cast<int>(offset_.size()); }
 
  private:
-  double phase(int foot, double t) const;
   std::vector<double> offset_;
   std::vector<bool> off_;
-  double duty_, frequency_, t_start_ = 0;
+  double duty_, frequency_, t_start_ = 0, hold_from_ = 0;
   bool stand_;
 };
 
@@ -60,6 +69,9 @@ inline constexpr double kLandingTime = 1.5;
 /// s: on a switch from four feet to two, how long the front feet stay down while the trunk
 /// shifts its weight back over the hind feet (and the horizon sees the lift coming).
 inline constexpr double kWeightShiftTime = 1.0;
+/// Cycles of a two-foot walk before its first lift, both hind feet down, while the trunk's
+/// lateral sway (ReferenceGenerator::lateral_sway) builds up.
+inline constexpr double kSwayLeadCycles = 1.0;
 
 /// Builds the N + 1 stage references of the OCP from the measured state of the whole robot.
 class ReferenceGenerator {
@@ -117,7 +129,14 @@ class ReferenceGenerator {
   /// s: when each foot held up (ContactScheduler::off) started coming down, on a gait switch.
   std::vector<double> landing_start_;
   bool landing(int foot, double t) const;
-  double weight_;  ///< N
+  /// On the hind feet walking: the trunk's lateral offset (m, heading frame, left positive) from
+  /// the centre of its feet at time t and its rate (m/s), a sinusoid that puts the centre of
+  /// mass toward the foot in stance while the other swings; its amplitude is that of the linear
+  /// inverted pendulum whose centre of pressure reaches the stance foot (docs/motions.md), grown
+  /// over the lead-in. Zero in any other gait.
+  double lateral_sway(double t, double& rate) const;
+  double sway_start_ = 0;  ///< s: when the two-foot walk was switched to
+  double weight_;          ///< N
   double height_, roll_ = 0, pitch_ = 0;
 };
 

@@ -74,6 +74,53 @@ TEST(TwoFootGait, ReferencesHoldTheFrontFeetUpAndBringThemDownOnTheWayBack) {
   for (int f = 0; f < 4; ++f) EXPECT_TRUE(later.front().contact[static_cast<std::size_t>(f)]) << f;
 }
 
+TEST(TwoFootGait, TheWalkLeadsInWithTheFrontFeetUpAndSwaysOverTheStanceFoot) {
+  const config::Config& c = quadruped();
+  const rbd::Model robot = rbd::build_model(c.robot.urdf);
+  ReferenceGenerator g(c, robot);
+  config::Scenario sc;
+  sc.config = c;
+  const control::RobotState st = standing_state(sc, robot);
+  g.set_gait("two_foot_stand", 0.0);
+  const double walk = 3.0, period = 1.0 / c.gait.frequency;
+  g.set_gait("two_foot_walk", walk);
+  // The lead-in: a cycle with both hind feet down and the front feet still up.
+  const double first_lift = walk + coordinator::kSwayLeadCycles * period;
+  for (double t = walk; t < first_lift; t += 0.01) {
+    const auto ref = g.make(t, st.q, st.v);
+    EXPECT_FALSE(ref.front().contact[0] || ref.front().contact[1]) << t;
+    EXPECT_TRUE(ref.front().contact[2] && ref.front().contact[3]) << t;
+  }
+  // Walking: in the middle of one hind foot's swing the trunk's reference is toward the other,
+  // by the pendulum's amplitude, and its lateral velocity crosses zero there; the sway's rate
+  // is the derivative of its position.
+  const double half_width = std::abs(g.foot_positions(st.q)[2].y() - st.q[1]);
+  const double omega = 2 * M_PI * c.gait.frequency;
+  const double amplitude = half_width / (1 + omega * omega * c.gait.base_height / 9.81);
+  int checked = 0;
+  for (double t = first_lift + period; t < first_lift + 3 * period; t += 0.005) {
+    const auto ref = g.make(t, st.q, st.v);
+    const auto& s = ref.front();
+    for (int foot : {2, 3}) {
+      const double phase = g.scheduler().swing_phase(foot, t);
+      if (std::abs(phase - 0.5) > 0.01) continue;
+      const double toward_other = foot == 2 ? -1.0 : 1.0;  // RL is on the left (+y)
+      EXPECT_NEAR(s.base_position.y() - st.q[1], toward_other * amplitude, 2e-3) << t;
+      EXPECT_NEAR(s.base_linear_velocity.y(), 0, 0.02) << t;
+      ++checked;
+    }
+    const double h = 1e-4;  // the velocity reference is the position's derivative
+    const double y0 = g.make(t, st.q, st.v)[0].base_position.y();
+    const double y1 = g.make(t + h, st.q, st.v)[0].base_position.y();
+    EXPECT_NEAR(s.base_linear_velocity.y(), (y1 - y0) / h, 0.01) << t;
+  }
+  EXPECT_GE(checked, 4);
+  EXPECT_GT(amplitude, 0.01);
+  // In any other gait, no sway: the stand on two feet centres the trunk over them.
+  g.set_gait("two_foot_stand", 10.0);
+  EXPECT_NEAR(g.make(10.0, st.q, st.v).front().base_linear_velocity.norm(), 0, 1e-12);
+}
+
 TEST(TwoFootGait, ASwitchBetweenFourFootGaitsDoesNotWait) {
   const config::Config& c = quadruped();
   const rbd::Model robot = rbd::build_model(c.robot.urdf);
