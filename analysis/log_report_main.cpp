@@ -31,10 +31,7 @@ int main(int argc, char** argv) {
               "forward velocity reference is not zero; every state if none is); and each\n"
               "triangular spiral, in the world frame against its definition; and a\n"
               "two-foot walk by DESIGN.md section 8's definitions")
-      .option("--fall-rule", fall_rule, "H,ROLL,PITCH",
-              "a fall: trunk below H m, roll beyond ROLL or pitch beyond PITCH degrees, or\n"
-              "a link on the floor (default: docs/conventions.md's " + fall_rule + "; a\n"
-              "scenario's own: concord_coordinator --scenario S --print-fall-rule)")
+      .option("--fall-rule", fall_rule, "H,ROLL,PITCH", concord::control::fall_rule_help())
       .option("--run-id", run_id, "N",
               "keep the messages of run N only (default: RUN_DIR/run_id beside the log,\n"
               "else the run id of its first robot state); other runs' are left out")
@@ -63,8 +60,7 @@ int main(int argc, char** argv) {
     concord::analysis::EndEffector ee(config_path);  // before the log: a bad config fails fast
     concord::analysis::FeetKinematics feet(config_path);
     const concord::analysis::RunLog run = concord::analysis::load_run(path, options);
-    concord::analysis::RunReport(run, mpc_rate, ee, feet, fall)
-        .write_files(out_dir);
+    concord::analysis::RunReport(run, mpc_rate, ee, feet, fall).write_files(out_dir);
   } catch (const std::exception& e) {
     std::cerr << "concord_log_report: " << e.what() << "\n";
     return 1;

@@ -19,17 +19,14 @@ int main(int argc, char** argv) {
       "concord_log_summary", "LOG [--json] [--run-id N]",
       "Reads an lcm-logger log of a concord run (e.g. runs/<run>/lcm.log), decodes every concord\n"
       "channel, and prints: duration; message counts and rates per channel; ticks, commands and\n"
-      "ticks without a command (missed); distance walked and mean forward speed; falls (--fall-rule);\n"
-      "tick time median/p90/max (MPC_TIMING); solve\n"
-      "time median/p90 per solver (SUBSYSTEM_SOLUTION_*); ADMM iterations, fallbacks and missing\n"
+      "ticks without a command (missed); distance walked and mean forward speed; falls (by\n"
+      "--fall-rule); tick time median/p90/max (MPC_TIMING); solve time median/p90 per solver\n"
+      "(SUBSYSTEM_SOLUTION_*); ADMM iterations, fallbacks and missing\n"
       "answers (ADMM_STATUS); dropped messages. Events that do not decode are counted, not fatal.\n"
       "A log can hold several runs (a replay onto a live bus): one run's messages are summarized.");
   cli.positional("LOG", path, "the lcm-logger log")
       .flag("--json", json, "print the same as one JSON object with flat keys (units in the keys)")
-      .option("--fall-rule", fall_rule, "H,ROLL,PITCH",
-              "a fall: trunk below H m, roll beyond ROLL or pitch beyond PITCH degrees, or\n"
-              "a link on the floor (default: docs/conventions.md's " + fall_rule + "; a\n"
-              "scenario's own: concord_coordinator --scenario S --print-fall-rule)")
+      .option("--fall-rule", fall_rule, "H,ROLL,PITCH", concord::control::fall_rule_help())
       .option("--run-id", run_id, "N",
               "keep the messages of run N only (default: RUN_DIR/run_id beside the log,\n"
               "else the run id of its first robot state); other runs' are left out")

@@ -40,10 +40,7 @@ cli::Parser make_parser(CommandLine& cl, std::string& clock) {
       .option("--command-timeout", cl.options.command_timeout, "S",
               "lockstep: wall-clock wait for a command before the safe stop\n"
               "and exit 3 (default 60)")
-      .option("--fall-rule", cl.fall_rule, "H,ROLL,PITCH",
-              "a fall (counted, on HEALTH): trunk below H m, roll beyond ROLL\n"
-              "or pitch beyond PITCH degrees, or a link on the floor (default\n"
-              "0.2,45,45; a scenario's `fall`: concord_coordinator --print-fall-rule)")
+      .option("--fall-rule", cl.fall_rule, "H,ROLL,PITCH", control::fall_rule_help())
       .flag("--viewer", cl.viewer,
             "open a MuJoCo window (headless when there is no display);\n"
             "closing it ends the run")

@@ -137,7 +137,8 @@ OcpProblem::OcpProblem(const config::Config& config, const std::string& name, in
   nx_ = nv_ + nq_;
   nu_ = nj_ + 3 * nf_ + nw_;
   n_ = N_ * (nx_ + nu_) + nx_;
-  rows_per_stage_ = nv_ + nq_ + 7 * nf_;
+  nh_ = config.ocp.swing_clearance > 0 ? nf_ : 0;
+  rows_per_stage_ = nv_ + nq_ + 7 * nf_ + nh_;
   m_ = N_ * rows_per_stage_;
 
   for (const auto& j : model_.joint_names()) {
@@ -252,6 +253,15 @@ void OcpProblem::set_contact_encoding(ContactEncoding encoding) {
   for (auto& c : cache_) c->input_valid = false;  // the dynamics' forces follow the encoding
 }
 
+double OcpProblem::swing_floor(int k, int i) const {
+  const double radius = config_.robot.foot_radius;  // the frame is the sphere's centre
+  const double lift = ref_[k + 1].foot_position[foot_robot_index_[i]].z() - radius;
+  // A gait's swing lifts the foot by at most gait.step_height; a foot held up (the two-foot gaits'
+  // front feet), far higher, is placed by the swing-foot cost alone.
+  if (stance(k, i) || lift <= 0 || lift > config_.gait.step_height + 1e-9) return radius - 1.0;
+  return radius + config_.ocp.swing_clearance * lift;
+}
+
 Vector3 OcpProblem::placeholder_force(int k) const {
   // Well inside the pyramid (its apex is where the Newton step degenerates, docs/ocp.md).
   return Vector3(0, 0, std::max(ref_[k].nominal_force, 1.0));
@@ -345,6 +355,10 @@ void OcpProblem::bounds(double* x_l, double* x_u, double* g_l, double* g_u) cons
         g_l[sr + r] = stance ? 0.0 : -kInf;
         g_u[sr + r] = stance ? 0.0 : kInf;
       }
+      if (nh_ > 0) {
+        g_l[clearance_row(k, i)] = swing_floor(k, i);
+        g_u[clearance_row(k, i)] = kInf;
+      }
     }
   }
 }
@@ -421,6 +435,14 @@ void OcpProblem::emit_jacobian(Emit&& emit) const {
           if (foot_chain_v_[i][col]) emit(os + 3 * i + d, ivn + col, moving * c.Jc[i](d, col));
         }
         if (constant) emit(os + 3 * i + d, idx_lambda(k) + 3 * i + d, 1.0 - moving);
+      }
+    }
+    // Clearance: the foot frame's height at q_{k+1}.
+    const StageCache& next = *cache_[k + 1];
+    for (int f = 0; f < nh_; ++f) {
+      for (int col = 0; col < nq_; ++col) {
+        if (col < 7 || foot_chain_v_[f][col - 1])
+          emit(clearance_row(k, f), iqn + col, next.foot_pos_qc[f](2, col));
       }
     }
   }
@@ -625,6 +647,7 @@ void OcpProblem::fill_constraints(const double* x) {
       g_[of + 3] = -l.y() - mu * l.z();
       g_.segment<3>(off + nv_ + nq_ + 4 * nf_ + 3 * i) =
           placeholder(k, i) ? Vector3(l - placeholder_force(k)) : c.slip[i];
+      if (nh_ > 0) g_[clearance_row(k, i)] = cache_[k + 1]->foot_pos[i].z();
     }
   }
 }

@@ -5,10 +5,11 @@
 // [v_k (nv), q_k (nq, quaternion coordinates), tau_k (joints), lambda_k (3 per foot), and for a
 // subsystem with an interface F_k (6, the interface wrench)], then the terminal [v_N, q_N].
 // Constraints per stage: implicit dynamics (nv rows), integration (nq rows), friction pyramid (4
-// per foot), no-slip (3 per foot). The contact schedule acts through bounds only, or with
-// ContactEncoding::kConstantStructure through placeholder forces; the problem's sparsity never
-// changes. The cost is a list of terms (solver/cost_terms.hpp, listed in ocp.costs; the
-// solver side adds the ADMM terms); its Hessian is Gauss-Newton (docs/ocp.md says why).
+// per foot), no-slip (3 per foot), and with ocp.swing_clearance a swing foot's lowest height (1
+// per foot: a foot in swing may not stay on the floor). The contact schedule acts through bounds
+// only, or with ContactEncoding::kConstantStructure through placeholder forces; the problem's
+// sparsity never changes. The cost is a list of terms (solver/cost_terms.hpp, listed in ocp.costs;
+// the solver side adds the ADMM terms); its Hessian is Gauss-Newton (docs/ocp.md says why).
 
 #include <memory>
 #include <string>
@@ -124,6 +125,16 @@ class OcpProblem {
   /// First constraint rows of foot i's friction pyramid (4 rows) and no-slip rows (3) at stage k.
   int friction_row(int k, int i) const { return constraint_offset(k) + nv_ + nq_ + 4 * i; }
   int no_slip_row(int k, int i) const { return constraint_offset(k) + nv_ + nq_ + 4 * nf_ + 3 * i; }
+  /// The row of foot i's height at the end of stage k (with has_clearance_rows()): its frame's
+  /// height at q_{k+1}, at least swing_floor(k, i). The end, not the start: the start of a
+  /// swing's first stage is where the stance left the foot, on the floor.
+  int clearance_row(int k, int i) const { return constraint_offset(k) + nv_ + nq_ + 7 * nf_ + i; }
+  bool has_clearance_rows() const { return nh_ > 0; }
+  /// m: the lowest height of foot i's frame at the end of stage k: while it swings in stage k (a
+  /// gait's swing, a lift of at most gait.step_height), the floor plus ocp.swing_clearance of the
+  /// reference's lift at k + 1; else a metre under the floor (never active, yet finite: the row
+  /// stays an inequality with a lower bound whatever the contacts).
+  double swing_floor(int k, int i) const;
 
   // Ipopt's view.
   void bounds(double* x_l, double* x_u, double* g_l, double* g_u) const;
@@ -165,7 +176,7 @@ class OcpProblem {
   config::SubsystemConfig sub_;
   rbd::Model model_;
   int threads_;
-  int N_, nv_, nq_, nj_, nf_, nw_, nx_, nu_, n_, m_, rows_per_stage_;
+  int N_, nv_, nq_, nj_, nf_, nw_, nh_, nx_, nu_, n_, m_, rows_per_stage_;
   int nnz_jac_ = 0, nnz_hess_ = 0;
   std::vector<double> dt_;
   std::vector<int> foot_frame_, foot_body_, foot_robot_index_, joint_robot_index_;

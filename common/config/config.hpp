@@ -29,6 +29,9 @@ struct OcpConfig {
   double max_normal_force = 400;  ///< N
   std::vector<CostTermConfig> costs;
   double terminal_factor = 1;  ///< terminal stage weight = factor x the last stage's dt
+  /// A swing foot's height must reach this share of its reference's lift above the floor (a row
+  /// per foot and stage, solver/ocp.hpp); 0: no such rows, the swing height is a cost alone.
+  double swing_clearance = 0;
 };
 
 struct SubsystemConfig {

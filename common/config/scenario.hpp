@@ -86,7 +86,7 @@ struct Scenario {
   /// key `fall`: {min_height (m), max_roll, max_pitch (degrees)}; without it docs/conventions.md's
   /// rule (DESIGN.md section 8: a motion may have its own, the two-foot ones roll alone).
   control::FallRule fall;
-  double mpc_rate = 100;         ///< Hz (the simulator's control rate must match)
+  double mpc_rate = 100;  ///< Hz (the simulator's control rate must match)
   double solver_timeout =
       2.0;  ///< s to wait for an answer per ADMM iteration, after the first tick
   double startup_timeout = 60;  ///< s to wait for the first answers (solvers starting)

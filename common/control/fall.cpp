@@ -53,6 +53,14 @@ FallRule parse_fall_rule(const std::string& text) {
   return rule;
 }
 
+std::string fall_rule_help() {
+  return "a fall: trunk below H m, roll beyond ROLL or pitch beyond PITCH degrees, or\n"
+         "a link on the floor (default " +
+         to_string(FallRule{}) +
+         ", docs/conventions.md's; a scenario's own:\n"
+         "concord_coordinator --scenario S --print-fall-rule)";
+}
+
 std::string to_string(const FallRule& rule) {
   char text[96];
   std::snprintf(text, sizeof text, "%g,%g,%g", rule.min_height, rule.max_roll, rule.max_pitch);

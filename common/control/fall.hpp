@@ -26,6 +26,8 @@ struct FallRule {
 /// options take, and back; throws std::invalid_argument naming the text on anything else.
 FallRule parse_fall_rule(const std::string& text);
 std::string to_string(const FallRule& rule);
+/// The --fall-rule option's help text, the same in every program that takes it.
+std::string fall_rule_help();
 /// Throws std::invalid_argument unless min_height is finite and the angles in (0, 90] degrees.
 void check_fall_rule(const FallRule& rule);
 

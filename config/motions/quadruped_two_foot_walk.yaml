@@ -6,7 +6,7 @@
 # leaves the floor in the walk (on one point foot the trunk would tip sideways within the swing) and
 # the robot falls about 0.5 s into it (docs/motions.md, "On two feet").
 duration: 13      # s, the run's length (tools/launch.sh's default)
-config: ../aliengo_two_foot.yaml
+config: ../aliengo_two_foot_walk.yaml
 mpc_rate: 100
 # DESIGN.md section 8: on two feet a fall is a link on the floor or roll beyond 45 degrees (the
 # trunk is pitched far nose-up and crouches low on purpose).

@@ -358,7 +358,10 @@ INSTANTIATE_TEST_SUITE_P(Subsystems, OcpDerivatives,
                                            Case{"whole", false, "aliengo_z1.yaml"},
                                            Case{"arm", true, "aliengo_z1.yaml"},
                                            Case{"whole", false, "aliengo.yaml", true},
-                                           Case{"front", true, "aliengo.yaml", true}),
+                                           Case{"front", true, "aliengo.yaml", true},
+                                           // with ocp.swing_clearance's rows
+                                           Case{"whole", false, "aliengo_two_foot.yaml", true},
+                                           Case{"hind", true, "aliengo_two_foot.yaml", true}),
                          [](const ::testing::TestParamInfo<Case>& param) {
                            const std::string file = param.param.config;
                            return file.substr(0, file.find('.')) + "_" + param.param.subsystem +
