@@ -49,6 +49,16 @@ TEST(ConfigErrors, NegativeHorizon) {
   std::filesystem::remove(p);
 }
 
+TEST(ConfigErrors, SwingClearanceOutOfRange) {
+  const auto p =
+      variant("clearance", "terminal_factor: 5", "terminal_factor: 5\n  swing_clearance: 1.5");
+  expect_error([&] { config::load(p); }, {p, "ocp.swing_clearance", "[0, 1)"});
+  std::filesystem::remove(p);
+  EXPECT_EQ(config::load(CONCORD_CONFIG_DIR "/aliengo.yaml").ocp.swing_clearance, 0.0);
+  EXPECT_EQ(config::load(CONCORD_CONFIG_DIR "/aliengo_two_foot_walk.yaml").ocp.swing_clearance,
+            0.5);
+}
+
 TEST(ConfigErrors, NegativeStageDuration) {
   const auto p = variant("negative_dt", "{count: 3, dt: 0.01}", "{count: 3, dt: -0.01}");
   expect_error([&] { config::load(p); }, {p, "ocp.horizon[0].dt"});
