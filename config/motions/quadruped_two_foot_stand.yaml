@@ -10,7 +10,7 @@ duration: 11      # s, the run's length (tools/launch.sh's default)
 config: ../aliengo_two_foot.yaml
 mpc_rate: 100
 # DESIGN.md section 8: on two feet a fall is a link on the floor or roll beyond 45 degrees (the
-# trunk is pitched far nose-up and crouches low on purpose).
+# trunk may pitch far nose-up on purpose).
 fall: {min_height: 0, max_roll: 45, max_pitch: 90}
 gait: {type: stand}
 command_limits: {height_rate: 0.1, angle_rate: 0.4}

@@ -2,14 +2,16 @@
 # the hind feet (the weight shift of quadruped_two_foot_stand.yaml, then the front feet up), balance,
 # walk on the hind feet at 0.15 m/s for 4 s (two_foot_walk: they alternate), stop, come back down
 # onto four feet, stand. Passes by section 8's conditions (concord_log_report's "two feet" lines).
-# NOT REACHED YET: the rear-up and the balance work under the centralized MPC, but no hind foot
-# leaves the floor in the walk (on one point foot the trunk would tip sideways within the swing) and
-# the robot falls about 0.5 s into it (docs/motions.md, "On two feet").
+# NOT REACHED YET: the rear-up and the balance work under the centralized MPC; the walk leads in
+# for a cycle and sways the trunk over the stance foot, and the swing clearance rows make a foot
+# lift, but in this 40-degree stance one hind foot alone needs more than the thigh and calf motors
+# give (test_two_foot_stance), and the robot falls about 1.2 s into the walk (docs/motions.md,
+# "On two feet").
 duration: 13      # s, the run's length (tools/launch.sh's default)
 config: ../aliengo_two_foot_walk.yaml
 mpc_rate: 100
 # DESIGN.md section 8: on two feet a fall is a link on the floor or roll beyond 45 degrees (the
-# trunk is pitched far nose-up and crouches low on purpose).
+# trunk may pitch far nose-up on purpose).
 fall: {min_height: 0, max_roll: 45, max_pitch: 90}
 gait: {type: stand}
 command_limits: {height_rate: 0.1, angle_rate: 0.4, linear_acceleration: 0.3}
