@@ -267,28 +267,25 @@ std::vector<control::StageReference> ReferenceGenerator::make(double t, const Ve
   // On the hind feet alone the centre of mass must stay over them: standing, the trunk's (x, y)
   // reference is their midpoint; walking, the footholds are under the trunk, not the hips.
   const bool on_two_feet = two_foot(gait_.type);
-  if (gait_.type == "two_foot_stand" && v_cmd.isZero()) {
+  // The centre of the feet the gait keeps down (at `points`: measured, or last on the ground).
+  auto centre_of_feet_down = [&](const std::vector<Vector3>& points) {
     Vector3 centre = Vector3::Zero();
     int n = 0;
     for (int i = 0; i < nf; ++i) {
       if (scheduler_.holds_up(i)) continue;
-      centre += feet_now[i];
+      centre += points[i];
       ++n;
     }
-    if (n > 0) base_origin.head<2>() = (centre / n).head<2>();
+    return n > 0 ? Vector3(centre / n) : p0;
+  };
+  if (gait_.type == "two_foot_stand" && v_cmd.isZero()) {
+    base_origin.head<2>() = centre_of_feet_down(feet_now).head<2>();
   }
   // Walking on them, the trunk sways about the centre of the hind feet (laterally; forward it
   // follows the command from where it is).
   if (gait_.type == "two_foot_walk") {
-    Vector3 centre = Vector3::Zero();
-    int n = 0;
-    for (int i = 0; i < nf; ++i) {
-      if (scheduler_.holds_up(i)) continue;
-      centre += liftoff_[i];
-      ++n;
-    }
     const Vector3 lateral_axis = yaw_rotation(yaw0) * Vector3::UnitY();
-    if (n > 0) base_origin += lateral_axis * lateral_axis.dot(centre / n - p0);
+    base_origin += lateral_axis * lateral_axis.dot(centre_of_feet_down(liftoff_) - p0);
   }
 
   // The trunk's reference at time tk (with its sway, or without for the footholds).

@@ -46,15 +46,24 @@ TEST(TwoFootGait, FrontFeetUpAfterTheWeightShiftAndTheHindFeetAlternateWalking) 
   EXPECT_TRUE(stand.off(0, 0.0) && stand.stance(2, 5.0) && stand.stance(3, 5.0));
 }
 
-TEST(TwoFootGait, ReferencesHoldTheFrontFeetUpAndBringThemDownOnTheWayBack) {
+/// The quadruped's reference generator and its standing state.
+struct Standing {
   const config::Config& c = quadruped();
   const rbd::Model robot = rbd::build_model(c.robot.urdf);
-  ReferenceGenerator g(c, robot);
-  config::Scenario sc;
-  sc.config = c;
-  const control::RobotState st = standing_state(sc, robot);
-  const Eigen::VectorXd& q = st.q;
-  const Eigen::VectorXd& v = st.v;
+  ReferenceGenerator g{c, robot};
+  const control::RobotState st = [this] {
+    config::Scenario sc;
+    sc.config = c;
+    return standing_state(sc, robot);
+  }();
+};
+
+TEST(TwoFootGait, ReferencesHoldTheFrontFeetUpAndBringThemDownOnTheWayBack) {
+  Standing fixture;
+  const rbd::Model& robot = fixture.robot;
+  ReferenceGenerator& g = fixture.g;
+  const Eigen::VectorXd& q = fixture.st.q;
+  const Eigen::VectorXd& v = fixture.st.v;
   g.set_gait("two_foot_stand", 0.0);
   const double up = coordinator::kWeightShiftTime + 0.1;
   const auto ref = g.make(up, q, v);
@@ -75,12 +84,10 @@ TEST(TwoFootGait, ReferencesHoldTheFrontFeetUpAndBringThemDownOnTheWayBack) {
 }
 
 TEST(TwoFootGait, TheWalkLeadsInWithTheFrontFeetUpAndSwaysOverTheStanceFoot) {
-  const config::Config& c = quadruped();
-  const rbd::Model robot = rbd::build_model(c.robot.urdf);
-  ReferenceGenerator g(c, robot);
-  config::Scenario sc;
-  sc.config = c;
-  const control::RobotState st = standing_state(sc, robot);
+  Standing fixture;
+  const config::Config& c = fixture.c;
+  ReferenceGenerator& g = fixture.g;
+  const control::RobotState& st = fixture.st;
   g.set_gait("two_foot_stand", 0.0);
   const double walk = 3.0, period = 1.0 / c.gait.frequency;
   g.set_gait("two_foot_walk", walk);
