@@ -97,7 +97,7 @@ class JointPosture final : public ConfiguredTerm {
   int components(const OcpProblem& p, int) const override { return p.model().num_joints(); }
   void residual(const StagePoint& s, Residual& out, bool derivatives) const override {
     select(s, s.problem.idx_q(s.k) + 7, static_cast<int>(out.r.size()), out, derivatives,
-           [&](int j) { return s.problem.posture()[j]; });
+           [&](int j) { return s.problem.posture_target(s.k, j); });
   }
 };
 

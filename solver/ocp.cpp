@@ -148,6 +148,7 @@ OcpProblem::OcpProblem(const config::Config& config, const std::string& name, in
   posture_.resize(nj_);
   for (int j = 0; j < nj_; ++j)
     posture_[j] = config.robot.nominal_joints.at(model_.joint_names()[j]);
+  stance_posture_ = posture_;
 
   // Which tangent indices can couple in M, dtau/dq, dtau/dv: ancestors and descendants.
   std::vector<int> body_of(nv_);
@@ -177,6 +178,12 @@ OcpProblem::OcpProblem(const config::Config& config, const std::string& name, in
     std::vector<int> chain(nv_, 0);
     for (int c = 0; c < nv_; ++c) chain[c] = is_ancestor(body_of[c], foot_body_.back());
     foot_chain_v_.push_back(chain);
+  }
+  joint_foot_.assign(nj_, -1);
+  for (int f = 0; f < nf_; ++f) {
+    for (int j = 0; j < nj_; ++j) {
+      if (foot_chain_v_[f][6 + j]) joint_foot_[j] = f;
+    }
   }
 
   if (!config.robot.end_effector_frame.empty() &&
@@ -310,6 +317,49 @@ void OcpProblem::set_reference(const std::vector<StageReference>& reference) {
     }
   }
   ref_ = reference;
+  if (config_.ocp.posture_follows_stance) update_posture_target();
+}
+
+void OcpProblem::update_posture_target() {
+  // Damped Gauss-Newton on each stance leg's joints, the trunk at stage 0's reference pose: the
+  // foot at its reference position (for a stance foot, where it is), in the trunk's frame.
+  stance_posture_ = posture_;
+  const StageReference& r = ref_[0];
+  const rbd::Matrix3 R = r.base_orientation.normalized().toRotationMatrix();
+  VectorX q = model_.neutral();
+  q.tail(nj_) = posture_;
+  rbd::Data data(model_);
+  rbd::Matrix6X J;
+  for (int i = 0; i < nf_; ++i) {
+    if (!stance(0, i)) continue;
+    // The trunk where it is horizontally (the references' x and y may step, as on the switch
+    // onto two feet), at its reference height and attitude.
+    const Vector3 base(q0_[0], q0_[1], r.base_position.z());
+    const Vector3 target = R.transpose() * (r.foot_position[foot_robot_index_[i]] - base);
+    std::vector<int> chain;  // the leg's joints (tangent indices past the base)
+    for (int c = 6; c < nv_; ++c) {
+      if (foot_chain_v_[i][c]) chain.push_back(c);
+    }
+    for (int iteration = 0; iteration < 20; ++iteration) {
+      rbd::forward_kinematics(model_, data, q);
+      rbd::Matrix3 Rf;
+      Vector3 p;
+      rbd::frame_placement(model_, data, foot_frame_[i], Rf, p);
+      const Vector3 e = target - p;
+      if (e.norm() < 1e-5) break;
+      rbd::frame_jacobian(model_, data, foot_frame_[i], rbd::ReferenceFrame::kLocalWorldAligned, J);
+      MatrixX Jl(3, chain.size());
+      for (std::size_t c = 0; c < chain.size(); ++c) Jl.col(c) = J.block<3, 1>(0, chain[c]);
+      const MatrixX A = Jl.transpose() * Jl + 1e-4 * MatrixX::Identity(chain.size(), chain.size());
+      const VectorX step = A.ldlt().solve(Jl.transpose() * e);
+      for (std::size_t c = 0; c < chain.size(); ++c) {
+        const int j = chain[c] - 6;
+        const rbd::Body& b = model_.bodies[j + 1];
+        q[7 + j] = std::clamp(q[7 + j] + step[c], b.lower, b.upper);
+      }
+    }
+    for (const int c : chain) stance_posture_[c - 6] = q[7 + c - 6];
+  }
 }
 
 void OcpProblem::bounds(double* x_l, double* x_u, double* g_l, double* g_u) const {

@@ -81,6 +81,15 @@ class OcpProblem {
   const std::vector<int>& robot_joint_index() const { return joint_robot_index_; }
   /// The joint posture reference (robot.nominal_joints), own joints.
   const VectorX& posture() const { return posture_; }
+  /// The joint-posture cost's target at stage k, own joints: posture(), or with
+  /// ocp.posture_follows_stance, for a leg in stance at stage k, its inverse kinematics at stage
+  /// 0's reference (set_reference): the foot where it is under the trunk's reference pose.
+  double posture_target(int k, int joint) const {
+    return config_.ocp.posture_follows_stance && joint_foot_[joint] >= 0 &&
+                   (k == N_ ? stance(N_ - 1, joint_foot_[joint]) : stance(k, joint_foot_[joint]))
+               ? stance_posture_[joint]
+               : posture_[joint];
+  }
   /// The end-effector frame, -1 when the subsystem has none.
   int end_effector_frame() const { return ee_frame_; }
   /// Stage k's cost weight: dt_k, and terminal_factor x dt_{N-1} at k = N.
@@ -181,9 +190,12 @@ class OcpProblem {
   std::vector<double> dt_;
   std::vector<int> foot_frame_, foot_body_, foot_robot_index_, joint_robot_index_;
   std::vector<std::vector<int>> foot_chain_v_;  ///< tangent indices on each foot's chain
-  int ee_frame_ = -1;        ///< end-effector frame, -1 when not in this subsystem
-  Eigen::MatrixXi related_;  ///< tangent index pairs that can couple
-  VectorX posture_;          ///< joint posture reference
+  int ee_frame_ = -1;            ///< end-effector frame, -1 when not in this subsystem
+  Eigen::MatrixXi related_;      ///< tangent index pairs that can couple
+  VectorX posture_;              ///< joint posture reference
+  VectorX stance_posture_;       ///< each leg's inverse kinematics at stage 0 (posture_target)
+  std::vector<int> joint_foot_;  ///< the foot whose chain a joint is on, -1 for none
+  void update_posture_target();
   VectorX q0_, v0_;
   std::vector<StageReference> ref_;
   std::vector<std::unique_ptr<StageCache>> cache_;

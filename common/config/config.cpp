@@ -191,6 +191,9 @@ Config load(const std::string& path) {
   c.ocp.max_normal_force = r.positive(ocp, "ocp", "max_normal_force");
   c.ocp.costs = read_costs(r, r.child(ocp, "ocp", "costs"));
   c.ocp.terminal_factor = r.non_negative(ocp, "ocp", "terminal_factor");
+  if (ocp["posture_follows_stance"]) {
+    c.ocp.posture_follows_stance = ocp["posture_follows_stance"].as<bool>();
+  }
   if (ocp["swing_clearance"]) {
     c.ocp.swing_clearance = r.non_negative(ocp, "ocp", "swing_clearance");
     if (c.ocp.swing_clearance >= 1) r.fail("ocp.swing_clearance", "must lie in [0, 1)");

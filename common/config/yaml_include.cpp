@@ -22,7 +22,9 @@ void merge_into(YAML::Node base, const YAML::Node& over) {
   }
 }
 
-/// The node's dotted key ("robot.urdf") made relative to dir, when it is there as a scalar.
+/// The node's dotted key ("robot.urdf") made relative to dir, when it is there as a scalar; made
+/// absolute, so that the file that includes this one does not resolve it again against its own
+/// folder (a relative scenario path then named config/models/... for models/...).
 void resolve_path(YAML::Node node, const std::string& dotted, const fs::path& dir) {
   const auto dot = dotted.find('.');
   const std::string key = dotted.substr(0, dot);
@@ -30,7 +32,7 @@ void resolve_path(YAML::Node node, const std::string& dotted, const fs::path& di
   if (dot != std::string::npos) return resolve_path(node[key], dotted.substr(dot + 1), dir);
   if (!node[key].IsScalar()) return;
   const fs::path p(node[key].as<std::string>());
-  node[key] = p.is_absolute() ? p.string() : (dir / p).lexically_normal().string();
+  node[key] = p.is_absolute() ? p.string() : fs::absolute(dir / p).lexically_normal().string();
 }
 
 YAML::Node load(const std::string& path, const std::string& kind,

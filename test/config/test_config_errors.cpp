@@ -321,6 +321,20 @@ TEST(ScenarioErrors, OverRelaxationOutOfRangeAndTheConsensusShiftSwitch) {
   for (const auto& f : {bad, off, good}) std::filesystem::remove(f);
 }
 
+TEST(ScenarioIncludes, ARelativePathReachesTheIncludedConfigsFiles) {
+  // A scenario named by a path relative to the working folder, whose robot config includes
+  // another (aliengo_two_foot.yaml includes aliengo.yaml): the URDF is the included file's.
+  const std::string absolute =
+      std::string(CONCORD_CONFIG_DIR) + "/scenarios/quadruped_two_foot_walk_distributed.yaml";
+  const std::string relative =
+      std::filesystem::relative(absolute, std::filesystem::current_path()).string();
+  ASSERT_FALSE(std::filesystem::path(relative).is_absolute());
+  const config::Scenario s = config::load_scenario(relative);
+  EXPECT_TRUE(std::filesystem::exists(s.config.robot.urdf)) << s.config.robot.urdf;
+  EXPECT_EQ(std::filesystem::canonical(s.config.robot.urdf),
+            std::filesystem::canonical(std::string(CONCORD_MODELS_DIR) + "/aliengo.urdf"));
+}
+
 TEST(ScenarioFallRule, TheKeyItsDefaultAndItsErrors) {
   // Without the key, docs/conventions.md's rule; the two-foot motions fall by roll alone.
   const auto plain = scenario_variant("fall_default", "coupling", "coupling: sharing");
