@@ -82,8 +82,10 @@ class OcpProblem {
   /// The joint posture reference (robot.nominal_joints), own joints.
   const VectorX& posture() const { return posture_; }
   /// The joint-posture cost's target at stage k, own joints: posture(), or with
-  /// ocp.posture_follows_stance, for a leg in stance at stage k, its inverse kinematics at stage
-  /// 0's reference (set_reference): the foot where it is under the trunk's reference pose.
+  /// ocp.posture_follows_stance, for a leg in stance at stage k, its inverse kinematics computed
+  /// in set_reference (after set_initial_state): its foot at stage 0's reference position (for a
+  /// stance foot, where it is) under the trunk at stage 0's reference height and attitude and at
+  /// its measured x and y.
   double posture_target(int k, int joint) const {
     return config_.ocp.posture_follows_stance && joint_foot_[joint] >= 0 &&
                    (k == N_ ? stance(N_ - 1, joint_foot_[joint]) : stance(k, joint_foot_[joint]))
