@@ -288,14 +288,12 @@ std::vector<control::StageReference> ReferenceGenerator::make(double t, const Ve
     base_origin += lateral_axis * lateral_axis.dot(centre_of_feet_down(liftoff_) - p0);
   }
 
-  // The trunk's reference at time tk (with its sway, or without for the footholds).
-  auto base_at = [&](double tk, Vector3& p, double& yaw, bool with_sway = true) {
+  // The trunk's reference at time tk, `sway` (m) to its left (the footholds: none).
+  auto base_at = [&](double tk, double sway, Vector3& p, double& yaw) {
     const double h = tk - t;
     yaw = yaw0 + command_.yaw_rate * h;
-    double rate;
-    const Vector3 sway(0, with_sway ? lateral_sway(tk, rate) : 0.0, 0);
     p = base_origin + yaw_rotation(yaw0 + 0.5 * command_.yaw_rate * h) * v_cmd * h +
-        yaw_rotation(yaw) * sway;
+        yaw_rotation(yaw) * Vector3(0, sway, 0);
     p.z() = height_;
   };
 
@@ -303,8 +301,9 @@ std::vector<control::StageReference> ReferenceGenerator::make(double t, const Ve
   double tk = t;
   for (int k = 0; k <= N; ++k) {
     control::StageReference& s = ref[k];
-    double yaw;
-    base_at(tk, s.base_position, yaw);
+    double yaw, sway_rate;
+    const double sway = lateral_sway(tk, sway_rate);
+    base_at(tk, sway, s.base_position, yaw);
     s.base_orientation = yaw_rotation(yaw);
     if (roll_ != 0 || pitch_ != 0) {
       s.base_orientation = s.base_orientation * Eigen::AngleAxisd(pitch_, Vector3::UnitY()) *
@@ -312,8 +311,6 @@ std::vector<control::StageReference> ReferenceGenerator::make(double t, const Ve
     }
     // The velocities are in the base frame: with a pitched or rolled trunk, the heading frame's
     // velocity turned into it.
-    double sway_rate;
-    lateral_sway(tk, sway_rate);
     const Eigen::Quaterniond tilt = yaw_rotation(yaw).conjugate() * s.base_orientation;
     s.base_linear_velocity = tilt.conjugate() * (v_cmd + Vector3(0, sway_rate, 0));
     s.base_angular_velocity = tilt.conjugate() * Vector3(0, 0, command_.yaw_rate);
@@ -337,7 +334,7 @@ std::vector<control::StageReference> ReferenceGenerator::make(double t, const Ve
           landing(i, tk) ? landing_start_[i] + kLandingTime : scheduler_.next_touchdown(i, tk);
       Vector3 p_td;
       double yaw_td;
-      base_at(td, p_td, yaw_td, /*with_sway=*/false);
+      base_at(td, 0.0, p_td, yaw_td);
       Vector3 under = nominal_foot_base_[i];
       if (on_two_feet) under.x() = 0;
       Vector3 foothold =

@@ -34,8 +34,6 @@ class ContactScheduler {
   bool stance(int foot, double t) const;
   /// Whether the foot is held up, out of the gait, at time t.
   bool off(int foot, double t) const { return off_[foot] && t >= hold_from_; }
-  /// s: when the gait's cycle starts (its feet alternate from then on).
-  double start_time() const { return t_start_; }
   double frequency() const { return frequency_; }
   double duty() const { return duty_; }
   /// Phase in [0, 1) of foot i's cycle at time t (stance while below duty()).

@@ -317,10 +317,10 @@ void OcpProblem::set_reference(const std::vector<StageReference>& reference) {
     }
   }
   ref_ = reference;
-  if (config_.ocp.posture_follows_stance) update_posture_target();
+  if (config_.ocp.posture_follows_stance) update_stance_posture();
 }
 
-void OcpProblem::update_posture_target() {
+void OcpProblem::update_stance_posture() {
   // Damped Gauss-Newton on each stance leg's joints, the trunk at stage 0's reference pose: the
   // foot at its reference position (for a stance foot, where it is), in the trunk's frame.
   stance_posture_ = posture_;
@@ -328,7 +328,8 @@ void OcpProblem::update_posture_target() {
   const rbd::Matrix3 R = r.base_orientation.normalized().toRotationMatrix();
   VectorX q = model_.neutral();
   q.tail(nj_) = posture_;
-  rbd::Data data(model_);
+  if (!ik_data_) ik_data_ = std::make_unique<rbd::Data>(model_);
+  rbd::Data& data = *ik_data_;
   rbd::Matrix6X J;
   for (int i = 0; i < nf_; ++i) {
     if (!stance(0, i)) continue;

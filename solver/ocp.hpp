@@ -197,7 +197,8 @@ class OcpProblem {
   VectorX posture_;              ///< joint posture reference
   VectorX stance_posture_;       ///< each leg's inverse kinematics at stage 0 (posture_target)
   std::vector<int> joint_foot_;  ///< the foot whose chain a joint is on, -1 for none
-  void update_posture_target();
+  std::unique_ptr<rbd::Data> ik_data_;  ///< update_stance_posture's, made on its first call
+  void update_stance_posture();
   VectorX q0_, v0_;
   std::vector<StageReference> ref_;
   std::vector<std::unique_ptr<StageCache>> cache_;
