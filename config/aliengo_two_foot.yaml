@@ -1,12 +1,17 @@
-# The Aliengo of aliengo.yaml with a 0.75 s horizon (3 x 10 ms then 24 x 30 ms) for the motions on
-# its two hind feet (motions/quadruped_two_foot_walk.yaml): on two point feet the trunk balances
-# like an inverted pendulum of about 0.25 s, and with aliengo.yaml's 0.39 s the MPC reared up but
-# fell forward within 0.8 s; with 0.75 s it stood (docs/motions.md). Everything else as included.
+# The Aliengo of aliengo.yaml for the motions on its two hind feet (motions/quadruped_two_foot_*.yaml).
+# A 1.17 s horizon (3 x 10 ms then 38 x 30 ms): on two point feet the trunk balances like an
+# inverted pendulum of about 0.25 s. With aliengo.yaml's 0.39 s the MPC reared up but fell forward
+# within 0.8 s; with 0.75 s it stood for about 3.5 s, the pitch creeping, then the front legs
+# flailed and it fell; with 1.17 s it stood still for 9 s, until the scenario ended
+# (docs/motions.md, "On two feet"). Everything else as included.
 include: aliengo.yaml
 ocp:
   horizon:
     - {count: 3, dt: 0.01}
-    - {count: 24, dt: 0.03}
+    - {count: 38, dt: 0.03}
+  # A front foot coming down must reach the floor (within 1 cm) at the stage its contact starts;
+  # without it the MPC planned the contact where the foot was, in the air, and fell coming down.
+  touchdown_height: 0.01
   # aliengo.yaml's terms, but the swing feet are held in x and y too (a front foot coming down
   # flailed back and forth with only its height held).
   costs:

@@ -62,8 +62,11 @@ struct VelocityCommand {
   double yaw_rate = 0;  ///< rad/s
 };
 
-/// s: how long a foot held up takes to come down onto the floor when a gait switch puts it back.
-inline constexpr double kLandingTime = 1.5;
+/// s: how long a foot held up takes to come down onto the floor when a gait switch puts it back;
+/// its contact starts then. Short enough for the horizon to see the touchdown from the switch on
+/// (ocp.touchdown_height puts the foot on the floor there): with 1.5 s the robot kept balancing on
+/// its hind feet with the front ones still coming down, and fell (docs/motions.md).
+inline constexpr double kLandingTime = 0.8;
 /// s: on a switch from four feet to two, how long the front feet stay down while the trunk
 /// shifts its weight back over the hind feet (and the horizon sees the lift coming).
 inline constexpr double kWeightShiftTime = 1.0;

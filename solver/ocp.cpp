@@ -137,7 +137,7 @@ OcpProblem::OcpProblem(const config::Config& config, const std::string& name, in
   nx_ = nv_ + nq_;
   nu_ = nj_ + 3 * nf_ + nw_;
   n_ = N_ * (nx_ + nu_) + nx_;
-  nh_ = config.ocp.swing_clearance > 0 ? nf_ : 0;
+  nh_ = config.ocp.swing_clearance > 0 || config.ocp.touchdown_height > 0 ? nf_ : 0;
   rows_per_stage_ = nv_ + nq_ + 7 * nf_ + nh_;
   m_ = N_ * rows_per_stage_;
 
@@ -267,6 +267,17 @@ double OcpProblem::swing_floor(int k, int i) const {
   // front feet), far higher, is placed by the swing-foot cost alone.
   if (stance(k, i) || lift <= 0 || lift > config_.gait.step_height + 1e-9) return radius - 1.0;
   return radius + config_.ocp.swing_clearance * lift;
+}
+
+double OcpProblem::foot_ceiling(int k, int i) const {
+  const double h = config_.ocp.touchdown_height;
+  if (h <= 0) return kInf;
+  // Stage k touches down: the foot's first stance stage after a swing (stage 0's contact is as
+  // measured, its touchdown past). Every other stage's bound is far overhead but finite, so that
+  // the row's kind never changes (the constant encoding).
+  const int f = foot_robot_index_[i];
+  const bool touchdown = k > 0 && ref_[k].contact[f] && !ref_[k - 1].contact[f];
+  return config_.robot.foot_radius + (touchdown ? h : 10.0);
 }
 
 Vector3 OcpProblem::placeholder_force(int k) const {
@@ -408,7 +419,7 @@ void OcpProblem::bounds(double* x_l, double* x_u, double* g_l, double* g_u) cons
       }
       if (nh_ > 0) {
         g_l[clearance_row(k, i)] = swing_floor(k, i);
-        g_u[clearance_row(k, i)] = kInf;
+        g_u[clearance_row(k, i)] = foot_ceiling(k, i);
       }
     }
   }

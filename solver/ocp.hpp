@@ -5,11 +5,12 @@
 // [v_k (nv), q_k (nq, quaternion coordinates), tau_k (joints), lambda_k (3 per foot), and for a
 // subsystem with an interface F_k (6, the interface wrench)], then the terminal [v_N, q_N].
 // Constraints per stage: implicit dynamics (nv rows), integration (nq rows), friction pyramid (4
-// per foot), no-slip (3 per foot), and with ocp.swing_clearance a swing foot's lowest height (1
-// per foot: a foot in swing may not stay on the floor). The contact schedule acts through bounds
-// only, or with ContactEncoding::kConstantStructure through placeholder forces; the problem's
-// sparsity never changes. The cost is a list of terms (solver/cost_terms.hpp, listed in ocp.costs;
-// the solver side adds the ADMM terms); its Hessian is Gauss-Newton (docs/ocp.md says why).
+// per foot), no-slip (3 per foot), and with ocp.swing_clearance or ocp.touchdown_height a foot's
+// height (1 per foot: a foot in swing may not stay on the floor, one touching down must reach it).
+// The contact schedule acts through bounds only, or with ContactEncoding::kConstantStructure
+// through placeholder forces; the problem's sparsity never changes. The cost is a list of terms
+// (solver/cost_terms.hpp, listed in ocp.costs; the solver side adds the ADMM terms); its Hessian is
+// Gauss-Newton (docs/ocp.md says why).
 
 #include <memory>
 #include <string>
@@ -137,8 +138,8 @@ class OcpProblem {
   int friction_row(int k, int i) const { return constraint_offset(k) + nv_ + nq_ + 4 * i; }
   int no_slip_row(int k, int i) const { return constraint_offset(k) + nv_ + nq_ + 4 * nf_ + 3 * i; }
   /// The row of foot i's height at the end of stage k (with has_clearance_rows()): its frame's
-  /// height at q_{k+1}, at least swing_floor(k, i). The end, not the start: the start of a
-  /// swing's first stage is where the stance left the foot, on the floor.
+  /// height at q_{k+1}, at least swing_floor(k, i) and at most foot_ceiling(k, i). The end, not
+  /// the start: the start of a swing's first stage is where the stance left the foot, on the floor.
   int clearance_row(int k, int i) const { return constraint_offset(k) + nv_ + nq_ + 7 * nf_ + i; }
   bool has_clearance_rows() const { return nh_ > 0; }
   /// m: the lowest height of foot i's frame at the end of stage k: while it swings in stage k (a
@@ -146,6 +147,10 @@ class OcpProblem {
   /// reference's lift at k + 1; else a metre under the floor (never active, yet finite: the row
   /// stays an inequality with a lower bound whatever the contacts).
   double swing_floor(int k, int i) const;
+  /// m: the highest height of foot i's frame at the end of stage k: with ocp.touchdown_height h,
+  /// the floor plus h at a touchdown (stage k in stance, k - 1 not, k > 0), else 10 m above it
+  /// (finite, the row's kind constant); without it none (infinite).
+  double foot_ceiling(int k, int i) const;
 
   // Ipopt's view.
   void bounds(double* x_l, double* x_u, double* g_l, double* g_u) const;

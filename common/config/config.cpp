@@ -198,6 +198,9 @@ Config load(const std::string& path) {
     c.ocp.swing_clearance = r.non_negative(ocp, "ocp", "swing_clearance");
     if (c.ocp.swing_clearance >= 1) r.fail("ocp.swing_clearance", "must lie in [0, 1)");
   }
+  if (ocp["touchdown_height"]) {
+    c.ocp.touchdown_height = r.non_negative(ocp, "ocp", "touchdown_height");
+  }
 
   const YAML::Node gait = r.child(root, "", "gait");
   c.gait.type = r.text(gait, "gait", "type");

@@ -32,6 +32,10 @@ struct OcpConfig {
   /// A swing foot's height must reach this share of its reference's lift above the floor (a row
   /// per foot and stage, solver/ocp.hpp); 0: no such rows, the swing height is a cost alone.
   double swing_clearance = 0;
+  /// m: a foot touching down (its first stance stage after a swing) must be at most this far
+  /// above the floor at the stage's end (the same rows); 0: no bound. A stance is a no-slip
+  /// constraint, not a height: without it the MPC may plan a contact in the air and push on it.
+  double touchdown_height = 0;
   /// The joint-posture cost's target: false, robot.nominal_joints; true, for a leg in stance at
   /// stage 0 the joints that put its foot where it is under the trunk's reference pose (inverse
   /// kinematics), so that the cost does not pull a commanded stance back toward the nominal one.

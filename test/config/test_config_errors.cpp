@@ -59,6 +59,15 @@ TEST(ConfigErrors, SwingClearanceOutOfRange) {
             0.5);
 }
 
+TEST(ConfigErrors, NegativeTouchdownHeight) {
+  const auto p =
+      variant("touchdown", "terminal_factor: 5", "terminal_factor: 5\n  touchdown_height: -0.01");
+  expect_error([&] { config::load(p); }, {p, "ocp.touchdown_height", "-0.01"});
+  std::filesystem::remove(p);
+  EXPECT_EQ(config::load(CONCORD_CONFIG_DIR "/aliengo.yaml").ocp.touchdown_height, 0.0);
+  EXPECT_EQ(config::load(CONCORD_CONFIG_DIR "/aliengo_two_foot.yaml").ocp.touchdown_height, 0.01);
+}
+
 TEST(ConfigErrors, NegativeStageDuration) {
   const auto p = variant("negative_dt", "{count: 3, dt: 0.01}", "{count: 3, dt: -0.01}");
   expect_error([&] { config::load(p); }, {p, "ocp.horizon[0].dt"});

@@ -2,10 +2,13 @@
 // share of its reference's lift, so the MPC cannot plan a swing foot that stays on the floor at
 // zero force (which the cost alone allowed, and the plant then dragged: docs/motions.md). A solve
 // to tolerance keeps every swing foot above its bound; the row's values are the feet's heights.
+// ocp.touchdown_height (the same rows): a foot touching down is on the floor at its first stance
+// stage, where without it the MPC planned the contact in the air.
 #include <gtest/gtest.h>
 
 #include <IpReturnCodes.hpp>
 #include <cmath>
+#include <memory>
 
 #include "ocp_fixtures.hpp"
 #include "solver/ipopt_solver.hpp"
@@ -67,6 +70,56 @@ TEST(SwingClearance, ASwingFootStaysAboveItsShareOfTheLift) {
   const int mid = (from + to) / 2;
   EXPECT_GT(p.constraints()[p.clearance_row(mid, 0)] - radius, 0.45 * lift);
   EXPECT_NEAR(p.constraints()[p.clearance_row(mid, 1)], radius, 0.005);
+}
+
+/// The standing problem with FL held 5 cm up over stages [0, touchdown) (no contact), in stance
+/// from `touchdown` on, solved to tolerance and evaluated at the solution. The rows are there
+/// with or without ocp.touchdown_height (a swing clearance of ~0: the floor only).
+std::unique_ptr<OcpProblem> solved_touchdown(double touchdown_height, int touchdown) {
+  config::Config c = aliengo_config();
+  c.ocp.swing_clearance = 1e-9;
+  c.ocp.touchdown_height = touchdown_height;
+  auto p = std::make_unique<OcpProblem>(c, "whole");
+  VectorX q, v;
+  standing_state(*p, q, v);
+  p->set_initial_state(q, v);
+  p->set_reference(standing_reference(*p, {0}, 0, touchdown));
+  SolverOptions o;
+  o.max_iterations = 300;
+  o.extra = {{"acceptable_iter", "0"}};  // to tolerance, not to Ipopt's acceptable level
+  SubsystemSolver solver(*p, o);
+  const SolveResult r = solver.solve();
+  EXPECT_EQ(r.status, Ipopt::Solve_Succeeded)
+      << r.status_text << " (touchdown_height " << touchdown_height << ")";
+  p->evaluate(solver.x().data());
+  return p;
+}
+
+TEST(TouchdownHeight, AFootTouchingDownReachesTheFloor) {
+  const int touchdown = 8;
+  const double radius = aliengo_config().robot.foot_radius;
+  const auto p = solved_touchdown(0.01, touchdown);
+  // The ceiling: the floor plus 1 cm at the touchdown stage only (stage 0's contact is as
+  // measured), 10 m overhead elsewhere.
+  for (int k = 0; k < p->num_stages(); ++k) {
+    for (int i = 0; i < 4; ++i) {
+      EXPECT_NEAR(p->foot_ceiling(k, i), radius + (k == touchdown && i == 0 ? 0.01 : 10.0), 1e-12)
+          << "stage " << k << ", foot " << i;
+    }
+  }
+  const double bounded = p->constraints()[p->clearance_row(touchdown, 0)];
+  EXPECT_LE(bounded, radius + 0.01 + 1e-6);
+  EXPECT_GE(bounded, radius - 1e-6);
+  // Without it the contact starts on the way down, above the floor (1.5 cm here): the plan
+  // pushes on air there.
+  const auto free = solved_touchdown(0, touchdown);
+  EXPECT_GT(free->constraints()[free->clearance_row(touchdown, 0)], radius + 0.012)
+      << "planned in the air without the key";
+}
+
+TEST(TouchdownHeight, WithoutTheKeyNoCeiling) {
+  OcpProblem p(aliengo_config(), "whole");
+  EXPECT_GE(p.foot_ceiling(3, 0), 1e19);
 }
 
 TEST(SwingClearance, WithoutTheKeyThereAreNoRows) {
