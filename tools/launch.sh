@@ -28,7 +28,7 @@ DIR/<YYYYmmdd-HHMMSS>_<scenario>/: lcm.log, one output log per process, launch.l
 summary.json, the timing report (report.txt, CSVs) and its plots (PNGs).
 
   --scenario NAME|FILE  config/scenarios/NAME.yaml, or a scenario file (default: quadruped_trot_distributed)
-  --duration S          simulated seconds (default: the scenario's `duration`, else 10)
+  --duration S          simulated seconds (default: the scenario's 'duration' key, else 10)
   --clock C             lockstep (wait for every command: deterministic; default) or realtime
   --real-time-factor F  realtime: simulated seconds per wall-clock second (default 1); 0.5 runs
                         at half speed, and every realtime wait (the coordinator's, the

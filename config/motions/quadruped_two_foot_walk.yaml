@@ -20,4 +20,5 @@ commands:
   - {t: 1.0, gait: two_foot_stand, pitch: -0.7, trunk_height: 0.50}         # rear up, balance
   - {t: 5.0, gait: two_foot_walk, pitch: -0.7, trunk_height: 0.50, forward: 0.15}  # walk
   - {t: 9.0, gait: two_foot_stand, pitch: -0.7, trunk_height: 0.50}         # stop
-  - {t: 9.4, gait: stand, pitch: 0, trunk_height: 0.375}                    # down onto four feet
+  - {t: 9.4, gait: stand, pitch: 0, trunk_height: 0.45}                     # down onto four feet
+  - {t: 10.9, gait: stand, pitch: 0, trunk_height: 0.375}                   # the trunk lowered

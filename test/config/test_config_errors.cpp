@@ -285,7 +285,7 @@ TEST(ConfigIncludes, TheTwoFootConfigIsTheQuadrupedWithALongerHorizon) {
   EXPECT_EQ(two.robot.urdf, base.robot.urdf);
   EXPECT_EQ(two.robot.mjcf, base.robot.mjcf);
   EXPECT_EQ(two.robot.feet, base.robot.feet);
-  EXPECT_EQ(two.ocp.stage_dt.size(), 27u);
+  EXPECT_EQ(two.ocp.stage_dt.size(), 41u);
   EXPECT_EQ(base.ocp.stage_dt.size(), 15u);
   EXPECT_EQ(two.ocp.friction_mu, base.ocp.friction_mu);  // kept from the included file
   EXPECT_EQ(two.gait.frequency, base.gait.frequency);

@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Integration: the first half of the paper's Fig. 1 top (config/motions/quadruped_two_foot_stand.yaml)
+# once under the centralized controller through tools/launch.sh (lockstep, on a private LCM port),
+# for the motion's 12 s: the quadruped rears up onto its hind feet, balances on them and comes back
+# down onto four feet. Judged from the log by concord_log_report by DESIGN.md section 8's
+# definitions of the two-foot walk (report.txt's "two feet" lines, the two_foot_* keys of
+# summary.json), all but the walk's (its forward travel and steps):
+# - no fall by the scenario's rule (section 8's: a link on the floor, or roll beyond 45 degrees);
+# - a two-foot window (both front feet out of contact and above 0.10 m) of at least 5 s, in which
+#   nothing but the hind feet touches the floor;
+# - nothing but the feet touches the floor at any time;
+# - over the last 0.5 s all four feet down and the trunk within 3 cm of 0.3748 m.
+# The distributed controller does not rear up yet (docs/motions.md, "On two feet").
+set -uo pipefail
+test_name=test_launch_two_foot_stand
+url='udpm://239.255.76.67:7718?ttl=0'
+# shellcheck source=test/integration/common.sh
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+require_build
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/concord_$test_name.XXXXXX")
+
+launch_lockstep quadruped_two_foot_stand_centralized 12 400
+[[ -n $run_dir ]] || { fail "no run directory in $tmp"; finish; }
+json=$run_dir/summary.json
+[[ -f $json ]] || fail "no summary.json in $run_dir"
+grep -A3 '^two feet' "$run_dir/report.txt" | sed 's/^/  | /'
+window=$(json_get "$json" two_foot_window_s)
+height=$(json_get "$json" two_foot_final_height_error_m)
+note "figure: two-foot window $window s from $(json_get "$json" two_foot_window_start_s) s, final trunk height error $height m, max |roll| $(json_get "$json" two_foot_max_roll_deg) deg"
+check "no fall" "f == 0" -v f="$(json_get "$json" falls)"
+check "two-foot window $window s of at least 5 s" "w != \"\" && w != \"null\" && w >= 5" -v w="$window"
+check "only the hind feet down in the window" "v == \"true\"" -v v="$(json_get "$json" two_foot_only_hind_feet)"
+check "nothing but the feet touched the floor" "v == \"true\"" -v v="$(json_get "$json" two_foot_feet_only)"
+check "four feet down over the last 0.5 s" "v == \"true\"" -v v="$(json_get "$json" two_foot_four_feet_at_end)"
+check "trunk within 3 cm of 0.3748 m at the end ($height m)" "e != \"\" && e != \"null\" && e <= 0.03" -v e="$height"
+note "figure: tick time median $(json_get "$json" tick_time_median_s) s, p90 $(json_get "$json" tick_time_p90_s) s"
+finish
