@@ -2,11 +2,12 @@
 # the hind feet (the weight shift of quadruped_two_foot_stand.yaml, then the front feet up), balance,
 # walk on the hind feet at 0.15 m/s for 4 s (two_foot_walk: they alternate), stop, come back down
 # onto four feet, stand. Passes by section 8's conditions (concord_log_report's "two feet" lines).
-# NOT REACHED YET: the rear-up and the balance work under the centralized MPC; the walk leads in
+# NOT REACHED YET: the rear-up, the balance and the come-down work under the centralized MPC
+# (quadruped_two_foot_stand.yaml, test_launch_two_foot_stand); the walk leads in
 # for a cycle and sways the trunk over the stance foot, and the swing clearance rows make a foot
 # lift, but in this 40-degree stance one hind foot alone needs more than the thigh and calf motors
-# give (test_two_foot_stance), and the robot falls about 1.2 s into the walk (docs/motions.md,
-# "On two feet").
+# give (test_two_foot_stance), and the robot falls about 1.1 s into the walk (docs/motions.md,
+# "On two feet"). The come-down levels the trunk at 0.45 m first, as the stand's does.
 duration: 13      # s, the run's length (tools/launch.sh's default)
 config: ../aliengo_two_foot_walk.yaml
 mpc_rate: 100
