@@ -1,9 +1,9 @@
 # The Aliengo of aliengo.yaml for the motions on its two hind feet (motions/quadruped_two_foot_*.yaml).
 # A 1.17 s horizon (3 x 10 ms then 38 x 30 ms): on two point feet the trunk balances like an
 # inverted pendulum of about 0.25 s. With aliengo.yaml's 0.39 s the MPC reared up but fell forward
-# within 0.8 s; with 0.75 s it stood for about 3.5 s, the pitch creeping, then the front legs
-# flailed and it fell; with 1.17 s it stood still for 9 s, until the scenario ended
-# (docs/motions.md, "On two feet"). Everything else as included.
+# within 0.8 s. With 0.75 s the pitch crept and the front legs began to swing after about 2.5 s
+# on two feet, and runs fell 3 to 3.5 s after rearing up; with 1.17 s it stood still for 9 s,
+# until the scenario ended (docs/motions.md, "On two feet"). Everything else as included.
 include: aliengo.yaml
 ocp:
   horizon:
