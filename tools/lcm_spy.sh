@@ -117,7 +117,11 @@ for f in "${lcm_files[@]}"; do
   # The struct a file declares (comments stripped), e.g. "struct robot_state_t".
   s=$(sed 's://.*$::' "$f" | sed -n 's/^[[:space:]]*struct[[:space:]]\{1,\}\([A-Za-z0-9_]*\).*/\1/p' | head -n 1)
   [[ -n $s ]] || s=$(basename "$f" .lcm)_t
-  printf '%s\n' "${jar_types[@]}" | grep -qx -- "$s" || missing+=("$s ($(basename "$f"))")
+  # Not `printf | grep -q`: grep exits at the first match, printf may then die of SIGPIPE, and
+  # under pipefail a type that is there counted as missing (a flaky CI failure).
+  found=0
+  for t in "${jar_types[@]}"; do [[ $t == "$s" ]] && found=1; done
+  ((found)) || missing+=("$s ($(basename "$f"))")
 done
 echo "$me: found ${#jar_types[@]} concord types in $types_jar: ${jar_types[*]}"
 if ((${#missing[@]} > 0)); then
