@@ -1,12 +1,14 @@
 // Equivalence: on a fixed problem (same initial state and references), ADMM over the front and hind
 // halves, one warm-started Ipopt iteration per subsystem and ADMM iteration, reaches the
 // centralized optimum at the same barrier parameter (the paper's Fig. 3, left): first-stage torques
-// within 1 %, consensus residual below 1e-6 and 100 times below its first value.
+// within 1 %, consensus residual below 1e-6 and 100 times below its first value. On two feet the
+// same holds for the torques, with a residual that falls far more slowly (the last test).
 #include <gtest/gtest.h>
 
 #include <algorithm>
 
 #include "../solver/ocp_fixtures.hpp"
+#include "common/rbd/algorithms.hpp"
 #include "coordinator/admm.hpp"
 #include "solver/solver_core.hpp"
 
@@ -135,6 +137,66 @@ TEST_F(AdmmEquivalence, SharingFromColdReachesTheCentralizedOptimum) {
   EXPECT_LT(tau_err, 0.01);
   EXPECT_LT(run.residual.back(), 1e-6);
   EXPECT_LT(run.residual.back(), 0.01 * first);
+}
+
+// On two feet (the stance of quadruped_two_foot_stand: trunk pitched 40 degrees nose-up, only the
+// hind feet down) the front half has no contact at all: its base is held by its interface wrench
+// alone. Sharing ADMM from cold still goes to the centralized optimum (the torques within 1 %),
+// but slowly: after 400 iterations the residual is about 1e-3, where the four-foot stand above
+// reaches 1e-6 in 300. So the split and the coupling are exact without contacts, and what limits
+// the distributed two-foot stand in closed loop is the speed of convergence (docs/motions.md).
+TEST(AdmmEquivalenceOnTwoFeet, SharingFromColdReachesTheCentralizedOptimum) {
+  const config::Config cfg =
+      config::load(std::string(CONCORD_CONFIG_DIR) + "/aliengo_two_foot.yaml");
+  solver::OcpProblem whole{cfg, "whole"};
+  // The stance a centralized launched run holds (joints FL, FR, RL, RR: hip, thigh, calf), at rest.
+  const double pitch = -0.703;
+  VectorX q = whole.model().neutral();
+  const Eigen::Quaterniond R(Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()));
+  q.head<7>() << -0.265, 0, 0.495, R.w(), R.x(), R.y(), R.z();
+  q.tail(12) << 0.003, 0.782, -1.598, 0.004, 0.783, -1.601, 0.010, 0.900, -1.486, -0.001, 0.900,
+      -1.489;
+  const VectorX v = VectorX::Zero(whole.model().nv);
+  rbd::Data data(whole.model());
+  rbd::forward_kinematics(whole.model(), data, q);
+  const auto& feet = cfg.robot.feet;
+  std::vector<control::StageReference> ref(whole.num_stages() + 1);
+  for (auto& r : ref) {
+    r.base_position = q.head<3>();
+    r.base_orientation = R;
+    for (const auto& foot : feet) {
+      Eigen::Matrix3d Rf;
+      Eigen::Vector3d pf;
+      rbd::frame_placement(whole.model(), data, whole.model().frame_id(foot), Rf, pf);
+      r.foot_position.push_back(pf);  // the front feet held where they are, the hind ones down
+      r.contact.push_back(foot == "RL_foot" || foot == "RR_foot");
+    }
+    r.nominal_force = whole.model().total_mass() * 9.81 / 2;
+  }
+  whole.set_initial_state(q, v);
+  whole.set_reference(ref);
+  solver::SubsystemSolver central{whole, solver::SolverOptions{}};
+  central.set_max_iterations(300);
+  ASSERT_TRUE(central.solve().usable);
+  central.set_max_iterations(1);
+  for (int i = 0; i < 50; ++i) central.solve();
+  const int nj = whole.model().num_joints();
+  const VectorX tau_c = central.x().segment(whole.idx_tau(0), nj);
+
+  // The settings of config/controllers/quadruped_distributed.yaml.
+  config::AdmmConfig ac;
+  ac.coupling = config::AdmmConfig::Coupling::kSharing;
+  ac.rho = 10.0;
+  ac.wrench_weight = 1e-3;
+  const AdmmRun run = run_admm(cfg, q, v, ref, ac, /*iterations=*/400, nj);
+  const double first = run.residual[1];
+  const double tau_err = (run.tau - tau_c).norm() / tau_c.norm();
+  for (std::size_t i = 1; i < run.residual.size(); i += 40)
+    std::printf("iteration %3zu residual %.3e\n", i, run.residual[i]);
+  std::printf("first residual %.3e, final %.3e, torque error %.3e\n", first, run.residual.back(),
+              tau_err);
+  EXPECT_LT(tau_err, 0.01);
+  EXPECT_LT(run.residual.back(), 1e-3 * first);
 }
 
 }  // namespace
