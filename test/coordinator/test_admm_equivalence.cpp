@@ -74,6 +74,39 @@ AdmmRun run_admm(const config::Config& cfg, const VectorX& q, const VectorX& v,
   return run;
 }
 
+/// Sharing ADMM from a cold start (every stage at the measured state, no duals) with the settings
+/// of config/controllers/quadruped_distributed.yaml; prints the residual every iterations / 10.
+struct ColdSharing {
+  double first_residual, final_residual, torque_error;
+};
+ColdSharing sharing_from_cold(const config::Config& cfg, const VectorX& q, const VectorX& v,
+                              const std::vector<control::StageReference>& ref, int iterations,
+                              const VectorX& tau_c) {
+  config::AdmmConfig ac;
+  ac.coupling = config::AdmmConfig::Coupling::kSharing;
+  ac.rho = 10.0;
+  ac.wrench_weight = 1e-3;
+  const AdmmRun run = run_admm(cfg, q, v, ref, ac, iterations, static_cast<int>(tau_c.size()));
+  // Iteration 0 only evaluates the cold start (both halves at rest: no residual yet).
+  const ColdSharing c{run.residual[1], run.residual.back(),
+                      (run.tau - tau_c).norm() / tau_c.norm()};
+  for (std::size_t i = 1; i < run.residual.size(); i += iterations / 10)
+    std::printf("iteration %3zu residual %.3e\n", i, run.residual[i]);
+  std::printf("first residual %.3e, final %.3e, torque error %.3e\n", c.first_residual,
+              c.final_residual, c.torque_error);
+  return c;
+}
+
+/// The first-stage torques of the centralized solution at the barrier parameter that one-iteration
+/// calls keep (solved to tolerance, then 50 one-iteration calls).
+VectorX centralized_torques(const solver::OcpProblem& whole, solver::SubsystemSolver& central) {
+  central.set_max_iterations(300);
+  EXPECT_TRUE(central.solve().usable);
+  central.set_max_iterations(1);
+  for (int i = 0; i < 50; ++i) central.solve();
+  return central.x().segment(whole.idx_tau(0), whole.model().num_joints());
+}
+
 /// The standing problem and its centralized solution at the barrier parameter that one-iteration
 /// calls keep (solved to tolerance, then 50 one-iteration calls).
 class AdmmEquivalence : public ::testing::Test {
@@ -83,12 +116,8 @@ class AdmmEquivalence : public ::testing::Test {
     whole.set_initial_state(q, v);
     ref = solver::testing::standing_reference(whole);
     whole.set_reference(ref);
-    central.set_max_iterations(300);
-    ASSERT_TRUE(central.solve().usable);
-    central.set_max_iterations(1);
-    for (int i = 0; i < 50; ++i) central.solve();
     nj = whole.model().num_joints();
-    tau_c = central.x().segment(whole.idx_tau(0), nj);
+    tau_c = centralized_torques(whole, central);
   }
   const config::Config cfg = solver::testing::aliengo_config();
   solver::OcpProblem whole{cfg, "whole"};
@@ -121,22 +150,10 @@ TEST_F(AdmmEquivalence, TheCentralizedOptimumIsAnAttractingFixedPoint) {
 // (F_i variables, sum_i F_i = 0 as a constraint with its own dual) the halves reach the
 // centralized optimum. The formula coupling does not (docs/admm.md).
 TEST_F(AdmmEquivalence, SharingFromColdReachesTheCentralizedOptimum) {
-  // The settings of config/scenarios/quadruped_trot_distributed.yaml.
-  config::AdmmConfig ac;
-  ac.coupling = config::AdmmConfig::Coupling::kSharing;
-  ac.rho = 10.0;
-  ac.wrench_weight = 1e-3;
-  const AdmmRun run = run_admm(cfg, q, v, ref, ac, /*iterations=*/300, nj);
-  // Iteration 0 only evaluates the cold start (both halves at rest: no residual yet).
-  const double first = run.residual[1];
-  const double tau_err = (run.tau - tau_c).norm() / tau_c.norm();
-  for (std::size_t i = 1; i < run.residual.size(); i += 30)
-    std::printf("iteration %3zu residual %.3e\n", i, run.residual[i]);
-  std::printf("first residual %.3e, final %.3e, torque error %.3e\n", first, run.residual.back(),
-              tau_err);
-  EXPECT_LT(tau_err, 0.01);
-  EXPECT_LT(run.residual.back(), 1e-6);
-  EXPECT_LT(run.residual.back(), 0.01 * first);
+  const ColdSharing c = sharing_from_cold(cfg, q, v, ref, /*iterations=*/300, tau_c);
+  EXPECT_LT(c.torque_error, 0.01);
+  EXPECT_LT(c.final_residual, 1e-6);
+  EXPECT_LT(c.final_residual, 0.01 * c.first_residual);
 }
 
 // On two feet (the stance of quadruped_two_foot_stand: trunk pitched 40 degrees nose-up, only the
@@ -176,27 +193,10 @@ TEST(AdmmEquivalenceOnTwoFeet, SharingFromColdReachesTheCentralizedOptimum) {
   whole.set_initial_state(q, v);
   whole.set_reference(ref);
   solver::SubsystemSolver central{whole, solver::SolverOptions{}};
-  central.set_max_iterations(300);
-  ASSERT_TRUE(central.solve().usable);
-  central.set_max_iterations(1);
-  for (int i = 0; i < 50; ++i) central.solve();
-  const int nj = whole.model().num_joints();
-  const VectorX tau_c = central.x().segment(whole.idx_tau(0), nj);
-
-  // The settings of config/controllers/quadruped_distributed.yaml.
-  config::AdmmConfig ac;
-  ac.coupling = config::AdmmConfig::Coupling::kSharing;
-  ac.rho = 10.0;
-  ac.wrench_weight = 1e-3;
-  const AdmmRun run = run_admm(cfg, q, v, ref, ac, /*iterations=*/400, nj);
-  const double first = run.residual[1];
-  const double tau_err = (run.tau - tau_c).norm() / tau_c.norm();
-  for (std::size_t i = 1; i < run.residual.size(); i += 40)
-    std::printf("iteration %3zu residual %.3e\n", i, run.residual[i]);
-  std::printf("first residual %.3e, final %.3e, torque error %.3e\n", first, run.residual.back(),
-              tau_err);
-  EXPECT_LT(tau_err, 0.01);
-  EXPECT_LT(run.residual.back(), 1e-3 * first);
+  const VectorX tau_c = centralized_torques(whole, central);
+  const ColdSharing c = sharing_from_cold(cfg, q, v, ref, /*iterations=*/400, tau_c);
+  EXPECT_LT(c.torque_error, 0.01);
+  EXPECT_LT(c.final_residual, 1e-3 * c.first_residual);
 }
 
 }  // namespace
