@@ -24,3 +24,11 @@ ocp:
     - {term: swing_foot, weight: [200, 200, 2000]}
     - {term: torque, weight: 1.0e-3, stages: running}
     - {term: contact_force, weight: 1.0e-2, stages: running}
+# The whole trunk goes with the hind half, the one that keeps its feet down (base_share 0 and 1;
+# the split stays exact, docs/admm.md): on two feet the front half has no contact, and the less
+# it weighs the less of the robot hangs on the interface wrench that ADMM must agree on. With the
+# halves' shares (0.5 each) the distributed rear-up fell at 3.1 s in one process, and still fell
+# with 8 ADMM iterations per tick (4.06 s); with these it balances (docs/motions.md).
+subsystems:
+  front: {base_share: 0.0}
+  hind: {base_share: 1.0}

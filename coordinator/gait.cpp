@@ -288,12 +288,39 @@ std::vector<control::StageReference> ReferenceGenerator::make(double t, const Ve
     base_origin += lateral_axis * lateral_axis.dot(centre_of_feet_down(liftoff_) - p0);
   }
 
+  // Feet coming down from being held up: the trunk moves over the stance they land into, so
+  // that the feet already down end under their hips (from two feet, the trunk is over the hind
+  // feet: without this the front ones land under it, half a stance short, and the hind hips sink).
+  double landing_end = t;
+  Vector3 landing_target = p0;
+  {
+    Vector3 centre = Vector3::Zero(), nominal = Vector3::Zero();
+    int down = 0;
+    for (int i = 0; i < nf; ++i) {
+      if (landing(i, t)) {
+        landing_end = std::max(landing_end, landing_start_[i] + kLandingTime);
+        continue;
+      }
+      centre += feet_now[i];
+      nominal += nominal_foot_base_[i];
+      ++down;
+    }
+    if (landing_end > t && down > 0) {
+      landing_target = (centre - yaw_rotation(yaw0) * nominal) / down;
+    } else {
+      landing_end = t;
+    }
+  }
   // The trunk's reference at time tk, `sway` (m) to its left (the footholds: none).
   auto base_at = [&](double tk, double sway, Vector3& p, double& yaw) {
     const double h = tk - t;
     yaw = yaw0 + command_.yaw_rate * h;
     p = base_origin + yaw_rotation(yaw0 + 0.5 * command_.yaw_rate * h) * v_cmd * h +
         yaw_rotation(yaw) * Vector3(0, sway, 0);
+    if (landing_end > t) {
+      const double f = std::clamp(h / (landing_end - t), 0.0, 1.0);
+      p.head<2>() += f * f * (3 - 2 * f) * (landing_target - p0).head<2>();
+    }
     p.z() = height_;
   };
 

@@ -1,3 +1,3 @@
 # The motion motions/quadruped_two_foot_stand.yaml under the controller
-# controllers/quadruped_distributed.yaml.
-include: [../motions/quadruped_two_foot_stand.yaml, ../controllers/quadruped_distributed.yaml]
+# controllers/quadruped_two_foot_distributed.yaml.
+include: [../motions/quadruped_two_foot_stand.yaml, ../controllers/quadruped_two_foot_distributed.yaml]

@@ -1,2 +1,2 @@
-# The motion motions/quadruped_two_foot_walk.yaml under the controller controllers/quadruped_distributed.yaml.
-include: [../motions/quadruped_two_foot_walk.yaml, ../controllers/quadruped_distributed.yaml]
+# The motion motions/quadruped_two_foot_walk.yaml under the controller controllers/quadruped_two_foot_distributed.yaml.
+include: [../motions/quadruped_two_foot_walk.yaml, ../controllers/quadruped_two_foot_distributed.yaml]

@@ -83,6 +83,39 @@ TEST(TwoFootGait, ReferencesHoldTheFrontFeetUpAndBringThemDownOnTheWayBack) {
   for (int f = 0; f < 4; ++f) EXPECT_TRUE(later.front().contact[static_cast<std::size_t>(f)]) << f;
 }
 
+// Coming down from the 40-degree stance of quadruped_two_foot_stand, the trunk (over the hind
+// feet) is led forward over the four-foot stance the front feet land into: by the end of the
+// landing the hind feet are under their hips.
+TEST(TwoFootGait, ComingDownTheTrunkMovesOverTheFourFootStance) {
+  const config::Config c = config::load(CONCORD_CONFIG_DIR "/aliengo_two_foot.yaml");
+  const rbd::Model robot = rbd::build_model(c.robot.urdf);
+  ReferenceGenerator g{c, robot};
+  Eigen::VectorXd q = robot.neutral();
+  const Eigen::Quaterniond pitched(Eigen::AngleAxisd(-0.703, Eigen::Vector3d::UnitY()));
+  q.head<7>() << -0.265, 0, 0.495, pitched.w(), pitched.x(), pitched.y(), pitched.z();
+  q.tail(12) << 0.003, 0.782, -1.598, 0.004, 0.783, -1.601, 0.010, 0.900, -1.486, -0.001, 0.900,
+      -1.489;
+  const Eigen::VectorXd v = Eigen::VectorXd::Zero(robot.nv);
+  g.set_gait("two_foot_stand", 0.0);
+  g.make(coordinator::kWeightShiftTime + 0.1, q, v);
+  g.set_gait("stand", 5.0);
+  const auto down = g.make(5.0, q, v);
+  const auto feet = g.foot_positions(q);
+  const double hind_x = 0.5 * (feet[2].x() + feet[3].x());
+  EXPECT_NEAR(hind_x, q[0], 0.03);  // on two feet the trunk is over the hind feet
+  const auto& dt = c.ocp.stage_dt;
+  const double hip_x = -robot.bodies[robot.body_of_joint("RL_hip_joint")].parent_p.x();
+  double tk = 5.0;
+  for (std::size_t k = 0; k < down.size(); ++k) {
+    if (tk >= 5.0 + coordinator::kLandingTime) {  // the landing is over: hind feet under the hips
+      EXPECT_NEAR(down[k].base_position.x(), hind_x + hip_x, 0.03) << k;
+    }
+    if (k < dt.size()) tk += dt[k];
+  }
+  EXPECT_NEAR(down.front().base_position.x(), q[0], 1e-9);
+  EXPECT_GT(tk, 5.0 + coordinator::kLandingTime);  // the horizon sees the end of the landing
+}
+
 TEST(TwoFootGait, TheWalkLeadsInWithTheFrontFeetUpAndSwaysOverTheStanceFoot) {
   Standing fixture;
   const config::Config& c = fixture.c;

@@ -93,12 +93,13 @@ require_root() {
 }
 
 # launch_lockstep SCENARIO DURATION TIMEOUT [LAUNCH OPTION...]: one run of tools/launch.sh in
-# lockstep on the test's URL into $tmp (made by the caller); checks its exit status and that no
-# process is left, prints its output, and sets run_dir to the run's directory (empty if none). The
-# launch script stops everything on SIGTERM (SIGINT is ignored by background jobs of
-# non-interactive shells); timeout's SIGKILL is the last resort.
+# lockstep on the test's URL into $tmp (made by the caller); checks its exit status (0, or
+# $launch_expected_status: 1 for a run known to fall) and that no process is left, prints its
+# output, and sets run_dir to the run's directory (empty if none). The launch script stops
+# everything on SIGTERM (SIGINT is ignored by background jobs of non-interactive shells);
+# timeout's SIGKILL is the last resort.
 launch_lockstep() {
-  local scenario=$1 duration=$2 limit=$3 start=$SECONDS rc
+  local scenario=$1 duration=$2 limit=$3 start=$SECONDS rc expected=${launch_expected_status:-0}
   shift 3
   note "tools/launch.sh --scenario $scenario --duration $duration (lockstep) --lcm-url $url $*"
   timeout --signal=TERM --kill-after=30 "$limit" "$root/tools/launch.sh" --scenario "$scenario" \
@@ -106,7 +107,7 @@ launch_lockstep() {
   rc=$?
   sed 's/^/  | /' "$tmp/launch.out"
   note "launch.sh exited with $rc after $((SECONDS - start)) s"
-  check "launch.sh exit status 0 (got $rc)" "rc == 0" -v rc="$rc"
+  check "launch.sh exit status $expected (got $rc)" "rc == e" -v rc="$rc" -v e="$expected"
   check_no_leftovers
   # shellcheck disable=SC2034 # run_dir: for the caller
   run_dir=$(find "$tmp" -mindepth 1 -maxdepth 1 -type d -name "*_$scenario" | head -n 1)

@@ -10,7 +10,10 @@
 #   nothing but the hind feet touches the floor;
 # - nothing but the feet touches the floor at any time;
 # - over the last 0.5 s all four feet down and the trunk within 3 cm of 0.3748 m.
-# The distributed controller does not rear up yet (docs/motions.md, "On two feet").
+# Then once under the distributed controller (controllers/quadruped_two_foot_distributed.yaml),
+# which rears up and balances but falls coming down (its hind calves touch the floor at about
+# 8.3 s; docs/motions.md, "On two feet"): for it the window conditions only, and no fall before
+# the window's end.
 set -uo pipefail
 test_name=test_launch_two_foot_stand
 url='udpm://239.255.76.67:7718?ttl=0'
@@ -19,19 +22,30 @@ source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 require_build
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/concord_$test_name.XXXXXX")
 
-launch_lockstep quadruped_two_foot_stand_centralized 12 400
-[[ -n $run_dir ]] || { fail "no run directory in $tmp"; finish; }
-json=$run_dir/summary.json
-[[ -f $json ]] || fail "no summary.json in $run_dir"
-grep -A3 '^two feet' "$run_dir/report.txt" | sed 's/^/  | /'
-window=$(json_get "$json" two_foot_window_s)
+# The run of scenario $1's two-foot figures: report.txt's lines, window, roll, tick times.
+run_stand() {
+  launch_lockstep "$1" 12 400
+  [[ -n $run_dir ]] || { fail "no run directory in $tmp"; finish; }
+  json=$run_dir/summary.json
+  [[ -f $json ]] || fail "no summary.json in $run_dir"
+  grep -A3 '^two feet' "$run_dir/report.txt" | sed 's/^/  | /'
+  window=$(json_get "$json" two_foot_window_s)
+  start=$(json_get "$json" two_foot_window_start_s)
+  note "figure ($1): two-foot window $window s from $start s, final trunk height error $(json_get "$json" two_foot_final_height_error_m) m, max |roll| $(json_get "$json" two_foot_max_roll_deg) deg, tick time median $(json_get "$json" tick_time_median_s) s, p90 $(json_get "$json" tick_time_p90_s) s"
+  check "$1: two-foot window $window s of at least 5 s" "w != \"\" && w != \"null\" && w >= 5" -v w="$window"
+  check "$1: only the hind feet down in the window" "v == \"true\"" -v v="$(json_get "$json" two_foot_only_hind_feet)"
+}
+
+run_stand quadruped_two_foot_stand_centralized
 height=$(json_get "$json" two_foot_final_height_error_m)
-note "figure: two-foot window $window s from $(json_get "$json" two_foot_window_start_s) s, final trunk height error $height m, max |roll| $(json_get "$json" two_foot_max_roll_deg) deg"
 check "no fall" "f == 0" -v f="$(json_get "$json" falls)"
-check "two-foot window $window s of at least 5 s" "w != \"\" && w != \"null\" && w >= 5" -v w="$window"
-check "only the hind feet down in the window" "v == \"true\"" -v v="$(json_get "$json" two_foot_only_hind_feet)"
 check "nothing but the feet touched the floor" "v == \"true\"" -v v="$(json_get "$json" two_foot_feet_only)"
 check "four feet down over the last 0.5 s" "v == \"true\"" -v v="$(json_get "$json" two_foot_four_feet_at_end)"
 check "trunk within 3 cm of 0.3748 m at the end ($height m)" "e != \"\" && e != \"null\" && e <= 0.03" -v e="$height"
-note "figure: tick time median $(json_get "$json" tick_time_median_s) s, p90 $(json_get "$json" tick_time_p90_s) s"
+
+launch_expected_status=1 run_stand quadruped_two_foot_stand_distributed  # it falls coming down
+first_fall=$(json_get "$json" first_fall_time_s)
+note "figure (distributed): falls $(json_get "$json" falls), the first at ${first_fall:-none} s"
+check "distributed: no fall before the window's end" \
+  "f == \"\" || f == \"null\" || f >= s + w" -v f="$first_fall" -v s="$start" -v w="$window"
 finish
