@@ -22,7 +22,8 @@ source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 require_build
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/concord_$test_name.XXXXXX")
 
-# The run of scenario $1's two-foot figures: report.txt's lines, window, roll, tick times.
+# Runs scenario $1, prints its two-foot figures (report.txt's lines, window, roll, tick times) and
+# checks its window: at least 5 s, only the hind feet down. Sets json, window and start.
 run_stand() {
   launch_lockstep "$1" 12 400
   [[ -n $run_dir ]] || { fail "no run directory in $tmp"; finish; }
