@@ -39,10 +39,16 @@ Eigen::Quaterniond yaw_rotation(double yaw) {
   return Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Vector3::UnitZ()));
 }
 
-double yaw_of(const VectorX& q) {
+/// The trunk's heading (rad): the yaw of the trunk axis that the commanded roll and pitch turn
+/// into the heading direction, at the measured attitude (the trunk's x axis when they are zero).
+/// The x axis itself will not do far pitched: on two feet at 80 degrees it points nearly straight
+/// up, and its yaw swings with every small sideways tilt (by 45 degrees for a tilt of 5).
+double heading_of(const VectorX& q, double roll, double pitch) {
   const Eigen::Quaterniond r(q[3], q[4], q[5], q[6]);
-  const Eigen::Matrix3d R = r.normalized().toRotationMatrix();
-  return std::atan2(R(1, 0), R(0, 0));
+  const Eigen::Quaterniond tilt =
+      Eigen::AngleAxisd(pitch, Vector3::UnitY()) * Eigen::AngleAxisd(roll, Vector3::UnitX());
+  const Vector3 forward = r.normalized() * (tilt.conjugate() * Vector3::UnitX());
+  return std::atan2(forward.y(), forward.x());
 }
 }  // namespace
 
@@ -227,7 +233,7 @@ std::vector<control::StageReference> ReferenceGenerator::make(double t, const Ve
   const int N = static_cast<int>(dt.size());
   const int nf = static_cast<int>(foot_frames_.size());
   const double radius = config_.robot.foot_radius;
-  const double yaw0 = yaw_of(q);
+  const double yaw0 = heading_of(q, roll_, pitch_);
   const Vector3 p0 = q.head<3>();
   const Vector3 v_cmd(command_.forward, command_.lateral, 0);
   // Measured velocity in the heading frame, for the Raibert correction.
@@ -342,6 +348,7 @@ std::vector<control::StageReference> ReferenceGenerator::make(double t, const Ve
     s.base_linear_velocity = tilt.conjugate() * (v_cmd + Vector3(0, sway_rate, 0));
     s.base_angular_velocity = tilt.conjugate() * Vector3(0, 0, command_.yaw_rate);
     s.contact.resize(nf);
+    s.held_up.assign(nf, false);
     s.foot_position.resize(nf);
     int stance = 0;
     for (int i = 0; i < nf; ++i) {
@@ -351,7 +358,12 @@ std::vector<control::StageReference> ReferenceGenerator::make(double t, const Ve
         s.foot_position[i] = feet_now[i];
         continue;
       }
-      if (scheduler_.off(i, tk)) {  // held up where the nominal posture puts it on the trunk
+      // Held up: the joint posture holds the leg to the trunk, without a target in the world
+      // (one that rode with the trunk's reference pulled the front legs about whenever the trunk
+      // lagged it, and far pitched they splayed out; docs/motions.md). The position logged is
+      // where the nominal posture puts the foot on the trunk's reference.
+      if (scheduler_.off(i, tk)) {
+        s.held_up[i] = true;
         s.foot_position[i] = s.base_position + s.base_orientation * nominal_foot_base_[i];
         continue;
       }

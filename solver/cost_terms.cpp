@@ -148,7 +148,8 @@ class ContactForce final : public ConfiguredTerm {
   }
 };
 
-/// Each swing foot's position toward its trajectory (m, world); zero for stance feet.
+/// Each swing foot's position toward its trajectory (m, world); zero for stance feet and for
+/// feet the gait holds up (StageReference::held_up: the joint posture holds their legs).
 class SwingFoot final : public ConfiguredTerm {
  public:
   explicit SwingFoot(const config::CostTermConfig& c) : ConfiguredTerm(c, false) {}
@@ -158,7 +159,7 @@ class SwingFoot final : public ConfiguredTerm {
     if (derivatives) out.dq.setZero();
     for (int i = 0; i < s.problem.num_feet(); ++i) {
       const int foot = s.problem.robot_foot(i);
-      if (s.contact.contact[foot]) {
+      if (s.contact.contact[foot] || s.reference.held_up_at(foot)) {
         out.r.segment<3>(3 * i).setZero();
         continue;
       }

@@ -21,7 +21,11 @@ struct StageReference {
   Eigen::Quaterniond base_orientation = Eigen::Quaterniond::Identity();
   Eigen::Vector3d base_linear_velocity = Eigen::Vector3d::Zero();   ///< m/s, base frame
   Eigen::Vector3d base_angular_velocity = Eigen::Vector3d::Zero();  ///< rad/s, base frame
-  std::vector<bool> contact;                   ///< per robot foot (config.robot.feet)
+  std::vector<bool> contact;  ///< per robot foot (config.robot.feet)
+  /// Per robot foot (empty: none): held up by the gait (the two-foot gaits' front feet). Such a
+  /// foot has no swing-foot target; the joint posture holds its leg to the trunk.
+  std::vector<bool> held_up;
+  bool held_up_at(std::size_t foot) const { return foot < held_up.size() && held_up[foot]; }
   std::vector<Eigen::Vector3d> foot_position;  ///< m, world; the swing-foot target
   double nominal_force = 0;  ///< N, m g / (number of stance feet of the whole robot)
   Eigen::Vector3d end_effector_position = Eigen::Vector3d::Zero();  ///< m, an arm's target

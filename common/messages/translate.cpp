@@ -146,6 +146,7 @@ void to_message(const control::AdmmIterate& it, concord::admm_iterate_t& msg) {
   msg.base_angular_velocity.resize(S);
   msg.nominal_force.resize(S);
   msg.contact.resize(S);
+  msg.held_up.resize(S);
   msg.foot_position.resize(S);
   msg.end_effector_position.resize(S);
   msg.end_effector_frame.resize(S);
@@ -160,9 +161,11 @@ void to_message(const control::AdmmIterate& it, concord::admm_iterate_t& msg) {
     copy_to(r.end_effector_position, msg.end_effector_position[k]);
     msg.end_effector_frame[k] = static_cast<std::int8_t>(r.end_effector_frame);
     msg.contact[k].resize(nf);
+    msg.held_up[k].resize(nf);
     msg.foot_position[k].resize(nf);
     for (int f = 0; f < nf; ++f) {
       msg.contact[k][f] = r.contact[f] ? 1 : 0;
+      msg.held_up[k][f] = r.held_up_at(f) ? 1 : 0;
       copy_to(r.foot_position[f], msg.foot_position[k][f]);
     }
   }
@@ -205,9 +208,11 @@ void from_message(const concord::admm_iterate_t& msg, control::AdmmIterate& it) 
                                ? control::EndEffectorFrame::kWorld
                                : control::EndEffectorFrame::kTrunk;
     r.contact.resize(nf);
+    r.held_up.resize(nf);
     r.foot_position.resize(nf);
     for (int f = 0; f < nf; ++f) {
       r.contact[f] = msg.contact[k][f] != 0;
+      r.held_up[f] = msg.held_up[k][f] != 0;
       r.foot_position[f] = Eigen::Map<const Eigen::Vector3d>(msg.foot_position[k][f].data());
     }
   }

@@ -71,6 +71,9 @@ TEST(TwoFootGait, ReferencesHoldTheFrontFeetUpAndBringThemDownOnTheWayBack) {
   for (const auto& s : ref) {
     EXPECT_FALSE(s.contact[0] || s.contact[1]);
     EXPECT_TRUE(s.contact[2] && s.contact[3]);
+    // Held up (no swing-foot target: the joint posture holds the front legs).
+    EXPECT_TRUE(s.held_up_at(0) && s.held_up_at(1));
+    EXPECT_FALSE(s.held_up_at(2) || s.held_up_at(3));
     EXPECT_NEAR(s.nominal_force, robot.total_mass() * 9.81 / 2, 1e-9);
     // Standing on two feet: the trunk's (x, y) over the hind feet.
     EXPECT_NEAR(s.base_position.x(), 0.5 * (feet[2].x() + feet[3].x()), 1e-9);
@@ -79,6 +82,8 @@ TEST(TwoFootGait, ReferencesHoldTheFrontFeetUpAndBringThemDownOnTheWayBack) {
   const auto down = g.make(5.0, q, v);
   EXPECT_FALSE(down.front().contact[0] || down.front().contact[1]);
   EXPECT_TRUE(down.front().contact[2] && down.front().contact[3]);
+  // Coming down a front foot has its target again: its foothold on the floor.
+  EXPECT_FALSE(down.front().held_up_at(0) || down.front().held_up_at(1));
   const auto later = g.make(5.0 + coordinator::kLandingTime + 0.01, q, v);
   for (int f = 0; f < 4; ++f) EXPECT_TRUE(later.front().contact[static_cast<std::size_t>(f)]) << f;
 }
@@ -114,6 +119,37 @@ TEST(TwoFootGait, ComingDownTheTrunkMovesOverTheFourFootStance) {
   }
   EXPECT_NEAR(down.front().base_position.x(), q[0], 1e-9);
   EXPECT_GT(tk, 5.0 + coordinator::kLandingTime);  // the horizon sees the end of the landing
+}
+
+// Far pitched up (80 degrees, nearly upright on the hind feet), a 5-degree sideways tilt of the
+// trunk swings its x axis's yaw by about 30 degrees; the heading of the references, taken from the
+// axis the commanded pitch turns forward, stays within the tilt.
+TEST(TwoFootGait, FarPitchedUpTheHeadingIgnoresASidewaysTilt) {
+  Standing fixture;
+  ReferenceGenerator& g = fixture.g;
+  const double pitch = -1.4;  // nose-up, as the motions command it
+  g.set_pose(0.70, 0, pitch);
+  g.set_gait("two_foot_stand", 0.0);
+  Eigen::VectorXd q = fixture.st.q;
+  const Eigen::Quaterniond tilted = Eigen::AngleAxisd(5 * M_PI / 180, Eigen::Vector3d::UnitX()) *
+                                    Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY());
+  q.segment<4>(3) << tilted.w(), tilted.x(), tilted.y(), tilted.z();
+  const Eigen::Matrix3d R = tilted.toRotationMatrix();
+  EXPECT_GT(std::abs(std::atan2(R(1, 0), R(0, 0))), 0.4);  // the x axis's yaw
+  const auto ref = g.make(coordinator::kWeightShiftTime + 0.1, q, fixture.st.v);
+  // The reference's heading: the yaw its attitude turns the commanded forward axis to.
+  const Eigen::Vector3d forward =
+      ref.front().base_orientation *
+      (Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()).inverse() * Eigen::Vector3d::UnitX());
+  EXPECT_NEAR(forward.z(), 0, 1e-9);
+  EXPECT_LT(std::abs(std::atan2(forward.y(), forward.x())), 5 * M_PI / 180);
+  // Level, the heading is the x axis's yaw.
+  g.set_pose(0.375, 0, 0);
+  const Eigen::Quaterniond turned(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()));
+  q.segment<4>(3) << turned.w(), turned.x(), turned.y(), turned.z();
+  const Eigen::Matrix3d Rr =
+      g.make(2.0, q, fixture.st.v).front().base_orientation.toRotationMatrix();
+  EXPECT_NEAR(std::atan2(Rr(1, 0), Rr(0, 0)), 0.3, 1e-9);
 }
 
 TEST(TwoFootGait, TheWalkLeadsInWithTheFrontFeetUpAndSwaysOverTheStanceFoot) {

@@ -135,6 +135,8 @@ std::optional<std::string> disagreement(const concord::admm_iterate_t& m, int st
   f.count("nominal_force", m.num_stages, m.nominal_force.size());
   f.count("contact", m.num_stages, m.contact.size());
   f.rows("contact", m.contact, m.num_feet);
+  f.count("held_up", m.num_stages, m.held_up.size());
+  f.rows("held_up", m.held_up, m.num_feet);
   f.count("foot_position", m.num_stages, m.foot_position.size());
   f.rows("foot_position", m.foot_position, m.num_feet);
   for (const auto& feet_of_stage : m.foot_position) f.rows("foot_position", feet_of_stage, 3);

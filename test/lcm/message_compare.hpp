@@ -71,6 +71,7 @@ inline void expect_same(const concord::admm_iterate_t& a, const concord::admm_it
   EXPECT_EQ(a.nominal_force, b.nominal_force);
   EXPECT_EQ(a.num_feet, b.num_feet);
   EXPECT_EQ(a.contact, b.contact);
+  EXPECT_EQ(a.held_up, b.held_up);
   EXPECT_EQ(a.foot_position, b.foot_position);
   EXPECT_EQ(a.end_effector_position, b.end_effector_position);
   EXPECT_EQ(a.end_effector_frame, b.end_effector_frame);

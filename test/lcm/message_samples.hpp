@@ -172,10 +172,14 @@ inline concord::admm_iterate_t random_admm_iterate(std::mt19937_64& rng,
   msg.num_feet = num_feet;
   msg.contact.assign(static_cast<std::size_t>(num_stages),
                      std::vector<std::int8_t>(static_cast<std::size_t>(num_feet)));
+  msg.held_up = msg.contact;
   msg.foot_position.resize(static_cast<std::size_t>(num_stages));
   for (int k = 0; k < num_stages; ++k) {
     for (auto& c : msg.contact[k]) {
       c = static_cast<std::int8_t>(rng() & 1);
+    }
+    for (auto& h : msg.held_up[k]) {
+      h = static_cast<std::int8_t>(rng() & 1);
     }
     msg.foot_position[k] = random_rows(rng, num_feet, 3, -10.0, 10.0);
   }

@@ -248,6 +248,9 @@ TEST_F(ValidateAdmmIterate, NestedRowOfWrongLength) {
   msg_.contact[3].pop_back();
   expect_error(check(), {"admm_iterate_t.contact[3] has 3 entries but num_feet is 4"});
   reset();
+  msg_.held_up[1].push_back(0);
+  expect_error(check(), {"admm_iterate_t.held_up[1] has 5 entries but num_feet is 4"});
+  reset();
   msg_.foot_position[2].pop_back();
   expect_error(check(), {"admm_iterate_t.foot_position[2] has 3 entries but num_feet is 4"});
   // And the third level.
@@ -297,12 +300,15 @@ TEST_F(ValidateAdmmIterate, NonUnitQuaternions) {
   EXPECT_EQ(find_error(random_admm_iterate(rng_, kStages, 6, 6, kFeet)), std::nullopt);
 }
 
-TEST_F(ValidateAdmmIterate, ContactNotBoolean) {
+TEST_F(ValidateAdmmIterate, ContactAndHeldUpNotBoolean) {
   msg_.contact[2][1] = 2;
   expect_error(check(), {"admm_iterate_t.contact[2][1] is 2, must be 0 or 1"});
   reset();
   msg_.contact[0][0] = -1;
   expect_error(check(), {"admm_iterate_t.contact[0][0] is -1"});
+  reset();
+  msg_.held_up[4][2] = 3;
+  expect_error(check(), {"admm_iterate_t.held_up[4][2] is 3, must be 0 or 1"});
 }
 
 TEST_F(ValidateAdmmIterate, EndEffectorFrameCountAndValue) {

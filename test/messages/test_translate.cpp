@@ -83,6 +83,7 @@ control::AdmmIterate iterate(Random& r, const Sizes& s) {
     ref.base_angular_velocity = r.vector(3);
     for (int f = 0; f < s.nf; ++f) {
       ref.contact.push_back(r.coin());
+      ref.held_up.push_back(r.coin());
       ref.foot_position.push_back(r.vector(3));
     }
     ref.nominal_force = 100 + r();
@@ -194,6 +195,7 @@ TEST(Translate, IterateRoundTrip) {
     EXPECT_EQ(b.base_linear_velocity, a.base_linear_velocity);
     EXPECT_EQ(b.base_angular_velocity, a.base_angular_velocity);
     EXPECT_EQ(b.contact, a.contact);
+    EXPECT_EQ(b.held_up, a.held_up);
     EXPECT_EQ(b.foot_position, a.foot_position);
     EXPECT_EQ(b.nominal_force, a.nominal_force);
     EXPECT_EQ(b.end_effector_position, a.end_effector_position);

@@ -174,6 +174,7 @@ int main(int argc, char** argv) {
         m.nominal_force = {0.0};
         m.num_feet = 0;
         m.contact = std::vector<std::vector<std::int8_t>>(1);
+        m.held_up = std::vector<std::vector<std::int8_t>>(1);
         m.foot_position = std::vector<std::vector<std::vector<double>>>(1);
         m.end_effector_position = rows(1, 3);
         m.end_effector_frame = {concord::admm_iterate_t::EE_FRAME_TRUNK};

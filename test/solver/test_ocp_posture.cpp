@@ -1,6 +1,8 @@
-// ocp.posture_follows_stance (solver/ocp.hpp): the joint-posture cost's target of a stance leg is
-// the inverse kinematics of its foot under the trunk's reference pose, so that a commanded stance
-// (a pitched or lowered trunk, the hind feet alone) is not pulled back toward the nominal one.
+// The joint posture's part in the OCP. ocp.posture_follows_stance (solver/ocp.hpp): the
+// joint-posture cost's target of a stance leg is the inverse kinematics of its foot under the
+// trunk's reference pose, so that a commanded stance (a pitched or lowered trunk, the hind feet
+// alone) is not pulled back toward the nominal one. A foot the gait holds up
+// (StageReference::held_up) has no swing-foot target: the joint posture alone holds its leg.
 #include <gtest/gtest.h>
 
 #include "common/rbd/algorithms.hpp"
@@ -72,6 +74,56 @@ TEST(PostureFollowsStance, TheStanceLegsReachTheirFeetUnderTheTrunksReference) {
   OcpProblem plain(aliengo_config(), "whole");
   plain.set_reference(ref);
   EXPECT_EQ(target(plain, 0), plain.posture());
+}
+
+// FL out of contact over the whole horizon with its swing-foot target 0.3 m up: the swing-foot
+// term pulls a swinging FL toward it; held up, FL costs it nothing and adds nothing to its
+// gradient (the joint posture alone holds the leg), while the other feet's targets still count.
+TEST(HeldUp, ALegTheGaitHoldsUpHasNoSwingFootTarget) {
+  OcpProblem p(aliengo_config(), "whole");
+  VectorX q, v;
+  standing_state(p, q, v);
+  p.set_initial_state(q, v);
+  int swing_term = -1;
+  for (int t = 0; t < p.num_cost_terms(); ++t) {
+    if (p.cost_term(t).name() == "swing_foot") swing_term = t;
+  }
+  ASSERT_GE(swing_term, 0);
+  p.derivatives_of_term(swing_term);
+  VectorX x = VectorX::Zero(p.num_variables());
+  for (int k = 0; k <= p.num_stages(); ++k) x.segment(p.idx_q(k), p.model().nq) = q;
+  // The swing-foot term's cost and gradient with FL (and, if `rr_swings`, RR) swinging toward a
+  // target 0.3 m up, FL held up or not.
+  auto swing_foot = [&](bool fl_held_up, bool rr_swings, double& cost, VectorX& gradient) {
+    std::vector<StageReference> ref = standing_reference(p, {0}, 0, p.num_stages() + 1);
+    for (auto& r : ref) {
+      r.foot_position[0].z() = 0.3;
+      r.held_up.assign(4, false);
+      r.held_up[0] = fl_held_up;
+      if (rr_swings) {
+        r.contact[3] = false;
+        r.foot_position[3].z() = 0.3;
+      }
+    }
+    p.set_reference(ref);
+    p.evaluate(x.data());
+    cost = p.term_costs()[swing_term];
+    gradient = p.gradient();
+  };
+  double cost = 0;
+  VectorX gradient;
+  swing_foot(false, false, cost, gradient);
+  EXPECT_GT(cost, 0);
+  EXPECT_GT(gradient.cwiseAbs().maxCoeff(), 0);
+  swing_foot(true, false, cost, gradient);
+  EXPECT_EQ(cost, 0);
+  EXPECT_EQ(gradient.cwiseAbs().maxCoeff(), 0);
+  // Held up is per foot: RR swinging still has its target.
+  double rr_cost = 0, both_cost = 0;
+  swing_foot(true, true, rr_cost, gradient);
+  swing_foot(false, true, both_cost, gradient);
+  EXPECT_GT(rr_cost, 0);
+  EXPECT_NEAR(both_cost, 2 * rr_cost, 1e-9 * both_cost);  // FL's and RR's targets alike
 }
 
 }  // namespace

@@ -375,6 +375,8 @@ std::optional<std::string> find_error(const concord::admm_iterate_t& msg, int ex
   CONCORD_RETURN_IF_ERROR(
       check_rows(type, "contact", msg.contact, "num_stages", n, "num_feet", nf));
   CONCORD_RETURN_IF_ERROR(
+      check_rows(type, "held_up", msg.held_up, "num_stages", n, "num_feet", nf));
+  CONCORD_RETURN_IF_ERROR(
       check_rows(type, "foot_position", msg.foot_position, "num_stages", n, "num_feet", nf, 3));
   CONCORD_RETURN_IF_ERROR(check_rows(type, "end_effector_position", msg.end_effector_position,
                                      "num_stages", n, nullptr, 3));
@@ -407,6 +409,7 @@ std::optional<std::string> find_error(const concord::admm_iterate_t& msg, int ex
   CONCORD_RETURN_IF_ERROR(
       check_values(type, "nominal_force", msg.nominal_force, Sign::kNotNegative));
   CONCORD_RETURN_IF_ERROR(check_booleans(type, "contact", msg.contact));
+  CONCORD_RETURN_IF_ERROR(check_booleans(type, "held_up", msg.held_up));
   CONCORD_RETURN_IF_ERROR(check_values(type, "foot_position", msg.foot_position));
   CONCORD_RETURN_IF_ERROR(check_values(type, "end_effector_position", msg.end_effector_position));
   for (std::size_t k = 0; k < msg.end_effector_frame.size(); ++k) {
