@@ -146,7 +146,8 @@ void Coordinator::set_tick_inputs(const control::RobotState& s, std::int64_t tic
     it.admm.sigma = scenario_.admm.sigma;
     for (int d = 0; d < 6; ++d) it.admm.twist_weight[d] = scenario_.admm.twist_weight[d];
     it.admm.wrench_weight = scenario_.admm.wrench_weight_of(it.subsystem);
-    it.max_ipopt_iterations = first_ ? scenario_.admm.first_tick_ipopt_iterations : 1;
+    it.max_ipopt_iterations =
+        first_ ? scenario_.admm.first_tick_ipopt_iterations : scenario_.admm.ipopt_iterations;
     it.cold_ipopt_iterations = scenario_.admm.first_tick_ipopt_iterations;  // a (re)started solver
     it.time_budget = 0;
   }

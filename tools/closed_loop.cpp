@@ -28,7 +28,8 @@ int main(int argc, char** argv) {
       .option("--trace-every", trace_every, "N", "ticks between trace lines, 0: none (default 100)")
       .flag("--trace-state", trace_state,
             "each trace line with the trunk's roll, pitch and yaw (deg), then each foot's\n"
-            "x and height (m, its sphere's lowest point) and contact, then the joints (rad)");
+            "x and height (m, its sphere's lowest point) and contact, then the joints (rad)\n"
+            "and the joint torques the plant applied in its last step (N m)");
   solver::add_solver_options(cl, options, "every solver's");
   if (int code = 0; !cli::parse_or_exit(cl, argc, argv, code)) return code;
   try {
@@ -58,6 +59,8 @@ int main(int argc, char** argv) {
       }
       std::printf("\n   joints");
       for (Eigen::Index j = 7; j < s.q.size(); ++j) std::printf(" %.3f", s.q[j]);
+      std::printf("\n   torques");
+      for (Eigen::Index j = 0; j < s.tau.size(); ++j) std::printf(" %.1f", s.tau[j]);
       std::printf("\n");
     };
     const auto result = in_process::run_closed_loop(

@@ -188,6 +188,7 @@ Scenario load_scenario(const std::string& path) {
         static_cast<int>(number(a, f, "first_tick_iterations", c.first_tick_iterations));
     c.first_tick_ipopt_iterations = static_cast<int>(
         number(a, f, "first_tick_ipopt_iterations", c.first_tick_ipopt_iterations));
+    c.ipopt_iterations = static_cast<int>(number(a, f, "ipopt_iterations", c.ipopt_iterations));
     c.rho = number(a, f, "rho", c.rho);
     c.sigma = number(a, f, "sigma", c.sigma);
     c.eps_abs = number(a, f, "eps_abs", c.eps_abs);
@@ -233,7 +234,8 @@ Scenario load_scenario(const std::string& path) {
       }
       for (int i = 0; i < 6; ++i) c.twist_weight[i] = a["twist_weight"][i].as<double>();
     }
-    if (c.max_iterations < 1 || c.first_tick_iterations < 1 || c.first_tick_ipopt_iterations < 1) {
+    if (c.max_iterations < 1 || c.first_tick_iterations < 1 || c.first_tick_ipopt_iterations < 1 ||
+        c.ipopt_iterations < 1) {
       throw std::runtime_error(f + ": iteration counts must be >= 1");
     }
     if (c.rho < 0 || c.sigma < 0) throw std::runtime_error(f + ": rho and sigma must be >= 0");

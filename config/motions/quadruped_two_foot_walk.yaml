@@ -1,14 +1,16 @@
 # The paper's Fig. 1 top, DESIGN.md section 8 (quadruped_two_foot_walk): stand 1 s, rear up onto
-# the hind feet (the weight shift of quadruped_two_foot_stand.yaml, then the front feet up), balance,
-# walk on the hind feet at 0.15 m/s for 4 s (two_foot_walk: they alternate), stop, come back down
-# onto four feet, stand. Passes by section 8's conditions (concord_log_report's "two feet" lines).
-# NOT REACHED YET: the rear-up, the balance and the come-down work under the centralized MPC
-# (quadruped_two_foot_stand.yaml, test_launch_two_foot_stand); the walk leads in
-# for a cycle and sways the trunk over the stance foot, and the swing clearance rows make a foot
-# lift, but in this 40-degree stance one hind foot alone needs more than the thigh and calf motors
-# give (test_two_foot_stance), and the robot falls about 1.1 s into the walk (docs/motions.md,
-# "On two feet"). The come-down levels the trunk at 0.45 m first, as the stand's does.
-duration: 13      # s, the run's length (tools/launch.sh's default)
+# the hind feet (the weight shift of quadruped_two_foot_stand.yaml, then the front feet up, 40
+# degrees), rise in steps to the upright stance the walk needs (75 degrees, trunk 0.72 m: one hind
+# foot carries the robot there, in the 40-degree stance it cannot), walk on the hind feet at
+# 0.10 m/s for 4 s (two_foot_walk: they alternate), step in place for 1 s, stop, lower to 40
+# degrees in steps, come back down onto four feet, stand. Passes by section 8's conditions
+# (concord_log_report's "two feet" lines) under the centralized MPC (docs/motions.md, "On two
+# feet"). Rising straight to 75 degrees at 0.4 rad/s overshot to 88 degrees and fell; in steps of
+# 0.2 rad it does not overshoot. Stopping from the walk at once onto both feet fell forward (the
+# robot still moving, nothing stepped to stop it): it steps in place first. The commands carry
+# their fields, so the stop says forward 0. The come-down levels the trunk at 0.45 m first, as the
+# stand's does.
+duration: 21      # s, the run's length (tools/launch.sh's default)
 config: ../aliengo_two_foot_walk.yaml
 mpc_rate: 100
 # DESIGN.md section 8: on two feet a fall is a link on the floor or roll beyond 45 degrees (the
@@ -19,7 +21,14 @@ command_limits: {height_rate: 0.1, angle_rate: 0.4, linear_acceleration: 0.3}
 commands:
   - {t: 0}                                                                  # stand
   - {t: 1.0, gait: two_foot_stand, pitch: -0.7, trunk_height: 0.50}         # rear up, balance
-  - {t: 5.0, gait: two_foot_walk, pitch: -0.7, trunk_height: 0.50, forward: 0.15}  # walk
-  - {t: 9.0, gait: two_foot_stand, pitch: -0.7, trunk_height: 0.50}         # stop
-  - {t: 9.4, gait: stand, pitch: 0, trunk_height: 0.45}                     # down onto four feet
-  - {t: 10.9, gait: stand, pitch: 0, trunk_height: 0.375}                   # the trunk lowered
+  - {t: 3.5, gait: two_foot_stand, pitch: -0.9, trunk_height: 0.56}         # rise, in steps
+  - {t: 4.5, gait: two_foot_stand, pitch: -1.1, trunk_height: 0.62}
+  - {t: 5.5, gait: two_foot_stand, pitch: -1.31, trunk_height: 0.72}        # upright
+  - {t: 8.0, gait: two_foot_walk, pitch: -1.31, trunk_height: 0.72, forward: 0.10}  # walk
+  - {t: 12.0, gait: two_foot_walk, pitch: -1.31, trunk_height: 0.72, forward: 0}    # in place
+  - {t: 13.0, gait: two_foot_stand, pitch: -1.31, trunk_height: 0.72}       # stop
+  - {t: 14.0, gait: two_foot_stand, pitch: -1.1, trunk_height: 0.62}        # lower, in steps
+  - {t: 15.0, gait: two_foot_stand, pitch: -0.9, trunk_height: 0.56}
+  - {t: 16.0, gait: two_foot_stand, pitch: -0.7, trunk_height: 0.50}
+  - {t: 17.5, gait: stand, pitch: 0, trunk_height: 0.45}                    # down onto four feet
+  - {t: 19.0, gait: stand, pitch: 0, trunk_height: 0.375}                   # the trunk lowered

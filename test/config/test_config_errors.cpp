@@ -330,6 +330,18 @@ TEST(ScenarioErrors, OverRelaxationOutOfRangeAndTheConsensusShiftSwitch) {
   for (const auto& f : {bad, off, good}) std::filesystem::remove(f);
 }
 
+TEST(ScenarioErrors, IpoptIterationsPerAdmmIteration) {
+  const auto good = scenario_variant("good3", "coupling", "coupling: sharing");
+  EXPECT_EQ(config::load_scenario(good).admm.ipopt_iterations, 1);  // the real-time iteration
+  const auto three =
+      scenario_variant("ipopt3", "coupling", "coupling: sharing\n  ipopt_iterations: 3");
+  EXPECT_EQ(config::load_scenario(three).admm.ipopt_iterations, 3);
+  const auto zero =
+      scenario_variant("ipopt0", "coupling", "coupling: sharing\n  ipopt_iterations: 0");
+  expect_error([&] { config::load_scenario(zero); }, {zero, "admm", "iteration counts", ">= 1"});
+  for (const auto& f : {good, three, zero}) std::filesystem::remove(f);
+}
+
 TEST(ScenarioIncludes, ARelativePathReachesTheIncludedConfigsFiles) {
   // A scenario named by a path relative to the working folder, whose robot config includes
   // another (aliengo_two_foot.yaml includes aliengo.yaml): the URDF is the included file's.
