@@ -14,9 +14,9 @@
 namespace concord::config {
 
 struct AdmmConfig {
-  int max_iterations = 1;                 ///< per tick in steady state
-  int first_tick_iterations = 20;         ///< ADMM iterations on the first tick (cold start)
-  int first_tick_ipopt_iterations = 30;   ///< Ipopt iterations per ADMM iteration on the first tick
+  int max_iterations = 1;                ///< per tick in steady state
+  int first_tick_iterations = 20;        ///< ADMM iterations on the first tick (cold start)
+  int first_tick_ipopt_iterations = 30;  ///< Ipopt iterations per ADMM iteration on the first tick
   /// Ipopt iterations per ADMM iteration after the first tick: 1, the real-time iteration (the
   /// two-foot walk's centralized controller takes 3, docs/motions.md).
   int ipopt_iterations = 1;

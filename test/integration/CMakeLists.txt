@@ -15,7 +15,7 @@ endforeach()
 # The distributed scenarios (distributed.sh): quadruped (2 solvers) and with the arm (3 solvers, up to
 # a few minutes of wall clock on 2 cores); the motions, and the arm's triangular spiral (28.6 s).
 foreach(script test_launch_distributed test_launch_arm_distributed test_launch_motions
-               test_launch_arm_triangular_spiral test_launch_two_foot_stand)
+               test_launch_arm_triangular_spiral test_launch_two_foot_stand test_launch_two_foot_walk)
   add_test(NAME ${script} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script}.sh)
   set_tests_properties(${script} PROPERTIES
     LABELS integration TIMEOUT 600 RUN_SERIAL TRUE

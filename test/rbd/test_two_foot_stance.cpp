@@ -3,7 +3,8 @@
 // at the nominal posture; the joint torques that hold the robot's weight against gravity. It also
 // says why the two-foot walk is hard (docs/motions.md, "On two feet"): on one hind foot alone
 // the weight is beyond the thigh and calf motors unless the robot crouches so deep that its
-// trunk's rear would be in the floor.
+// trunk's rear would be in the floor, or stands nearly upright on nearly straight knees, as the
+// walk does.
 
 #include <gtest/gtest.h>
 
@@ -113,6 +114,19 @@ TEST(TwoFootStance, OnOneHindFootTheWeightIsBeyondTheMotorsUnlessTheTrunkIsInThe
   EXPECT_NEAR(share(c, c.one_foot, "RL_calf_joint"), 0.56, 0.01);
   EXPECT_LT(c.rear_clearance, -0.04);
   EXPECT_NEAR(c.trunk_height, 0.256, 0.002);
+}
+
+TEST(TwoFootStance, InTheWalksUprightStanceOneHindFootCarriesTheRobot) {
+  // The stance quadruped_two_foot_walk walks in (75 degrees, the hind knees nearly straight, the
+  // trunk about 0.70 m up): on one foot the thigh needs half its limit and the calf 78 %, with the
+  // trunk's rear well clear of the floor (docs/motions.md, "On two feet").
+  const Stance s = stance(75, 1.60, -0.90);
+  EXPECT_LT(std::abs(s.imbalance), 1.5);
+  EXPECT_NEAR(share(s, s.one_foot, "RL_thigh_joint"), 0.50, 0.01);
+  EXPECT_NEAR(share(s, s.one_foot, "RL_calf_joint"), 0.78, 0.01);
+  EXPECT_LT(share(s, s.one_foot, "RL_hip_joint"), 0.2);
+  EXPECT_NEAR(s.trunk_height, 0.704, 0.002);
+  EXPECT_GT(s.rear_clearance, 0.3);
 }
 
 }  // namespace
