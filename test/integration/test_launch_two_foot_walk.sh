@@ -13,7 +13,12 @@
 #   in it (out of contact 50 ms, lifted 2 cm, landing 3 cm ahead);
 # - nothing but the feet touches the floor at any time;
 # - over the last 0.5 s all four feet down and the trunk within 3 cm of 0.3748 m.
-# The distributed controller does not walk yet (docs/motions.md, "On two feet").
+# Then quadruped_two_foot_walk_distributed (16 ADMM iterations per tick) for 15 s, about 3 min:
+# it rises, walks and steps in place, then falls at the stop (at about 13.9 s; docs/motions.md,
+# "On two feet"), so launch.sh exits 1; the fall is on the window's last instants, so nothing
+# but the hind feet touching in it does not hold. For it the walk's conditions: a window of at
+# least 5 s, the trunk at least 0.4 m forward in it, steps of each hind foot (at least 2 here:
+# section 8 asks 3, which RR just meets), and no fall before the stop (13 s).
 set -uo pipefail
 test_name=test_launch_two_foot_walk
 url='udpm://239.255.76.67:7720?ttl=0'
@@ -22,26 +27,38 @@ source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 require_build
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/concord_$test_name.XXXXXX")
 
-scenario=quadruped_two_foot_walk_centralized
-launch_lockstep "$scenario" 21 500
-[[ -n $run_dir ]] || { fail "no run directory in $tmp"; finish; }
-json=$run_dir/summary.json
-[[ -f $json ]] || { fail "no summary.json in $run_dir"; finish; }
-grep -A3 '^two feet' "$run_dir/report.txt" | sed 's/^/  | /'
-window=$(json_get "$json" two_foot_window_s)
-forward=$(json_get "$json" two_foot_forward_m)
-rl=$(json_get "$json" two_foot_steps_RL_foot)
-rr=$(json_get "$json" two_foot_steps_RR_foot)
+# Runs scenario $1 for $2 s, prints its two-foot figures and checks the walk's conditions: a
+# window of at least 5 s, the trunk at least 0.4 m forward in it, at least $3 steps of each hind
+# foot. Sets json.
+run_walk() {
+  launch_lockstep "$1" "$2" 500
+  [[ -n $run_dir ]] || { fail "no run directory in $tmp"; finish; }
+  json=$run_dir/summary.json
+  [[ -f $json ]] || { fail "no summary.json in $run_dir"; finish; }
+  grep -A3 '^two feet' "$run_dir/report.txt" | sed 's/^/  | /'
+  local window forward rl rr
+  window=$(json_get "$json" two_foot_window_s)
+  forward=$(json_get "$json" two_foot_forward_m)
+  rl=$(json_get "$json" two_foot_steps_RL_foot)
+  rr=$(json_get "$json" two_foot_steps_RR_foot)
+  note "figure ($1): two-foot window $window s, trunk forward $forward m, steps RL $rl RR $rr, final trunk height error $(json_get "$json" two_foot_final_height_error_m) m, max |roll| $(json_get "$json" two_foot_max_roll_deg) deg, tick time median $(json_get "$json" tick_time_median_s) s, p90 $(json_get "$json" tick_time_p90_s) s"
+  check "$1: two-foot window $window s of at least 5 s" "w != \"\" && w != \"null\" && w >= 5" -v w="$window"
+  check "$1: trunk $forward m forward in the window, at least 0.4 m" "d != \"\" && d != \"null\" && d >= 0.4" -v d="$forward"
+  check "$1: RL took $rl steps, at least $3" "n >= m" -v n="${rl:-0}" -v m="$3"
+  check "$1: RR took $rr steps, at least $3" "n >= m" -v n="${rr:-0}" -v m="$3"
+}
+
+run_walk quadruped_two_foot_walk_centralized 21 3
 height=$(json_get "$json" two_foot_final_height_error_m)
-note "figure: two-foot window $window s, trunk forward $forward m, steps RL $rl RR $rr, final trunk height error $height m, max |roll| $(json_get "$json" two_foot_max_roll_deg) deg, tick time median $(json_get "$json" tick_time_median_s) s, p90 $(json_get "$json" tick_time_p90_s) s"
 check "no fall" "f == 0" -v f="$(json_get "$json" falls)"
-check "two-foot window $window s of at least 5 s" "w != \"\" && w != \"null\" && w >= 5" -v w="$window"
 check "only the hind feet down in the window" "v == \"true\"" -v v="$(json_get "$json" two_foot_only_hind_feet)"
-check "trunk $forward m forward in the window, at least 0.4 m" "d != \"\" && d != \"null\" && d >= 0.4" -v d="$forward"
-check "RL took $rl steps, at least 3" "n >= 3" -v n="${rl:-0}"
-check "RR took $rr steps, at least 3" "n >= 3" -v n="${rr:-0}"
 check "nothing but the feet touched the floor" "v == \"true\"" -v v="$(json_get "$json" two_foot_feet_only)"
 check "four feet down over the last 0.5 s" "v == \"true\"" -v v="$(json_get "$json" two_foot_four_feet_at_end)"
 check "trunk within 3 cm of 0.3748 m at the end ($height m)" "e != \"\" && e != \"null\" && e <= 0.03" -v e="$height"
 check "section 8 passes (two_foot_pass)" "v == \"true\"" -v v="$(json_get "$json" two_foot_pass)"
+
+launch_expected_status=1 run_walk quadruped_two_foot_walk_distributed 15 2  # it falls at the stop
+first_fall=$(json_get "$json" first_fall_time_s)
+note "figure (distributed): falls $(json_get "$json" falls), the first at ${first_fall:-none} s"
+check "distributed: no fall before the stop (13 s)" "f == \"\" || f == \"null\" || f < 0 || f >= 13" -v f="$first_fall"
 finish
