@@ -264,7 +264,7 @@ double OcpProblem::swing_floor(int k, int i) const {
   const double radius = config_.robot.foot_radius;  // the frame is the sphere's centre
   const double lift = ref_[k + 1].foot_position[foot_robot_index_[i]].z() - radius;
   // A gait's swing lifts the foot by at most gait.step_height; a foot held up (the two-foot gaits'
-  // front feet), far higher, is placed by the swing-foot cost alone.
+  // front feet, held by the joint posture) or coming down from there is far higher: no floor.
   if (stance(k, i) || lift <= 0 || lift > config_.gait.step_height + 1e-9) return radius - 1.0;
   return radius + config_.ocp.swing_clearance * lift;
 }
