@@ -148,9 +148,8 @@ TwoFootScore score_two_foot_walk(const RunLog& run, FeetKinematics& feet) {
   for (const Sample& x : samples) {
     const auto* st = x.state;
     s.feet_only = s.feet_only && st->floor_contact == concord::robot_state_t::FLOOR_FEET_ONLY;
-    double roll = 0, pitch = 0;
-    control::roll_pitch(st->base_quaternion[0], st->base_quaternion[1], st->base_quaternion[2],
-                        st->base_quaternion[3], roll, pitch);
+    const double* q = st->base_quaternion;
+    const double roll = control::sideways_tilt(q[0], q[1], q[2], q[3]);  // the fall rule's roll
     s.max_roll_deg = std::max(s.max_roll_deg, std::abs(roll) * 180.0 / M_PI);
   }
   if (found) {

@@ -69,8 +69,8 @@ struct TwoFootScore {
   std::vector<int> steps;            ///< per hind foot, in the window
   std::vector<double> step_advance;  ///< m, the mean landing advance of each foot's steps
   bool feet_only = true;             ///< nothing but the feet touched the floor at any time
-  double max_roll_deg = 0;
-  bool four_feet_at_end = false;             ///< every foot in contact over the last 0.5 s
+  double max_roll_deg = 0;        ///< the largest sideways tilt (control::sideways_tilt), degrees
+  bool four_feet_at_end = false;  ///< every foot in contact over the last 0.5 s
   double final_height_error = std::nan("");  ///< m, largest |z - 0.3748| over the last 0.5 s
   bool pass = false;
 };

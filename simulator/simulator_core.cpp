@@ -296,6 +296,7 @@ void SimulatorCore::end_of_tick() {
     ++stats_.falls;
     double roll = 0, pitch = 0;
     control::roll_pitch(s.q[3], s.q[4], s.q[5], s.q[6], roll, pitch);
+    roll = control::sideways_tilt(s.q[3], s.q[4], s.q[5], s.q[6]);  // the rule's roll
     const std::string what = format("trunk z %.3f m, roll %.0f deg, pitch %.0f deg", s.q[2],
                                     roll * 180.0 / M_PI, pitch * 180.0 / M_PI);
     event(format("the robot fell at t = %.3f s (%s)", sim_time(), what.c_str()));

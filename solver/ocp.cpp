@@ -265,6 +265,9 @@ double OcpProblem::swing_floor(int k, int i) const {
   const double lift = ref_[k + 1].foot_position[foot_robot_index_[i]].z() - radius;
   // A gait's swing lifts the foot by at most gait.step_height; a foot held up (the two-foot gaits'
   // front feet, held by the joint posture) or coming down from there is far higher: no floor.
+  // The lift decides, not StageReference::held_up: as the front feet leave the floor their
+  // reference is still low, and the floor row keeps them off it (without it the centralized
+  // two-foot walk fell at 14.3 s in one process).
   if (stance(k, i) || lift <= 0 || lift > config_.gait.step_height + 1e-9) return radius - 1.0;
   return radius + config_.ocp.swing_clearance * lift;
 }

@@ -21,12 +21,19 @@ void roll_pitch(double w, double x, double y, double z, double& roll, double& pi
   pitch = std::asin(std::clamp(-2.0 * (x * z - w * y), -1.0, 1.0));
 }
 
+double sideways_tilt(double w, double x, double y, double z) {
+  const double n2 = w * w + x * x + y * y + z * z;
+  const double r21 = n2 > 0 ? 2.0 * (y * z + w * x) / n2 : 0.0;  // R(2,1): the y axis's height
+  return std::asin(std::clamp(r21, -1.0, 1.0));
+}
+
 bool fallen(double height, const double* quaternion_wxyz, const FallRule& rule) {
   double roll = 0, pitch = 0;
   const double* q = quaternion_wxyz;
   roll_pitch(q[0], q[1], q[2], q[3], roll, pitch);
   constexpr double kRad = M_PI / 180.0;
-  return height < rule.min_height || std::abs(roll) > rule.max_roll * kRad ||
+  return height < rule.min_height ||
+         std::abs(sideways_tilt(q[0], q[1], q[2], q[3])) > rule.max_roll * kRad ||
          std::abs(pitch) > rule.max_pitch * kRad;
 }
 

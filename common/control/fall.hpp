@@ -10,11 +10,12 @@
 
 namespace concord::control {
 
-/// Trunk below min_height, or roll beyond max_roll, or pitch beyond max_pitch, or a link other
-/// than the feet on the floor. The defaults are docs/conventions.md's rule; a scenario may set
-/// its own (key `fall`: the two-foot motions, pitched 60 degrees, fall by roll alone). The safe
-/// stop ends with the trunk on the floor on purpose: there, a fall is roll or pitch beyond
-/// rest_tilt or a link other than the feet and the trunk on the floor.
+/// Trunk below min_height, or roll (the sideways tilt: sideways_tilt) beyond max_roll, or pitch
+/// beyond max_pitch, or a link other than the feet on the floor. The defaults are
+/// docs/conventions.md's rule; a scenario may set its own (key `fall`: the two-foot motions,
+/// pitched 60 degrees, fall by roll alone). The safe stop ends with the trunk on the floor on
+/// purpose: there, a fall is roll or pitch beyond rest_tilt or a link other than the feet and the
+/// trunk on the floor.
 struct FallRule {
   double min_height = 0.20;  ///< m
   double max_roll = 45.0;    ///< degrees
@@ -33,6 +34,12 @@ void check_fall_rule(const FallRule& rule);
 
 /// Roll and pitch (ZYX Euler angles, rad) of a unit quaternion (w, x, y, z).
 void roll_pitch(double w, double x, double y, double z, double& roll, double& pitch);
+
+/// The trunk's sideways tilt (rad) for a unit quaternion (w, x, y, z): the elevation of its y axis
+/// above the horizontal, asin R(2,1), positive with the left side up. The fall rule's "roll": at
+/// zero pitch it is the Euler roll, and unlike that it stays a tilt however far the trunk pitches
+/// (pitched 85 degrees nose-up and tilted 5 degrees sideways, the Euler roll is about 45).
+double sideways_tilt(double w, double x, double y, double z);
 
 /// Whether a trunk at height z (m, world) with orientation (w, x, y, z) has fallen.
 bool fallen(double height, const double* quaternion_wxyz, const FallRule& rule = {});

@@ -113,6 +113,17 @@ launch_lockstep() {
   run_dir=$(find "$tmp" -mindepth 1 -maxdepth 1 -type d -name "*_$scenario" | head -n 1)
 }
 
+# launch_two_foot SCENARIO DURATION TIMEOUT: launch_lockstep, then the run's DESIGN.md section 8
+# figures: sets json to its summary.json (ends the test if there is none) and prints report.txt's
+# "two feet" lines.
+launch_two_foot() {
+  launch_lockstep "$1" "$2" "$3"
+  [[ -n $run_dir ]] || { fail "no run directory in $tmp"; finish; }
+  json=$run_dir/summary.json
+  [[ -f $json ]] || { fail "no summary.json in $run_dir"; finish; }
+  grep -A3 '^two feet' "$run_dir/report.txt" | sed 's/^/  | /'
+}
+
 finish() {
   if ((failures > 0)); then
     echo "$test_name: $failures check(s) failed; the run is kept in ${tmp:-?}" >&2

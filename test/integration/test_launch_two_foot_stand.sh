@@ -25,11 +25,7 @@ tmp=$(mktemp -d "${TMPDIR:-/tmp}/concord_$test_name.XXXXXX")
 # Runs scenario $1, prints its two-foot figures (report.txt's lines, window, roll, tick times) and
 # checks its window: at least 5 s, only the hind feet down. Sets json, window and start.
 run_stand() {
-  launch_lockstep "$1" 12 400
-  [[ -n $run_dir ]] || { fail "no run directory in $tmp"; finish; }
-  json=$run_dir/summary.json
-  [[ -f $json ]] || fail "no summary.json in $run_dir"
-  grep -A3 '^two feet' "$run_dir/report.txt" | sed 's/^/  | /'
+  launch_two_foot "$1" 12 400
   window=$(json_get "$json" two_foot_window_s)
   start=$(json_get "$json" two_foot_window_start_s)
   note "figure ($1): two-foot window $window s from $start s, final trunk height error $(json_get "$json" two_foot_final_height_error_m) m, max |roll| $(json_get "$json" two_foot_max_roll_deg) deg, tick time median $(json_get "$json" tick_time_median_s) s, p90 $(json_get "$json" tick_time_p90_s) s"

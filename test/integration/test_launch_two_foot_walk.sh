@@ -31,11 +31,7 @@ tmp=$(mktemp -d "${TMPDIR:-/tmp}/concord_$test_name.XXXXXX")
 # window of at least 5 s, the trunk at least 0.4 m forward in it, at least $3 steps of each hind
 # foot. Sets json.
 run_walk() {
-  launch_lockstep "$1" "$2" 500
-  [[ -n $run_dir ]] || { fail "no run directory in $tmp"; finish; }
-  json=$run_dir/summary.json
-  [[ -f $json ]] || { fail "no summary.json in $run_dir"; finish; }
-  grep -A3 '^two feet' "$run_dir/report.txt" | sed 's/^/  | /'
+  launch_two_foot "$1" "$2" 500
   local window forward rl rr
   window=$(json_get "$json" two_foot_window_s)
   forward=$(json_get "$json" two_foot_forward_m)

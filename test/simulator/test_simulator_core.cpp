@@ -403,6 +403,27 @@ TEST(SimulatorFall, ThresholdsOfTheConventions) {
   q[2] = 0.1;
   rotate(0, Eigen::Vector3d::UnitX());
   EXPECT_FALSE(simulator::fallen(q, roll_only));  // no height limit
+  // Roll is the sideways tilt, sound however far the trunk pitches: nearly upright (85 degrees
+  // nose-up), tilted sideways about the world's x axis by 10 degrees is no fall (its Euler roll
+  // is beyond 45), by 46 it is.
+  auto upright_tilted = [&](double tilt_deg) {
+    const Eigen::Quaterniond r =
+        Eigen::Quaterniond(Eigen::AngleAxisd(tilt_deg * M_PI / 180, Eigen::Vector3d::UnitX())) *
+        Eigen::Quaterniond(Eigen::AngleAxisd(-85 * M_PI / 180, Eigen::Vector3d::UnitY()));
+    q.segment<4>(3) << r.w(), r.x(), r.y(), r.z();
+    double roll = 0, pitch = 0;
+    control::roll_pitch(r.w(), r.x(), r.y(), r.z(), roll, pitch);
+    return roll;
+  };
+  const double euler_roll = upright_tilted(10);
+  EXPECT_GT(std::abs(euler_roll), 45 * M_PI / 180);
+  EXPECT_NEAR(control::sideways_tilt(q[3], q[4], q[5], q[6]), 10 * M_PI / 180, 1e-9);
+  EXPECT_FALSE(simulator::fallen(q, roll_only));
+  upright_tilted(46);
+  EXPECT_TRUE(simulator::fallen(q, roll_only));
+  // At zero pitch the tilt is the roll.
+  rotate(30, Eigen::Vector3d::UnitX());
+  EXPECT_NEAR(control::sideways_tilt(q[3], q[4], q[5], q[6]), 30 * M_PI / 180, 1e-12);
 }
 
 TEST(SimulatorDeterminism, SameCommandsGiveTheSameTrajectory) {
