@@ -1,19 +1,16 @@
 #!/usr/bin/env bash
 # Integration: the first half of the paper's Fig. 1 top (config/motions/quadruped_two_foot_stand.yaml)
-# once under the centralized controller through tools/launch.sh (lockstep, on a private LCM port),
-# for the motion's 12 s: the quadruped rears up onto its hind feet, balances on them and comes back
-# down onto four feet. Judged from the log by concord_log_report by DESIGN.md section 8's
-# definitions of the two-foot walk (report.txt's "two feet" lines, the two_foot_* keys of
-# summary.json), all but the walk's (its forward travel and steps):
+# under the centralized and then the distributed controller (controllers/centralized.yaml,
+# controllers/quadruped_two_foot_distributed.yaml) through tools/launch.sh (lockstep, on a private
+# LCM port), for the motion's 12 s each: the quadruped rears up onto its hind feet, balances on
+# them and comes back down onto four feet. Judged from the log by concord_log_report by DESIGN.md
+# section 8's definitions of the two-foot walk (report.txt's "two feet" lines, the two_foot_* keys
+# of summary.json), all but the walk's (its forward travel and steps):
 # - no fall by the scenario's rule (section 8's: a link on the floor, or roll beyond 45 degrees);
 # - a two-foot window (both front feet out of contact and above 0.10 m) of at least 5 s, in which
 #   nothing but the hind feet touches the floor;
 # - nothing but the feet touches the floor at any time;
 # - over the last 0.5 s all four feet down and the trunk within 3 cm of 0.3748 m.
-# Then once under the distributed controller (controllers/quadruped_two_foot_distributed.yaml),
-# which rears up and balances but falls coming down (its hind calves touch the floor at about
-# 8.3 s; docs/motions.md, "On two feet"): for it the window conditions only, and no fall before
-# the window's end.
 set -uo pipefail
 test_name=test_launch_two_foot_stand
 url='udpm://239.255.76.67:7718?ttl=0'
@@ -33,16 +30,12 @@ run_stand() {
   check "$1: only the hind feet down in the window" "v == \"true\"" -v v="$(json_get "$json" two_foot_only_hind_feet)"
 }
 
-run_stand quadruped_two_foot_stand_centralized
-height=$(json_get "$json" two_foot_final_height_error_m)
-check "no fall" "f == 0" -v f="$(json_get "$json" falls)"
-check "nothing but the feet touched the floor" "v == \"true\"" -v v="$(json_get "$json" two_foot_feet_only)"
-check "four feet down over the last 0.5 s" "v == \"true\"" -v v="$(json_get "$json" two_foot_four_feet_at_end)"
-check "trunk within 3 cm of 0.3748 m at the end ($height m)" "e != \"\" && e != \"null\" && e <= 0.03" -v e="$height"
-
-launch_expected_status=1 run_stand quadruped_two_foot_stand_distributed  # it falls coming down
-first_fall=$(json_get "$json" first_fall_time_s)
-note "figure (distributed): falls $(json_get "$json" falls), the first at ${first_fall:-none} s"
-check "distributed: no fall before the window's end" \
-  "f == \"\" || f == \"null\" || f >= s + w" -v f="$first_fall" -v s="$start" -v w="$window"
+for scenario in quadruped_two_foot_stand_centralized quadruped_two_foot_stand_distributed; do
+  run_stand "$scenario"
+  height=$(json_get "$json" two_foot_final_height_error_m)
+  check "$scenario: no fall" "f == 0" -v f="$(json_get "$json" falls)"
+  check "$scenario: nothing but the feet touched the floor" "v == \"true\"" -v v="$(json_get "$json" two_foot_feet_only)"
+  check "$scenario: four feet down over the last 0.5 s" "v == \"true\"" -v v="$(json_get "$json" two_foot_four_feet_at_end)"
+  check "$scenario: trunk within 3 cm of 0.3748 m at the end ($height m)" "e != \"\" && e != \"null\" && e <= 0.03" -v e="$height"
+done
 finish

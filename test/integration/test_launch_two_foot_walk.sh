@@ -13,12 +13,12 @@
 #   in it (out of contact 50 ms, lifted 2 cm, landing 3 cm ahead);
 # - nothing but the feet touches the floor at any time;
 # - over the last 0.5 s all four feet down and the trunk within 3 cm of 0.3748 m.
-# Then quadruped_two_foot_walk_distributed (16 ADMM iterations per tick) for 15 s, about 3 min:
-# it rises, walks and steps in place, then falls at the stop (at about 13.9 s; docs/motions.md,
-# "On two feet"), so launch.sh exits 1; the fall is on the window's last instants, so nothing
-# but the hind feet touching in it does not hold. For it the walk's conditions: a window of at
-# least 5 s, the trunk at least 0.4 m forward in it, steps of each hind foot (at least 2 here:
-# section 8 asks 3, which RR just meets), and no fall before the stop (13 s).
+# Then quadruped_two_foot_walk_distributed (controllers/quadruped_two_foot_distributed.yaml: 8 ADMM
+# iterations per tick) for the same 21 s, about 1.5 min: it rises, walks, steps in place and
+# stops, then drifts backward on its hind feet until their knees fold and the hind thighs touch
+# the floor at about 15.3 s (docs/motions.md, "On two feet"), so launch.sh exits 1 and the window
+# ends with a link on the floor. For it the walk's conditions: a window of at least 5 s, the trunk at least 0.4 m forward
+# in it, at least three steps of each hind foot, and no fall before 15 s (2 s after the stop).
 set -uo pipefail
 test_name=test_launch_two_foot_walk
 url='udpm://239.255.76.67:7720?ttl=0'
@@ -53,8 +53,8 @@ check "four feet down over the last 0.5 s" "v == \"true\"" -v v="$(json_get "$js
 check "trunk within 3 cm of 0.3748 m at the end ($height m)" "e != \"\" && e != \"null\" && e <= 0.03" -v e="$height"
 check "section 8 passes (two_foot_pass)" "v == \"true\"" -v v="$(json_get "$json" two_foot_pass)"
 
-launch_expected_status=1 run_walk quadruped_two_foot_walk_distributed 15 2  # it falls at the stop
+launch_expected_status=1 run_walk quadruped_two_foot_walk_distributed 21 3  # it falls after the stop
 first_fall=$(json_get "$json" first_fall_time_s)
 note "figure (distributed): falls $(json_get "$json" falls), the first at ${first_fall:-none} s"
-check "distributed: no fall before the stop (13 s)" "f == \"\" || f == \"null\" || f < 0 || f >= 13" -v f="$first_fall"
+check "distributed: no fall before 15 s" "f == \"\" || f == \"null\" || f < 0 || f >= 15" -v f="$first_fall"
 finish
