@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # Integration: the paper's Fig. 1 top (config/motions/quadruped_two_foot_walk.yaml) under the
 # centralized controller (controllers/quadruped_two_foot_walk_centralized.yaml: three Ipopt
-# iterations per tick) through tools/launch.sh (lockstep, on a private LCM port), for the motion's
-# 21 s: the quadruped rears up onto its hind feet, rises to the upright stance, walks forward on
-# them, steps in place, lowers and comes back down onto four feet. Judged from the log by
-# concord_log_report by every condition of DESIGN.md section 8 (report.txt's "two feet" lines,
-# the two_foot_* keys of summary.json):
+# iterations per tick) and then the distributed one (controllers/quadruped_two_foot_distributed.yaml:
+# 8 ADMM iterations per tick) through tools/launch.sh (lockstep, on a private LCM port), for the
+# motion's 21 s each (about 1 and 1.5 min): the quadruped rears up onto its hind feet, rises to the
+# upright stance, walks forward on them, steps in place, lowers and comes back down onto four
+# feet. Judged from the log by concord_log_report by every condition of DESIGN.md section 8
+# (report.txt's "two feet" lines, the two_foot_* keys of summary.json):
 # - no fall by the scenario's rule (section 8's: a link on the floor, or roll beyond 45 degrees);
 # - a two-foot window (both front feet out of contact and above 0.10 m) of at least 5 s, in which
 #   nothing but the hind feet touches the floor;
@@ -13,12 +14,6 @@
 #   in it (out of contact 50 ms, lifted 2 cm, landing 3 cm ahead);
 # - nothing but the feet touches the floor at any time;
 # - over the last 0.5 s all four feet down and the trunk within 3 cm of 0.3748 m.
-# Then quadruped_two_foot_walk_distributed (controllers/quadruped_two_foot_distributed.yaml: 8 ADMM
-# iterations per tick) for the same 21 s, about 1.5 min: it rises, walks, steps in place and
-# stops, then drifts backward on its hind feet until their knees fold and the hind thighs touch
-# the floor at about 15.3 s (docs/motions.md, "On two feet"), so launch.sh exits 1 and the window
-# ends with a link on the floor. For it the walk's conditions: a window of at least 5 s, the trunk at least 0.4 m forward
-# in it, at least three steps of each hind foot, and no fall before 15 s (2 s after the stop).
 set -uo pipefail
 test_name=test_launch_two_foot_walk
 url='udpm://239.255.76.67:7720?ttl=0'
@@ -44,17 +39,14 @@ run_walk() {
   check "$1: RR took $rr steps, at least $3" "n >= m" -v n="${rr:-0}" -v m="$3"
 }
 
-run_walk quadruped_two_foot_walk_centralized 21 3
-height=$(json_get "$json" two_foot_final_height_error_m)
-check "no fall" "f == 0" -v f="$(json_get "$json" falls)"
-check "only the hind feet down in the window" "v == \"true\"" -v v="$(json_get "$json" two_foot_only_hind_feet)"
-check "nothing but the feet touched the floor" "v == \"true\"" -v v="$(json_get "$json" two_foot_feet_only)"
-check "four feet down over the last 0.5 s" "v == \"true\"" -v v="$(json_get "$json" two_foot_four_feet_at_end)"
-check "trunk within 3 cm of 0.3748 m at the end ($height m)" "e != \"\" && e != \"null\" && e <= 0.03" -v e="$height"
-check "section 8 passes (two_foot_pass)" "v == \"true\"" -v v="$(json_get "$json" two_foot_pass)"
-
-launch_expected_status=1 run_walk quadruped_two_foot_walk_distributed 21 3  # it falls after the stop
-first_fall=$(json_get "$json" first_fall_time_s)
-note "figure (distributed): falls $(json_get "$json" falls), the first at ${first_fall:-none} s"
-check "distributed: no fall before 15 s" "f == \"\" || f == \"null\" || f < 0 || f >= 15" -v f="$first_fall"
+for scenario in quadruped_two_foot_walk_centralized quadruped_two_foot_walk_distributed; do
+  run_walk "$scenario" 21 3
+  height=$(json_get "$json" two_foot_final_height_error_m)
+  check "$scenario: no fall" "f == 0" -v f="$(json_get "$json" falls)"
+  check "$scenario: only the hind feet down in the window" "v == \"true\"" -v v="$(json_get "$json" two_foot_only_hind_feet)"
+  check "$scenario: nothing but the feet touched the floor" "v == \"true\"" -v v="$(json_get "$json" two_foot_feet_only)"
+  check "$scenario: four feet down over the last 0.5 s" "v == \"true\"" -v v="$(json_get "$json" two_foot_four_feet_at_end)"
+  check "$scenario: trunk within 3 cm of 0.3748 m at the end ($height m)" "e != \"\" && e != \"null\" && e <= 0.03" -v e="$height"
+  check "$scenario: section 8 passes (two_foot_pass)" "v == \"true\"" -v v="$(json_get "$json" two_foot_pass)"
+done
 finish
