@@ -114,14 +114,27 @@ launch_lockstep() {
 }
 
 # launch_two_foot SCENARIO DURATION TIMEOUT: launch_lockstep, then the run's DESIGN.md section 8
-# figures: sets json to its summary.json (ends the test if there is none) and prints report.txt's
-# "two feet" lines.
+# figures (report.txt's "two feet" lines, summary.json's two_foot_* keys) and every condition of
+# section 8's two-foot walk but the walk's own (its forward travel and steps): no fall, a window of
+# at least 5 s with only the hind feet down, nothing but the feet ever on the floor, four feet down
+# over the last 0.5 s with the trunk within 3 cm of 0.3748 m. Sets json to the run's summary.json
+# (ends the test if there is none).
 launch_two_foot() {
   launch_lockstep "$1" "$2" "$3"
   [[ -n $run_dir ]] || { fail "no run directory in $tmp"; finish; }
   json=$run_dir/summary.json
   [[ -f $json ]] || { fail "no summary.json in $run_dir"; finish; }
   grep -A3 '^two feet' "$run_dir/report.txt" | sed 's/^/  | /'
+  local window height
+  window=$(json_get "$json" two_foot_window_s)
+  height=$(json_get "$json" two_foot_final_height_error_m)
+  note "figure ($1): two-foot window $window s from $(json_get "$json" two_foot_window_start_s) s, trunk forward $(json_get "$json" two_foot_forward_m) m, steps RL $(json_get "$json" two_foot_steps_RL_foot) RR $(json_get "$json" two_foot_steps_RR_foot), final trunk height error $height m, max |roll| $(json_get "$json" two_foot_max_roll_deg) deg, tick time median $(json_get "$json" tick_time_median_s) s, p90 $(json_get "$json" tick_time_p90_s) s"
+  check "$1: no fall" "f == 0" -v f="$(json_get "$json" falls)"
+  check "$1: two-foot window $window s of at least 5 s" "w != \"\" && w != \"null\" && w >= 5" -v w="$window"
+  check "$1: only the hind feet down in the window" "v == \"true\"" -v v="$(json_get "$json" two_foot_only_hind_feet)"
+  check "$1: nothing but the feet touched the floor" "v == \"true\"" -v v="$(json_get "$json" two_foot_feet_only)"
+  check "$1: four feet down over the last 0.5 s" "v == \"true\"" -v v="$(json_get "$json" two_foot_four_feet_at_end)"
+  check "$1: trunk within 3 cm of 0.3748 m at the end ($height m)" "e != \"\" && e != \"null\" && e <= 0.03" -v e="$height"
 }
 
 finish() {

@@ -22,31 +22,16 @@ source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 require_build
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/concord_$test_name.XXXXXX")
 
-# Runs scenario $1 for $2 s, prints its two-foot figures and checks the walk's conditions: a
-# window of at least 5 s, the trunk at least 0.4 m forward in it, at least $3 steps of each hind
-# foot. Sets json.
-run_walk() {
-  launch_two_foot "$1" "$2" 500
-  local window forward rl rr
-  window=$(json_get "$json" two_foot_window_s)
-  forward=$(json_get "$json" two_foot_forward_m)
-  rl=$(json_get "$json" two_foot_steps_RL_foot)
-  rr=$(json_get "$json" two_foot_steps_RR_foot)
-  note "figure ($1): two-foot window $window s, trunk forward $forward m, steps RL $rl RR $rr, final trunk height error $(json_get "$json" two_foot_final_height_error_m) m, max |roll| $(json_get "$json" two_foot_max_roll_deg) deg, tick time median $(json_get "$json" tick_time_median_s) s, p90 $(json_get "$json" tick_time_p90_s) s"
-  check "$1: two-foot window $window s of at least 5 s" "w != \"\" && w != \"null\" && w >= 5" -v w="$window"
-  check "$1: trunk $forward m forward in the window, at least 0.4 m" "d != \"\" && d != \"null\" && d >= 0.4" -v d="$forward"
-  check "$1: RL took $rl steps, at least $3" "n >= m" -v n="${rl:-0}" -v m="$3"
-  check "$1: RR took $rr steps, at least $3" "n >= m" -v n="${rr:-0}" -v m="$3"
-}
-
+# The walk's own conditions on top of launch_two_foot's: the trunk at least 0.4 m forward in the
+# window, at least three steps of each hind foot, and concord_log_report's verdict.
 for scenario in quadruped_two_foot_walk_centralized quadruped_two_foot_walk_distributed; do
-  run_walk "$scenario" 21 3
-  height=$(json_get "$json" two_foot_final_height_error_m)
-  check "$scenario: no fall" "f == 0" -v f="$(json_get "$json" falls)"
-  check "$scenario: only the hind feet down in the window" "v == \"true\"" -v v="$(json_get "$json" two_foot_only_hind_feet)"
-  check "$scenario: nothing but the feet touched the floor" "v == \"true\"" -v v="$(json_get "$json" two_foot_feet_only)"
-  check "$scenario: four feet down over the last 0.5 s" "v == \"true\"" -v v="$(json_get "$json" two_foot_four_feet_at_end)"
-  check "$scenario: trunk within 3 cm of 0.3748 m at the end ($height m)" "e != \"\" && e != \"null\" && e <= 0.03" -v e="$height"
+  launch_two_foot "$scenario" 21 500
+  forward=$(json_get "$json" two_foot_forward_m)
+  check "$scenario: trunk $forward m forward in the window, at least 0.4 m" "d != \"\" && d != \"null\" && d >= 0.4" -v d="$forward"
+  for foot in RL_foot RR_foot; do
+    steps=$(json_get "$json" "two_foot_steps_$foot")
+    check "$scenario: $foot took $steps steps, at least 3" "n != \"\" && n != \"null\" && n >= 3" -v n="$steps"
+  done
   check "$scenario: section 8 passes (two_foot_pass)" "v == \"true\"" -v v="$(json_get "$json" two_foot_pass)"
 done
 finish
