@@ -11,7 +11,9 @@ ocp:
     - {count: 38, dt: 0.03}
   # A front foot coming down must reach the floor (within 1 cm) at the stage its contact starts;
   # without it the MPC planned the contact where the foot was, in the air, and fell coming down.
+  # The bound is a row of the foot_height constraint, listed after aliengo.yaml's two.
   touchdown_height: 0.01
+  constraints: [friction_cone, no_slip, foot_height]
   # aliengo.yaml's terms, but the swing feet are held in x and y too (a front foot coming down
   # flailed back and forth with only its height held).
   costs:

@@ -57,6 +57,10 @@ ocp:
   friction_mu: 0.5                         # linear pyramid; the simulator has 0.8 on purpose
   max_normal_force: 400                    # N per foot
   terminal_factor: 5                       # terminal stage weight = 5 x the last stage's dt
+  # The path constraints (solver/constraint_terms.hpp, docs/ocp.md), their rows in this order after
+  # each stage's dynamics and integration rows; foot_height adds a row per foot (for
+  # swing_clearance and touchdown_height).
+  constraints: [friction_cone, no_slip]
   # The cost: a list of terms (solver/cost_terms.hpp, docs/ocp.md), each 1/2 w |r|^2 per stage
   # times the stage's dt; `weight` is one number or one per component ([x, y, z]); `stages` is
   # all (default), running (k < N) or terminal (k = N). Base terms scale with the base_share.

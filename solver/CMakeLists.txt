@@ -1,7 +1,7 @@
 # The subsystem OCP, its Ipopt solver and the rules for answering an iterate (library concord_ocp:
 # no transport), its LCM wiring (library concord_solver_node) and the process (executable
 # concord_solver, a thin main).
-add_library(concord_ocp ocp.cpp cost_terms.cpp admm_terms.cpp warm_start.cpp ipopt_solver.cpp
+add_library(concord_ocp ocp.cpp cost_terms.cpp constraint_terms.cpp admm_terms.cpp warm_start.cpp ipopt_solver.cpp
             kkt_factor_cache.cpp riccati_kkt.cpp solver_core.cpp)
 target_include_directories(concord_ocp PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(concord_ocp PUBLIC concord_control concord_rbd concord_config concord_clock

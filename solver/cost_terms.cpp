@@ -61,7 +61,7 @@ class BaseOrientation final : public ConfiguredTerm {
   bool selection() const override { return false; }
   int components(const OcpProblem&, int) const override { return 3; }
   void residual(const StagePoint& s, Residual& out, bool derivatives) const override {
-    const Eigen::Quaterniond qk(s.q[3], s.q[4], s.q[5], s.q[6]);
+    const Eigen::Quaterniond qk = rbd::base_orientation(s.q);
     out.r = rbd::log_quaternion(s.reference.base_orientation.conjugate() * qk);
     if (!derivatives) return;
     out.dq.setZero();
@@ -96,7 +96,7 @@ class JointPosture final : public ConfiguredTerm {
   bool selection() const override { return true; }
   int components(const OcpProblem& p, int) const override { return p.model().num_joints(); }
   void residual(const StagePoint& s, Residual& out, bool derivatives) const override {
-    select(s, s.problem.idx_q(s.k) + 7, static_cast<int>(out.r.size()), out, derivatives,
+    select(s, s.problem.idx_joint_q(s.k, 0), static_cast<int>(out.r.size()), out, derivatives,
            [&](int j) { return s.problem.posture_target(s.k, j); });
   }
 };
@@ -108,7 +108,7 @@ class JointVelocity final : public ConfiguredTerm {
   bool selection() const override { return true; }
   int components(const OcpProblem& p, int) const override { return p.model().num_joints(); }
   void residual(const StagePoint& s, Residual& out, bool derivatives) const override {
-    select(s, s.problem.idx_v(s.k) + 6, static_cast<int>(out.r.size()), out, derivatives,
+    select(s, s.problem.idx_joint_v(s.k, 0), static_cast<int>(out.r.size()), out, derivatives,
            [](int) { return 0.0; });
   }
 };

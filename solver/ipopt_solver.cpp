@@ -344,19 +344,18 @@ KktStageLayout kkt_stage_layout(const OcpProblem& problem) {
   const int n = problem.num_variables(), m = problem.num_constraints();
   std::vector<double> x_l(n), x_u(n), g_l(m), g_u(m);
   problem.bounds(x_l.data(), x_u.data(), g_l.data(), g_u.data());
+  const OcpLayout& layout = problem.layout();
   KktStageLayout l;
-  l.num_stages = problem.num_stages();
-  l.state_size = problem.num_dynamics_rows() + problem.num_integration_rows();
-  const int stage = problem.stage_size();
-  const int rows = problem.num_stages() > 1 ? problem.constraint_offset(1) : m;
+  l.num_stages = layout.N;
+  l.state_size = layout.num_transition_rows();
   for (int i = 0; i < n; ++i) {
     if (x_l[i] == x_u[i]) continue;  // fixed: Ipopt makes it a parameter
-    const int k = std::min(i / stage, problem.num_stages()), local = i - k * stage;
+    const int k = layout.stage_of_variable(i), local = i - layout.idx_v(k);
     l.x_stage.push_back(k);
     l.x_state.push_back(local < l.state_size ? local : -1);
   }
   for (int j = 0; j < m; ++j) {
-    const int k = j / rows, local = j - k * rows;
+    const int k = layout.stage_of_row(j), local = j - layout.constraint_offset(k);
     if (g_l[j] == g_u[j]) {
       l.c_stage.push_back(k);
       l.c_transition.push_back(local < l.state_size ? local : -1);

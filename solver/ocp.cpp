@@ -12,7 +12,6 @@
 namespace concord::solver {
 namespace {
 
-constexpr double kInf = 2e19;  // beyond Ipopt's nlp_{lower,upper}_bound_inf (1e19)
 constexpr double kGravity = 9.81;
 
 /// Left-multiplication matrix: a (x) b = left(a) b, quaternions as (w, x, y, z).
@@ -52,67 +51,6 @@ void quat_exp_with_derivative(const Vector3& w, Eigen::Vector4d& e,
 
 }  // namespace
 
-struct OcpProblem::StageCache {
-  explicit StageCache(const rbd::Model& m, int nf)
-      : data(m),
-        T(m.nv, m.nq),
-        dyn(m.nv),
-        dyn_q(m.nv, m.nq),
-        dyn_v(m.nv, m.nv),
-        Jc(nf),
-        integ(m.nq),
-        dpos_dquat(3, 4),
-        dquat_dquat(4, 4),
-        dquat_dw(4, 3),
-        slip(nf),
-        slip_qc(nf),
-        foot_pos(nf),
-        foot_pos_qc(nf),
-        q(m.nq) {
-    forces.resize(nf);
-    // Sized and zeroed here: the sparsity pass (emit_jacobian / emit_hessian in the problem's
-    // constructor) walks these before the first evaluation.
-    T.setZero();
-    dyn_q.setZero();
-    dyn_v.setZero();
-    dpos_dquat.setZero();
-    dquat_dquat.setZero();
-    dquat_dw.setZero();
-    R.setZero();
-    Rdt.setZero();
-    for (int f = 0; f < nf; ++f) {
-      Jc[f].setZero(3, m.nv);
-      slip_qc[f].setZero(3, m.nq);
-      foot_pos_qc[f].setZero(3, m.nq);
-    }
-    Hq.setZero(m.nq, m.nq);
-  }
-  rbd::Data data;
-  MatrixX T;  // tangent_from_coordinates at q_k
-  VectorX dyn;
-  MatrixX dyn_q, dyn_v;  // d dyn / d q_k (coordinates), d dyn / d v_k; d / d v_{k+1} is data.M
-  std::vector<rbd::Matrix3X> Jc;  // linear Jacobians of the feet at q_k (3 x nv)
-  VectorX integ;                  // q_{k+1} - f(q_k, v_{k+1})
-  Eigen::Matrix3d R, Rdt;         // base orientation; d pos / d v_lin
-  MatrixX dpos_dquat, dquat_dquat, dquat_dw;
-  std::vector<Vector3> slip;         // foot velocity at (q_k, v_{k+1})
-  std::vector<MatrixX> slip_qc;      // 3 x nq
-  std::vector<Vector3> foot_pos;     // at q_k
-  std::vector<MatrixX> foot_pos_qc;  // 3 x nq
-  std::vector<rbd::PointForce> forces;
-  VectorX q;  // q_k with its quaternion normalized
-  VectorX a;  // (v_{k+1} - v_k) / dt
-  rbd::Matrix6X J6;
-  rbd::Matrix3X dvdq, dvdv;
-  MatrixX Hq;  // dense q-block of the cost Hessian
-  // The stage's own variables at the last evaluation, and what was computed there: 0 nothing,
-  // 1 values, 2 values and derivatives (see evaluate_stage).
-  VectorX input;
-  unsigned contact_mask = 0;  // the stance feet (bit i: foot i) when the forces depend on them
-  bool input_valid = false;
-  int level = 0;
-};
-
 OcpProblem::OcpProblem(const config::Config& config, const std::string& name, int threads)
     : config_(config), sub_(config.subsystem(name)), threads_(std::max(1, threads)) {
   // The robot's joint list, to check the subsystem against it and map its joints.
@@ -134,12 +72,13 @@ OcpProblem::OcpProblem(const config::Config& config, const std::string& name, in
   // The whole robot has no interface; every other subsystem gets its interface wrench as a
   // variable.
   nw_ = (sub_.joints.size() == 1 && sub_.joints[0] == "all") ? 0 : 6;
-  nx_ = nv_ + nq_;
-  nu_ = nj_ + 3 * nf_ + nw_;
-  n_ = N_ * (nx_ + nu_) + nx_;
-  nh_ = config.ocp.swing_clearance > 0 || config.ocp.touchdown_height > 0 ? nf_ : 0;
-  rows_per_stage_ = nv_ + nq_ + 7 * nf_ + nh_;
-  m_ = N_ * rows_per_stage_;
+  layout_.N = N_;
+  layout_.nv = nv_;
+  layout_.nq = nq_;
+  layout_.nj = nj_;
+  layout_.nf = nf_;
+  layout_.nw = nw_;
+  // The path constraints' rows follow the transition rows in their listed order (below).
 
   for (const auto& j : model_.joint_names()) {
     joint_robot_index_.push_back(static_cast<int>(
@@ -182,7 +121,7 @@ OcpProblem::OcpProblem(const config::Config& config, const std::string& name, in
   joint_foot_.assign(nj_, -1);
   for (int f = 0; f < nf_; ++f) {
     for (int j = 0; j < nj_; ++j) {
-      if (foot_chain_v_[f][6 + j]) joint_foot_[j] = f;
+      if (foot_chain_v_[f][rbd::kBaseTangents + j]) joint_foot_[j] = f;
     }
   }
 
@@ -191,25 +130,35 @@ OcpProblem::OcpProblem(const config::Config& config, const std::string& name, in
       model_.frames[model_.frame_id(config.robot.end_effector_frame)].body != 0) {
     ee_frame_ = model_.frame_id(config.robot.end_effector_frame);
   }
-  for (int k = 0; k <= N_; ++k) {
-    cache_.push_back(std::make_unique<StageCache>(model_, nf_));
-    cache_.back()->input.setZero(k < N_ ? 2 * nq_ + 2 * nv_ + nj_ + 3 * nf_ + nw_ : nq_);
+  constraints_ = make_constraint_terms(*this);
+  int path_rows = 0;
+  for (const auto& term : constraints_) {
+    layout_.term_row.push_back(path_rows);
+    path_rows += term->rows(*this);
   }
-  hess_diag_.setZero(n_);
+  layout_.rows_per_stage = layout_.num_transition_rows() + path_rows;
+  friction_term_ = find_constraint("friction_cone");
+  no_slip_term_ = find_constraint("no_slip");
+  foot_height_term_ = find_constraint("foot_height");
+  for (int k = 0; k <= N_; ++k) {
+    data_.stages.push_back(std::make_unique<StageData>(model_, nf_));
+    data_.stages.back()->input.setZero(k < N_ ? 2 * nq_ + 2 * nv_ + nj_ + 3 * nf_ + nw_ : nq_);
+  }
+  data_.hessian_diagonal.setZero(num_variables());
+  TripletWriter counter = TripletWriter::counting();
+  emit_jacobian(counter);
+  nnz_jac_ = counter.count();
   int count = 0;
-  emit_jacobian([&](int, int, double) { ++count; });
-  nnz_jac_ = count;
-  count = 0;
   emit_hessian([&](int, int, double) { ++count; });
   nnz_hess_ = count;
-  grad_.setZero(n_);
-  g_.setZero(m_);
-  jac_.setZero(nnz_jac_);
-  hess_.setZero(nnz_hess_);
+  data_.gradient.setZero(num_variables());
+  data_.constraints.setZero(num_constraints());
+  data_.jacobian.setZero(nnz_jac_);
+  data_.hessian.setZero(nnz_hess_);
 
   q0_ = model_.neutral();
   q0_[2] = config.gait.base_height;
-  for (int j = 0; j < nj_; ++j) q0_[7 + j] = posture_[j];
+  q0_.tail(nj_) = posture_;
   v0_.setZero(nv_);
   ref_.assign(N_ + 1, StageReference{});
   const double weight =
@@ -238,9 +187,9 @@ CostTerm& OcpProblem::add_cost(std::unique_ptr<CostTerm> term) {
   }
   // A selection's indices are known only after its first residual; the Hessian's structure
   // does not depend on them (the v, q and u diagonals are all in it).
-  residuals_.push_back(std::move(stages));
+  data_.residuals.push_back(std::move(stages));
   costs_.push_back(std::move(term));
-  term_cost_.setZero(static_cast<int>(costs_.size()));
+  data_.term_cost.setZero(static_cast<int>(costs_.size()));
   return *costs_.back();
 }
 
@@ -253,34 +202,18 @@ OcpProblem::~OcpProblem() = default;
 void OcpProblem::set_contact_encoding(ContactEncoding encoding) {
   if (encoding == encoding_) return;
   encoding_ = encoding;
-  int count = 0;
-  emit_jacobian([&](int, int, double) { ++count; });
-  nnz_jac_ = count;
-  jac_.setZero(nnz_jac_);
-  for (auto& c : cache_) c->input_valid = false;  // the dynamics' forces follow the encoding
+  TripletWriter counter = TripletWriter::counting();
+  emit_jacobian(counter);
+  nnz_jac_ = counter.count();
+  data_.jacobian.setZero(nnz_jac_);
+  for (auto& c : data_.stages) c->input_valid = false;  // the dynamics' forces follow the encoding
 }
 
-double OcpProblem::swing_floor(int k, int i) const {
-  const double radius = config_.robot.foot_radius;  // the frame is the sphere's centre
-  const double lift = ref_[k + 1].foot_position[foot_robot_index_[i]].z() - radius;
-  // A gait's swing lifts the foot by at most gait.step_height; a foot held up (the two-foot gaits'
-  // front feet, held by the joint posture) or coming down from there is far higher: no floor.
-  // The lift decides, not StageReference::held_up: as the front feet leave the floor their
-  // reference is still low, and the floor row keeps them off it (without it the centralized
-  // two-foot walk fell at 14.3 s in one process).
-  if (stance(k, i) || lift <= 0 || lift > config_.gait.step_height + 1e-9) return radius - 1.0;
-  return radius + config_.ocp.swing_clearance * lift;
-}
-
-double OcpProblem::foot_ceiling(int k, int i) const {
-  const double h = config_.ocp.touchdown_height;
-  if (h <= 0) return kInf;
-  // Stage k touches down: the foot's first stance stage after a swing (stage 0's contact is as
-  // measured, its touchdown past). Every other stage's bound is far overhead but finite, so that
-  // the row's kind never changes (the constant encoding).
-  const int f = foot_robot_index_[i];
-  const bool touchdown = k > 0 && ref_[k].contact[f] && !ref_[k - 1].contact[f];
-  return config_.robot.foot_radius + (touchdown ? h : 10.0);
+int OcpProblem::find_constraint(const std::string& name) const {
+  for (int t = 0; t < num_constraint_terms(); ++t) {
+    if (constraints_[t]->name() == name) return t;
+  }
+  return -1;
 }
 
 Vector3 OcpProblem::placeholder_force(int k) const {
@@ -300,7 +233,7 @@ void OcpProblem::set_initial_state(const VectorX& q, const VectorX& v) {
   }
   rbd::check_quaternion(q, 1e-3);
   q0_ = q;
-  q0_.segment<4>(3).normalize();
+  rbd::base_quaternion(q0_).normalize();
   v0_ = v;
 }
 
@@ -308,11 +241,11 @@ void OcpProblem::state_from_robot(const double* q_robot, const double* v_robot, 
                                   VectorX& v) const {
   q.resize(nq_);
   v.resize(nv_);
-  for (int i = 0; i < 7; ++i) q[i] = q_robot[i];
-  for (int i = 0; i < 6; ++i) v[i] = v_robot[i];
+  for (int i = 0; i < rbd::kBaseCoordinates; ++i) q[i] = q_robot[i];
+  for (int i = 0; i < rbd::kBaseTangents; ++i) v[i] = v_robot[i];
   for (int j = 0; j < nj_; ++j) {
-    q[7 + j] = q_robot[7 + joint_robot_index_[j]];
-    v[6 + j] = v_robot[6 + joint_robot_index_[j]];
+    q[rbd::kBaseCoordinates + j] = q_robot[rbd::kBaseCoordinates + joint_robot_index_[j]];
+    v[rbd::kBaseTangents + j] = v_robot[rbd::kBaseTangents + joint_robot_index_[j]];
   }
 }
 
@@ -368,41 +301,43 @@ void OcpProblem::update_stance_posture() {
       const MatrixX A = Jl.transpose() * Jl + 1e-4 * MatrixX::Identity(chain.size(), chain.size());
       const VectorX step = A.ldlt().solve(Jl.transpose() * e);
       for (std::size_t c = 0; c < chain.size(); ++c) {
-        const int j = chain[c] - 6;
+        const int j = chain[c] - rbd::kBaseTangents;
         const rbd::Body& b = model_.bodies[j + 1];
-        q[7 + j] = std::clamp(q[7 + j] + step[c], b.lower, b.upper);
+        q[rbd::kBaseCoordinates + j] =
+            std::clamp(q[rbd::kBaseCoordinates + j] + step[c], b.lower, b.upper);
       }
     }
-    for (const int c : chain) stance_posture_[c - 6] = q[7 + c - 6];
+    for (const int c : chain)
+      stance_posture_[c - rbd::kBaseTangents] = q[rbd::kBaseCoordinates + c - rbd::kBaseTangents];
   }
 }
 
 void OcpProblem::bounds(double* x_l, double* x_u, double* g_l, double* g_u) const {
-  std::fill(x_l, x_l + n_, -kInf);
-  std::fill(x_u, x_u + n_, kInf);
+  std::fill(x_l, x_l + num_variables(), -kInfinity);
+  std::fill(x_u, x_u + num_variables(), kInfinity);
   for (int i = 0; i < nv_; ++i) x_l[idx_v(0) + i] = x_u[idx_v(0) + i] = v0_[i];
   for (int i = 0; i < nq_; ++i) x_l[idx_q(0) + i] = x_u[idx_q(0) + i] = q0_[i];
   for (int k = 1; k <= N_; ++k) {
     for (int j = 0; j < nj_; ++j) {
       const rbd::Body& b = model_.bodies[j + 1];
-      x_l[idx_q(k) + 7 + j] = std::max(-kInf, b.lower);
-      x_u[idx_q(k) + 7 + j] = std::min(kInf, b.upper);
-      x_l[idx_v(k) + 6 + j] = std::max(-kInf, -b.velocity);
-      x_u[idx_v(k) + 6 + j] = std::min(kInf, b.velocity);
+      x_l[idx_joint_q(k, j)] = std::max(-kInfinity, b.lower);
+      x_u[idx_joint_q(k, j)] = std::min(kInfinity, b.upper);
+      x_l[idx_joint_v(k, j)] = std::max(-kInfinity, -b.velocity);
+      x_u[idx_joint_v(k, j)] = std::min(kInfinity, b.velocity);
     }
   }
   const double mu = config_.ocp.friction_mu, fmax = config_.ocp.max_normal_force;
   for (int k = 0; k < N_; ++k) {
     for (int j = 0; j < nj_; ++j) {
-      const double e = std::min(kInf, model_.bodies[j + 1].effort);
+      const double e = std::min(kInfinity, model_.bodies[j + 1].effort);
       x_l[idx_tau(k) + j] = -e;
       x_u[idx_tau(k) + j] = e;
     }
     const int off = constraint_offset(k);
     for (int r = 0; r < nv_ + nq_; ++r) g_l[off + r] = g_u[off + r] = 0.0;
     for (int i = 0; i < nf_; ++i) {
-      // The constant-structure encoding: every foot keeps the stance bounds and rows; a swing
-      // foot's no-slip rows hold its placeholder force instead (fill_constraints).
+      // The constant-structure encoding: every foot keeps the stance bounds (and its rows keep
+      // theirs, the constraint terms: a swing foot's no-slip rows hold its placeholder force).
       const bool stance =
           ref_[k].contact[foot_robot_index_[i]] || encoding_ == ContactEncoding::kConstantStructure;
       const int il = idx_lambda(k) + 3 * i;
@@ -410,105 +345,65 @@ void OcpProblem::bounds(double* x_l, double* x_u, double* g_l, double* g_u) cons
         x_l[il + d] = stance ? (d == 2 ? 0.0 : -mu * fmax) : 0.0;
         x_u[il + d] = stance ? (d == 2 ? fmax : mu * fmax) : 0.0;
       }
-      const int fr = off + nv_ + nq_ + 4 * i;
-      for (int r = 0; r < 4; ++r) {
-        g_l[fr + r] = -kInf;
-        g_u[fr + r] = stance ? 0.0 : kInf;
-      }
-      const int sr = off + nv_ + nq_ + 4 * nf_ + 3 * i;
-      for (int r = 0; r < 3; ++r) {
-        g_l[sr + r] = stance ? 0.0 : -kInf;
-        g_u[sr + r] = stance ? 0.0 : kInf;
-      }
-      if (nh_ > 0) {
-        g_l[clearance_row(k, i)] = swing_floor(k, i);
-        g_u[clearance_row(k, i)] = foot_ceiling(k, i);
-      }
+    }
+    for (int t = 0; t < num_constraint_terms(); ++t) {
+      const int row = constraint_row(k, t);
+      constraints_[t]->bounds(*this, k, g_l + row, g_u + row);
     }
   }
 }
 
-template <typename Emit>
-void OcpProblem::emit_jacobian(Emit&& emit) const {
-  const double mu = config_.ocp.friction_mu;
+void OcpProblem::emit_jacobian(TripletWriter& w) const {
   for (int k = 0; k < N_; ++k) {
-    const StageCache& c = *cache_[k];
+    const StageData& c = *data_.stages[k];
     const double dt = dt_[k];
     const int off = constraint_offset(k);
     const int iq = idx_q(k), iv = idx_v(k), ivn = idx_v(k + 1), iqn = idx_q(k + 1);
     // Dynamics: dt * rnea(q_k, v_k, (v_{k+1} - v_k)/dt, lambda_k) - dt S tau_k - dt J_F^T F_k.
     for (int r = 0; r < nv_; ++r) {
       for (int col = 0; col < nq_; ++col) {
-        if (col < 7 || related(r, col - 1)) emit(off + r, iq + col, c.dyn_q(r, col));
+        if (col < rbd::kBaseCoordinates ||
+            related(r, col - rbd::kBaseCoordinates + rbd::kBaseTangents))
+          w.add(off + r, iq + col, c.dyn_q(r, col));
       }
       for (int col = 0; col < nv_; ++col) {
-        if (related(r, col)) emit(off + r, iv + col, c.dyn_v(r, col));
+        if (related(r, col)) w.add(off + r, iv + col, c.dyn_v(r, col));
       }
       for (int col = 0; col < nv_; ++col) {
-        if (related(r, col)) emit(off + r, ivn + col, c.data.M(r, col));
+        if (related(r, col)) w.add(off + r, ivn + col, c.data.M(r, col));
       }
-      if (r >= 6) emit(off + r, idx_tau(k) + r - 6, -dt);
+      if (r >= rbd::kBaseTangents) w.add(off + r, idx_tau(k) + r - rbd::kBaseTangents, -dt);
       for (int i = 0; i < nf_; ++i) {
         if (!foot_chain_v_[i][r]) continue;
         const double acts = placeholder(k, i) ? 0.0 : 1.0;  // a placeholder is not a force
         for (int d = 0; d < 3; ++d) {
-          emit(off + r, idx_lambda(k) + 3 * i + d, -acts * dt * c.Jc[i](d, r));
+          w.add(off + r, idx_lambda(k) + 3 * i + d, -acts * dt * c.Jc[i](d, r));
         }
       }
-      if (r < nw_) emit(off + r, idx_wrench(k) + r, -dt);
+      if (r < nw_) w.add(off + r, idx_wrench(k) + r, -dt);
     }
     // Integration: q_{k+1} - (q_k (+) v_{k+1} dt), in coordinates.
     const int oi = off + nv_;
     for (int r = 0; r < 3; ++r) {
-      emit(oi + r, iq + r, -1.0);
-      for (int col = 0; col < 4; ++col) emit(oi + r, iq + 3 + col, -c.dpos_dquat(r, col));
-      emit(oi + r, iqn + r, 1.0);
-      for (int col = 0; col < 3; ++col) emit(oi + r, ivn + col, -c.Rdt(r, col));
+      w.add(oi + r, iq + r, -1.0);
+      for (int col = 0; col < 4; ++col) w.add(oi + r, iq + 3 + col, -c.dpos_dquat(r, col));
+      w.add(oi + r, iqn + r, 1.0);
+      for (int col = 0; col < 3; ++col) w.add(oi + r, ivn + col, -c.Rdt(r, col));
     }
     for (int r = 0; r < 4; ++r) {
-      for (int col = 0; col < 4; ++col) emit(oi + 3 + r, iq + 3 + col, -c.dquat_dquat(r, col));
-      emit(oi + 3 + r, iqn + 3 + r, 1.0);
-      for (int col = 0; col < 3; ++col) emit(oi + 3 + r, ivn + 3 + col, -c.dquat_dw(r, col));
+      for (int col = 0; col < 4; ++col) w.add(oi + 3 + r, iq + 3 + col, -c.dquat_dquat(r, col));
+      w.add(oi + 3 + r, iqn + 3 + r, 1.0);
+      for (int col = 0; col < 3; ++col) w.add(oi + 3 + r, ivn + 3 + col, -c.dquat_dw(r, col));
     }
     for (int j = 0; j < nj_; ++j) {
-      emit(oi + 7 + j, iq + 7 + j, -1.0);
-      emit(oi + 7 + j, iqn + 7 + j, 1.0);
-      emit(oi + 7 + j, ivn + 6 + j, -dt);
+      w.add(oi + rbd::kBaseCoordinates + j, idx_joint_q(k, j), -1.0);
+      w.add(oi + rbd::kBaseCoordinates + j, idx_joint_q(k + 1, j), 1.0);
+      w.add(oi + rbd::kBaseCoordinates + j, idx_joint_v(k + 1, j), -dt);
     }
-    // Friction pyramid: +-lambda_x - mu lambda_z <= 0, +-lambda_y - mu lambda_z <= 0.
-    const int of = oi + nq_;
-    for (int i = 0; i < nf_; ++i) {
-      const int il = idx_lambda(k) + 3 * i;
-      for (int r = 0; r < 4; ++r) {
-        emit(of + 4 * i + r, il + r / 2, (r % 2 == 0) ? 1.0 : -1.0);
-        emit(of + 4 * i + r, il + 2, -mu);
-      }
-    }
-    // No slip: the stance foot's velocity at (q_k, v_{k+1}) is zero. With the constant-structure
-    // encoding the rows also have entries on the foot's force, for a swing foot's placeholder
-    // (force - placeholder_force = 0, its velocity entries then zero).
-    const int os = of + 4 * nf_;
-    const bool constant = encoding_ == ContactEncoding::kConstantStructure;
-    for (int i = 0; i < nf_; ++i) {
-      const double moving = placeholder(k, i) ? 0.0 : 1.0;
-      for (int d = 0; d < 3; ++d) {
-        for (int col = 0; col < nq_; ++col) {
-          if (col < 7 || foot_chain_v_[i][col - 1])
-            emit(os + 3 * i + d, iq + col, moving * c.slip_qc[i](d, col));
-        }
-        for (int col = 0; col < nv_; ++col) {
-          if (foot_chain_v_[i][col]) emit(os + 3 * i + d, ivn + col, moving * c.Jc[i](d, col));
-        }
-        if (constant) emit(os + 3 * i + d, idx_lambda(k) + 3 * i + d, 1.0 - moving);
-      }
-    }
-    // Clearance: the foot frame's height at q_{k+1}.
-    const StageCache& next = *cache_[k + 1];
-    for (int f = 0; f < nh_; ++f) {
-      for (int col = 0; col < nq_; ++col) {
-        if (col < 7 || foot_chain_v_[f][col - 1])
-          emit(clearance_row(k, f), iqn + col, next.foot_pos_qc[f](2, col));
-      }
+    // The path constraints, each term's rows in the listed order.
+    const ConstraintPoint s{*this, k, nullptr, c, *data_.stages[k + 1]};
+    for (int t = 0; t < num_constraint_terms(); ++t) {
+      constraints_[t]->jacobian(s, constraint_row(k, t), w);
     }
   }
 }
@@ -518,25 +413,24 @@ void OcpProblem::emit_hessian(Emit&& emit) const {
   // Lower triangle, one order for the structure and the values: per stage the v diagonal, the
   // dense q block (with its diagonal terms), then the u diagonal.
   for (int k = 0; k <= N_; ++k) {
-    const StageCache& c = *cache_[k];
-    for (int i = 0; i < nv_; ++i) emit(idx_v(k) + i, idx_v(k) + i, hess_diag_[idx_v(k) + i]);
+    const StageData& c = *data_.stages[k];
+    for (int i = 0; i < nv_; ++i)
+      emit(idx_v(k) + i, idx_v(k) + i, data_.hessian_diagonal[idx_v(k) + i]);
     for (int i = 0; i < nq_; ++i) {
       for (int j = 0; j <= i; ++j) {
-        emit(idx_q(k) + i, idx_q(k) + j, c.Hq(i, j) + (i == j ? hess_diag_[idx_q(k) + i] : 0.0));
+        emit(idx_q(k) + i, idx_q(k) + j,
+             c.Hq(i, j) + (i == j ? data_.hessian_diagonal[idx_q(k) + i] : 0.0));
       }
     }
     if (k == N_) break;
-    for (int i = 0; i < nu_; ++i) emit(idx_tau(k) + i, idx_tau(k) + i, hess_diag_[idx_tau(k) + i]);
+    for (int i = 0; i < layout_.nu(); ++i)
+      emit(idx_tau(k) + i, idx_tau(k) + i, data_.hessian_diagonal[idx_tau(k) + i]);
   }
 }
 
 void OcpProblem::jacobian_structure(int* rows, int* cols) const {
-  int n = 0;
-  emit_jacobian([&](int r, int c, double) {
-    rows[n] = r;
-    cols[n] = c;
-    ++n;
-  });
+  TripletWriter w = TripletWriter::structure(rows, cols);
+  emit_jacobian(w);
 }
 
 void OcpProblem::hessian_structure(int* rows, int* cols) const {
@@ -549,7 +443,7 @@ void OcpProblem::hessian_structure(int* rows, int* cols) const {
 }
 
 bool OcpProblem::stage_inputs_unchanged(int k, const double* x) {
-  StageCache& c = *cache_[k];  // c.input is sized in the constructor
+  StageData& c = *data_.stages[k];  // c.input is sized in the constructor
   bool same = c.input_valid;
   int n = 0;
   auto take = [&](int start, int len) {
@@ -584,14 +478,14 @@ void OcpProblem::evaluate_stage(int k, const double* x, bool derivatives) {
   // A stage's dynamics, integration and kinematics depend only on its own variables; a
   // warm-started call starts where the last one ended, so most stages are unchanged at its first
   // evaluation (the initial state and the ADMM terms change costs and stage 0 only).
-  StageCache& c = *cache_[k];
+  StageData& c = *data_.stages[k];
   if (!stage_inputs_unchanged(k, x)) c.level = 0;
   const int level = derivatives ? 2 : 1;
   if (c.level >= level) return;
   c.level = level;
   const Eigen::Map<const VectorX> q(x + idx_q(k), nq_);
   c.q = q;
-  c.q.segment<4>(3).normalize();
+  rbd::base_quaternion(c.q).normalize();
   const bool terminal = k == N_;
   if (derivatives) rbd::tangent_from_coordinates(model_, q, c.T);
   if (terminal) {
@@ -617,7 +511,7 @@ void OcpProblem::evaluate_stage(int k, const double* x, bool derivatives) {
 
     // Integration q_{k+1} = q_k (+) v_{k+1} dt on R^3 x SO(3), in q's coordinates.
     const Eigen::Map<const VectorX> qn(x + idx_q(k + 1), nq_);
-    const Eigen::Vector4d cq = q.segment<4>(3);
+    const Eigen::Vector4d cq = rbd::base_quaternion(q);
     const double norm = cq.norm();
     const Eigen::Vector4d r = cq / norm;
     c.R = Eigen::Quaterniond(r[0], r[1], r[2], r[3]).toRotationMatrix();
@@ -625,7 +519,7 @@ void OcpProblem::evaluate_stage(int k, const double* x, bool derivatives) {
     Eigen::Matrix<double, 4, 3> de;
     quat_exp_with_derivative(vn.segment<3>(3) * dt, e, de);
     c.integ.head<3>() = qn.head<3>() - (q.head<3>() + c.R * vn.head<3>() * dt);
-    c.integ.segment<4>(3) = qn.segment<4>(3) - quat_left(r) * e;
+    rbd::base_quaternion(c.integ) = rbd::base_quaternion(qn) - quat_left(r) * e;
     c.integ.tail(nj_) = qn.tail(nj_) - (q.tail(nj_) + vn.tail(nj_) * dt);
     if (derivatives) {
       c.dyn_q.noalias() = dt * c.data.dtau_dq * c.T;
@@ -658,20 +552,20 @@ void OcpProblem::evaluate_stage(int k, const double* x, bool derivatives) {
 }
 
 void OcpProblem::add_costs(const double* x, bool derivatives) {
-  cost_ = 0;
-  term_cost_.setZero();
+  data_.cost = 0;
+  data_.term_cost.setZero();
   if (derivatives) {
-    grad_.setZero();
-    hess_diag_.setZero();
+    data_.gradient.setZero();
+    data_.hessian_diagonal.setZero();
   }
   for (int k = 0; k <= N_; ++k) {
-    StageCache& c = *cache_[k];
+    StageData& c = *data_.stages[k];
     if (derivatives) c.Hq.setZero();
     const StagePoint s{*this, k,      x,   ref_[k],    ref_[std::min(k, N_ - 1)],
                        c.q,   c.data, c.T, c.foot_pos, c.foot_pos_qc};
     const int iq = idx_q(k);
     for (std::size_t t = 0; t < costs_.size(); ++t) {
-      Residual& res = residuals_[t][k];
+      Residual& res = data_.residuals[t][k];
       const int d = static_cast<int>(res.r.size());
       if (d == 0) continue;
       costs_[t]->residual(s, res, derivatives);
@@ -680,39 +574,31 @@ void OcpProblem::add_costs(const double* x, bool derivatives) {
         const double w = costs_[t]->weight(*this, k, i);
         if (w == 0) continue;
         const double r = res.r[i];
-        term_cost_[t] += 0.5 * w * r * r;
+        data_.term_cost[t] += 0.5 * w * r * r;
         if (!with_derivatives) continue;
         if (res.selection) {
-          grad_[res.index[i]] += w * r;
-          hess_diag_[res.index[i]] += w;
+          data_.gradient[res.index[i]] += w * r;
+          data_.hessian_diagonal[res.index[i]] += w;
         } else {
           const auto J = res.dq.row(i);
-          grad_.segment(iq, nq_).noalias() += (w * r) * J.transpose();
+          data_.gradient.segment(iq, nq_).noalias() += (w * r) * J.transpose();
           c.Hq.noalias() += w * J.transpose() * J;
         }
       }
     }
   }
-  cost_ = term_cost_.sum();
+  data_.cost = data_.term_cost.sum();
 }
 
 void OcpProblem::fill_constraints(const double* x) {
-  const double mu = config_.ocp.friction_mu;
   for (int k = 0; k < N_; ++k) {
-    const StageCache& c = *cache_[k];
+    const StageData& c = *data_.stages[k];
     const int off = constraint_offset(k);
-    g_.segment(off, nv_) = c.dyn;
-    g_.segment(off + nv_, nq_) = c.integ;
-    for (int i = 0; i < nf_; ++i) {
-      const Eigen::Map<const Vector3> l(x + idx_lambda(k) + 3 * i);
-      const int of = off + nv_ + nq_ + 4 * i;
-      g_[of + 0] = l.x() - mu * l.z();
-      g_[of + 1] = -l.x() - mu * l.z();
-      g_[of + 2] = l.y() - mu * l.z();
-      g_[of + 3] = -l.y() - mu * l.z();
-      g_.segment<3>(off + nv_ + nq_ + 4 * nf_ + 3 * i) =
-          placeholder(k, i) ? Vector3(l - placeholder_force(k)) : c.slip[i];
-      if (nh_ > 0) g_[clearance_row(k, i)] = cache_[k + 1]->foot_pos[i].z();
+    data_.constraints.segment(off, nv_) = c.dyn;
+    data_.constraints.segment(off + nv_, nq_) = c.integ;
+    const ConstraintPoint s{*this, k, x, c, *data_.stages[k + 1]};
+    for (int t = 0; t < num_constraint_terms(); ++t) {
+      constraints_[t]->values(s, data_.constraints.data() + constraint_row(k, t));
     }
   }
 }
@@ -726,10 +612,10 @@ void OcpProblem::evaluate(const double* x) {
   evaluate_stages(x, true);
   add_costs(x, true);
   fill_constraints(x);
+  TripletWriter values = TripletWriter::values(data_.jacobian.data());
+  emit_jacobian(values);
   int n = 0;
-  emit_jacobian([&](int, int, double v) { jac_[n++] = v; });
-  n = 0;
-  emit_hessian([&](int, int, double v) { hess_[n++] = v; });
+  emit_hessian([&](int, int, double v) { data_.hessian[n++] = v; });
 }
 
 void OcpProblem::evaluate_values(const double* x) {
@@ -740,7 +626,7 @@ void OcpProblem::evaluate_values(const double* x) {
 
 void OcpProblem::interface_terms(const double* x, int k, Vector6& free_twist,
                                  rbd::Matrix6& mobility) const {
-  const StageCache& c = *cache_[k];
+  const StageData& c = *data_.stages[k];
   VectorX r0 = c.dyn;
   if (nw_ > 0) r0.head<6>() += dt_[k] * Eigen::Map<const Vector6>(x + idx_wrench(k));
   const Eigen::LLT<MatrixX> llt(c.data.M);
@@ -754,7 +640,8 @@ void OcpProblem::interface_terms(const double* x, int k, Vector6& free_twist,
 double OcpProblem::max_dynamics_residual() const {
   double worst = 0;
   for (int k = 0; k < N_; ++k) {
-    worst = std::max(worst, g_.segment(constraint_offset(k), nv_ + nq_).cwiseAbs().maxCoeff());
+    worst = std::max(
+        worst, data_.constraints.segment(constraint_offset(k), nv_ + nq_).cwiseAbs().maxCoeff());
   }
   return worst;
 }

@@ -4,13 +4,14 @@
 // the centralized case; the same code solves both. Decision variables, per stage k = 0..N-1:
 // [v_k (nv), q_k (nq, quaternion coordinates), tau_k (joints), lambda_k (3 per foot), and for a
 // subsystem with an interface F_k (6, the interface wrench)], then the terminal [v_N, q_N].
-// Constraints per stage: implicit dynamics (nv rows), integration (nq rows), friction pyramid (4
-// per foot), no-slip (3 per foot), and with ocp.swing_clearance or ocp.touchdown_height a foot's
-// height (1 per foot: a foot in swing may not stay on the floor, one touching down must reach it).
-// The contact schedule acts through bounds only, or with ContactEncoding::kConstantStructure
-// through placeholder forces; the problem's sparsity never changes. The cost is a list of terms
+// Constraint rows per stage: the transition (implicit dynamics, nv rows; integration, nq rows),
+// fixed here, then the path constraints of ocp.constraints in their listed order, each a term
+// (solver/constraint_terms.hpp: the friction pyramid, no slip, a foot's height). The contact
+// schedule acts through bounds only, or with ContactEncoding::kConstantStructure through
+// placeholder forces; the problem's sparsity never changes. The cost is a list of terms
 // (solver/cost_terms.hpp, listed in ocp.costs; the solver side adds the ADMM terms); its Hessian is
-// Gauss-Newton (docs/ocp.md says why).
+// Gauss-Newton (docs/ocp.md says why). What each evaluation computes per stage is its StageData
+// (solver/ocp_data.hpp), preallocated here.
 
 #include <memory>
 #include <string>
@@ -19,7 +20,10 @@
 #include "common/config/config.hpp"
 #include "common/control/subsystem_io.hpp"
 #include "common/rbd/algorithms.hpp"
+#include "solver/constraint_terms.hpp"
 #include "solver/cost_terms.hpp"
+#include "solver/ocp_layout.hpp"
+#include "solver/ocp_data.hpp"
 
 namespace concord::solver {
 
@@ -55,21 +59,31 @@ class OcpProblem {
   OcpProblem& operator=(const OcpProblem&) = delete;
 
   // Sizes and layout.
-  int num_stages() const { return N_; }
-  int num_variables() const { return n_; }
-  int num_constraints() const { return m_; }
+  /// Sizes and indices (fixed when the problem is built).
+  const OcpLayout& layout() const { return layout_; }
+  int num_stages() const { return layout_.N; }
+  int num_variables() const { return layout_.num_variables(); }
+  int num_constraints() const { return layout_.num_constraints(); }
   int nnz_jacobian() const { return nnz_jac_; }
   int nnz_hessian() const { return nnz_hess_; }
-  int stage_size() const { return nx_ + nu_; }  ///< variables per stage (x plus u)
-  int idx_v(int k) const { return k * (nx_ + nu_); }
-  int idx_q(int k) const { return idx_v(k) + nv_; }
-  int idx_tau(int k) const { return idx_q(k) + nq_; }
-  int idx_lambda(int k) const { return idx_tau(k) + nj_; }
-  int idx_wrench(int k) const { return idx_lambda(k) + 3 * nf_; }  ///< when has_interface()
-  bool has_interface() const { return nw_ > 0; }
-  int constraint_offset(int k) const { return k * rows_per_stage_; }
-  int num_dynamics_rows() const { return nv_; }
-  int num_integration_rows() const { return nq_; }
+  int stage_size() const { return layout_.stage_size(); }  ///< variables per stage (x plus u)
+  int idx_v(int k) const { return layout_.idx_v(k); }
+  int idx_q(int k) const { return layout_.idx_q(k); }
+  int idx_tau(int k) const { return layout_.idx_tau(k); }
+  int idx_lambda(int k) const { return layout_.idx_lambda(k); }
+  int idx_wrench(int k) const { return layout_.idx_wrench(k); }  ///< when has_interface()
+  /// Own joint j's angle in q_k and rate in v_k.
+  int idx_joint_q(int k, int j) const { return layout_.idx_joint_q(k, j); }
+  int idx_joint_v(int k, int j) const { return layout_.idx_joint_v(k, j); }
+  bool has_interface() const { return layout_.nw > 0; }
+  /// First constraint row of stage k < N: its transition rows, then its path rows.
+  int constraint_offset(int k) const { return layout_.constraint_offset(k); }
+  int num_dynamics_rows() const { return layout_.nv; }
+  int num_integration_rows() const { return layout_.nq; }
+  /// The transition rows per stage (dynamics, then integration): square in x_{k+1}.
+  int num_transition_rows() const { return layout_.num_transition_rows(); }
+  /// Constraint rows per stage: the transition rows and every listed path constraint's.
+  int rows_per_stage() const { return layout_.rows_per_stage; }
 
   const rbd::Model& model() const { return model_; }
   const config::Config& config() const { return config_; }
@@ -77,7 +91,7 @@ class OcpProblem {
   double stage_dt(int k) const { return dt_[k]; }
   /// Robot-foot index (config.robot.feet) of the subsystem's foot i.
   int robot_foot(int i) const { return foot_robot_index_[i]; }
-  int num_feet() const { return nf_; }
+  int num_feet() const { return layout_.nf; }
   /// Indices of this subsystem's joints in the whole robot's joint order.
   const std::vector<int>& robot_joint_index() const { return joint_robot_index_; }
   /// The joint posture reference (robot.nominal_joints), own joints.
@@ -107,10 +121,22 @@ class OcpProblem {
   const CostTerm& cost_term(int t) const { return *costs_[t]; }
   CostTerm& cost_term(int t) { return *costs_[t]; }
   /// Each term's cost at the last evaluation.
-  const VectorX& term_costs() const { return term_cost_; }
+  const VectorX& term_costs() const { return data_.term_cost; }
   /// Derivatives (gradient, Hessian) of term t alone, or of all terms with -1; for the
   /// finite-difference tests of each term. The cost value is always the total.
   void derivatives_of_term(int t) { only_term_ = t; }
+
+  // The path constraints of ocp.constraints, in row order.
+  int num_constraint_terms() const { return static_cast<int>(constraints_.size()); }
+  const ConstraintTerm& constraint_term(int t) const { return *constraints_[t]; }
+  /// The index of the listed constraint `name`, -1 when it is not listed.
+  int find_constraint(const std::string& name) const;
+  /// The first row of constraint term t at stage k < N.
+  int constraint_row(int k, int t) const { return layout_.constraint_row(k, t); }
+  /// Foot i's first row of term t (which has rows per foot) at stage k.
+  int foot_row(int k, int t, int i) const {
+    return constraint_row(k, t) + constraints_[t]->rows_per_foot() * i;
+  }
 
   // Inputs that change between calls (nothing is rebuilt).
   /// Measured state of this subsystem: q (nq), v (nv).
@@ -134,23 +160,19 @@ class OcpProblem {
   bool placeholder(int k, int i) const {
     return encoding_ == ContactEncoding::kConstantStructure && !stance(k, i);
   }
-  /// First constraint rows of foot i's friction pyramid (4 rows) and no-slip rows (3) at stage k.
-  int friction_row(int k, int i) const { return constraint_offset(k) + nv_ + nq_ + 4 * i; }
-  int no_slip_row(int k, int i) const { return constraint_offset(k) + nv_ + nq_ + 4 * nf_ + 3 * i; }
-  /// The row of foot i's height at the end of stage k (with has_clearance_rows()): its frame's
-  /// height at q_{k+1}, at least swing_floor(k, i) and at most foot_ceiling(k, i). The end, not
-  /// the start: the start of a swing's first stage is where the stance left the foot, on the floor.
-  int clearance_row(int k, int i) const { return constraint_offset(k) + nv_ + nq_ + 7 * nf_ + i; }
-  bool has_clearance_rows() const { return nh_ > 0; }
-  /// m: the lowest height of foot i's frame at the end of stage k: while it swings in stage k (a
-  /// gait's swing, a lift of at most gait.step_height), the floor plus ocp.swing_clearance of the
-  /// reference's lift at k + 1; else a metre under the floor (never active, yet finite: the row
-  /// stays an inequality with a lower bound whatever the contacts).
-  double swing_floor(int k, int i) const;
-  /// m: the highest height of foot i's frame at the end of stage k: with ocp.touchdown_height h,
-  /// the floor plus h at a touchdown (stage k in stance, k - 1 not, k > 0), else 10 m above it
-  /// (finite, the row's kind constant); without it none (infinite).
-  double foot_ceiling(int k, int i) const;
+  /// First rows of foot i's friction pyramid (4 rows), no-slip rows (3) and height row (1:
+  /// swing_floor and foot_ceiling, constraint_terms.hpp) at stage k; -1 when not listed.
+  int friction_row(int k, int i) const { return listed_foot_row(k, friction_term_, i); }
+  int no_slip_row(int k, int i) const { return listed_foot_row(k, no_slip_term_, i); }
+  int clearance_row(int k, int i) const { return listed_foot_row(k, foot_height_term_, i); }
+  bool has_clearance_rows() const { return foot_height_term_ >= 0; }
+  /// Whether foot i's position depends on q's coordinate `col` (the base's, or a joint's on the
+  /// foot's chain), and on tangent index `t` (likewise, in v's order).
+  bool foot_reads_coordinate(int i, int col) const {
+    return col < rbd::kBaseCoordinates ||
+           foot_chain_v_[i][col - rbd::kBaseCoordinates + rbd::kBaseTangents] != 0;
+  }
+  bool foot_reads_tangent(int i, int t) const { return foot_chain_v_[i][t] != 0; }
 
   // Ipopt's view.
   void bounds(double* x_l, double* x_u, double* g_l, double* g_u) const;
@@ -161,12 +183,14 @@ class OcpProblem {
   /// Evaluates the cost and the constraints alone at x (Ipopt's trial points): no derivatives.
   /// gradient(), jacobian_values() and hessian_values() keep their last values.
   void evaluate_values(const double* x);
-  double cost() const { return cost_; }
-  const VectorX& gradient() const { return grad_; }
-  const VectorX& constraints() const { return g_; }
-  const VectorX& jacobian_values() const { return jac_; }
-  const VectorX& hessian_values() const { return hess_; }  ///< cost Hessian (obj_factor = 1)
-  /// The coupling terms of stage k < N at the last evaluated point x (DESIGN.md section 2): the
+  double cost() const { return data_.cost; }
+  const VectorX& gradient() const { return data_.gradient; }
+  const VectorX& constraints() const { return data_.constraints; }
+  const VectorX& jacobian_values() const { return data_.jacobian; }
+  const VectorX& hessian_values() const {
+    return data_.hessian;
+  }  ///< cost Hessian (obj_factor = 1)
+  /// The coupling terms of stage k < N at the last evaluated point x (docs/admm.md): the
   /// base twist at stage k+1 without the interface wrench, free_twist = J_F (v_{k+1} - M^-1 r0)
   /// with r0 the dynamics residual without F, and the interface mobility A = J_F M^-1 J_F^T.
   /// The wrench itself is the variable F_k of x (zero without an interface).
@@ -175,9 +199,8 @@ class OcpProblem {
   double max_dynamics_residual() const;
 
  private:
-  struct StageCache;
-  template <typename Emit>
-  void emit_jacobian(Emit&& emit) const;
+  void emit_jacobian(TripletWriter& w) const;
+  int listed_foot_row(int k, int t, int i) const { return t < 0 ? -1 : foot_row(k, t, i); }
   template <typename Emit>
   void emit_hessian(Emit&& emit) const;
   void evaluate_stage(int k, const double* x, bool derivatives);
@@ -192,7 +215,9 @@ class OcpProblem {
   config::SubsystemConfig sub_;
   rbd::Model model_;
   int threads_;
-  int N_, nv_, nq_, nj_, nf_, nw_, nh_, nx_, nu_, n_, m_, rows_per_stage_;
+  OcpLayout layout_;
+  // Short names of the layout's sizes, for the evaluation code (set with layout_).
+  int N_ = 0, nv_ = 0, nq_ = 0, nj_ = 0, nf_ = 0, nw_ = 0;
   int nnz_jac_ = 0, nnz_hess_ = 0;
   std::vector<double> dt_;
   std::vector<int> foot_frame_, foot_body_, foot_robot_index_, joint_robot_index_;
@@ -206,14 +231,12 @@ class OcpProblem {
   void update_stance_posture();
   VectorX q0_, v0_;
   std::vector<StageReference> ref_;
-  std::vector<std::unique_ptr<StageCache>> cache_;
+  std::vector<std::unique_ptr<ConstraintTerm>> constraints_;
+  int friction_term_ = -1, no_slip_term_ = -1, foot_height_term_ = -1;
   std::vector<std::unique_ptr<CostTerm>> costs_;
-  std::vector<std::vector<Residual>> residuals_;  ///< [term][stage], sized by add_cost
-  VectorX term_cost_;
   int only_term_ = -1;
   ContactEncoding encoding_ = ContactEncoding::kBounds;
-  double cost_ = 0;
-  VectorX grad_, g_, jac_, hess_, hess_diag_;
+  OcpData data_;
 };
 
 }  // namespace concord::solver

@@ -111,14 +111,14 @@ void solution_terms(const OcpProblem& p, const VectorX& x, control::SubsystemSol
   const int nj = p.model().num_joints();
   a.joint_index = p.robot_joint_index();
   a.tau = x.segment(p.idx_tau(0), nj);
-  a.q_next = x.segment(p.idx_q(1) + 7, nj);
-  a.v_next = x.segment(p.idx_v(1) + 6, nj);
+  a.q_next = x.segment(p.idx_joint_q(1, 0), nj);
+  a.v_next = x.segment(p.idx_joint_v(1, 0), nj);
   a.q_plan.resize(N + 1);
   a.v_plan.resize(N + 1);
   a.tau_plan.resize(N);
   for (int k = 0; k <= N; ++k) {
-    a.q_plan[k] = x.segment(p.idx_q(k) + 7, nj);
-    a.v_plan[k] = x.segment(p.idx_v(k) + 6, nj);
+    a.q_plan[k] = x.segment(p.idx_joint_q(k, 0), nj);
+    a.v_plan[k] = x.segment(p.idx_joint_v(k, 0), nj);
     if (k < N) a.tau_plan[k] = x.segment(p.idx_tau(k), nj);
   }
 }

@@ -24,11 +24,13 @@ VectorX restrict_from(const OcpProblem& sub, const OcpProblem& whole, const Vect
   const auto& joints = sub.robot_joint_index();
   const int N = sub.num_stages();
   for (int k = 0; k <= N; ++k) {
-    x.segment(sub.idx_v(k), 6) = xc.segment(whole.idx_v(k), 6);
-    x.segment(sub.idx_q(k), 7) = xc.segment(whole.idx_q(k), 7);
+    x.segment(sub.idx_v(k), rbd::kBaseTangents) = xc.segment(whole.idx_v(k), rbd::kBaseTangents);
+    x.segment(sub.idx_q(k), rbd::kBaseCoordinates) =
+        xc.segment(whole.idx_q(k), rbd::kBaseCoordinates);
     for (std::size_t j = 0; j < joints.size(); ++j) {
-      x[sub.idx_v(k) + 6 + j] = xc[whole.idx_v(k) + 6 + joints[j]];
-      x[sub.idx_q(k) + 7 + j] = xc[whole.idx_q(k) + 7 + joints[j]];
+      const int own = static_cast<int>(j);
+      x[sub.idx_joint_v(k, own)] = xc[whole.idx_joint_v(k, joints[j])];
+      x[sub.idx_joint_q(k, own)] = xc[whole.idx_joint_q(k, joints[j])];
     }
     if (k == N) break;
     for (std::size_t j = 0; j < joints.size(); ++j)
@@ -69,8 +71,8 @@ void WarmStart::prepare(VectorX& x, VectorX& z_l, VectorX& z_u, VectorX& lambda)
         if (was_stance) {  // its rows' multipliers were those of the stance rows
           z_l.segment<3>(il).setZero();
           z_u.segment<3>(il).setZero();
-          lambda.segment<4>(p_.friction_row(k, i)).setZero();
-          lambda.segment<3>(p_.no_slip_row(k, i)).setZero();
+          if (p_.friction_row(k, i) >= 0) lambda.segment<4>(p_.friction_row(k, i)).setZero();
+          if (p_.no_slip_row(k, i) >= 0) lambda.segment<3>(p_.no_slip_row(k, i)).setZero();
         }
       }
       was_stance = stance;
@@ -79,7 +81,7 @@ void WarmStart::prepare(VectorX& x, VectorX& z_l, VectorX& z_u, VectorX& lambda)
       x.segment<3>(il) = Vector3(0, 0, ref.nominal_force);
       z_l.segment<3>(il).setZero();
       z_u.segment<3>(il).setZero();
-      lambda.segment<4>(p_.constraint_offset(k) + nv + nq + 4 * i).setZero();
+      if (p_.friction_row(k, i) >= 0) lambda.segment<4>(p_.friction_row(k, i)).setZero();
     }
   }
   p_.bounds(lower_.data(), upper_.data(), g_lower_.data(), g_upper_.data());

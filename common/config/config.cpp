@@ -191,6 +191,14 @@ Config load(const std::string& path) {
   c.ocp.max_normal_force = r.positive(ocp, "ocp", "max_normal_force");
   c.ocp.costs = read_costs(r, r.child(ocp, "ocp", "costs"));
   c.ocp.terminal_factor = r.non_negative(ocp, "ocp", "terminal_factor");
+  if (ocp["constraints"]) {
+    if (!ocp["constraints"].IsSequence()) r.fail("ocp.constraints", "expected a list of names");
+    c.ocp.constraints.clear();
+    for (const auto& e : ocp["constraints"]) {
+      if (!e.IsScalar()) r.fail("ocp.constraints", "expected a list of names");
+      c.ocp.constraints.push_back(e.Scalar());
+    }
+  }
   if (ocp["posture_follows_stance"]) {
     c.ocp.posture_follows_stance = ocp["posture_follows_stance"].as<bool>();
   }

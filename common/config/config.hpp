@@ -28,6 +28,8 @@ struct OcpConfig {
   double friction_mu = 0.5;
   double max_normal_force = 400;  ///< N
   std::vector<CostTermConfig> costs;
+  /// The path constraints, by name (solver/constraint_terms.hpp), in row order within a stage.
+  std::vector<std::string> constraints{"friction_cone", "no_slip"};
   double terminal_factor = 1;  ///< terminal stage weight = factor x the last stage's dt
   /// A swing foot's height must reach this share of its reference's lift above the floor (a row
   /// per foot and stage, solver/ocp.hpp); 0: no such rows, the swing height is a cost alone.

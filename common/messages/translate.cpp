@@ -1,5 +1,7 @@
 #include "common/messages/translate.hpp"
 
+#include "common/rbd/configuration.hpp"
+
 namespace concord::messages {
 namespace {
 
@@ -59,13 +61,13 @@ void to_message(const control::RobotState& s, std::int64_t tick, concord::robot_
   for (int k = 0; k < 3; ++k) {
     msg.base_position[k] = s.q[k];
     msg.base_linear_velocity[k] = s.v[k];
-    msg.base_angular_velocity[k] = s.v[3 + k];
+    msg.base_angular_velocity[k] = s.v[rbd::kBaseAngular + k];
   }
-  for (int k = 0; k < 4; ++k) msg.base_quaternion[k] = s.q[3 + k];
-  const int n = static_cast<int>(s.q.size()) - 7;
+  for (int k = 0; k < 4; ++k) msg.base_quaternion[k] = s.q[rbd::kBaseQuaternion + k];
+  const int n = static_cast<int>(s.q.size()) - rbd::kBaseCoordinates;
   msg.num_joints = n;
-  msg.q.assign(s.q.data() + 7, s.q.data() + 7 + n);
-  msg.v.assign(s.v.data() + 6, s.v.data() + 6 + n);
+  msg.q.assign(s.q.data() + rbd::kBaseCoordinates, s.q.data() + rbd::kBaseCoordinates + n);
+  msg.v.assign(s.v.data() + rbd::kBaseTangents, s.v.data() + rbd::kBaseTangents + n);
   copy_to(s.tau, msg.tau);
   msg.num_feet = static_cast<int>(s.contact.size());
   msg.contact.resize(s.contact.size());
@@ -80,17 +82,17 @@ void to_message(const control::RobotState& s, std::int64_t tick, concord::robot_
 void from_message(const concord::robot_state_t& msg, control::RobotState& s) {
   const int n = msg.num_joints;
   s.time = msg.sim_time;
-  s.q.resize(7 + n);
-  s.v.resize(6 + n);
+  s.q.resize(rbd::kBaseCoordinates + n);
+  s.v.resize(rbd::kBaseTangents + n);
   for (int k = 0; k < 3; ++k) {
     s.q[k] = msg.base_position[k];
     s.v[k] = msg.base_linear_velocity[k];
-    s.v[3 + k] = msg.base_angular_velocity[k];
+    s.v[rbd::kBaseAngular + k] = msg.base_angular_velocity[k];
   }
-  for (int k = 0; k < 4; ++k) s.q[3 + k] = msg.base_quaternion[k];
+  for (int k = 0; k < 4; ++k) s.q[rbd::kBaseQuaternion + k] = msg.base_quaternion[k];
   for (int j = 0; j < n; ++j) {
-    s.q[7 + j] = msg.q[j];
-    s.v[6 + j] = msg.v[j];
+    s.q[rbd::kBaseCoordinates + j] = msg.q[j];
+    s.v[rbd::kBaseTangents + j] = msg.v[j];
   }
   s.tau = vector_of(msg.tau);
   s.contact.assign(msg.contact.begin(), msg.contact.end());

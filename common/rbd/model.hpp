@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "common/rbd/configuration.hpp"
 #include "common/rbd/spatial.hpp"
 
 namespace concord::rbd {
@@ -64,7 +65,7 @@ struct Model {
   int nv = 6;
   Vector6 gravity = (Vector6() << 0, 0, -9.81, 0, 0, 0).finished();  ///< spatial, world
 
-  int num_joints() const { return nv - 6; }
+  int num_joints() const { return nv - kBaseTangents; }
   /// Index of a frame by name; throws std::out_of_range naming it when absent.
   int frame_id(const std::string& frame_name) const;
   /// Index of the body whose joint has this name; throws when absent.

@@ -64,6 +64,57 @@ void add_admm(OcpProblem& p, bool random, std::mt19937& rng) {
   a.x_prev = random_point(p, rng);
 }
 
+/// The variable blocks of stage k that column `col` belongs to, as StageVariables' fields.
+bool term_reads(const OcpProblem& p, const StageVariables& reads, int k, int col) {
+  const int stage = std::min(col / p.stage_size(), p.num_stages());
+  const int local = col - stage * p.stage_size();
+  const int nv = p.model().nv, nq = p.model().nq;
+  if (stage == k) return local < nv ? reads.v : local < nv + nq ? reads.q : reads.u;
+  if (stage == k + 1) return local < nv ? reads.v_next : local < nv + nq ? reads.q_next : false;
+  return false;
+}
+
+/// Every listed constraint term on its own rows (the battery, as for the cost terms): its
+/// Jacobian against the finite differences J_fd, no finite-difference entry outside its declared
+/// sparsity, every declared entry among the variables it says it reads, and rows that depend on
+/// the variables at all (a term whose Jacobian is zero everywhere would test nothing).
+void expect_constraint_terms_match(const OcpProblem& p, const std::vector<int>& jr,
+                                   const std::vector<int>& jc, const MatrixX& J,
+                                   const MatrixX& J_fd) {
+  ASSERT_EQ(p.num_constraint_terms(), static_cast<int>(p.config().ocp.constraints.size()));
+  for (int t = 0; t < p.num_constraint_terms(); ++t) {
+    const ConstraintTerm& term = p.constraint_term(t);
+    SCOPED_TRACE("constraint term " + term.name());
+    const int rows = term.rows(p);
+    if (rows == 0) continue;  // a family of foot rows in a subsystem without feet (the arm)
+    std::vector<int> stage_of_row(static_cast<std::size_t>(p.num_constraints()), -1);
+    for (int k = 0; k < p.num_stages(); ++k) {
+      for (int r = 0; r < rows; ++r) stage_of_row[p.constraint_row(k, t) + r] = k;
+    }
+    MatrixX mask = MatrixX::Zero(J.rows(), J.cols());
+    int outside_reads = 0;
+    for (std::size_t e = 0; e < jr.size(); ++e) {
+      const int k = stage_of_row[jr[e]];
+      if (k < 0) continue;
+      mask(jr[e], jc[e]) = 1;
+      if (!term_reads(p, term.reads(), k, jc[e])) ++outside_reads;
+    }
+    EXPECT_EQ(outside_reads, 0) << "entries on variables the term does not declare it reads";
+    double err = 0, outside = 0, largest = 0;
+    for (int row = 0; row < J.rows(); ++row) {
+      if (stage_of_row[row] < 0) continue;
+      for (int c = 0; c < J.cols(); ++c) {
+        err = std::max(err, std::abs(J(row, c) - J_fd(row, c)));
+        largest = std::max(largest, std::abs(J_fd(row, c)));
+        if (mask(row, c) == 0) outside = std::max(outside, std::abs(J_fd(row, c)));
+      }
+    }
+    EXPECT_GT(largest, 0) << "the term's rows depend on nothing";
+    EXPECT_LT(err / std::max(1.0, largest), 1e-6) << "Jacobian off by " << err;
+    EXPECT_LT(outside, 1e-7) << "a derivative outside the term's declared sparsity";
+  }
+}
+
 class OcpDerivatives : public ::testing::TestWithParam<Case> {};
 
 TEST_P(OcpDerivatives, JacobianAndGradientMatchFiniteDifferences) {
@@ -113,6 +164,7 @@ TEST_P(OcpDerivatives, JacobianAndGradientMatchFiniteDifferences) {
     }
   }
   EXPECT_LT(outside, 1e-7) << "a derivative outside the declared sparsity";
+  expect_constraint_terms_match(p, jr, jc, J, J_fd);
 }
 
 TEST_P(OcpDerivatives, OrientationErrorGradientAtAnyAttitude) {
@@ -353,13 +405,56 @@ TEST_P(OcpDerivatives, ReevaluationMatchesAFreshEvaluation) {
   }
 }
 
+// Each listed constraint term under both contact encodings: with kConstantStructure a row's kind
+// (an equality, or an inequality with the same finite sides) does not depend on the contacts, so
+// Ipopt's problem keeps its structure (the lean call needs that); with kBounds a swing foot's
+// friction and no-slip rows are free. Two schedules: every foot in stance, and FL and RR swinging.
+TEST_P(OcpDerivatives, ConstraintTermsKeepTheirKindUnderTheConstantEncoding) {
+  const auto config = load(GetParam());
+  OcpProblem p(config, GetParam().subsystem);
+  VectorX q, v;
+  standing_state(p, q, v);
+  p.set_initial_state(q, v);
+  for (const auto encoding : {ContactEncoding::kBounds, ContactEncoding::kConstantStructure}) {
+    p.set_contact_encoding(encoding);
+    std::vector<VectorX> lower, upper;
+    for (const bool swing : {false, true}) {
+      p.set_reference(
+          standing_reference(p, swing ? std::vector<int>{0, 3} : std::vector<int>{}, 2, 9));
+      VectorX xl(p.num_variables()), xu(p.num_variables()), gl(p.num_constraints()),
+          gu(p.num_constraints());
+      p.bounds(xl.data(), xu.data(), gl.data(), gu.data());
+      lower.push_back(gl);
+      upper.push_back(gu);
+    }
+    const auto kind = [](double l, double u) {
+      return l == u ? 0 : 1 + (l > -1e19 ? 1 : 0) + (u < 1e19 ? 2 : 0);
+    };
+    for (int t = 0; t < p.num_constraint_terms(); ++t) {
+      int changed = 0;
+      for (int k = 0; k < p.num_stages(); ++k) {
+        for (int r = 0; r < p.constraint_term(t).rows(p); ++r) {
+          const int row = p.constraint_row(k, t) + r;
+          changed += kind(lower[0][row], upper[0][row]) != kind(lower[1][row], upper[1][row]);
+        }
+      }
+      const std::string name = p.constraint_term(t).name();
+      if (encoding == ContactEncoding::kConstantStructure) {
+        EXPECT_EQ(changed, 0) << name << ": rows change kind with the contacts";
+      } else if (p.num_feet() > 0 && (name == "friction_cone" || name == "no_slip")) {
+        EXPECT_GT(changed, 0) << name << ": a swing foot's rows should be free";
+      }
+    }
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Subsystems, OcpDerivatives,
                          ::testing::Values(Case{"whole", false}, Case{"front", true},
                                            Case{"whole", false, "aliengo_z1.yaml"},
                                            Case{"arm", true, "aliengo_z1.yaml"},
                                            Case{"whole", false, "aliengo.yaml", true},
                                            Case{"front", true, "aliengo.yaml", true},
-                                           // with ocp.swing_clearance's rows
+                                           // with the foot_height constraint's rows
                                            Case{"whole", false, "aliengo_two_foot.yaml", true},
                                            Case{"hind", true, "aliengo_two_foot.yaml", true}),
                          [](const ::testing::TestParamInfo<Case>& param) {

@@ -28,11 +28,11 @@ Violations violations(OcpProblem& p, const VectorX& x) {
   Violations v;
   v.dynamics = p.max_dynamics_residual();
   for (int k = 0; k < p.num_stages(); ++k) {
-    const int off = p.constraint_offset(k) + p.num_dynamics_rows() + p.num_integration_rows();
-    for (int r = 0; r < 4 * p.num_feet(); ++r)
-      v.friction = std::max(v.friction, g[off + r] - gu[off + r]);
-    for (int r = 4 * p.num_feet(); r < 7 * p.num_feet(); ++r) {
-      v.slip = std::max(v.slip, std::max(gl[off + r] - g[off + r], g[off + r] - gu[off + r]));
+    for (int i = 0; i < p.num_feet(); ++i) {
+      for (int r = p.friction_row(k, i); r < p.friction_row(k, i) + 4; ++r)
+        v.friction = std::max(v.friction, g[r] - gu[r]);
+      for (int r = p.no_slip_row(k, i); r < p.no_slip_row(k, i) + 3; ++r)
+        v.slip = std::max(v.slip, std::max(gl[r] - g[r], g[r] - gu[r]));
     }
     for (int j = 0; j < p.model().num_joints(); ++j) {
       const int i = p.idx_tau(k) + j;

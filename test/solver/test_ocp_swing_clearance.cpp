@@ -1,9 +1,10 @@
-// ocp.swing_clearance (solver/ocp.hpp): a swing foot's height has a lower bound, the floor plus a
-// share of its reference's lift, so the MPC cannot plan a swing foot that stays on the floor at
-// zero force (which the cost alone allowed, and the plant then dragged: docs/motions.md). A solve
-// to tolerance keeps every swing foot above its bound; the row's values are the feet's heights.
-// ocp.touchdown_height (the same rows): a foot touching down is on the floor at its first stance
-// stage, where without it the MPC planned the contact in the air.
+// The foot_height constraint (solver/constraint_terms.hpp) with ocp.swing_clearance: a swing foot's
+// height has a lower bound, the floor plus a share of its reference's lift, so the MPC cannot plan
+// a swing foot that stays on the floor at zero force (which the cost alone allowed, and the plant
+// then dragged: docs/motions.md). A solve to tolerance keeps every swing foot above its bound; the
+// row's values are the feet's heights. ocp.touchdown_height (the same rows): a foot touching down
+// is on the floor at its first stance stage, where without it the MPC planned the contact in the
+// air.
 #include <gtest/gtest.h>
 
 #include <IpReturnCodes.hpp>
@@ -33,6 +34,7 @@ std::vector<StageReference> trot_swing(const OcpProblem& p, int from, int to, do
 TEST(SwingClearance, ASwingFootStaysAboveItsShareOfTheLift) {
   config::Config c = aliengo_config();
   c.ocp.swing_clearance = 0.5;
+  c.ocp.constraints.push_back("foot_height");
   OcpProblem p(c, "whole");
   ASSERT_TRUE(p.has_clearance_rows());
   EXPECT_EQ(p.num_constraints(), aliengo_config().ocp.stage_dt.size() *
@@ -49,7 +51,7 @@ TEST(SwingClearance, ASwingFootStaysAboveItsShareOfTheLift) {
     for (int i = 0; i < 4; ++i) {
       const double lifted = p.reference()[k + 1].foot_position[i].z() - radius;
       const bool swing = (i == 0 || i == 3) && k >= from && k < to && lifted > 0;
-      EXPECT_NEAR(p.swing_floor(k, i), swing ? radius + 0.5 * lifted : radius - 1.0, 1e-12);
+      EXPECT_NEAR(swing_floor(p, k, i), swing ? radius + 0.5 * lifted : radius - 1.0, 1e-12);
     }
   }
   SolverOptions o;
@@ -62,7 +64,7 @@ TEST(SwingClearance, ASwingFootStaysAboveItsShareOfTheLift) {
   for (int k = from; k < to; ++k) {
     for (int i : {0, 3}) {
       const double z = p.constraints()[p.clearance_row(k, i)];
-      lowest_margin = std::min(lowest_margin, z - p.swing_floor(k, i));
+      lowest_margin = std::min(lowest_margin, z - swing_floor(p, k, i));
     }
   }
   EXPECT_GT(lowest_margin, -1e-6);
@@ -73,11 +75,11 @@ TEST(SwingClearance, ASwingFootStaysAboveItsShareOfTheLift) {
 }
 
 /// The standing problem with FL held 5 cm up over stages [0, touchdown) (no contact), in stance
-/// from `touchdown` on, solved to tolerance and evaluated at the solution. The rows are there
-/// with or without ocp.touchdown_height (a swing clearance of ~0: the floor only).
+/// from `touchdown` on, solved to tolerance and evaluated at the solution. The foot_height rows
+/// are listed with or without ocp.touchdown_height (no swing clearance: the floor only).
 std::unique_ptr<OcpProblem> solved_touchdown(double touchdown_height, int touchdown) {
   config::Config c = aliengo_config();
-  c.ocp.swing_clearance = 1e-9;
+  c.ocp.constraints.push_back("foot_height");
   c.ocp.touchdown_height = touchdown_height;
   auto p = std::make_unique<OcpProblem>(c, "whole");
   VectorX q, v;
@@ -103,7 +105,7 @@ TEST(TouchdownHeight, AFootTouchingDownReachesTheFloor) {
   // measured), 10 m overhead elsewhere.
   for (int k = 0; k < p->num_stages(); ++k) {
     for (int i = 0; i < 4; ++i) {
-      EXPECT_NEAR(p->foot_ceiling(k, i), radius + (k == touchdown && i == 0 ? 0.01 : 10.0), 1e-12)
+      EXPECT_NEAR(foot_ceiling(*p, k, i), radius + (k == touchdown && i == 0 ? 0.01 : 10.0), 1e-12)
           << "stage " << k << ", foot " << i;
     }
   }
@@ -119,14 +121,34 @@ TEST(TouchdownHeight, AFootTouchingDownReachesTheFloor) {
 
 TEST(TouchdownHeight, WithoutTheKeyNoCeiling) {
   OcpProblem p(aliengo_config(), "whole");
-  EXPECT_GE(p.foot_ceiling(3, 0), 1e19);
+  EXPECT_GE(foot_ceiling(p, 3, 0), 1e19);
 }
 
-TEST(SwingClearance, WithoutTheKeyThereAreNoRows) {
+TEST(SwingClearance, WithoutFootHeightListedThereAreNoRows) {
   OcpProblem p(aliengo_config(), "whole");
   EXPECT_FALSE(p.has_clearance_rows());
+  EXPECT_EQ(p.clearance_row(0, 0), -1);
   EXPECT_EQ(p.num_constraints(), aliengo_config().ocp.stage_dt.size() *
                                      (p.num_dynamics_rows() + p.num_integration_rows() + 7 * 4));
+}
+
+// A key that bounds a foot's height with nothing listed to hold the rows is a config error that
+// names the key, not a silently ignored setting.
+TEST(SwingClearance, TheKeysNeedFootHeightListed) {
+  for (const bool clearance : {true, false}) {
+    config::Config c = aliengo_config();
+    (clearance ? c.ocp.swing_clearance : c.ocp.touchdown_height) = 0.5;
+    try {
+      OcpProblem p(c, "whole");
+      ADD_FAILURE() << "accepted without foot_height";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(
+          std::string(e.what()).find(clearance ? "ocp.swing_clearance" : "ocp.touchdown_height"),
+          std::string::npos)
+          << e.what();
+      EXPECT_NE(std::string(e.what()).find("foot_height"), std::string::npos) << e.what();
+    }
+  }
 }
 
 }  // namespace
