@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs every motion of config/motions/ that has a scenario pair (config/scenarios/<motion>_centralized
 # and _distributed) under both controllers, lockstep, at full length, and writes the table of
-# DESIGN.md section 8's figures (falls, command tracking, tick time, ADMM iterations) into
+# their figures (falls, command tracking, tick time, ADMM iterations; docs/motions.md) into
 # docs/motions_table.md, each run's tracking plot beside it (docs/images/motions/<scenario>.png).
 # Each runs for its scenario's `duration` (10 s unless it says), or --duration S for all; --only
 # REGEX runs the scenarios it matches and replaces just their rows. Usage:
@@ -45,14 +45,14 @@ out, duration, rows = sys.argv[1], sys.argv[2], sys.argv[3:]
 each = f"{duration} s each" if duration else "each for its scenario's duration"
 lines = [f"# Motions: measured ({each}, lockstep; `tools/motion_table.sh`)", "",
          "Tracking: RMS error of the instantaneous heading-frame velocity against the last command,",
-         "from 2 s after it to the end (DESIGN.md section 8; `concord_log_summary`'s tracking line).",
+         "from 2 s after it to the end (docs/motions.md#pass-conditions; `concord_log_summary`'s tracking line).",
          "The gait switch and the pose are scored per segment instead: docs/motions.md. Fig. 1's",
-         "motions by DESIGN.md section 8's own conditions (report.txt's spiral and two-foot lines).", "",
+         "motions by their own conditions (docs/motions.md#pass-conditions; report.txt's spiral and two-foot lines).", "",
          "| scenario | wall s | falls | command (fwd, lat m/s; yaw rad/s) | RMS error fwd / lat / yaw | mean fwd / lat / yaw | Fig. 1 conditions | tick median ms | ADMM it/tick | plot |",
          "|---|---|---|---|---|---|---|---|---|---|"]
 
 def fig1(d):
-    """The spiral's or the two-foot walk's section-8 figures, when the run had one."""
+    """The spiral's or the two-foot walk's figures (docs/motions.md#pass-conditions), when the run had one."""
     n = d.get('end_effector_spirals', 0)
     if n:
         parts = [f"spiral {i}: RMS {1e3 * d[f'end_effector_spiral{i}_rms_error_m']:.1f} mm, max "
