@@ -147,7 +147,7 @@ bool spirals_pass(const std::vector<SpiralScore>& spirals, std::uint64_t falls) 
 void write_spiral_text(std::ostream& o, const std::vector<SpiralScore>& spirals,
                        std::uint64_t falls) {
   for (const SpiralScore& s : spirals) {
-    o << "spiral " << s.index << "     triangular spiral (DESIGN.md section 8), command at "
+    o << "spiral " << s.index << "     triangular spiral (docs/motions.md), command at "
       << fmt("%.3f", s.command_time) << " s, t_s " << fmt("%.3f", s.start) << " s";
     if (!s.anchored) {
       o << ": no robot state at or after t_s\n";

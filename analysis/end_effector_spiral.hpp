@@ -1,7 +1,7 @@
 #pragma once
 
 /// @file
-/// The triangular spirals of a run (DESIGN.md section 8, the paper's Fig. 1 bottom), scored from
+/// The triangular spirals of a run (docs/motions.md, the paper's Fig. 1 bottom), scored from
 /// its log: each MOTION_COMMAND_ACTIVE that starts an end_effector_trajectory
 /// "triangular_spiral" starts one at t_s = its sim_time + triangular_spiral::kApproach. The
 /// reference is recomputed from the definition (common/control/triangular_spiral.hpp), anchored
@@ -24,7 +24,7 @@ namespace concord::analysis {
 
 class EndEffector;  // run_report.hpp
 
-/// DESIGN.md section 8's bounds: RMS error standing and trotting, largest error (m).
+/// docs/motions.md's bounds: RMS error standing and trotting, largest error (m).
 inline constexpr double kSpiralRmsStanding = 0.005;
 inline constexpr double kSpiralRmsTrotting = 0.010;
 inline constexpr double kSpiralMaxError = 0.020;

@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
               "robot state, reported after the stand phase (from the first tick whose\n"
               "forward velocity reference is not zero; every state if none is); and each\n"
               "triangular spiral, in the world frame against its definition; and a\n"
-              "two-foot walk by DESIGN.md section 8's definitions")
+              "two-foot walk by the definitions of docs/motions.md")
       .option("--fall-rule", fall_rule, "H,ROLL,PITCH", concord::control::fall_rule_help())
       .option("--run-id", run_id, "N",
               "keep the messages of run N only (default: RUN_DIR/run_id beside the log,\n"

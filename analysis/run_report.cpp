@@ -133,7 +133,7 @@ const char* const kReportFiles =
     "  residuals.csv  one row per ADMM iteration (ADMM_STATUS): tick, iteration, primal, dual,\n"
     "                 rho\n"
     "  solves.csv     one row per solver answer (SUBSYSTEM_SOLUTION_*)\n"
-    "  end_effector_spiral.csv  with a triangular spiral (DESIGN.md section 8) and --config:\n"
+    "  end_effector_spiral.csv  with a triangular spiral (docs/motions.md) and --config:\n"
     "                 per robot state of each spiral's 12 s, its reference (recomputed from the\n"
     "                 definition, anchored at the logged trunk position at t_s) and the end\n"
     "                 effector, world frame; report.txt scores each spiral (RMS, max) and\n"

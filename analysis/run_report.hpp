@@ -175,7 +175,7 @@ class RunReport {
   // Triangular spirals (end_effector_spiral.hpp), in the world frame against their definition.
   std::vector<SpiralScore> spirals_;
   std::vector<SpiralSample> spiral_samples_;
-  // A two-foot walk (two_foot_walk.hpp), by DESIGN.md section 8's definitions.
+  // A two-foot walk (two_foot_walk.hpp), by docs/motions.md#the-two-foot-walk.
   TwoFootScore two_foot_;
 };
 

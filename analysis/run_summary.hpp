@@ -46,7 +46,7 @@ std::vector<HorizonDisagreement> horizon_disagreement(const RunLog& run);
 
 /// Everything concord_log_summary reports. Sim times come from the robot states; wall times from
 /// the logger's timestamps.
-/// s after a command takes effect before its tracking is scored (DESIGN.md section 8).
+/// s after a command takes effect before its tracking is scored (docs/motions.md#pass-conditions).
 inline constexpr double kTrackingDelay = 2.0;
 /// s at the end of a pose hold over which it is scored, and the shortest hold that is scored.
 inline constexpr double kHoldScore = 1.0;
@@ -99,7 +99,7 @@ struct RunSummary {
   double safe_stop_time = -1;  ///< s, sim time of the first state in the safe stop
   double final_height = 0, final_roll = 0, final_pitch = 0;  ///< m, degrees (the last state)
   std::string final_floor_contacts;  ///< the last state's geoms on the floor besides the feet
-  /// The safe stop's end state (DESIGN.md section 9): in it, roll and pitch within 20 degrees,
+  /// The safe stop's end state (docs/faults.md): in it, roll and pitch within 20 degrees,
   /// only the trunk besides the feet on the floor.
   bool at_rest = false;
 
@@ -115,7 +115,7 @@ struct RunSummary {
   std::array<std::uint64_t, 9> health_counts{};
   std::vector<std::string> health_lines;  ///< "t 2.340 s coordinator fallback hind: ..."
 
-  // Command tracking (DESIGN.md section 8): the last command the coordinator followed
+  // Command tracking (docs/motions.md#pass-conditions): the last command the coordinator followed
   // (MOTION_COMMAND_ACTIVE), scored against the instantaneous heading-frame velocities from
   // kTrackingDelay s after it took effect to the end of the log.
   bool has_command = false;
@@ -128,7 +128,7 @@ struct RunSummary {
   double mean_forward = 0, mean_lateral = 0, mean_yaw_rate = 0;  ///< over the window
 
   /// A pose hold: a command in force for at least kHoldMinimum s that sets the trunk height or a
-  /// roll or pitch offset, scored over its last kHoldScore s (DESIGN.md section 8's standing
+  /// roll or pitch offset, scored over its last kHoldScore s (docs/motions.md's standing
   /// motion: height and pitch changes, each held).
   struct Hold {
     double from = 0, to = 0;      ///< s, sim time the command was in force
@@ -139,7 +139,7 @@ struct RunSummary {
   };
   std::vector<Hold> holds;
 
-  /// A push on the trunk (SIM_CONTROL ACTION_PUSH, DESIGN.md section 8), against the robot from
+  /// A push on the trunk (SIM_CONTROL ACTION_PUSH, docs/motions.md#pushes), against the robot from
   /// the push to the next one or the end of the log: lateral is along the heading frame's y axis
   /// of each state, so that a push that also turns the robot (it then trots on along its new
   /// heading, as commanded) is not counted as drifting sideways.

@@ -210,7 +210,7 @@ TwoFootScore score_two_foot_walk(const RunLog& run, FeetKinematics& feet) {
 
 void write_two_foot_text(std::ostream& o, const TwoFootScore& s) {
   if (!s.commanded) return;
-  o << "two feet     two-foot walk (DESIGN.md section 8): ";
+  o << "two feet     two-foot walk (docs/motions.md): ";
   if (std::isnan(s.window_start)) {
     o << "the front feet were never both up (out of contact, above "
       << fmt("%.2f", kTwoFootFrontHeight) << " m) in " << s.states << " robot states\n";

@@ -1,8 +1,8 @@
 #pragma once
 
 /// @file
-/// The two-foot walk of a run (DESIGN.md section 8, the paper's Fig. 1 top), scored from its log
-/// by the section's definitions: a foot's height is its sphere's lowest point (the foot frame's
+/// The two-foot walk of a run (docs/motions.md, the paper's Fig. 1 top), scored from its log
+/// by its definitions: a foot's height is its sphere's lowest point (the foot frame's
 /// height, from forward kinematics of the robot config's model, minus robot.foot_radius);
 /// contact is ROBOT_STATE's flag; the two-foot window is the longest interval in which both
 /// front feet are out of contact and higher than 0.10 m; a step of a hind foot in the window is
@@ -21,7 +21,7 @@
 
 namespace concord::analysis {
 
-/// DESIGN.md section 8's numbers.
+/// The numbers of docs/motions.md#the-two-foot-walk.
 inline constexpr double kTwoFootFrontHeight = 0.10;     ///< m, a front foot "up"
 inline constexpr double kTwoFootMinWindow = 5.0;        ///< s
 inline constexpr double kTwoFootMinForward = 0.4;       ///< m, trunk origin, world x

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# concord's distributed quadruped against Crocoddyl, in the same hour (DESIGN.md section 4; issue
+# concord's distributed quadruped against Crocoddyl, in the same hour (docs/benchmarks.md; issue
 # 17's target: concord's one-core-per-subsystem critical path at most 0.6 x Crocoddyl's
 # one-iteration trot tick with 2 threads, and stated against 1 thread). Optional and never part of
-# the tests: it installs Crocoddyl and Pinocchio from PyPI (DESIGN.md's pinned versions) into a
+# the tests: it installs Crocoddyl and Pinocchio from PyPI (docs/benchmarks.md's pins) into a
 # virtual environment of its own, $CONCORD_CROCODDYL_VENV (default
 # ~/.cache/concord/crocoddyl-venv, about 1 GB; nothing else uses it). Then, interleaved: Crocoddyl's
 # tick (benchmark/crocoddyl_tick.py), concord's (benchmark/bench_distributed.sh --dispatch
@@ -26,7 +26,7 @@ done
 [[ $ticks =~ ^[1-9][0-9]*$ ]] || { echo "bench_crocoddyl: --ticks $ticks: must be a count >= 1" >&2; exit 2; }
 
 venv=${CONCORD_CROCODDYL_VENV:-${XDG_CACHE_HOME:-$HOME/.cache}/concord/crocoddyl-venv}
-# DESIGN.md section 4: a set that installs and runs together with Python 3.11 (pin 4.1.0 breaks
+# docs/benchmarks.md: a set that installs and runs together with Python 3.11 (pin 4.1.0 breaks
 # crocoddyl 3.2.1's ShootingProblem).
 pins=(pin==4.0.0 libpinocchio==4.0.0 crocoddyl==3.2.1 libcrocoddyl==3.2.1 eigenpy==3.13.0
   coal==3.0.3 libcoal==3.0.3 cmeel-boost==1.90.0)

@@ -1,6 +1,6 @@
 // Timings of the rigid-body algorithms on both robots (Google Benchmark; never part of ctest).
 // Run: build/benchmark/bench_rbd   (see docs/benchmarks.md). Reference: Pinocchio 4 on the Aliengo,
-// these machines: RNEA 1.6 us, CRBA 0.8 us, RNEA derivatives 6.4 us (DESIGN.md section 4).
+// these machines: RNEA 1.6 us, CRBA 0.8 us, RNEA derivatives 6.4 us (docs/benchmarks.md).
 #include <benchmark/benchmark.h>
 
 #include <random>

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Crocoddyl's warm-started one-iteration trot MPC tick on concord's Aliengo (DESIGN.md section 4).
+"""Crocoddyl's warm-started one-iteration trot MPC tick on concord's Aliengo (docs/benchmarks.md).
 
 The peer a user would pick instead of concord for a centralized whole-body MPC: FDDP on crocoddyl's
 own trotting problem (SimpleQuadrupedalGaitProblem.createTrottingProblem: step length 0.1 m, step

@@ -1,5 +1,5 @@
 #pragma once
-// Consensus ADMM over the subsystems' base twists (DESIGN.md section 2, Boyd et al. 2011 in scaled
+// Consensus ADMM over the subsystems' base twists (docs/admm.md, Boyd et al. 2011 in scaled
 // form): the consensus variable z_k, the scaled duals y_ik, residuals and the stopping test,
 // adaptive rho, and the targets of the interface wrenches F_ik: either the formula (from the free
 // twists and mobilities) or, with sharing coupling, F_ik - mean_i F_ik - u_k with the scaled dual

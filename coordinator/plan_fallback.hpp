@@ -1,5 +1,5 @@
 #pragma once
-// What the coordinator commands for a subsystem whose answer is missing (DESIGN.md section 9): its
+// What the coordinator commands for a subsystem whose answer is missing (docs/faults.md): its
 // last plan, read at the time of the current tick, for a bounded time.
 
 #include <vector>

@@ -17,8 +17,8 @@ class DirectLink : public coordinator::SolverLink {
   using CallObserver =
       std::function<void(int, const control::AdmmIterate&, const control::SubsystemSolution&)>;
   /// How many times solver i answers an iterate (default once). More than once is what a solver
-  /// process does when a re-sent iterate reaches it after it answered the first copy: it solves
-  /// again, warm-started from its first answer; the coordinator takes the first answer only.
+  /// process does when a re-sent iterate reaches it after it answered the first copy: SolverCore
+  /// answers it from its last answer, without solving again; the coordinator takes the first only.
   using CallCount = std::function<int(int, const control::AdmmIterate&)>;
 
   /// solvers[i] answers the coordinator's solver i; all must outlive the link.

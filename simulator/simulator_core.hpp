@@ -22,7 +22,7 @@ enum class Clock {
   kRealtime,  ///< advance with the wall clock; a stale command times out into the safe stop
 };
 
-/// The safe stop (DESIGN.md section 9, docs/faults.md): from whatever the robot does, PD to the
+/// The safe stop (docs/faults.md#the-safe-stop): from whatever the robot does, PD to the
 /// standing posture (all feet down) for stand_time, then a smooth lowering to the rest posture over
 /// lower_time, held from then on: the trunk ends on its belly with the legs folded under it.
 struct SafeStopOptions {

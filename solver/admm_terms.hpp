@@ -1,5 +1,5 @@
 #pragma once
-// The ADMM terms of a subsystem's cost (DESIGN.md section 2; docs/admm.md), added by the solver
+// The ADMM terms of a subsystem's cost (docs/admm.md), added by the solver
 // side to the problem's configured terms: consensus on the base twist of stages 1..N,
 // rho/2 ||W (v_base,k - z_k + y_k)||^2; the pull of the interface wrench toward its target,
 // wrench_weight/2 ||F_k - wrench_k||^2; and the proximal term sigma/2 ||x - x_prev||^2. None is

@@ -166,7 +166,7 @@ class OcpProblem {
   const VectorX& constraints() const { return g_; }
   const VectorX& jacobian_values() const { return jac_; }
   const VectorX& hessian_values() const { return hess_; }  ///< cost Hessian (obj_factor = 1)
-  /// The coupling terms of stage k < N at the last evaluated point x (DESIGN.md section 2): the
+  /// The coupling terms of stage k < N at the last evaluated point x (docs/admm.md): the
   /// base twist at stage k+1 without the interface wrench, free_twist = J_F (v_{k+1} - M^-1 r0)
   /// with r0 the dynamics residual without F, and the interface mobility A = J_F M^-1 J_F^T.
   /// The wrench itself is the variable F_k of x (zero without an interface).

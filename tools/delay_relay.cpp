@@ -1,6 +1,6 @@
 // concord_delay_relay: forwards one multicast group's UDP datagrams between two network interfaces
 // after a fixed delay, in both directions: a network hop with latency, for the two-host setup
-// (tools/two_hosts.sh, DESIGN.md section 9; the kernel here has no netem). Each side has its own
+// (tools/two_hosts.sh, docs/faults.md; the kernel here has no netem). Each side has its own
 // socket, bound to its interface (SO_BINDTODEVICE, so it hears that side only), which also sends
 // what the other side heard, with multicast loopback off so that the relay never hears itself.
 #include <arpa/inet.h>

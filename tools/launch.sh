@@ -437,7 +437,7 @@ start_solver() {
   start "concord_solver[$s]" "solver_$s.log" "${prefix[@]}" "$solver_exe" --config "$config_file" --subsystem "$s" --lcm-url "$url" --run-id "$run_id" --linear-solver "$linear_solver" ${ipopt_call:+--ipopt-call "$ipopt_call"}
   solver_of[$started_pid]=$i
 }
-# A dead solver (DESIGN.md section 9): named, restarted (up to max_restarts times) while the
+# A dead solver (docs/faults.md): named, restarted (up to max_restarts times) while the
 # coordinator commands its joints from its last plan; false when it is not to be restarted.
 restart_solver() {
   local p=$1 i=${solver_of[$1]:-}

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs a command inside a network namespace of its own whose loopback drops a share of every UDP
-# datagram (nftables, DESIGN.md section 9): a whole launch that loses messages, isolated from the
+# datagram (nftables, docs/faults.md): a whole launch that loses messages, isolated from the
 # machine's network. See docs/faults.md. Needs root, iproute2 and nftables.
 set -uo pipefail
 readonly me=lossy_netns

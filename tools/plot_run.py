@@ -372,7 +372,7 @@ def plot_compute_per_process(run, out, title):
 
 
 def plot_end_effector_spiral(run, out, title):
-    """The triangular spirals (DESIGN.md section 8): reference blue, actual green, as in Fig. 1."""
+    """The triangular spirals (docs/motions.md): reference blue, actual green, as in Fig. 1."""
     s = run["spiral"]
     if s is None:
         return  # no spiral in this run: no plot

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Runs one launch across two network namespaces that stand for two computers (DESIGN.md section 9):
+# Runs one launch across two network namespaces that stand for two computers (docs/faults.md):
 # the solvers in one, the simulator, the coordinator and the logger in the other, joined by a veth
 # pair with link-local addresses, or, with --delay, through a third namespace whose relay
 # (concord_delay_relay) forwards the LCM group's datagrams after a delay each way. Nothing leaves

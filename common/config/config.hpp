@@ -90,7 +90,7 @@ struct Config {
   std::vector<SubsystemConfig> subsystems;
   OcpConfig ocp;
   GaitConfig gait;
-  ControlConfig control;  ///< optional section `control:`; defaults of DESIGN.md section 7
+  ControlConfig control;  ///< optional section `control:`; defaults: docs/conventions.md#defaults
   SafeStopConfig safe_stop;
 
   /// The subsystem of this name; throws std::runtime_error listing the known ones.

@@ -82,7 +82,7 @@ std::vector<control::TimedCommand> command_timeline(const YAML::Node& root, cons
       if (c.end_effector_trajectory == "triangular_spiral" && (ee["radius"] || ee["frequency"]))
         throw std::runtime_error(g +
                                  ": triangular_spiral has its own radius and timing "
-                                 "(DESIGN.md section 8); radius and frequency are the circle's");
+                                 "(docs/motions.md); radius and frequency are the circle's");
       c.end_effector_radius = number(ee, g, "radius", 0);
       c.end_effector_frequency = number(ee, g, "frequency", 0);
       if (c.end_effector_radius < 0 || c.end_effector_frequency < 0)

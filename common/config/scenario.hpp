@@ -53,7 +53,7 @@ struct CommandLimits {
   double angle_rate = 0;           ///< rad/s, roll and pitch offsets
 };
 
-/// A push on the trunk (DESIGN.md section 8): `force` (N, world frame, at the trunk's centre of
+/// A push on the trunk (docs/motions.md#pushes): `force` (N, world frame, at the trunk's centre of
 /// mass) for `duration` s from simulated time `t`; the coordinator asks the simulator for it.
 struct Push {
   double t = 0;
@@ -87,14 +87,14 @@ struct Scenario {
   std::vector<Push> pushes;
   CommandLimits command_limits;  ///< key `command_limits`
   /// key `fall`: {min_height (m), max_roll, max_pitch (degrees)}; without it docs/conventions.md's
-  /// rule (DESIGN.md section 8: a motion may have its own, the two-foot ones roll alone).
+  /// rule (docs/motions.md: a motion may have its own, the two-foot ones roll alone).
   control::FallRule fall;
   double mpc_rate = 100;  ///< Hz (the simulator's control rate must match)
   double solver_timeout =
       2.0;  ///< s to wait for an answer per ADMM iteration, after the first tick
   double startup_timeout = 60;  ///< s to wait for the first answers (solvers starting)
   /// s, lockstep: re-send an iterate to a solver that has not answered after this long (a lost
-  /// datagram costs this, not solver_timeout). The realtime clock uses 0.4 control periods.
+  /// datagram costs this, not solver_timeout). The realtime clock uses 0.5 control periods.
   double resend_period = 0.05;
   /// s a subsystem's joints may follow its last plan while its answers are missing (at most the
   /// horizon); then the safe stop.

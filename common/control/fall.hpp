@@ -20,7 +20,7 @@ struct FallRule {
   double min_height = 0.20;  ///< m
   double max_roll = 45.0;    ///< degrees
   double max_pitch = 45.0;   ///< degrees (90: never, the pitch's own range)
-  double rest_tilt = 20.0;   ///< degrees, in the safe stop (DESIGN.md section 9)
+  double rest_tilt = 20.0;   ///< degrees, in the safe stop (docs/faults.md#the-safe-stop)
 };
 
 /// "MIN_HEIGHT,MAX_ROLL,MAX_PITCH" (m, degrees, degrees), the form the programs' --fall-rule

@@ -1,5 +1,5 @@
 #pragma once
-// What the robot is asked to do (DESIGN.md section 8): a user's live command or an entry of a
+// What the robot is asked to do (docs/motions.md): a user's live command or an entry of a
 // scenario's timeline. Travels as motion_command_t (common/messages).
 
 #include <array>

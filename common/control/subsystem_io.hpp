@@ -1,6 +1,6 @@
 #pragma once
 // What the coordinator sends one subsystem's solver for one ADMM iteration, and what the solver
-// answers (DESIGN.md sections 2 and 3), as plain Eigen data. Over LCM they travel as
+// answers (docs/admm.md, docs/architecture.md), as plain Eigen data. Over LCM they travel as
 // admm_iterate_t and subsystem_solution_t (common/messages); in one process they are passed as
 // they are.
 

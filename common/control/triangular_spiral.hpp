@@ -1,5 +1,5 @@
 #pragma once
-// The end-effector trajectory "triangular_spiral" of DESIGN.md section 8 (the paper's Fig. 1,
+// The end-effector trajectory "triangular_spiral" of docs/motions.md (the paper's Fig. 1,
 // bottom), written once: the coordinator's references follow it, the log report scores against
 // it. Everything is in the world frame.
 //

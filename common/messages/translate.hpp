@@ -53,7 +53,7 @@ void to_message(const control::TickRecord& record, std::int64_t dropped_messages
                 concord::admm_status_t& msg);
 void to_message(const control::TickRecord& record, concord::mpc_timing_t& msg);
 
-/// Entries of a symmetric 6 x 6 matrix's upper triangle.
+/// Entries of a symmetric 6 x 6 matrix's lower triangle (the same count as the upper).
 inline constexpr int kMobilityEntries = 21;
 
 /// A health event of `source` ("simulator", "coordinator") at the state of (sim_time, tick);

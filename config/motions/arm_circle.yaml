@@ -1,4 +1,4 @@
-# DESIGN.md section 8: the quadruped with the Z1 arm trots at 0.3 m/s while its end-effector target
+# docs/motions.md: the quadruped with the Z1 arm trots at 0.3 m/s while its end-effector target
 # moves on a circle of 0.10 m radius in the trunk's y-z plane around (0.45, 0, 0.30) m (trunk
 # frame) at 0.25 Hz (the radius grows from 0 over the first second). Passes with an end-effector
 # RMS error below 1 cm, scored by concord_log_report from 2 s after the last command.

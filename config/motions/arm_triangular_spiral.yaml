@@ -1,4 +1,4 @@
-# DESIGN.md section 8, the paper's Fig. 1 bottom: the quadruped with the Z1 arm stands; its end
+# docs/motions.md, the paper's Fig. 1 bottom: the quadruped with the Z1 arm stands; its end
 # effector leaves the default target at 1 s, reaches the spiral's start at t_s = 2 s and follows the
 # triangular spiral (common/control/triangular_spiral.hpp: world frame, anchored at the trunk's
 # position at t_s, three 4 s laps of an equilateral triangle in the world's y-z plane, the radius

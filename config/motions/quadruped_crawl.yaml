@@ -1,5 +1,5 @@
 # The quadruped stands 1 s, then crawls (one foot at a time) at 0.3 m/s.
-# DESIGN.md section 8: mean forward speed within 15 % of the command (concord_log_summary's
+# docs/motions.md: mean forward speed within 15 % of the command (concord_log_summary's
 # tracking line: the mean over its window).
 config: ../aliengo.yaml
 stand: 1.0            # s: the gait starts here

@@ -1,5 +1,5 @@
 # The quadruped trots at 0.3 m/s, switches to a crawl (one foot at a time) at 4 s while moving,
-# and back to the trot at 8 s. DESIGN.md section 8: no fall, and after each switch the mean
+# and back to the trot at 8 s. docs/motions.md: no fall, and after each switch the mean
 # forward speed within 15 % of the command (integration_log_probe LOG forward-speed T0 T1).
 duration: 16      # s, the run's length (tools/launch.sh's default)
 config: ../aliengo.yaml

@@ -1,5 +1,5 @@
 # The quadruped stands 1 s, then walks sideways (left) at 0.2 m/s.
-# DESIGN.md section 8: lateral-velocity RMS error below 0.05 m/s, scored from 2 s after the command
+# docs/motions.md: lateral-velocity RMS error below 0.05 m/s, scored from 2 s after the command
 # (concord_log_summary's tracking line); the references follow the step within command_limits.
 config: ../aliengo.yaml
 stand: 1.0            # s: the gait starts here

@@ -1,5 +1,5 @@
 # The quadruped stands and changes its pose: trunk height 0.30 m, then 0.42 m, then pitch +15 and
-# -15 degrees, each commanded for 3 s. DESIGN.md section 8: largest error over the last second of
+# -15 degrees, each commanded for 3 s. docs/motions.md: largest error over the last second of
 # each hold below 1 cm or 2 degrees (concord_log_summary's hold lines).
 duration: 15      # s, the run's length (tools/launch.sh's default)
 config: ../aliengo.yaml

@@ -1,4 +1,4 @@
-# DESIGN.md section 8: trotting at 0.3 m/s, the trunk is pushed sideways (world +y) by 50 N for
+# docs/motions.md#pushes: trotting at 0.3 m/s, the trunk is pushed sideways (world +y) by 50 N for
 # 0.2 s at t = 4 s and by 100 N at t = 8 s. concord_log_summary reports each push's largest
 # lateral drift and its recovery time (from the push's end until the one-cycle mean lateral
 # velocity stays within 0.05 m/s of zero). Run it for 12 s.

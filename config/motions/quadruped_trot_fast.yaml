@@ -1,5 +1,5 @@
 # The quadruped stands 1 s, then trots at 0.5 m/s.
-# DESIGN.md section 8: forward-velocity RMS error below 0.05 m/s, scored from 2 s after the command
+# docs/motions.md: forward-velocity RMS error below 0.05 m/s, scored from 2 s after the command
 # (concord_log_summary's tracking line); the references follow the step within command_limits.
 config: ../aliengo.yaml
 stand: 1.0            # s: the gait starts here

@@ -1,9 +1,9 @@
-# The paper's Fig. 1 top, DESIGN.md section 8 (quadruped_two_foot_walk): stand 1 s, rear up onto
+# The paper's Fig. 1 top, docs/motions.md#the-two-foot-walk: stand 1 s, rear up onto
 # the hind feet (the weight shift of quadruped_two_foot_stand.yaml, then the front feet up, 40
 # degrees), rise in steps to the upright stance the walk needs (75 degrees, trunk 0.72 m: one hind
 # foot carries the robot there, in the 40-degree stance it cannot), walk on the hind feet at
 # 0.10 m/s for 4 s (two_foot_walk: they alternate), step in place for 1 s, stop and lower at once
-# to 40 degrees in steps, come back down onto four feet, stand. Passes by section 8's conditions
+# to 40 degrees in steps, come back down onto four feet, stand. Passes by those conditions
 # (concord_log_report's "two feet" lines) under the centralized and the distributed MPC
 # (docs/motions.md, "On two feet"). Rising straight to 75 degrees at 0.4 rad/s overshot to 88
 # degrees and fell; in steps of 0.2 rad it does not overshoot. Stopping from the walk at once onto
@@ -15,7 +15,7 @@
 duration: 21      # s, the run's length (tools/launch.sh's default)
 config: ../aliengo_two_foot_walk.yaml
 mpc_rate: 100
-# DESIGN.md section 8: on two feet a fall is a link on the floor or roll beyond 45 degrees (the
+# docs/motions.md: on two feet a fall is a link on the floor or roll beyond 45 degrees (the
 # trunk may pitch far nose-up on purpose).
 fall: {min_height: 0, max_roll: 45, max_pitch: 90}
 gait: {type: stand}

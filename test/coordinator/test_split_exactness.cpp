@@ -1,4 +1,4 @@
-// Exactness of the split (DESIGN.md section 1): with the centralized optimal trajectory as input,
+// Exactness of the split (docs/admm.md): with the centralized optimal trajectory as input,
 // every subsystem's dynamics residual vanishes when its interface wrench F is computed from that
 // trajectory with the coordinator's formula.
 #include <gtest/gtest.h>

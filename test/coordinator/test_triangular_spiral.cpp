@@ -1,4 +1,4 @@
-// The end-effector triangular spiral of DESIGN.md section 8 (common/control/triangular_spiral.hpp):
+// The end-effector triangular spiral of docs/motions.md (common/control/triangular_spiral.hpp):
 // the triangle's vertices and mid-edges, arc-length uniformity, the radius's growth and p(tau);
 // and the coordinator's references that follow it (coordinator/gait.hpp): the approach from the
 // default target, the anchor at the trunk's position at t_s, the world frame, the way back, a

@@ -31,7 +31,7 @@ if(TARGET concord_render)
     ENVIRONMENT "CONCORD_BUILD_DIR=${CMAKE_BINARY_DIR}")
 endif()
 
-# Faults (DESIGN.md section 9, docs/faults.md): each process killed in a realtime run, and the
+# Faults (docs/faults.md): each process killed in a realtime run, and the
 # launch inside a network namespace that drops 1, 5 and 20 % of the datagrams (root only: skipped,
 # exit 77, otherwise).
 foreach(process solver coordinator simulator logger)

@@ -113,9 +113,9 @@ launch_lockstep() {
   run_dir=$(find "$tmp" -mindepth 1 -maxdepth 1 -type d -name "*_$scenario" | head -n 1)
 }
 
-# launch_two_foot SCENARIO DURATION TIMEOUT: launch_lockstep, then the run's DESIGN.md section 8
+# launch_two_foot SCENARIO DURATION TIMEOUT: launch_lockstep, then the run's docs/motions.md
 # figures (report.txt's "two feet" lines, summary.json's two_foot_* keys) and every condition of
-# section 8's two-foot walk but the walk's own (its forward travel and steps): no fall, a window of
+# the two-foot walk but the walk's own (its forward travel and steps): no fall, a window of
 # at least 5 s with only the hind feet down, nothing but the feet ever on the floor, four feet down
 # over the last 0.5 s with the trunk within 3 cm of 0.3748 m. Sets json to the run's summary.json
 # (ends the test if there is none).

@@ -1,4 +1,4 @@
-// integration_fuzz_publisher: a hostile but fair peer on a live concord bus (DESIGN.md section 9).
+// integration_fuzz_publisher: a hostile but fair peer on a live concord bus (docs/faults.md).
 //
 //   integration_fuzz_publisher --lcm-url URL --duration S [--rate HZ] [--seed N]
 //

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Integration: DESIGN.md section 8's triangular spiral (the paper's Fig. 1, bottom;
+# Integration: docs/motions.md's triangular spiral (the paper's Fig. 1, bottom;
 # config/motions/arm_triangular_spiral.yaml) once under the distributed controller through
 # tools/launch.sh (lockstep, on a private LCM port), for the motion's length: standing, the spiral
 # from t_s = 2 s to 14 s; trotting in place from 14 s, the spiral again from 16.5 s to 28.5 s.

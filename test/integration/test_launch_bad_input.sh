@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Integration (DESIGN.md section 9): bad configuration, files and flags. Each row of the table gives
+# Integration (docs/faults.md): bad configuration, files and flags. Each row of the table gives
 # tools/launch.sh one fault; it must exit 2 with one line naming the file, key or value, before any
 # process starts (no run directory is made, no process uses the URL).
 set -uo pipefail

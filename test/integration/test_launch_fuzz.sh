@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Integration (DESIGN.md section 9): a hostile bus. The distributed quadruped trot (lockstep, 4 s)
+# Integration (docs/faults.md): a hostile bus. The distributed quadruped trot (lockstep, 4 s)
 # twice: alone, then with integration_fuzz_publisher sending 500 hostile messages per second on
 # every channel it hears (random bytes, truncated, wrong fingerprints, garbled and plain replays,
 # NaN/Inf fields and corrupt counts with fresh sequence numbers and the run id heard on the bus,

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Integration (DESIGN.md section 9): two launches on one machine at once, both with default options
+# Integration (docs/faults.md): two launches on one machine at once, both with default options
 # (no --lcm-url, no LCM_DEFAULT_URL), never hear each other: each takes a port of its own, prints
 # it and writes it to its run directory's lcm_url; each draws a run id of its own (run_id, printed);
 # each log holds its own run only (one robot state per tick but the re-published ones, as many

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Integration (DESIGN.md section 9): one process of the distributed quadruped trot (tools/launch.sh,
+# Integration (docs/faults.md): one process of the distributed quadruped trot (tools/launch.sh,
 # realtime clock at common.sh's real-time factor, 8 s) killed with SIGKILL at a seeded random time
 # 2-4 simulated seconds after the simulator started (the seed is printed; CONCORD_FAULT_SEED sets it). Usage: test_launch_kill.sh
 # solver|coordinator|simulator|logger. Every branch: launch.sh finishes on its own and names the

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Integration (DESIGN.md section 9): the distributed quadruped trot (tools/launch.sh, realtime
+# Integration (docs/faults.md): the distributed quadruped trot (tools/launch.sh, realtime
 # clock at common.sh's real-time factor, 8 s) inside a network namespace that drops PERCENT % of every UDP datagram
 # (tools/lossy_netns.sh). Usage: test_launch_loss.sh PERCENT. Checks: the robot never falls; at
 # 1 % and 5 % it walks (forward > 1.5 m, no safe stop, exit 0); at 20 % it walks or comes to a safe

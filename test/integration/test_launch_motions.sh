@@ -1,23 +1,23 @@
 #!/usr/bin/env bash
-# Integration: the everyday motions of DESIGN.md section 8 that concord has so far, each once under
+# Integration: the everyday motions of docs/motions.md that concord has so far, each once under
 # the distributed controller through tools/launch.sh (lockstep, on a private LCM port), for the
 # shortest time that scores it (the command at 1 s, scored from 3 s on), judged from the log by
 # concord_log_summary's tracking line (summary.json):
-# - turning in place at 0.5 rad/s: yaw-rate RMS error below 0.1 rad/s (section 8's condition);
-# - pacing at 0.3 m/s: mean forward speed within 15 % of the command (section 8's condition);
+# - turning in place at 0.5 rad/s: yaw-rate RMS error below 0.1 rad/s (the condition);
+# - pacing at 0.3 m/s: mean forward speed within 15 % of the command (the condition);
 # - crawl at 0.3 m/s, lateral walk at 0.2 m/s and trot at 0.5 m/s: no fall, moving the commanded
-#   way at over 60 % of the command. Section 8 asks for more (crawl within 15 %, the others an RMS
+#   way at over 60 % of the command. The conditions ask more (crawl within 15 %, the others an RMS
 #   error below 0.05 m/s), which the distributed controller does not reach yet (docs/motions.md has
 #   the measured figures); these guard against regressions;
 # - a switch trot -> crawl -> trot while moving at 0.3 m/s: no fall, over 60 % of the speed after
-#   each switch (section 8: within 15 %; not reached yet by the crawl, docs/motions.md);
+#   each switch (the condition: within 15 %; not reached yet by the crawl, docs/motions.md);
 # - the standing pose changes (height 0.30 and 0.42 m, pitch +15 and -15 degrees): no fall, four
-#   holds scored, their errors under 8 cm and 8 degrees (section 8 asks for 1 cm and 2 degrees:
+#   holds scored, their errors under 8 cm and 8 degrees (the condition is 1 cm and 2 degrees:
 #   not reached yet, docs/motions.md);
 # - trotting at 0.3 m/s, pushed sideways by 50 N and then 100 N for 0.2 s: no fall, both pushes
-#   scored and recovered (section 8 asks for no fall, and the drift and recovery time reported);
+#   scored and recovered (the condition is no fall, and the drift and recovery time reported);
 # - the arm robot trotting at 0.3 m/s while its end-effector target goes round a 0.10 m circle at
-#   0.25 Hz: end-effector RMS error below 1 cm (section 8's condition; report.txt, from 2 s after
+#   0.25 Hz: end-effector RMS error below 1 cm (the condition; report.txt, from 2 s after
 #   the circle's command).
 set -uo pipefail
 test_name=test_launch_motions

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Integration (DESIGN.md section 9, docs/faults.md): a replayed log on a live bus. The distributed
+# Integration (docs/faults.md): a replayed log on a live bus. The distributed
 # quadruped trot (lockstep, 3 s) twice on one URL: first alone (its log is the recording), then
 # again while tools/replay.sh --force plays the first run's log, over and over, onto the second
 # run's URL (its RUN_DIR/lcm_url) from before its first state to its end. Every launch draws its

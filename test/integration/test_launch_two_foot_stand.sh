@@ -3,10 +3,10 @@
 # under the centralized and then the distributed controller (controllers/centralized.yaml,
 # controllers/quadruped_two_foot_distributed.yaml) through tools/launch.sh (lockstep, on a private
 # LCM port), for the motion's 12 s each: the quadruped rears up onto its hind feet, balances on
-# them and comes back down onto four feet. Judged from the log by concord_log_report by DESIGN.md
-# section 8's definitions of the two-foot walk (report.txt's "two feet" lines, the two_foot_* keys
-# of summary.json), all but the walk's (its forward travel and steps):
-# - no fall by the scenario's rule (section 8's: a link on the floor, or roll beyond 45 degrees);
+# them and comes back down onto four feet. Judged from the log by concord_log_report by the
+# definitions of docs/motions.md#the-two-foot-walk (report.txt's "two feet" lines, the two_foot_*
+# keys of summary.json), all but the walk's (its forward travel and steps):
+# - no fall by the scenario's rule (on two feet: a link on the floor, or roll beyond 45 degrees);
 # - a two-foot window (both front feet out of contact and above 0.10 m) of at least 5 s, in which
 #   nothing but the hind feet touches the floor;
 # - nothing but the feet touches the floor at any time;

@@ -5,9 +5,9 @@
 # 8 ADMM iterations per tick) through tools/launch.sh (lockstep, on a private LCM port), for the
 # motion's 21 s each (about 1 and 1.5 min): the quadruped rears up onto its hind feet, rises to the
 # upright stance, walks forward on them, steps in place, lowers and comes back down onto four
-# feet. Judged from the log by concord_log_report by every condition of DESIGN.md section 8
+# feet. Judged from the log by concord_log_report by every condition of docs/motions.md
 # (report.txt's "two feet" lines, the two_foot_* keys of summary.json):
-# - no fall by the scenario's rule (section 8's: a link on the floor, or roll beyond 45 degrees);
+# - no fall by the scenario's rule (on two feet: a link on the floor, or roll beyond 45 degrees);
 # - a two-foot window (both front feet out of contact and above 0.10 m) of at least 5 s, in which
 #   nothing but the hind feet touches the floor;
 # - the trunk at least 0.4 m forward over the window, and at least three steps of each hind foot
@@ -32,6 +32,6 @@ for scenario in quadruped_two_foot_walk_centralized quadruped_two_foot_walk_dist
     steps=$(json_get "$json" "two_foot_steps_$foot")
     check "$scenario: $foot took $steps steps, at least 3" "n != \"\" && n != \"null\" && n >= 3" -v n="$steps"
   done
-  check "$scenario: section 8 passes (two_foot_pass)" "v == \"true\"" -v v="$(json_get "$json" two_foot_pass)"
+  check "$scenario: the walk passes (two_foot_pass)" "v == \"true\"" -v v="$(json_get "$json" two_foot_pass)"
 done
 finish

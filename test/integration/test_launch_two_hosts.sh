@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Integration (DESIGN.md section 9, more than one host): the distributed quadruped trot (realtime
+# Integration (docs/faults.md, more than one host): the distributed quadruped trot (realtime
 # at common.sh's real-time factor, 6 s) across two network namespaces (tools/two_hosts.sh): the solvers on "host B", the rest on
 # "host A". Usage: test_launch_two_hosts.sh direct|1|5 (a veth link, or a relay delaying 1 or 5 ms
 # each way). Checks: the solvers ran on host B; the robot never falls; over the direct link it

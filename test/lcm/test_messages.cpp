@@ -108,8 +108,8 @@ TEST(LcmMessages, SimControlRoundTrip) {
   }
 }
 
-// DESIGN.md: LCM loopback delivers messages up to 32 KB in ~35-55 us; above ~64 KB most are
-// dropped. The two per-iteration messages, at the realistic sizes (and with the arm: 25/24/18).
+// docs/benchmarks.md: LCM loopback delivers messages up to 32 KB in ~35-55 us; above ~64 KB most
+// are dropped. The two per-iteration messages, at the realistic sizes (and with the arm: 25/24/18).
 TEST(LcmMessages, PerIterationMessagesStayUnder32KB) {
   constexpr int kLimit = 32 * 1024;
   std::mt19937_64 rng(20240616);

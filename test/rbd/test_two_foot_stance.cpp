@@ -1,4 +1,4 @@
-// DESIGN.md section 8's static check of the stance on the hind feet, on the project's URDF: the
+// docs/motions.md's static check of the stance on the hind feet, on the project's URDF: the
 // trunk pitched nose-up, the hind feet on the floor, the centre of mass over them, the front legs
 // at the nominal posture; the joint torques that hold the robot's weight against gravity. It also
 // says why the two-foot walk is hard (docs/motions.md, "On two feet"): on one hind foot alone
@@ -82,7 +82,7 @@ double share(const Stance& s, const VectorX& tau, const std::string& name) {
   return 0;
 }
 
-TEST(TwoFootStance, TheStaticCheckOfDesignSection8) {
+TEST(TwoFootStance, TheStaticCheckOfTheTwoFootStance) {
   // 45 degrees, hind thigh 0.90, calf -1.08: thigh 21.4 N m (61 % of 35.3), calf 24.8 (56 %).
   const Stance a = stance(45, 0.90, -1.08);
   EXPECT_LT(std::abs(a.imbalance), 1.5);
@@ -97,7 +97,7 @@ TEST(TwoFootStance, TheStaticCheckOfDesignSection8) {
 }
 
 TEST(TwoFootStance, OnOneHindFootTheWeightIsBeyondTheMotorsUnlessTheTrunkIsInTheFloor) {
-  // A step puts the whole weight on one hind foot. In section 8's 45-degree stance, and in the
+  // A step puts the whole weight on one hind foot. In the 45-degree stance above, and in the
   // one the two-foot motions reach (40 degrees, thigh 0.87, calf -1.46, trunk at 0.50 m), that
   // is more than the thigh and calf motors give: the MPC, which knows the limits, keeps both
   // feet down.

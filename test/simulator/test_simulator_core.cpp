@@ -254,7 +254,7 @@ TEST_F(SimulatorCoreTest, WatchdogStartsTheSafeStopAfterTheDeadlineOnlyOnceAComm
   EXPECT_EQ(core.mode(), Mode::kCommand);
 }
 
-// DESIGN.md section 9: from standing, and from a limp fall in progress... the robot ends on its
+// docs/faults.md: from standing, and from a limp fall in progress... the robot ends on its
 // belly, legs folded, roll and pitch within 20 degrees, nothing but the feet and the trunk on the
 // floor, and never counted as a fall.
 TEST_F(SimulatorCoreTest, TheSafeStopLaysTheRobotOnItsBelly) {
