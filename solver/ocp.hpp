@@ -187,9 +187,8 @@ class OcpProblem {
   const VectorX& gradient() const { return data_.gradient; }
   const VectorX& constraints() const { return data_.constraints; }
   const VectorX& jacobian_values() const { return data_.jacobian; }
-  const VectorX& hessian_values() const {
-    return data_.hessian;
-  }  ///< cost Hessian (obj_factor = 1)
+  /// The cost Hessian's values (obj_factor = 1).
+  const VectorX& hessian_values() const { return data_.hessian; }
   /// The coupling terms of stage k < N at the last evaluated point x (docs/admm.md): the
   /// base twist at stage k+1 without the interface wrench, free_twist = J_F (v_{k+1} - M^-1 r0)
   /// with r0 the dynamics residual without F, and the interface mobility A = J_F M^-1 J_F^T.
