@@ -1,10 +1,19 @@
 # The coordinator: gait and references, ADMM, one tick's logic and the rules around it (library
 # concord_admm: no transport, no Ipopt), its LCM wiring (library concord_coordinator_node) and the
 # process (executable concord_coordinator, a thin main).
-add_library(concord_admm gait.cpp admm.cpp coordinator.cpp tick_runner.cpp command_follower.cpp
-            plan_fallback.cpp)
+# The tick's fault rules (fault_rules/, one file each; docs/faults.md has their table) and the
+# command from a plan: library concord_fault_rules, on plain data only.
+add_library(concord_fault_rules plan_fallback.cpp fault_rules/silent_solver.cpp
+            fault_rules/probation.cpp fault_rules/plan_hold.cpp fault_rules/loss_share.cpp
+            fault_rules/lateness.cpp fault_rules/safe_stop.cpp)
+target_include_directories(concord_fault_rules PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(concord_fault_rules PUBLIC concord_control)
+concord_warnings(concord_fault_rules)
+
+add_library(concord_admm gait.cpp admm.cpp coordinator.cpp tick_runner.cpp command_follower.cpp)
 target_include_directories(concord_admm PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(concord_admm PUBLIC concord_control concord_rbd concord_config concord_clock)
+target_link_libraries(concord_admm PUBLIC concord_fault_rules concord_control concord_rbd
+                      concord_config concord_clock)
 concord_warnings(concord_admm)
 
 add_library(concord_coordinator_node coordinator_node.cpp)

@@ -1,11 +1,8 @@
 #include "coordinator/coordinator.hpp"
 
 #include <algorithm>
-#include <cmath>
-#include <cstdio>
 
 #include "common/clock/clock.hpp"
-#include "coordinator/plan_fallback.hpp"
 
 namespace concord::coordinator {
 
@@ -15,7 +12,8 @@ Coordinator::Coordinator(const config::Scenario& scenario)
     : scenario_(scenario),
       robot_(rbd::build_model(scenario.config.robot.urdf, {{}, 1.0, scenario.config.robot.feet})),
       admm_(scenario.admm, static_cast<int>(scenario.solvers.size()), scenario.config.ocp.stage_dt),
-      commands_(scenario) {
+      commands_(scenario),
+      loss_(scenario.mpc_rate) {
   references_ = std::make_unique<ReferenceGenerator>(scenario_.config, robot_);
   references_->scheduler().start(scenario_.stand);
   const int n = num_solvers();
@@ -23,14 +21,11 @@ Coordinator::Coordinator(const config::Scenario& scenario)
   for (int i = 0; i < n; ++i) iterates_[i].subsystem = scenario_.solvers[i];
   answers_.resize(n);
   answered_.assign(n, false);
-  plans_.resize(n);
-  plan_time_.assign(n, -1.0);
-  missed_ticks_.assign(n, 0);
-  told_fallback_at_.assign(n, -1.0);
-  fallbacks_since_told_.assign(n, 0);
-  probation_.assign(n, 0);
-  lost_.assign(
-      static_cast<std::size_t>(std::max(1.0, std::round(kLossWindow * scenario_.mpc_rate))), false);
+  for (const std::string& name : scenario_.solvers) {
+    silent_.emplace_back(name);
+    probation_.emplace_back(name);
+    plans_.emplace_back(name, scenario_.config.ocp.stage_dt, scenario_.plan_hold);
+  }
   record_.subsystems = scenario_.solvers;
   const int nj = robot_.num_joints();
   control::JointCommand& c = record_.command;
@@ -48,27 +43,14 @@ void Coordinator::reset() {
   // A new run: the gait as configured again, the feet's lift-off points forgotten.
   references_ = std::make_unique<ReferenceGenerator>(scenario_.config, robot_);
   references_->scheduler().start(scenario_.stand);
-  first_ = true;
-  have_command_ = false;
+  first_tick_.reset();
   last_ref_twist_.clear();
-  plan_time_.assign(plan_time_.size(), -1.0);
-  missed_ticks_.assign(missed_ticks_.size(), 0);
-  probation_.assign(probation_.size(), 0);
-  lost_next_ = lost_filled_ = lost_in_window_ = 0;
+  for (PlanHold& p : plans_) p.reset();
+  for (SilentSolver& s : silent_) s.reset();
+  for (Probation& p : probation_) p.reset();
+  loss_.reset();
+  safe_stop_.reset();
   record_.command.safe_stop = false;
-}
-
-bool Coordinator::losing_too_many() {
-  if (lost_filled_ == lost_.size()) {
-    lost_in_window_ -= lost_[lost_next_] ? 1 : 0;
-  } else {
-    ++lost_filled_;
-  }
-  lost_[lost_next_] = lost_this_tick_;
-  lost_in_window_ += lost_this_tick_ ? 1 : 0;
-  lost_next_ = (lost_next_ + 1) % lost_.size();
-  lost_this_tick_ = false;
-  return static_cast<double>(lost_in_window_) > kLossShare * static_cast<double>(lost_.size());
 }
 
 void Coordinator::health(control::HealthKind kind, const std::string& subject,
@@ -77,13 +59,11 @@ void Coordinator::health(control::HealthKind kind, const std::string& subject,
 }
 
 void Coordinator::stop_safely(const std::string& subject, const std::string& why) {
-  if (record_.command.safe_stop) return;  // said once
-  record_.command.safe_stop = true;
-  health(control::HealthKind::kSafeStop, subject, why);
+  if (safe_stop_.command(subject, why, health_)) record_.command.safe_stop = true;
 }
 
 void Coordinator::shift_consensus(const std::vector<control::StageReference>& ref) {
-  const bool shift = scenario_.admm.shift_consensus_with_reference && !first_ &&
+  const bool shift = scenario_.admm.shift_consensus_with_reference && !first_tick_.cold() &&
                      last_ref_twist_.size() == ref.size();
   last_ref_twist_.resize(ref.size());
   for (std::size_t k = 0; k < ref.size(); ++k) {
@@ -98,9 +78,11 @@ int Coordinator::begin_tick(const control::RobotState& s, std::int64_t tick) {
   const auto t0 = clock::Steady::now();
   start_record(tick, s.time);
   iteration_ = 0;
-  planned_ = first_ ? scenario_.admm.first_tick_iterations : scenario_.admm.max_iterations;
+  planned_ =
+      first_tick_.cold() ? scenario_.admm.first_tick_iterations : scenario_.admm.max_iterations;
   const int nj = robot_.num_joints();
-  if (!have_command_) record_.command.q_des = s.q.tail(nj);  // hold the posture until answered
+  if (!first_tick_.have_command())
+    record_.command.q_des = s.q.tail(nj);  // hold the posture until answered
   const control::MotionCommand& c = commands_.update(s.time);
   references_->set_command({c.forward, c.lateral, c.yaw_rate});
   references_->set_pose(c.trunk_height, c.roll, c.pitch);
@@ -146,8 +128,8 @@ void Coordinator::set_tick_inputs(const control::RobotState& s, std::int64_t tic
     it.admm.sigma = scenario_.admm.sigma;
     for (int d = 0; d < 6; ++d) it.admm.twist_weight[d] = scenario_.admm.twist_weight[d];
     it.admm.wrench_weight = scenario_.admm.wrench_weight_of(it.subsystem);
-    it.max_ipopt_iterations =
-        first_ ? scenario_.admm.first_tick_ipopt_iterations : scenario_.admm.ipopt_iterations;
+    it.max_ipopt_iterations = first_tick_.cold() ? scenario_.admm.first_tick_ipopt_iterations
+                                                 : scenario_.admm.ipopt_iterations;
     it.cold_ipopt_iterations = scenario_.admm.first_tick_ipopt_iterations;  // a (re)started solver
     it.time_budget = 0;
   }
@@ -220,53 +202,45 @@ void Coordinator::stitch(const control::SubsystemSolution& a) {
   }
 }
 
-bool Coordinator::fall_back(int i) {
-  if (plan_time_[i] < 0) return false;
-  return command_from_plan(plans_[i], scenario_.config.ocp.stage_dt,
-                           record_.sim_time - plan_time_[i], scenario_.plan_hold, record_.command);
-}
-
 bool Coordinator::end_iteration(double round_trip_s) {
   const auto t0 = clock::Steady::now();
+  record_.round_trip.push_back(round_trip_s);
+  bool more = false;
+  if (take_answers()) {
+    more = update_admm();
+  } else {
+    // A missing, failed or held-back subsystem ends the tick without an ADMM update, so that one
+    // bad or missing iterate does not poison the duals; its joints follow its last plan meanwhile.
+    judge_missing();
+  }
+  record_.coordinator_time += clock::seconds_since(t0);
+  return more;
+}
+
+bool Coordinator::take_answers() {
   control::TickRecord& r = record_;
-  r.round_trip.push_back(round_trip_s);
   double critical = 0, critical_cpu = 0;
   bool ok = true;
   for (int i = 0; i < num_solvers(); ++i) {
-    const std::string& name = scenario_.solvers[i];
-    if (answered_[i] && missed_ticks_[i] > 0) {
-      if (missed_ticks_[i] >= kSilentTicks) {
-        health(control::HealthKind::kPeerBack, name,
-               "answers again after " + std::to_string(missed_ticks_[i]) + " ticks without");
-      }
-      missed_ticks_[i] = 0;
-    }
     if (!answered_[i]) {
       ++r.missing_answers;
       r.stop_reason = StopReason::kSolverTimeout;
       ok = false;
       continue;
     }
+    silent_[i].answered(health_);
     const control::SubsystemSolution& a = answers_[i];
     r.solve_time[i] += a.solve_time;
     r.solver_busy_time[i] += a.receive_to_send;
     critical = std::max(critical, a.receive_to_send);
     critical_cpu = std::max(critical_cpu, a.receive_to_send_cpu);
-    if (a.cold_start && !first_ && probation_[i] == 0) {
-      probation_[i] = kProbationTicks;
-      health(control::HealthKind::kPeerBack, name,
-             "a cold start (a new process?): its answers used after " +
-                 std::to_string(kProbationTicks) + " ticks");
-    }
-    if (probation_[i] > 0) {
-      --probation_[i];
-      ok = false;  // its joints from its plan, no ADMM update (below)
+    if (probation_[i].holds_back(a.cold_start, first_tick_.cold(), health_)) {
+      ok = false;  // its joints from its plan, no ADMM update
       continue;
     }
     if (a.usable) {
       stitch(a);
-      plans_[i] = a;
-      plan_time_[i] = r.sim_time;
+      plans_[i].keep(a, r.sim_time);
     } else {
       r.stop_reason = StopReason::kSolverFailed;
       ok = false;
@@ -274,48 +248,26 @@ bool Coordinator::end_iteration(double round_trip_s) {
   }
   r.critical_compute.push_back(critical);
   r.critical_cpu.push_back(critical_cpu);
-  if (!ok) {
-    // A missing or failed subsystem ends the tick without an ADMM update, so that one bad or
-    // missing iterate does not poison the duals; its joints follow its last plan meanwhile.
-    for (int i = 0; i < num_solvers(); ++i) {
-      if (plan_time_[i] == r.sim_time) continue;  // its answer of this tick is in the command
-      const std::string& name = scenario_.solvers[i];
-      const bool missing = !answered_[i];
-      const char* why = missing              ? "no answer"
-                        : answers_[i].usable ? "a cold start, on probation"
-                                             : "an unusable answer";
-      if (missing && missed_ticks_[i] == 0) lost_this_tick_ = true;
-      if (missing && ++missed_ticks_[i] == kSilentTicks) {
-        char text[120];
-        std::snprintf(text, sizeof text, "no answer for %d ticks (the last usable at t = %.3f s)",
-                      kSilentTicks, plan_time_[i]);
-        health(control::HealthKind::kPeerSilent, name, text);
-      }
-      if (fall_back(i)) {
-        // One line per solver and second of fallbacks, with their count.
-        ++fallbacks_since_told_[i];
-        if (told_fallback_at_[i] < 0 || r.sim_time >= told_fallback_at_[i] + 1.0) {
-          char text[200];
-          std::snprintf(text, sizeof text,
-                        "%s: its joints from its plan of t = %.3f s (%d tick(s) from its plans "
-                        "since the last such line)",
-                        why, plan_time_[i], fallbacks_since_told_[i]);
-          health(control::HealthKind::kFallback, name, text);
-          told_fallback_at_[i] = r.sim_time;
-          fallbacks_since_told_[i] = 0;
-        }
-      } else if (have_command_) {
-        char text[160];
-        std::snprintf(text, sizeof text,
-                      "%s has not answered usably since t = %.3f s: its plan ran out (plan_hold "
-                      "%.2f s)",
-                      name.c_str(), plan_time_[i], scenario_.plan_hold);
-        stop_safely(name, text);
-      }
-    }
-    r.coordinator_time += clock::seconds_since(t0);
-    return false;
+  return ok;
+}
+
+void Coordinator::judge_missing() {
+  const double now = record_.sim_time;
+  for (int i = 0; i < num_solvers(); ++i) {
+    PlanHold& plan = plans_[i];
+    if (plan.plan_time() == now) continue;  // its answer of this tick is in the command
+    const bool missing = !answered_[i];
+    const char* why = missing              ? "no answer"
+                      : answers_[i].usable ? "a cold start, on probation"
+                                           : "an unusable answer";
+    if (missing && silent_[i].missed(plan.plan_time(), health_)) loss_.lost();
+    if (!plan.command(now, why, record_.command, health_) && first_tick_.have_command())
+      stop_safely(scenario_.solvers[i], plan.ran_out());
   }
+}
+
+bool Coordinator::update_admm() {
+  control::TickRecord& r = record_;
   admm_.update(answers_);
   r.primal_residual.push_back(admm_.primal_residual());
   r.dual_residual.push_back(admm_.dual_residual());
@@ -323,30 +275,21 @@ bool Coordinator::end_iteration(double round_trip_s) {
   ++iteration_;
   r.converged = admm_.converged();
   bool more = iteration_ < planned_;
-  if (r.converged && !first_) {
+  if (r.converged && !first_tick_.cold()) {
     r.stop_reason = StopReason::kConverged;
     more = false;
   } else if (!more) {
     r.stop_reason = r.converged ? StopReason::kConverged : StopReason::kIterationCap;
   }
   if (more) fill_iterates();
-  r.coordinator_time += clock::seconds_since(t0);
   return more;
 }
 
 const control::TickRecord& Coordinator::finish_tick(double tick_time_s) {
   control::TickRecord& r = record_;
-  if (!first_ && losing_too_many()) {
-    char text[160];
-    std::snprintf(text, sizeof text,
-                  "answers lost in %zu of the last %zu ticks (more than %.0f %%): the links lose "
-                  "too much to control the robot",
-                  lost_in_window_, lost_.size(), 100 * kLossShare);
-    stop_safely("coordinator", text);
-  }
+  if (!first_tick_.cold() && loss_.end_tick()) stop_safely("coordinator", loss_.why());
   const bool nobody_answered = r.stop_reason == StopReason::kSolverTimeout;
-  have_command_ = have_command_ || !nobody_answered;
-  first_ = first_ && nobody_answered;  // retry cold if nobody answered
+  first_tick_.end_tick(nobody_answered);
   r.iterations = iteration_;
   r.tick_time = tick_time_s;
   return r;

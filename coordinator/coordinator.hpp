@@ -15,6 +15,12 @@
 #include "common/control/tick_record.hpp"
 #include "coordinator/admm.hpp"
 #include "coordinator/command_follower.hpp"
+#include "coordinator/fault_rules/first_tick.hpp"
+#include "coordinator/fault_rules/loss_share.hpp"
+#include "coordinator/fault_rules/plan_hold.hpp"
+#include "coordinator/fault_rules/probation.hpp"
+#include "coordinator/fault_rules/safe_stop.hpp"
+#include "coordinator/fault_rules/silent_solver.hpp"
 #include "coordinator/gait.hpp"
 
 namespace concord::coordinator {
@@ -35,17 +41,16 @@ class Coordinator {
   /// Whether solver i has answered the current iteration.
   bool answered(int i) const { return answered_[i]; }
   /// Ends the current iteration; returns true when ADMM goes on with another iteration, false when
-  /// the tick is done (then call finish_tick). A missing answer (a timeout) or an unusable one (a
-  /// failure) ends the tick without an ADMM update (the duals and the consensus stay as they
-  /// were): that solver's joints are commanded from its last plan, at the plan's time of this
-  /// tick (plan_fallback.hpp), for at most the scenario's plan_hold; beyond it, or with no plan at
-  /// all after the first tick, the command is the safe stop (safe_stop()); so too when answers are
-  /// lost too often: in more than kLossShare of the ticks of the last kLossWindow s a solver that
-  /// had answered the tick before did not answer (a lossy link, not a dead solver). A solver that
-  /// answers from a cold start after the first tick (it restarted) is treated so for
-  /// kProbationTicks ticks.
+  /// the tick is done (then call finish_tick). A missing answer (a timeout), an unusable one (a
+  /// failure) or one on probation ends the tick without an ADMM update (the duals and the
+  /// consensus stay as they were). It runs the fault rules (coordinator/fault_rules/, the table in
+  /// docs/faults.md) in their order: per solver the silent-solver rule and probation on its
+  /// answer; then, in a tick that ends early, per solver without its answer in the command, the
+  /// silent-solver rule, the loss share's count and the plan fallback (plan_hold.hpp), whose
+  /// running out is the safe stop.
   bool end_iteration(double round_trip_s);
-  /// The command of the tick with its status and timing.
+  /// The command of the tick with its status and timing; the loss-share rule's judgment of the
+  /// tick (a safe stop when answers are lost too often) and the first-tick rule's.
   const control::TickRecord& finish_tick(double tick_time_s);
 
   int num_solvers() const { return static_cast<int>(scenario_.solvers.size()); }
@@ -54,12 +59,12 @@ class Coordinator {
   int iteration() const { return iteration_; }
   /// The cold first tick (more ADMM and Ipopt iterations, a longer timeout), until a tick in
   /// which some solver answered.
-  bool first_tick() const { return first_; }
+  bool first_tick() const { return first_tick_.cold(); }
   /// Names of the solvers that have not answered the current iteration.
   std::vector<std::string> missing() const;
   /// Whether solver i missed its answer in the last tick: it is not waited for beyond the others
   /// (TickRunner) until it answers again.
-  bool silent(int i) const { return missed_ticks_[i] > 0; }
+  bool silent(int i) const { return silent_[i].missed_last_tick(); }
   /// Whether the command of the tick is the safe stop (a plan ran out); the controller is done.
   bool safe_stop() const { return record_.command.safe_stop; }
   /// The faults and recoveries of the tick (cleared by begin_tick), for the health channel.
@@ -92,10 +97,13 @@ class Coordinator {
   void fill_iterates();
   /// Stitches answer i's joints into the command.
   void stitch(const control::SubsystemSolution& answer);
-  /// Commands solver i's joints from its last plan; false when it has none or it ran out.
-  bool fall_back(int i);
-  /// Counts the tick in the loss window; true when answers are lost too often.
-  bool losing_too_many();
+  /// Takes the answers of the iteration (times, stitching, plans) through the silent-solver and
+  /// probation rules; false when one is missing, unusable or held back (the tick ends).
+  bool take_answers();
+  /// The rules for a tick that ends early: every solver whose answer is not in the command.
+  void judge_missing();
+  /// The ADMM update of a complete iteration and the stopping test; true when ADMM goes on.
+  bool update_admm();
 
   config::Scenario scenario_;
   rbd::Model robot_;
@@ -105,28 +113,17 @@ class Coordinator {
   std::vector<control::AdmmIterate> iterates_;
   std::vector<control::SubsystemSolution> answers_;
   std::vector<bool> answered_;
-  std::vector<control::SubsystemSolution> plans_;  ///< per solver, its last usable answer
-  std::vector<double> plan_time_;                  ///< s, the sim time of its tick (-1: none)
-  std::vector<int> missed_ticks_;                  ///< consecutive ticks without its answer
-  std::vector<double> told_fallback_at_;           ///< s, its last fallback health line (-1)
-  std::vector<int> fallbacks_since_told_;
-  std::vector<int> probation_;  ///< answered ticks left before a cold-started solver is used
-  std::vector<bool> lost_;      ///< ring over the last kLossWindow s of ticks: an answer lost?
-  std::size_t lost_next_ = 0, lost_filled_ = 0, lost_in_window_ = 0;
-  bool lost_this_tick_ = false;
-  static constexpr double kLossWindow = 2.0;  ///< s
-  static constexpr double kLossShare = 0.04;
-  /// Ticks without an answer before a solver is reported silent (one is a missed deadline).
-  static constexpr int kSilentTicks = 3;
-  /// Ticks a solver that (re)started cold answers before its answers are used: its first, cold
-  /// answers are far from the optimum, its plan meanwhile the one it left.
-  static constexpr int kProbationTicks = 5;
+  // The fault rules (coordinator/fault_rules/), per solver and for the whole controller.
+  std::vector<SilentSolver> silent_;
+  std::vector<Probation> probation_;
+  std::vector<PlanHold> plans_;
+  LossShare loss_;
+  SafeStop safe_stop_;
+  FirstTick first_tick_;
   std::vector<control::HealthEvent> health_;
   int iteration_ = 0, planned_ = 1;
-  bool first_ = true;
   std::vector<Vector6> last_ref_twist_;  ///< per stage, the last tick's base twist reference
   control::TickRecord record_;  ///< the tick being run (its command holds the last command)
-  bool have_command_ = false;   ///< some solver has answered since the last reset
 };
 
 }  // namespace concord::coordinator

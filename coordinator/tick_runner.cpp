@@ -39,7 +39,9 @@ TickRunner::TickRunner(Coordinator& coordinator, SolverLink& link, Dispatch disp
       link_(link),
       dispatch_(dispatch),
       deadlines_(deadlines),
-      output_(std::move(output)) {}
+      output_(std::move(output)) {
+  if (deadlines_.period > 0) lateness_.emplace(deadlines_.period);
+}
 
 TickRunner::Outcome TickRunner::on_state(const control::RobotState& state, std::int64_t tick) {
   if (tick == last_tick_) return Outcome::kRepeatCommand;
@@ -61,47 +63,19 @@ TickRunner::Outcome TickRunner::on_state(const control::RobotState& state, std::
   const double tick_time = clock::seconds_since(t_tick);
   record_ = &coordinator_.finish_tick(tick_time);
   // A tick with a missing answer waited for its deadline: the loss rules judge it, not this one.
-  if (deadlines_.period > 0 && !cold && !missing_this_tick_) judge_lateness(tick_time);
+  if (lateness_ && !cold && !missing_this_tick_) judge_lateness(tick_time);
   last_tick_ = tick;
   ++ticks_;
   return Outcome::kCommand;
 }
 
 void TickRunner::judge_lateness(double tick_time_s) {
-  if (judged_.empty()) {
-    judged_.assign(
-        static_cast<std::size_t>(std::max(1.0, std::round(kLateWindow / deadlines_.period))), 0.0);
+  const Lateness::Verdict v = lateness_->judge(tick_time_s, record_->sim_time, coordinator_.tick());
+  if (!v.late_line.empty()) {
+    coordinator_.health(control::HealthKind::kLate, "coordinator", v.late_line);
+    if (output_.event) output_.event(v.late_line);
   }
-  judged_sum_ += tick_time_s - judged_[judged_next_];
-  judged_[judged_next_] = tick_time_s;
-  judged_next_ = (judged_next_ + 1) % judged_.size();
-  judged_count_ = std::min(judged_count_ + 1, judged_.size());
-  const double mean = judged_sum_ / static_cast<double>(judged_count_);
-  if (tick_time_s > deadlines_.period) {
-    ++late_ticks_;
-    ++late_since_told_;
-    const double now = record_->sim_time;
-    if (told_late_at_ < 0 || now >= told_late_at_ + 1.0) {
-      char text[200];
-      std::snprintf(text, sizeof text,
-                    "tick %lld took %.1f ms, over the %.1f ms control period (%d late since the "
-                    "last such line; the last %zu ticks %.1f ms on average)",
-                    static_cast<long long>(coordinator_.tick()), 1e3 * tick_time_s,
-                    1e3 * deadlines_.period, late_since_told_, judged_count_, 1e3 * mean);
-      coordinator_.health(control::HealthKind::kLate, "coordinator", text);
-      if (output_.event) output_.event(text);
-      told_late_at_ = now;
-      late_since_told_ = 0;
-    }
-  }
-  if (judged_count_ == judged_.size() && mean > deadlines_.period) {
-    char text[200];
-    std::snprintf(text, sizeof text,
-                  "the last %zu ticks took %.1f ms on average, longer than the %.1f ms control "
-                  "period: the round trip to the solvers outgrows it, the commands come too late",
-                  judged_count_, 1e3 * mean, 1e3 * deadlines_.period);
-    coordinator_.stop_safely("coordinator", text);
-  }
+  if (!v.stop_why.empty()) coordinator_.stop_safely("coordinator", v.stop_why);
 }
 
 bool TickRunner::iterate(double timeout) {

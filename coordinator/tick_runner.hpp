@@ -7,12 +7,14 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "common/clock/clock.hpp"
 #include "common/config/scenario.hpp"
 #include "coordinator/coordinator.hpp"
+#include "coordinator/fault_rules/lateness.hpp"
 
 namespace concord::coordinator {
 
@@ -75,12 +77,9 @@ class TickRunner {
   TickRunner(Coordinator& coordinator, SolverLink& link, Dispatch dispatch,
              const Deadlines& deadlines, Output output = {});
 
-  /// The coordinator's rules for the robot state of tick `tick`. In real time, a tick in which
-  /// every solver answered but that took longer than the control period is late: named on the
-  /// health channel (one line per second, with the count). When the mean of the last kLateWindow
-  /// s of such ticks exceeds the period, the command is the safe stop: the round trip to the
-  /// solvers outgrows the period, and the controller falls behind the robot for good (a late
-  /// tick now and then only skips a state).
+  /// The coordinator's rules for the robot state of tick `tick`. In real time, every tick after
+  /// the first in which every solver answered is judged by the lateness rule
+  /// (fault_rules/lateness.hpp: late ticks named, too many on average the safe stop).
   Outcome on_state(const control::RobotState& state, std::int64_t tick);
   /// The last tick that ran.
   const control::TickRecord& record() const { return *record_; }
@@ -92,8 +91,8 @@ class TickRunner {
   const Deadlines& deadlines() const { return deadlines_; }
   /// s between re-sends on the cold first tick (its calls take long; the solvers may be starting).
   static constexpr double kStartupResend = 0.5;
-  static constexpr double kLateWindow = 0.5;  ///< s of ticks (at the scenario's rate)
-  std::int64_t late_ticks() const { return late_ticks_; }
+  static constexpr double kLateWindow = Lateness::kWindow;  ///< s of ticks
+  std::int64_t late_ticks() const { return lateness_ ? lateness_->late_ticks() : 0; }
 
  private:
   /// One ADMM iteration: send, wait, end it; false when the tick is done.
@@ -106,7 +105,7 @@ class TickRunner {
   bool pending(int only) const;
   /// Whether some solver of `only` that is not silent has not answered.
   bool pending_voiced(int only) const;
-  /// The lateness rule (on_state) for a tick of tick_time_s in which every solver answered.
+  /// The lateness rule for a tick of tick_time_s in which every solver answered.
   void judge_lateness(double tick_time_s);
 
   Coordinator& coordinator_;
@@ -115,13 +114,9 @@ class TickRunner {
   Deadlines deadlines_;
   Output output_;
   const control::TickRecord* record_ = nullptr;
-  std::int64_t last_tick_ = -1, ticks_ = 0, fallbacks_ = 0, resends_ = 0, late_ticks_ = 0;
-  bool missing_this_tick_ = false;  ///< some iteration of the tick lacked an answer
-  std::vector<double> judged_;      ///< ring of the tick times (s) of the last kLateWindow s
-  std::size_t judged_next_ = 0, judged_count_ = 0;
-  double judged_sum_ = 0;
-  double told_late_at_ = -1;  ///< s, sim time of the last "late" health line
-  int late_since_told_ = 0;
+  std::int64_t last_tick_ = -1, ticks_ = 0, fallbacks_ = 0, resends_ = 0;
+  bool missing_this_tick_ = false;    ///< some iteration of the tick lacked an answer
+  std::optional<Lateness> lateness_;  ///< realtime only (deadlines().period > 0)
 };
 
 }  // namespace concord::coordinator

@@ -15,3 +15,15 @@ concord_add_test(test_tick_lateness SOURCES test_tick_lateness.cpp LIBS concord_
 concord_add_test(test_triangular_spiral SOURCES test_triangular_spiral.cpp LIBS concord_admm
                  LABELS unit)
 concord_add_test(test_two_foot_gait SOURCES test_two_foot_gait.cpp LIBS concord_admm LABELS unit)
+# The tick's fault rules (coordinator/fault_rules/), one test each (docs/faults.md).
+concord_add_test(test_silent_solver SOURCES test_silent_solver.cpp LIBS concord_fault_rules
+                 LABELS unit)
+concord_add_test(test_probation SOURCES test_probation.cpp LIBS concord_fault_rules LABELS unit)
+concord_add_test(test_plan_hold SOURCES test_plan_hold.cpp LIBS concord_fault_rules LABELS unit)
+concord_add_test(test_loss_share SOURCES test_loss_share.cpp LIBS concord_fault_rules LABELS unit)
+concord_add_test(test_lateness_rule SOURCES test_lateness_rule.cpp LIBS concord_fault_rules
+                 LABELS unit)
+concord_add_test(test_safe_stop SOURCES test_safe_stop.cpp LIBS concord_fault_rules LABELS unit)
+concord_add_test(test_first_tick SOURCES test_first_tick.cpp LIBS concord_fault_rules LABELS unit)
+concord_add_test(test_line_throttle SOURCES test_line_throttle.cpp LIBS concord_fault_rules
+                 LABELS unit)
