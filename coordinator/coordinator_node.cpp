@@ -7,7 +7,7 @@
 #include "common/clock/clock.hpp"
 #include "common/messages/translate.hpp"
 #include "concord/lcm/channels.hpp"
-#include "concord/lcm/decode.hpp"
+#include "concord/lcm/receive.hpp"
 
 namespace concord::coordinator {
 
@@ -44,20 +44,19 @@ CoordinatorNode::~CoordinatorNode() {
 void CoordinatorNode::on_state(const lcm::ReceiveBuffer* rbuf, const std::string&) {
   // Checked as it arrives, so that only a usable state replaces the one waiting: only the newest
   // matters, but a hostile or stale message must not push a real one out.
-  if (auto err = lcmutil::decode(rbuf->data, static_cast<int>(rbuf->data_size), incoming_)) {
-    filter_.reject(channels::ROBOT_STATE, *err);
-    return;
-  }
   const int nj = coordinator_.robot().num_joints();
   const int nf = static_cast<int>(coordinator_.scenario().config.robot.feet.size());
-  const auto verdict = filter_.check(channels::ROBOT_STATE, incoming_, nj, nf);
-  if (verdict == lcmutil::Verdict::kInvalid && output_.event && ++told_invalid_states_ <= 10) {
-    output_.event("dropped a robot state: " + filter_.counts(channels::ROBOT_STATE).last_error);
+  const lcmutil::Receipt r = lcmutil::receive(filter_, channels::ROBOT_STATE, rbuf->data,
+                                              rbuf->data_size, incoming_, nj, nf);
+  if (r.ok()) {
+    std::swap(state_msg_, incoming_);
+    state_pending_ = true;
+  } else if (r.verdict == lcmutil::Verdict::kForeign) {
+    tell_foreign("robot state", channels::ROBOT_STATE);
+  } else if (r.verdict == lcmutil::Verdict::kInvalid && !r.undecodable && output_.event &&
+             lcmutil::Throttle{10, 0}.tells(++told_invalid_states_)) {
+    output_.event("dropped a robot state: " + r.error);
   }
-  if (verdict == lcmutil::Verdict::kForeign) tell_foreign("robot state", channels::ROBOT_STATE);
-  if (verdict != lcmutil::Verdict::kOk) return;
-  std::swap(state_msg_, incoming_);
-  state_pending_ = true;
 }
 
 void CoordinatorNode::on_answer(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
@@ -68,21 +67,17 @@ void CoordinatorNode::on_answer(const lcm::ReceiveBuffer* rbuf, const std::strin
 
 void CoordinatorNode::on_motion_command(const lcm::ReceiveBuffer* rbuf,
                                         const std::string& channel) {
-  if (auto err = lcmutil::decode(rbuf->data, static_cast<int>(rbuf->data_size), motion_msg_)) {
-    filter_.reject(channel, *err);
+  const lcmutil::Receipt r =
+      lcmutil::receive(filter_, channel, rbuf->data, rbuf->data_size, motion_msg_);
+  if (r.undecodable) return;
+  if (r.verdict == lcmutil::Verdict::kForeign) {
+    tell_foreign("motion command", channel);
     return;
   }
-  switch (filter_.check(channel, motion_msg_)) {
-    case lcmutil::Verdict::kOk:
-      break;
-    case lcmutil::Verdict::kForeign:
-      tell_foreign("motion command", channel);
-      return;
-    case lcmutil::Verdict::kStale:
-    case lcmutil::Verdict::kInvalid:
-      if (output_.event)
-        output_.event("dropped a motion command: " + filter_.counts(channel).last_error);
-      return;
+  if (!r.ok()) {
+    if (output_.event)
+      output_.event("dropped a motion command: " + filter_.counts(channel).last_error);
+    return;
   }
   control::MotionCommand c;
   messages::from_message(motion_msg_, c);
@@ -93,11 +88,11 @@ bool CoordinatorNode::stopping() const { return stop_ && stop_->load(); }
 
 void CoordinatorNode::tell_foreign(const std::string& what, const std::string& channel) {
   const std::uint64_t n = filter_.total_foreign();
-  if (!output_.event || (n > 10 && n % 100 != 0)) return;
+  if (!output_.event || !kDropLines.tells(n)) return;
   output_.event("dropped a " + what + " of another run on " + channel + " (run id " +
                 std::to_string(filter_.counts(channel).last_foreign_run_id) + ", this run's " +
                 std::to_string(run_id_) + ") [" + std::to_string(n) + " of another run so far" +
-                (n == 10 ? "; from now on every 100th is told" : "") + "]");
+                (kDropLines.last_one_by_one(n) ? "; from now on every 100th is told" : "") + "]");
 }
 
 void CoordinatorNode::send(int i, const control::AdmmIterate& iterate) {
@@ -116,22 +111,19 @@ void CoordinatorNode::receive(double max_wait_s) {
 
 void CoordinatorNode::take_answers() {
   for (const auto& [channel, bytes] : answer_queue_) {
-    if (auto err = lcmutil::decode(bytes.data(), static_cast<int>(bytes.size()), answer_msg_)) {
-      filter_.reject(channel, *err);
-      continue;
-    }
-    const auto verdict = filter_.check(channel, answer_msg_);
-    if (verdict == lcmutil::Verdict::kForeign) {
+    const lcmutil::Receipt r =
+        lcmutil::receive(filter_, channel, bytes.data(), bytes.size(), answer_msg_);
+    if (r.undecodable) continue;
+    if (r.verdict == lcmutil::Verdict::kForeign) {
       tell_foreign("solver answer", channel);
       continue;
     }
-    if (verdict != lcmutil::Verdict::kOk) {
+    if (!r.ok()) {
       // Told for the first ones and every 100th: a flood must not flood the log.
       const std::uint64_t n = filter_.total_dropped();
-      if (output_.event && verdict == lcmutil::Verdict::kInvalid && (n <= 10 || n % 100 == 0))
-        output_.event("dropped an invalid message on " + channel + ": " +
-                      filter_.counts(channel).last_error + " [" + std::to_string(n) +
-                      " dropped so far]");
+      if (output_.event && r.verdict == lcmutil::Verdict::kInvalid && kDropLines.tells(n))
+        output_.event("dropped an invalid message on " + channel + ": " + r.error + " [" +
+                      std::to_string(n) + " dropped so far]");
       continue;
     }
     messages::from_message(answer_msg_, answer_);

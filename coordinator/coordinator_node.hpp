@@ -26,6 +26,7 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include "concord/lcm/message_filter.hpp"
+#include "concord/lcm/receive.hpp"
 #include "coordinator/tick_runner.hpp"
 
 namespace concord::coordinator {
@@ -87,9 +88,10 @@ class CoordinatorNode : private SolverLink {
   lcmutil::MessageFilter filter_;
   std::vector<lcm::Subscription*> subscriptions_;
   std::vector<std::string> iterate_channels_;
-  concord::robot_state_t incoming_;  ///< decoded and checked on arrival
-  bool state_pending_ = false;       ///< state_msg_ holds a usable state not yet handled
-  int told_invalid_states_ = 0;
+  concord::robot_state_t incoming_;        ///< decoded and checked on arrival
+  bool state_pending_ = false;             ///< state_msg_ holds a usable state not yet handled
+  std::uint64_t told_invalid_states_ = 0;  ///< invalid robot states told (the first 10 only)
+  static constexpr lcmutil::Throttle kDropLines{};  ///< the first 10, then every 100th
   std::vector<std::pair<std::string, std::string>> answer_queue_;  ///< channel, bytes
   // Outgoing and incoming messages, kept so that their arrays keep their capacity.
   std::vector<concord::admm_iterate_t> iterate_msgs_;

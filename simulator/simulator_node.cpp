@@ -12,7 +12,7 @@
 #include <concord/sim_control_t.hpp>
 
 #include "concord/lcm/channels.hpp"
-#include "concord/lcm/decode.hpp"
+#include "concord/lcm/receive.hpp"
 #include "concord/lcm/validate.hpp"
 #include "common/clock/clock.hpp"
 #include "common/messages/translate.hpp"
@@ -57,19 +57,15 @@ double SimulatorNode::clock_now() const {
 
 void SimulatorNode::on_command(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
   concord::joint_command_t msg;
-  if (auto error = lcmutil::decode(rbuf->data, static_cast<int>(rbuf->data_size), msg)) {
-    filter_.reject(channel, *error);
-    core_.drop(Drop::kInvalid, *error);
-    return;
-  }
-  const std::optional<std::int64_t> last = filter_.counts(channel).last_seq;
-  switch (filter_.check(channel, msg, core_.num_joints())) {
+  const lcmutil::Receipt r =
+      lcmutil::receive(filter_, channel, rbuf->data, rbuf->data_size, msg, core_.num_joints());
+  switch (r.verdict) {
     case lcmutil::Verdict::kInvalid:
-      core_.drop(Drop::kInvalid, filter_.counts(channel).last_error);
+      core_.drop(Drop::kInvalid, r.error);
       return;
     case lcmutil::Verdict::kStale:
       core_.drop(Drop::kStale, "seq " + std::to_string(msg.seq) + " after seq " +
-                                   std::to_string(last.value_or(-1)));
+                                   std::to_string(r.last_seq.value_or(-1)));
       return;
     case lcmutil::Verdict::kForeign:
       core_.drop(Drop::kForeign, "run id " + std::to_string(msg.run_id) + ", this run's " +
@@ -95,19 +91,14 @@ void SimulatorNode::on_command(const lcm::ReceiveBuffer* rbuf, const std::string
 
 void SimulatorNode::on_control(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
   concord::sim_control_t msg;
-  if (auto error = lcmutil::decode(rbuf->data, static_cast<int>(rbuf->data_size), msg)) {
-    filter_.reject(channel, *error);
-    core_.drop_control(*error);
-    return;
-  }
-  const std::optional<std::int64_t> last = filter_.counts(channel).last_seq;
-  switch (filter_.check(channel, msg)) {
+  const lcmutil::Receipt r = lcmutil::receive(filter_, channel, rbuf->data, rbuf->data_size, msg);
+  switch (r.verdict) {
     case lcmutil::Verdict::kInvalid:
-      core_.drop_control(filter_.counts(channel).last_error);
+      core_.drop_control(r.error);
       return;
     case lcmutil::Verdict::kStale:
       core_.drop_control("stale: seq " + std::to_string(msg.seq) + " after seq " +
-                         std::to_string(last.value_or(-1)));
+                         std::to_string(r.last_seq.value_or(-1)));
       return;
     case lcmutil::Verdict::kForeign:
       core_.drop_control("foreign: run id " + std::to_string(msg.run_id) + ", this run's " +

@@ -3,7 +3,7 @@
 #include "common/clock/clock.hpp"
 #include "common/messages/translate.hpp"
 #include "concord/lcm/channels.hpp"
-#include "concord/lcm/decode.hpp"
+#include "concord/lcm/receive.hpp"
 
 namespace concord::solver {
 
@@ -30,18 +30,20 @@ void SolverNode::on_iterate(const lcm::ReceiveBuffer* rbuf, const std::string&) 
   // messages must not flood the log).
   auto dropped = [&](const std::string& line) {
     const std::uint64_t n = filter_.total_dropped();
-    if (n <= kToldDrops || n % 100 == 0)
-      event(line + (n == kToldDrops ? " (from now on every 100th drop is told)" : "") + " [" +
-            std::to_string(n) + " dropped so far]");
+    if (kDropLines.tells(n))
+      event(line +
+            (kDropLines.last_one_by_one(n) ? " (from now on every 100th drop is told)" : "") +
+            " [" + std::to_string(n) + " dropped so far]");
   };
-  if (auto err = lcmutil::decode(rbuf->data, static_cast<int>(rbuf->data_size), in_msg_)) {
-    filter_.reject(in_channel_, *err);
-    dropped("dropped an undecodable iterate: " + *err);
+  const int stages = core_.problem().num_stages() + 1;
+  const lcmutil::Receipt r =
+      lcmutil::receive(filter_, in_channel_, rbuf->data, rbuf->data_size, in_msg_, stages,
+                       core_.robot_nq(), core_.robot_nv(), core_.robot_feet());
+  if (r.undecodable) {
+    dropped("dropped an undecodable iterate: " + r.error);
     return;
   }
-  const int stages = core_.problem().num_stages() + 1;
-  const auto verdict = filter_.check(in_channel_, in_msg_, stages, core_.robot_nq(),
-                                     core_.robot_nv(), core_.robot_feet());
+  const lcmutil::Verdict verdict = r.verdict;
   if (verdict == lcmutil::Verdict::kForeign) {
     dropped("dropped an iterate of another run (seq " + std::to_string(in_msg_.seq) + ", run id " +
             std::to_string(in_msg_.run_id) + ", this run's " + std::to_string(run_id_) + ")");

@@ -16,6 +16,7 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include "concord/lcm/message_filter.hpp"
+#include "concord/lcm/receive.hpp"
 #include "solver/solver_core.hpp"
 
 namespace concord::solver {
@@ -49,7 +50,7 @@ class SolverNode {
   SolverCore& core_;
   Output events_;
   const std::int64_t run_id_;
-  static constexpr std::uint64_t kToldDrops = 10;  ///< drops told one by one
+  static constexpr lcmutil::Throttle kDropLines{};  ///< the first 10 drops, then every 100th
   std::string in_channel_, out_channel_;
   lcm::Subscription* subscription_ = nullptr;
   lcmutil::MessageFilter filter_;
