@@ -1,37 +1,33 @@
 // concord_log_report: the timing and tracking report of one run, read offline from its lcm-logger
 // log (issue 6): report.txt, and the CSV files tools/plot_run.py draws (docs/running.md).
 
-#include <exception>
-#include <stdexcept>
 #include <iostream>
 #include <string>
 
-#include "analysis/log_reader.hpp"
 #include "analysis/run_report.hpp"
 #include "common/cli/cli.hpp"
 #include "common/control/fall.hpp"
 
 int main(int argc, char** argv) {
-  std::string path, out_dir, config_path;
-  double mpc_rate = 0;
+  concord::analysis::ReportCommand c;
   std::int64_t run_id = 0;
-  std::string fall_rule = concord::control::to_string({});
+  c.fall_rule = concord::control::to_string({});
   concord::cli::Parser cli("concord_log_report",
                            "LOG --out DIR [--mpc-rate HZ] [--config FILE] [--run-id N]",
                            concord::analysis::kReportFiles);
-  cli.positional("LOG", path, "the lcm-logger log")
-      .option("--out", out_dir, "DIR", "where to write (required)")
-      .option("--mpc-rate", mpc_rate, "HZ",
+  cli.positional("LOG", c.log_path, "the lcm-logger log")
+      .option("--out", c.out_dir, "DIR", "where to write (required)")
+      .option("--mpc-rate", c.mpc_rate, "HZ",
               "the MPC rate whose period is the tick budget (default: from the log,\n"
               "the median sim-time step between MPC ticks; 100 Hz under 2 ticks)")
-      .option("--config", config_path, "FILE",
+      .option("--config", c.config_path, "FILE",
               "the run's robot config (e.g. config/aliengo_z1.yaml): with an end-effector\n"
               "frame, the distance of that frame (in the trunk frame) to its target per\n"
               "robot state, reported after the stand phase (from the first tick whose\n"
               "forward velocity reference is not zero; every state if none is); and each\n"
               "triangular spiral, in the world frame against its definition; and a\n"
               "two-foot walk by DESIGN.md section 8's definitions")
-      .option("--fall-rule", fall_rule, "H,ROLL,PITCH", concord::control::fall_rule_help())
+      .option("--fall-rule", c.fall_rule, "H,ROLL,PITCH", concord::control::fall_rule_help())
       .option("--run-id", run_id, "N",
               "keep the messages of run N only (default: RUN_DIR/run_id beside the log,\n"
               "else the run id of its first robot state); other runs' are left out")
@@ -41,29 +37,7 @@ int main(int argc, char** argv) {
           "2 bad usage.");
   int code = 0;
   if (!concord::cli::parse_or_exit(cli, argc, argv, code)) return code;
-  concord::control::FallRule fall;
-  try {
-    fall = concord::control::parse_fall_rule(fall_rule);
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "concord_log_report: --fall-rule: " << e.what() << "\n";
-    return 2;
-  }
-  if (cli.given("--mpc-rate") && !(mpc_rate > 0)) {
-    std::cerr << "concord_log_report: --mpc-rate " << mpc_rate << ": must be a rate in Hz > 0\n";
-    return 2;
-  }
-
-  try {
-    concord::analysis::LoadOptions options;
-    options.keep_iterates = true;  // the stage-0 references
-    if (cli.given("--run-id")) options.run_id = run_id;
-    concord::analysis::EndEffector ee(config_path);  // before the log: a bad config fails fast
-    concord::analysis::FeetKinematics feet(config_path);
-    const concord::analysis::RunLog run = concord::analysis::load_run(path, options);
-    concord::analysis::RunReport(run, mpc_rate, ee, feet, fall).write_files(out_dir);
-  } catch (const std::exception& e) {
-    std::cerr << "concord_log_report: " << e.what() << "\n";
-    return 1;
-  }
-  return 0;
+  c.mpc_rate_given = cli.given("--mpc-rate");
+  if (cli.given("--run-id")) c.run_id = run_id;
+  return concord::analysis::run_report(c, std::cerr);
 }

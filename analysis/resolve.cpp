@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <fstream>
 #include <map>
 #include <ostream>
 #include <set>
@@ -645,6 +646,29 @@ void write_csv(std::ostream& out, const ResolveReport& r) {
                   t.iterates_compared, t.answers_identical, t.answers_compared,
                   t.log_repeated_calls, t.repeated_calls);
     out << line;
+  }
+}
+
+int run_resolve(const ResolveCommand& c, std::ostream& out, std::ostream& err) {
+  try {
+    const config::Scenario sc =
+        config::load_scenario(config::scenario_file(c.scenario, c.scenario_dir));
+    LoadOptions load{true, true, c.run_id};
+    const RunLog log = load_run(c.log_path, load);
+    ResolveOptions options = c.options;
+    if (!c.quiet) options.progress = print_progress;
+    const ResolveReport report = resolve_log(log, sc, options);
+    print_report(out, report);
+    if (!c.csv_path.empty()) {
+      std::ofstream csv(c.csv_path);
+      if (csv) write_csv(csv, report);
+      if (!csv) throw std::runtime_error("cannot write " + c.csv_path);
+      out << "csv         " << c.csv_path << " (" << report.ticks.size() << " ticks)\n";
+    }
+    return c.tolerance >= 0 && !within_tolerance(out, report, c.tolerance) ? 3 : 0;
+  } catch (const std::exception& e) {
+    err << "concord_resolve: " << e.what() << "\n";
+    return dynamic_cast<const std::invalid_argument*>(&e) ? 2 : 1;  // no such scenario: usage
   }
 }
 

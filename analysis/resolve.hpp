@@ -13,6 +13,7 @@
 #include <functional>
 #include <iosfwd>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -209,5 +210,22 @@ bool within_tolerance(std::ostream& out, const ResolveReport& report, double tol
 void print_report(std::ostream& out, const ResolveReport& report);
 /// One line per tick, with a header line.
 void write_csv(std::ostream& out, const ResolveReport& report);
+
+/// What concord_resolve does once its command line is read.
+struct ResolveCommand {
+  std::string log_path;
+  std::string scenario;                ///< NAME (in scenario_dir) or a file
+  std::string scenario_dir;            ///< config/scenarios
+  std::string csv_path;                ///< empty: no CSV
+  std::optional<std::int64_t> run_id;  ///< keep this run's messages (default: the log's run)
+  double tolerance = -1;               ///< N m; < 0: not checked
+  bool quiet = false;                  ///< no progress lines
+  ResolveOptions options;
+};
+
+/// Loads the scenario and the log, re-solves, prints the report (and writes the CSV, and checks
+/// the tolerance) on out, an error on err. Returns the exit status: 0 done, 1 the log or the
+/// scenario cannot be used, 2 no such scenario, 3 the tolerance exceeded.
+int run_resolve(const ResolveCommand& command, std::ostream& out, std::ostream& err);
 
 }  // namespace concord::analysis

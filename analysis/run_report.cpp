@@ -16,6 +16,7 @@
 #include "analysis/statistics.hpp"
 #include "analysis/text.hpp"
 #include "common/config/config.hpp"
+#include "common/control/fall.hpp"
 #include "concord/lcm/validate.hpp"
 
 namespace concord::analysis {
@@ -787,6 +788,33 @@ void RunReport::write_files(const std::string& dir) const {
     add_to_json_file(summary_json, spiral_json_lines(spirals_, summarize(run_, fall_).falls),
                      "end_effector_spiral");
   }
+}
+
+int run_report(const ReportCommand& c, std::ostream& err) {
+  control::FallRule fall;
+  try {
+    fall = control::parse_fall_rule(c.fall_rule);
+  } catch (const std::invalid_argument& e) {
+    err << "concord_log_report: --fall-rule: " << e.what() << "\n";
+    return 2;
+  }
+  if (c.mpc_rate_given && !(c.mpc_rate > 0)) {
+    err << "concord_log_report: --mpc-rate " << c.mpc_rate << ": must be a rate in Hz > 0\n";
+    return 2;
+  }
+  try {
+    LoadOptions options;
+    options.keep_iterates = true;  // the stage-0 references
+    options.run_id = c.run_id;
+    EndEffector ee(c.config_path);  // before the log: a bad config fails fast
+    FeetKinematics feet(c.config_path);
+    const RunLog run = load_run(c.log_path, options);
+    RunReport(run, c.mpc_rate, ee, feet, fall).write_files(c.out_dir);
+  } catch (const std::exception& e) {
+    err << "concord_log_report: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
 }
 
 }  // namespace concord::analysis

@@ -10,6 +10,7 @@
 #include <iosfwd>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -178,5 +179,20 @@ class RunReport {
   // A two-foot walk (two_foot_walk.hpp), by DESIGN.md section 8's definitions.
   TwoFootScore two_foot_;
 };
+
+/// What concord_log_report does once its command line is read.
+struct ReportCommand {
+  std::string log_path, out_dir;
+  std::string config_path;             ///< the run's robot config ("": none)
+  double mpc_rate = 0;                 ///< Hz; 0: from the log
+  bool mpc_rate_given = false;         ///< then it must be > 0
+  std::string fall_rule;               ///< H,ROLL,PITCH (control::parse_fall_rule)
+  std::optional<std::int64_t> run_id;  ///< keep this run's messages (default: the log's run)
+};
+
+/// Checks the fall rule and the rate, reads the log and writes the report files into out_dir;
+/// errors on err. Returns the exit status: 0 written, 1 the log cannot be read or out_dir cannot
+/// be written, 2 a bad fall rule or rate.
+int run_report(const ReportCommand& command, std::ostream& err);
 
 }  // namespace concord::analysis

@@ -16,11 +16,11 @@ target_link_libraries(concord_admm PUBLIC concord_fault_rules concord_control co
                       concord_config concord_clock)
 concord_warnings(concord_admm)
 
-add_library(concord_coordinator_node coordinator_node.cpp)
+add_library(concord_coordinator_node coordinator_node.cpp coordinator_process.cpp)
 target_link_libraries(concord_coordinator_node PUBLIC concord_admm concord_messages
-                      concord::lcm_util concord::lcm)
+                      concord::lcm_util concord::lcm concord_cli)
 concord_warnings(concord_coordinator_node)
 
 add_executable(concord_coordinator coordinator_main.cpp)
-target_link_libraries(concord_coordinator PRIVATE concord_coordinator_node concord_cli)
+target_link_libraries(concord_coordinator PRIVATE concord_coordinator_node)
 concord_warnings(concord_coordinator)

@@ -29,16 +29,17 @@ else()
   target_sources(concord_ocp PRIVATE lean_ipopt_unavailable.cpp)
 endif()
 
-add_library(concord_solver_node solver_node.cpp)
-target_link_libraries(concord_solver_node PUBLIC concord_ocp concord_messages concord::lcm_util
-                      concord::lcm PRIVATE concord_clock)
-concord_warnings(concord_solver_node)
-
 # The solver options of the command lines (concord_solver, concord_closed_loop).
 add_library(concord_solver_cli solver_cli.cpp)
 target_link_libraries(concord_solver_cli PUBLIC concord_ocp concord_cli)
 concord_warnings(concord_solver_cli)
 
+# The LCM wiring (solver_node) and the process without its main (solver_process).
+add_library(concord_solver_node solver_node.cpp solver_process.cpp)
+target_link_libraries(concord_solver_node PUBLIC concord_ocp concord_messages concord::lcm_util
+                      concord::lcm concord_solver_cli PRIVATE concord_clock)
+concord_warnings(concord_solver_node)
+
 add_executable(concord_solver solver_main.cpp)
-target_link_libraries(concord_solver PRIVATE concord_solver_node concord_solver_cli concord_cli)
+target_link_libraries(concord_solver PRIVATE concord_solver_node)
 concord_warnings(concord_solver)

@@ -200,24 +200,23 @@ command -v setsid >/dev/null || {
   exit 2
 }
 
-if ! solver_list=$("$coordinator_exe" --scenario "$scenario_file" --list-solvers 2>&1); then
+# What the launch needs of the scenario, answered in one place: concord_coordinator --print-scenario
+# prints one "key value" line each (solvers, config, duration, rate, fall_rule).
+if ! facts=$("$coordinator_exe" --scenario "$scenario_file" --print-scenario 2>&1); then
   echo "$me: cannot read the scenario $scenario_file:" >&2
-  echo "$solver_list" >&2
+  echo "$facts" >&2
   exit 2
 fi
-mapfile -t solvers < <(printf '%s\n' "$solver_list" | sed '/^[[:space:]]*$/d')
+fact() { printf '%s\n' "$facts" | sed -n "s/^$1 //p"; }
+read -ra solvers <<<"$(fact solvers)"
 ((${#solvers[@]} > 0)) || {
   echo "$me: the scenario $scenario_file names no solver" >&2
   exit 2
 }
-if ! config_file=$("$coordinator_exe" --scenario "$scenario_file" --print-config 2>&1); then
-  echo "$me: cannot read the scenario $scenario_file:" >&2
-  echo "$config_file" >&2
-  exit 2
-fi
-[[ -n $duration ]] || duration=$("$coordinator_exe" --scenario "$scenario_file" --print-duration)
-rate=$("$coordinator_exe" --scenario "$scenario_file" --print-rate) # the simulator's control rate
-fall_rule=$("$coordinator_exe" --scenario "$scenario_file" --print-fall-rule) # what counts as a fall
+config_file=$(fact config)
+[[ -n $duration ]] || duration=$(fact duration)
+rate=$(fact rate)           # the simulator's control rate
+fall_rule=$(fact fall_rule) # what counts as a fall
 # Every process checks what it will load (scenario, config, URDF, MJCF, each subsystem's OCP) before
 # anything starts: a bad file is one line and exit 2, not a process dying after the others started.
 precheck() {

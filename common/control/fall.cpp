@@ -65,7 +65,7 @@ std::string fall_rule_help() {
          "a link on the floor (default " +
          to_string(FallRule{}) +
          ", docs/conventions.md's; a scenario's own:\n"
-         "concord_coordinator --scenario S --print-fall-rule)";
+         "concord_coordinator --scenario S --print-scenario, fall_rule)";
 }
 
 std::string to_string(const FallRule& rule) {

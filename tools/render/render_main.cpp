@@ -1,10 +1,5 @@
-// concord_render: a run's pictures from its lcm-logger log (docs/running.md, "Pictures").
-//
-//   concord_render LOG [--config FILE] [--out DIR] [--count N | --times T1,T2,...] [...]
-//
-// Exit status: 0 written, 1 the log, model or an output failed, 2 bad usage, 3 no OpenGL context.
-
-#include <cstdio>
+// concord_render: a run's pictures from its lcm-logger log (docs/running.md, "Pictures"; see
+// --help). Thin main: the rendering and the option checks are in render_run.
 #include <iostream>
 #include <string>
 
@@ -53,24 +48,10 @@ int main(int argc, char** argv) {
       .epilog(
           "Exit status: 0 written, 1 the log, the model or an output failed, 2 bad usage,\n"
           "3 no OpenGL context (no display, GLFW failing).");
-  int code = 0;
-  if (!concord::cli::parse_or_exit(cli, argc, argv, code)) return code;
-  try {
-    if (o.log.empty() && !o.check) throw std::invalid_argument("no LOG given");
-    if (cli.given("--times")) o.times = concord::render::parse_times(times);
-    if (cli.given("--times") && cli.given("--count"))
-      throw std::invalid_argument("give --count or --times, not both");
-    if (o.count < 1 || o.count > 100) throw std::invalid_argument("--count: 1 .. 100");
-    if (o.width < 16 || o.width > 8192 || o.height < 16 || o.height > 8192)
-      throw std::invalid_argument("--width, --height: 16 .. 8192 pixels");
-    if (!(o.fps > 0 && o.fps <= 240)) throw std::invalid_argument("--fps: 0 < fps <= 240");
-    if (!(o.speed > 0)) throw std::invalid_argument("--speed: must be > 0");
-    if (cli.given("--distance") && !(o.distance > 0))
-      throw std::invalid_argument("--distance: must be > 0");
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "concord_render: " << e.what() << " (see --help)\n";
+  if (int code = 0; !concord::cli::parse_or_exit(cli, argc, argv, code)) return code;
+  if (!concord::render::check_options(o, cli.given("--times") ? &times : nullptr,
+                                      cli.given("--count"), cli.given("--distance"), std::cerr))
     return 2;
-  }
   o.video = !no_video;
   o.paths = !no_paths;
   return concord::render::render_run(o, concord::cli::line_printer(stdout, "concord_render"));

@@ -342,7 +342,31 @@ class RenderJob {
   const std::function<void(const std::string&)>& say_;
 };
 
+void check_or_throw(RenderOptions& o, const std::string* times_text, bool count_given,
+                    bool distance_given) {
+  if (o.log.empty() && !o.check) throw std::invalid_argument("no LOG given");
+  if (times_text) o.times = parse_times(*times_text);
+  if (times_text && count_given) throw std::invalid_argument("give --count or --times, not both");
+  if (o.count < 1 || o.count > 100) throw std::invalid_argument("--count: 1 .. 100");
+  if (o.width < 16 || o.width > 8192 || o.height < 16 || o.height > 8192)
+    throw std::invalid_argument("--width, --height: 16 .. 8192 pixels");
+  if (!(o.fps > 0 && o.fps <= 240)) throw std::invalid_argument("--fps: 0 < fps <= 240");
+  if (!(o.speed > 0)) throw std::invalid_argument("--speed: must be > 0");
+  if (distance_given && !(o.distance > 0)) throw std::invalid_argument("--distance: must be > 0");
+}
+
 }  // namespace
+
+bool check_options(RenderOptions& o, const std::string* times_text, bool count_given,
+                   bool distance_given, std::ostream& err) {
+  try {
+    check_or_throw(o, times_text, count_given, distance_given);
+  } catch (const std::invalid_argument& e) {
+    err << "concord_render: " << e.what() << " (see --help)\n";
+    return false;
+  }
+  return true;
+}
 
 int render_run(const RenderOptions& options, const std::function<void(const std::string&)>& say) {
   try {

@@ -5,6 +5,7 @@
 // reference (blue) and path (green) are drawn in.
 
 #include <functional>
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,13 @@ struct RenderOptions {
 
 /// Parses "1.5,3,4.25" (s); throws std::invalid_argument naming the bad item.
 std::vector<double> parse_times(const std::string& text);
+
+/// Completes and checks the options of the command line: times_text (--times, when given) parsed
+/// into options.times. False, with "concord_render: <the option and why> (see --help)" on err,
+/// for a missing LOG, both --count and --times, or a value out of range (count 1 .. 100, width
+/// and height 16 .. 8192, 0 < fps <= 240, speed > 0, a given distance > 0).
+bool check_options(RenderOptions& options, const std::string* times_text, bool count_given,
+                   bool distance_given, std::ostream& err);
 
 /// Renders the pictures and writes them into the output directory: snapshot_<k>_t<time>.png
 /// (k = 1..), strip.png, video.mp4 (each file named on `say` as it is written, with progress).
