@@ -288,7 +288,12 @@ bool Coordinator::update_admm() {
 const control::TickRecord& Coordinator::finish_tick(double tick_time_s) {
   control::TickRecord& r = record_;
   if (!first_tick_.cold() && loss_.end_tick()) stop_safely("coordinator", loss_.why());
-  const bool nobody_answered = r.stop_reason == StopReason::kSolverTimeout;
+  // No solver answered at all in the tick: every one missed the first iteration (a missing answer
+  // ends the tick). Not "the tick ended on a timeout": that also holds when another solver
+  // answered, and then, unless a later solver in the list failed, the tick was taken for one
+  // nobody answered, repeated cold with the startup timeout and the held posture, and a solver
+  // without a plan never meant the safe stop.
+  const bool nobody_answered = iteration_ == 0 && r.missing_answers == num_solvers();
   first_tick_.end_tick(nobody_answered);
   r.iterations = iteration_;
   r.tick_time = tick_time_s;

@@ -32,6 +32,12 @@ bool PlanHold::command(double sim_time, const char* why, control::JointCommand& 
 
 std::string PlanHold::ran_out() const {
   char text[160];
+  if (plan_time_ < 0) {
+    std::snprintf(text, sizeof text,
+                  "%s has not answered usably since the start: it has no plan (plan_hold %.2f s)",
+                  name_.c_str(), hold_);
+    return text;
+  }
   std::snprintf(text, sizeof text,
                 "%s has not answered usably since t = %.3f s: its plan ran out (plan_hold %.2f s)",
                 name_.c_str(), plan_time_, hold_);

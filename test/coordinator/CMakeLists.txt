@@ -27,3 +27,5 @@ concord_add_test(test_safe_stop SOURCES test_safe_stop.cpp LIBS concord_fault_ru
 concord_add_test(test_first_tick SOURCES test_first_tick.cpp LIBS concord_fault_rules LABELS unit)
 concord_add_test(test_line_throttle SOURCES test_line_throttle.cpp LIBS concord_fault_rules
                  LABELS unit)
+concord_add_test(test_first_answers SOURCES test_first_answers.cpp LIBS concord_in_process
+                 LABELS component)

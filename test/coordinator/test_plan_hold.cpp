@@ -35,7 +35,7 @@ TEST(PlanHold, WithoutAPlanItCommandsNothing) {
   EXPECT_EQ(f.command.q_des[1], -1);
   EXPECT_TRUE(f.health.empty());
   EXPECT_EQ(rule.ran_out(),
-            "hind has not answered usably since t = -1.000 s: its plan ran out (plan_hold 0.05 s)");
+            "hind has not answered usably since the start: it has no plan (plan_hold 0.05 s)");
 }
 
 TEST(PlanHold, CommandsFromTheLastPlanForPlanHoldThenRunsOut) {
