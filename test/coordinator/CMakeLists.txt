@@ -29,3 +29,5 @@ concord_add_test(test_line_throttle SOURCES test_line_throttle.cpp LIBS concord_
                  LABELS unit)
 concord_add_test(test_first_answers SOURCES test_first_answers.cpp LIBS concord_in_process
                  LABELS component)
+concord_add_test(test_coordinator_process SOURCES test_coordinator_process.cpp
+                 LIBS concord_coordinator_node LABELS unit)

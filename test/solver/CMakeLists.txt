@@ -14,3 +14,5 @@ endif()
 concord_add_test(test_lean_ipopt SOURCES test_lean_ipopt.cpp LIBS concord_ocp)
 concord_add_test(test_ocp_swing_clearance SOURCES test_ocp_swing_clearance.cpp LIBS concord_ocp)
 concord_add_test(test_ocp_posture SOURCES test_ocp_posture.cpp LIBS concord_ocp)
+concord_add_test(test_solver_process SOURCES test_solver_process.cpp LIBS concord_solver_node
+                 LABELS unit)
