@@ -288,11 +288,9 @@ bool Coordinator::update_admm() {
 const control::TickRecord& Coordinator::finish_tick(double tick_time_s) {
   control::TickRecord& r = record_;
   if (!first_tick_.cold() && loss_.end_tick()) stop_safely("coordinator", loss_.why());
-  // No solver answered at all in the tick: every one missed the first iteration (a missing answer
-  // ends the tick). Not "the tick ended on a timeout": that also holds when another solver
-  // answered, and then, unless a later solver in the list failed, the tick was taken for one
-  // nobody answered, repeated cold with the startup timeout and the held posture, and a solver
-  // without a plan never meant the safe stop.
+  // No solver answered at all in the tick (every one missed its first iteration: a missing
+  // answer ends the tick). A tick that ended on a timeout while another solver answered is not
+  // one: the first tick is over, and a solver still without a plan means the safe stop.
   const bool nobody_answered = iteration_ == 0 && r.missing_answers == num_solvers();
   first_tick_.end_tick(nobody_answered);
   r.iterations = iteration_;
