@@ -53,10 +53,19 @@ include(ConcordIpoptAlgorithm)
 include(ConcordWarnings)
 include(ConcordLcmTypes)
 include(ConcordTesting)
+include(ConcordInstall)
 
-# Paths the programs and tests find the robot models and configs by (no absolute paths in the sources).
+# Paths the tests and benchmarks find the robot models and configs by (no absolute paths in the
+# sources). The programs find them in their data directory instead (common/paths: installed,
+# <prefix>/share/concord; in the build tree, build/share/concord, whose config and models are links
+# to the source's; or $CONCORD_DATA_DIR), so that an installed program never reads the source tree.
 set(CONCORD_MODELS_DIR ${PROJECT_SOURCE_DIR}/models)
 set(CONCORD_CONFIG_DIR ${PROJECT_SOURCE_DIR}/config)
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/share/concord)
+foreach(_data config models)
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${_data} ${PROJECT_BINARY_DIR}/share/concord/${_data}
+       SYMBOLIC)
+endforeach()
 
 add_subdirectory(lcmtypes)
 add_subdirectory(common)
@@ -67,6 +76,28 @@ add_subdirectory(in_process)
 add_subdirectory(analysis)
 add_subdirectory(teleop)
 add_subdirectory(tools)
+
+# cmake --install (docs/install.md): the programs, the launcher and the scripts it runs, models and
+# config; the libraries, headers and LCM types install themselves (concord_export,
+# concord_lcm_types).
+set(_programs concord_simulator concord_solver concord_coordinator concord_teleop
+              concord_log_summary concord_log_report concord_resolve concord_closed_loop
+              concord_model_info concord_delay_relay)
+if(TARGET concord_render)
+  list(APPEND _programs concord_render)
+endif()
+install(TARGETS ${_programs} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY config models DESTINATION ${CONCORD_INSTALL_DATADIR})
+install(PROGRAMS tools/launch.sh tools/plot_run.py tools/render.sh tools/replay.sh tools/lcm_spy.sh
+        DESTINATION ${CONCORD_INSTALL_DATADIR}/tools)
+# The launcher's bin/concord_launch, and tools/install_layout.sh, which tells the installed scripts
+# where the programs are (relative to themselves, so that the tree can be moved).
+configure_file(cmake/install_layout.sh.in cmake/install_layout.sh @ONLY)
+configure_file(cmake/concord_launch.in cmake/concord_launch @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/cmake/install_layout.sh
+        DESTINATION ${CONCORD_INSTALL_DATADIR}/tools)
+install(PROGRAMS ${PROJECT_BINARY_DIR}/cmake/concord_launch DESTINATION ${CMAKE_INSTALL_BINDIR})
+concord_install_package()
 
 if(CONCORD_BUILD_TESTS)
   enable_testing()

@@ -3,7 +3,7 @@
 # ${CMAKE_BINARY_DIR}/tools, where tools/launch.sh and the tests look for them.
 add_library(concord_analysis statistics.cpp log_reader.cpp run_summary.cpp run_report.cpp
             end_effector_spiral.cpp two_foot_walk.cpp)
-target_include_directories(concord_analysis PUBLIC ${PROJECT_SOURCE_DIR})
+concord_export(concord_analysis analysis)
 target_link_libraries(concord_analysis
   PUBLIC concord::lcmtypes concord::lcm_util concord::lcm concord_rbd
   PRIVATE concord_control concord_config)
@@ -25,8 +25,7 @@ target_link_libraries(concord_log_resolver PUBLIC concord_analysis concord_in_pr
 concord_warnings(concord_log_resolver)
 
 add_executable(concord_resolve resolve_main.cpp)
-target_link_libraries(concord_resolve PRIVATE concord_log_resolver concord_cli)
-target_compile_definitions(concord_resolve PRIVATE CONCORD_CONFIG_DIR="${CONCORD_CONFIG_DIR}")
+target_link_libraries(concord_resolve PRIVATE concord_log_resolver concord_cli concord_paths)
 concord_warnings(concord_resolve)
 
 set_target_properties(concord_log_summary concord_log_report concord_resolve PROPERTIES

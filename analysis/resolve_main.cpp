@@ -6,6 +6,7 @@
 
 #include "analysis/resolve.hpp"
 #include "common/cli/cli.hpp"
+#include "common/paths/data_dir.hpp"
 
 using namespace concord;
 
@@ -42,8 +43,7 @@ int main(int argc, char** argv) {
   options.select.answered_only = answered_only;
   options.repeat_logged_calls = !no_repeat;
   try {
-    const config::Scenario sc =
-        config::load_scenario(config::scenario_file(scenario, CONCORD_CONFIG_DIR "/scenarios"));
+    const config::Scenario sc = config::load_scenario(paths::scenario_file(scenario));
     analysis::LoadOptions load{true, true, std::nullopt};
     if (cl.given("--run-id")) load.run_id = run_id;
     const analysis::RunLog log = analysis::load_run(log_path, load);

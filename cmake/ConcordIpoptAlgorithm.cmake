@@ -16,7 +16,7 @@ set(CONCORD_HAVE_IPOPT_ALGORITHM OFF)
 
 # The installed library's version, three ways: pkg-config, its IpoptConfig.h, and Debian's source
 # version of the package (what tools/setup.sh fetched).
-get_target_property(_ipopt_incs PkgConfig::IPOPT INTERFACE_INCLUDE_DIRECTORIES)
+get_target_property(_ipopt_incs PkgConfig::CONCORD_IPOPT INTERFACE_INCLUDE_DIRECTORIES)
 find_file(_ipopt_config_h IpoptConfig.h PATHS ${_ipopt_incs} NO_DEFAULT_PATH NO_CACHE)
 set(_ipopt_config_version "")
 if(_ipopt_config_h)
@@ -60,10 +60,10 @@ else()
   if(EXISTS "${_dir}/debian_version")
     file(STRINGS "${_dir}/debian_version" _headers_debian LIMIT_COUNT 1)
   endif()
-  if(NOT _headers_version STREQUAL IPOPT_VERSION OR NOT _headers_version STREQUAL
+  if(NOT _headers_version STREQUAL CONCORD_IPOPT_VERSION OR NOT _headers_version STREQUAL
                                                      _ipopt_config_version)
     set(_why "the headers in ${_dir} are Ipopt ${_headers_version}, the installed library \
-${IPOPT_VERSION} (pkg-config), ${_ipopt_config_version} (IpoptConfig.h)")
+${CONCORD_IPOPT_VERSION} (pkg-config), ${_ipopt_config_version} (IpoptConfig.h)")
   elseif(_ipopt_debian_version AND NOT _headers_debian STREQUAL _ipopt_debian_version)
     set(_why "the headers in ${_dir} are of Debian's ${_headers_debian}, the installed package \
 is ${_ipopt_debian_version}")

@@ -10,6 +10,10 @@
 # of ALL, ${CMAKE_BINARY_DIR}/lcmtypes/<target>.jar with the Java classes of the types (for lcm-spy);
 # its path is the target property CONCORD_LCM_JAR, and the jar target is <target>_jar.
 #
+# cmake --install puts the headers into <includedir> (<includedir>/concord/robot_state_t.hpp, found
+# through the installed target's include directory), and the .lcm files and the jar into
+# <datadir>/concord/lcmtypes (CONCORD_INSTALL_DATADIR, cmake/ConcordInstall.cmake).
+#
 # LCM 1.3.1 pitfalls handled here: lcm-gen wants its output folder to exist, and it can print an error
 # and still exit 0, so every header (and Java source) expected from the struct declarations is deleted
 # before and checked after each run. C++ code is generated with --cpp-std c++11 so that `const` members
@@ -135,7 +139,11 @@ function(concord_lcm_types target)
   add_library(${target} INTERFACE)
   string(REGEX REPLACE "^concord_" "" _alias "${target}")
   add_library(concord::${_alias} ALIAS ${target})
-  target_include_directories(${target} SYSTEM INTERFACE "${_cpp_dir}")
+  target_include_directories(${target} SYSTEM INTERFACE "$<BUILD_INTERFACE:${_cpp_dir}>"
+                                                        "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
+  install(DIRECTORY "${_cpp_dir}/" DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}"
+          FILES_MATCHING PATTERN "*.hpp")
+  install(FILES ${_lcm_files} DESTINATION "${CONCORD_INSTALL_DATADIR}/lcmtypes")
   target_link_libraries(${target} INTERFACE concord::lcm)
   # Followed transitively: whatever links <target> waits for the headers.
   add_dependencies(${target} ${target}_generate)
@@ -170,6 +178,7 @@ function(concord_lcm_types target)
       VERBATIM)
     add_custom_target(${target}_jar ALL DEPENDS "${_jar}")
     set_target_properties(${target} PROPERTIES CONCORD_LCM_JAR "${_jar}")
+    install(FILES "${_jar}" DESTINATION "${CONCORD_INSTALL_DATADIR}/lcmtypes")
   else()
     message(STATUS "concord_lcm_types(${target}): no javac/jar found, so no Java types for lcm-spy")
   endif()

@@ -3,13 +3,14 @@
 # process (executable concord_coordinator, a thin main).
 add_library(concord_admm gait.cpp admm.cpp coordinator.cpp tick_runner.cpp command_follower.cpp
             plan_fallback.cpp)
-target_include_directories(concord_admm PUBLIC ${PROJECT_SOURCE_DIR})
+concord_export(concord_admm admm)
 target_link_libraries(concord_admm PUBLIC concord_control concord_rbd concord_config concord_clock)
 concord_warnings(concord_admm)
 
 add_library(concord_coordinator_node coordinator_node.cpp)
 target_link_libraries(concord_coordinator_node PUBLIC concord_admm concord_messages
                       concord::lcm_util concord::lcm)
+concord_export(concord_coordinator_node coordinator_node)
 concord_warnings(concord_coordinator_node)
 
 add_executable(concord_coordinator coordinator_main.cpp)

@@ -1,7 +1,7 @@
 # The MuJoCo plant (library), the simulator's logic without LCM (library), its LCM wiring and clocks
 # (library, testable on memq://) and the simulator process (thin main).
 add_library(concord_plant mujoco_plant.cpp)
-target_include_directories(concord_plant PUBLIC ${PROJECT_SOURCE_DIR})
+concord_export(concord_plant plant)
 target_link_libraries(concord_plant PUBLIC concord_control PRIVATE concord::mujoco)
 concord_warnings(concord_plant)
 
@@ -9,11 +9,13 @@ add_library(concord_simulator_core simulator_core.cpp command_line.cpp)
 target_link_libraries(concord_simulator_core PUBLIC concord_plant concord_control concord_config
                       concord::lcmtypes
                       PRIVATE concord_cli)
+concord_export(concord_simulator_core simulator_core)
 concord_warnings(concord_simulator_core)
 
 add_library(concord_simulator_node simulator_node.cpp)
 target_link_libraries(concord_simulator_node PUBLIC concord_simulator_core concord_messages
                       concord_clock concord::lcmtypes concord::lcm_util)
+concord_export(concord_simulator_node simulator_node)
 concord_warnings(concord_simulator_node)
 
 # The optional MuJoCo window: GLFW when found (cmake/ConcordDependencies.cmake), else a stub.

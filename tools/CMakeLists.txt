@@ -3,8 +3,8 @@ target_link_libraries(concord_model_info PRIVATE concord_rbd concord_cli)
 concord_warnings(concord_model_info)
 
 add_executable(concord_closed_loop closed_loop.cpp)
-target_link_libraries(concord_closed_loop PRIVATE concord_in_process concord_solver_cli concord_cli)
-target_compile_definitions(concord_closed_loop PRIVATE CONCORD_CONFIG_DIR="${CONCORD_CONFIG_DIR}")
+target_link_libraries(concord_closed_loop PRIVATE concord_in_process concord_solver_cli concord_cli
+                      concord_paths)
 concord_warnings(concord_closed_loop)
 
 # A network hop with latency between two namespaces (tools/two_hosts.sh).

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "common/cli/cli.hpp"
+#include "common/paths/data_dir.hpp"
 #include "solver/solver_cli.hpp"
 #include "common/control/fall.hpp"
 #include "common/rbd/algorithms.hpp"
@@ -33,8 +34,7 @@ int main(int argc, char** argv) {
   solver::add_solver_options(cl, options, "every solver's");
   if (int code = 0; !cli::parse_or_exit(cl, argc, argv, code)) return code;
   try {
-    const config::Scenario sc =
-        config::load_scenario(config::scenario_file(scenario, CONCORD_CONFIG_DIR "/scenarios"));
+    const config::Scenario sc = config::load_scenario(paths::scenario_file(scenario));
     in_process::InProcessController controller(sc, options);
     simulator::MujocoPlant plant(
         sc.config.robot.mjcf, controller.coordinator().robot().joint_names(), sc.config.robot.feet);

@@ -7,6 +7,15 @@ set -uo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 readonly root
 readonly build=${CONCORD_BUILD_DIR:-$root/build}
+# Installed (cmake --install, docs/install.md), this is <prefix>/share/concord/tools/launch.sh: the
+# programs are in <prefix>/bin (tools/install_layout.sh says where), runs go under the current
+# directory; CONCORD_BUILD_DIR still picks a build tree's.
+concord_bin_dir=
+[[ -z ${CONCORD_BUILD_DIR:-} && -f $root/tools/install_layout.sh ]] && source "$root/tools/install_layout.sh"
+readonly concord_bin_dir
+program() { # program FOLDER NAME: the build tree's FOLDER/NAME, or the installed NAME
+  if [[ -n $concord_bin_dir ]]; then echo "$concord_bin_dir/$2"; else echo "$build/$1/$2"; fi
+}
 readonly me=concord_launch
 readonly stop_timeout=5     # s between SIGTERM and SIGKILL
 readonly settle=0.5         # s after starting a stage, to catch processes that die at once
@@ -41,7 +50,7 @@ summary.json, the timing report (report.txt, CSVs) and its plots (PNGs).
                         Each launch also draws a random run id (written to the run directory's
                         run_id) that every process stamps on what it publishes: messages of
                         another run (a replayed log, another launch) are dropped as foreign
-  --log-dir DIR         where run directories are made (default: <repo>/runs)
+  --log-dir DIR         where run directories are made (default: <repo>/runs; installed: ./runs)
   --grace S             when the controller dies early (realtime) or commands the safe stop, keep
                         the simulator (in its safe stop) and the logger running S more simulated
                         seconds (default: 3)
@@ -63,7 +72,7 @@ summary.json, the timing report (report.txt, CSVs) and its plots (PNGs).
                         no display); off by default
   --help                this text
 
-Executables come from \$CONCORD_BUILD_DIR (default: <repo>/build).
+Executables come from \$CONCORD_BUILD_DIR (default: <repo>/build; installed: <prefix>/bin).
 Exit status: 0 run completed, 1 a process died early or the robot fell, 2 bad usage or missing
 executables, 3 the controller did not control (fewer than 90 % of the ticks got a command), 4 the
 run ended in the safe stop (the robot lowered onto its belly), 130 interrupted (Ctrl-C or SIGTERM).
@@ -85,6 +94,7 @@ duration= # the scenario's `duration` (10 s unless it says), read once the scena
 clock=lockstep
 url=${LCM_DEFAULT_URL:-}
 log_dir=$root/runs
+[[ -n $concord_bin_dir ]] && log_dir=$PWD/runs
 grace=3
 real_time_factor=1
 viewer=0
@@ -181,10 +191,10 @@ scenario_name=$(basename "$scenario_file")
 scenario_name=${scenario_name%.yaml}
 scenario_name=${scenario_name%.yml}
 
-simulator_exe=$build/simulator/concord_simulator
-solver_exe=$build/solver/concord_solver
-coordinator_exe=$build/coordinator/concord_coordinator
-summary_exe=$build/tools/concord_log_summary
+simulator_exe=$(program simulator concord_simulator)
+solver_exe=$(program solver concord_solver)
+coordinator_exe=$(program coordinator concord_coordinator)
+summary_exe=$(program tools concord_log_summary)
 for exe in "$simulator_exe" "$solver_exe" "$coordinator_exe" "$summary_exe"; do
   [[ -x $exe ]] || {
     echo "$me: $exe is missing: build first (tools/build.sh, or set CONCORD_BUILD_DIR)" >&2
@@ -576,7 +586,7 @@ fi
 
 # ---- report and plots (concord_log_report, tools/plot_run.py): warnings only, never the exit status
 if [[ -s $run_dir/lcm.log ]]; then
-  report_exe=$build/tools/concord_log_report
+  report_exe=$(program tools concord_log_report)
   if [[ ! -x $report_exe ]]; then
     warn "warning: $report_exe is missing: no report.txt nor plots (build it)"
   elif ! "$report_exe" "$run_dir/lcm.log" --out "$run_dir" --config "$config_file" --fall-rule "$fall_rule" >"$run_dir/report.log" 2>&1; then

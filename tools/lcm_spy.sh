@@ -23,7 +23,8 @@ how many it found. It runs in the foreground until its window is closed (or Ctrl
                    launch picks a port of its own and writes it there)
   --lcm-url URL    default: \$LCM_DEFAULT_URL, else udpm://239.255.76.67:7667?ttl=0
   --build-dir DIR  the build tree holding lcmtypes/concord_lcmtypes.jar
-                   (default: \$CONCORD_BUILD_DIR, else <repo>/build)
+                   (default: \$CONCORD_BUILD_DIR, else <repo>/build; installed:
+                   <prefix>/share/concord)
   --help           this text
 
 Needs an X display (\$DISPLAY; e.g. xvfb-run for a headless machine) and the Debian packages
@@ -48,6 +49,8 @@ die() {
 url=${LCM_DEFAULT_URL:-}
 [[ -n $url ]] || url='udpm://239.255.76.67:7667?ttl=0'
 build=${CONCORD_BUILD_DIR:-$root/build}
+# Installed (docs/install.md): <prefix>/share/concord/lcmtypes holds the .lcm files and the jar.
+[[ -z ${CONCORD_BUILD_DIR:-} && -f $root/tools/install_layout.sh ]] && build=$root
 while (($# > 0)); do
   opt=$1
   shift

@@ -13,6 +13,10 @@ set -uo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${CONCORD_BUILD_DIR:-$root/build}
 render=$build/tools/concord_render
+if [[ -z ${CONCORD_BUILD_DIR:-} && -f $root/tools/install_layout.sh ]]; then # installed: docs/install.md
+  source "$root/tools/install_layout.sh"
+  render=$concord_bin_dir/concord_render
+fi
 me=render.sh
 
 if [[ ${1:-} == --help || ${1:-} == -h || $# == 0 ]]; then

@@ -1,3 +1,3 @@
 # The clock helpers (header only).
 add_library(concord_clock INTERFACE)
-target_include_directories(concord_clock INTERFACE ${PROJECT_SOURCE_DIR})
+concord_export(concord_clock clock)

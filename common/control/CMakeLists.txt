@@ -2,6 +2,6 @@
 # command, stage references, a subsystem's iterate and answer, the fall rule, the end-effector
 # triangular spiral.
 add_library(concord_control fall.cpp triangular_spiral.cpp)
-target_include_directories(concord_control PUBLIC ${PROJECT_SOURCE_DIR})
+concord_export(concord_control control)
 target_link_libraries(concord_control PUBLIC Eigen3::Eigen)
 concord_warnings(concord_control)

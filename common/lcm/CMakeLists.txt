@@ -6,6 +6,6 @@ add_library(concord_lcm_util
   src/message_filter.cpp
   src/validate.cpp)
 add_library(concord::lcm_util ALIAS concord_lcm_util)
-target_include_directories(concord_lcm_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+concord_export(concord_lcm_util lcm_util INCLUDE_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(concord_lcm_util PUBLIC concord::lcmtypes concord::lcm PRIVATE concord_control)
 concord_warnings(concord_lcm_util)
