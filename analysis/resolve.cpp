@@ -1,5 +1,7 @@
 #include "analysis/resolve.hpp"
 
+#include "common/paths/data_dir.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -652,7 +654,7 @@ void write_csv(std::ostream& out, const ResolveReport& r) {
 int run_resolve(const ResolveCommand& c, std::ostream& out, std::ostream& err) {
   try {
     const config::Scenario sc =
-        config::load_scenario(config::scenario_file(c.scenario, c.scenario_dir));
+        config::load_scenario(paths::scenario_file(c.scenario));
     LoadOptions load{true, true, c.run_id};
     const RunLog log = load_run(c.log_path, load);
     ResolveOptions options = c.options;

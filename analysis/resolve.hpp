@@ -214,8 +214,7 @@ void write_csv(std::ostream& out, const ResolveReport& report);
 /// What concord_resolve does once its command line is read.
 struct ResolveCommand {
   std::string log_path;
-  std::string scenario;                ///< NAME (in scenario_dir) or a file
-  std::string scenario_dir;            ///< config/scenarios
+  std::string scenario;  ///< NAME (in the data directory's config/scenarios) or a file
   std::string csv_path;                ///< empty: no CSV
   std::optional<std::int64_t> run_id;  ///< keep this run's messages (default: the log's run)
   double tolerance = -1;               ///< N m; < 0: not checked

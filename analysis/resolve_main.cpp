@@ -10,7 +10,6 @@ using namespace concord;
 
 int main(int argc, char** argv) {
   analysis::ResolveCommand c;
-  c.scenario_dir = CONCORD_CONFIG_DIR "/scenarios";
   std::int64_t run_id = 0;
   bool answered_only = false, no_repeat = false;
   cli::Parser cl("concord_resolve", "LOG --scenario NAME|FILE [options]",

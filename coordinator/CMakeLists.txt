@@ -6,12 +6,12 @@
 add_library(concord_fault_rules plan_fallback.cpp fault_rules/silent_solver.cpp
             fault_rules/probation.cpp fault_rules/plan_hold.cpp fault_rules/loss_share.cpp
             fault_rules/lateness.cpp fault_rules/safe_stop.cpp)
-target_include_directories(concord_fault_rules PUBLIC ${PROJECT_SOURCE_DIR})
+concord_export(concord_fault_rules fault_rules)
 target_link_libraries(concord_fault_rules PUBLIC concord_control)
 concord_warnings(concord_fault_rules)
 
 add_library(concord_admm gait.cpp admm.cpp coordinator.cpp tick_runner.cpp command_follower.cpp)
-target_include_directories(concord_admm PUBLIC ${PROJECT_SOURCE_DIR})
+concord_export(concord_admm admm)
 target_link_libraries(concord_admm PUBLIC concord_fault_rules concord_control concord_rbd
                       concord_config concord_clock)
 concord_warnings(concord_admm)
@@ -19,6 +19,7 @@ concord_warnings(concord_admm)
 add_library(concord_coordinator_node coordinator_node.cpp coordinator_process.cpp)
 target_link_libraries(concord_coordinator_node PUBLIC concord_admm concord_messages
                       concord::lcm_util concord::lcm concord_cli)
+concord_export(concord_coordinator_node coordinator_node)
 concord_warnings(concord_coordinator_node)
 
 add_executable(concord_coordinator coordinator_main.cpp)
