@@ -5,12 +5,14 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "common/control/smoothstep.hpp"
 #include "common/control/triangular_spiral.hpp"
 #include "common/rbd/algorithms.hpp"
 
 namespace concord::coordinator {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
+using control::smoothstep;
 
 bool two_foot(const std::string& type) {
   return type == "two_foot_stand" || type == "two_foot_walk";
@@ -35,6 +37,12 @@ double gait_offset(const std::string& type, const std::string& foot) {
                            "' (expected a name starting FL, FR, RL or RR)");
 }
 
+/// v rotated by q, never inlined. Where make() built the references in one function, its size
+/// kept GCC from inlining Eigen's quaternion-vector product at these three places, and the
+/// inlined product rounds differently (FMA contraction); called out of line, the references
+/// stay bit-identical to those of make() before the split into update() and references().
+[[gnu::noinline]] Vector3 rotate(const Eigen::Quaterniond& q, const Vector3& v) { return q * v; }
+
 Eigen::Quaterniond yaw_rotation(double yaw) {
   return Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Vector3::UnitZ()));
 }
@@ -47,7 +55,7 @@ double heading_of(const VectorX& q, double roll, double pitch) {
   const Eigen::Quaterniond r(q[3], q[4], q[5], q[6]);
   const Eigen::Quaterniond tilt =
       Eigen::AngleAxisd(pitch, Vector3::UnitY()) * Eigen::AngleAxisd(roll, Vector3::UnitX());
-  const Vector3 forward = r.normalized() * (tilt.conjugate() * Vector3::UnitX());
+  const Vector3 forward = rotate(r.normalized(), tilt.conjugate() * Vector3::UnitX());
   return std::atan2(forward.y(), forward.x());
 }
 }  // namespace
@@ -93,6 +101,7 @@ ReferenceGenerator::ReferenceGenerator(const config::Config& config, const rbd::
       robot_(robot),
       gait_(config.gait),
       scheduler_(config.gait, config.robot.feet),
+      gravity_(-robot.gravity[2]),
       height_(config.gait.base_height) {
   rbd::Data data(robot);
   VectorX q = robot.neutral();
@@ -110,7 +119,7 @@ ReferenceGenerator::ReferenceGenerator(const config::Config& config, const rbd::
   liftoff_.assign(foot_frames_.size(), Vector3::Zero());
   landing_start_.assign(foot_frames_.size(), -1e9);
   was_stance_.assign(foot_frames_.size(), true);
-  weight_ = robot.total_mass() * 9.81;
+  weight_ = robot.total_mass() * gravity_;
 }
 
 void ReferenceGenerator::set_gait(const std::string& type, double t) {
@@ -146,11 +155,10 @@ double ReferenceGenerator::lateral_sway(double t, double& rate) const {
   // A sinusoid y = A cos(omega t) of the centre of mass puts the pendulum's centre of pressure
   // at y - y'' h / g = A (1 + omega^2 h / g) cos(omega t): at the stance foot when that is the
   // feet's half width.
-  const double amplitude = half_width / (1 + omega * omega * height_ / 9.81);
+  const double amplitude = half_width / (1 + omega * omega * height_ / gravity_);
   const double lead = kSwayLeadCycles / scheduler_.frequency();
   const double grow = std::clamp((t - sway_start_) / lead, 0.0, 1.0);
-  const double g = grow * grow * (3 - 2 * grow),
-               dg = t - sway_start_ < lead ? 6 * grow * (1 - grow) / lead : 0.0;
+  const double g = smoothstep(grow), dg = control::smoothstep_slope(grow) / lead;
   const double side = nominal_foot_base_[foot].y() > 0 ? -1.0 : 1.0;  // away from the foot
   const double angle = 2 * kPi * (scheduler_.phase(foot, t) - 0.5 * (1 + scheduler_.duty()));
   rate = side * amplitude * (dg * std::cos(angle) - g * omega * std::sin(angle));
@@ -206,10 +214,6 @@ void ReferenceGenerator::end_effector_at(double t, const Vector3& trunk_p,
     // the target in the trunk frame again.
     const double tau = t - (end_effector_start_ + spiral::kApproach);
     const Vector3 c = spiral::centre(spiral_anchor_ ? *spiral_anchor_ : trunk_p);
-    auto smoothstep = [](double x) {
-      x = std::clamp(x, 0.0, 1.0);
-      return x * x * (3 - 2 * x);
-    };
     if (tau <= spiral::kDuration + spiral::kReturn) {
       s.end_effector_frame = control::EndEffectorFrame::kWorld;
       if (tau < 0) {
@@ -227,8 +231,34 @@ void ReferenceGenerator::end_effector_at(double t, const Vector3& trunk_p,
   s.end_effector_position = p;
 }
 
-std::vector<control::StageReference> ReferenceGenerator::make(double t, const VectorX& q,
-                                                              const VectorX& v) {
+void ReferenceGenerator::update(double t, const VectorX& q) {
+  const Vector3 p0 = q.head<3>();
+  if (end_effector_.end_effector_trajectory == "triangular_spiral") {
+    // Where the approach starts, and the anchor at t_s (the first tick at or after it: a tick's
+    // time may miss t_s by rounding, never by a microsecond).
+    const std::array<double, 3>& d = end_effector_.end_effector != std::array<double, 3>{0, 0, 0}
+                                         ? end_effector_.end_effector
+                                         : config_.robot.end_effector_target;
+    if (!spiral_from_) {
+      const Eigen::Quaterniond r(q[3], q[4], q[5], q[6]);
+      const rbd::Matrix3 R0 = r.normalized().toRotationMatrix();
+      spiral_from_ = p0 + R0 * Vector3(d[0], d[1], d[2]);
+      spiral_base_ = p0;
+    }
+    namespace spiral = control::triangular_spiral;
+    if (!spiral_anchor_ && t >= end_effector_start_ + spiral::kApproach - 1e-6) spiral_anchor_ = p0;
+  }
+  const std::vector<Vector3> feet_now = foot_positions(q);
+  for (int i = 0; i < static_cast<int>(foot_frames_.size()); ++i) {
+    const bool s = scheduler_.stance(i, t) && !landing(i, t);
+    // The last position on the ground, or where a foot held up is.
+    if (s || was_stance_[i] || scheduler_.off(i, t)) liftoff_[i] = feet_now[i];
+    was_stance_[i] = s;
+  }
+}
+
+std::vector<control::StageReference> ReferenceGenerator::references(double t, const VectorX& q,
+                                                                    const VectorX& v) const {
   const auto& dt = config_.ocp.stage_dt;
   const int N = static_cast<int>(dt.size());
   const int nf = static_cast<int>(foot_frames_.size());
@@ -238,37 +268,22 @@ std::vector<control::StageReference> ReferenceGenerator::make(double t, const Ve
   const Vector3 v_cmd(command_.forward, command_.lateral, 0);
   // Measured velocity in the heading frame, for the Raibert correction.
   const Eigen::Quaterniond r(q[3], q[4], q[5], q[6]);
-  const Vector3 v_world = r.normalized() * v.head<3>();
-  const Vector3 v_heading = yaw_rotation(yaw0).conjugate() * v_world;
+  const Vector3 v_world = rotate(r.normalized(), v.head<3>());
+  const Vector3 v_heading = rotate(yaw_rotation(yaw0).conjugate(), v_world);
 
   const std::vector<Vector3> feet_now = foot_positions(q);
   const rbd::Matrix3 R0 = r.normalized().toRotationMatrix();
   Vector3 base_origin = p0;  // where the base position reference starts
   if (end_effector_.end_effector_trajectory == "triangular_spiral") {
-    // Where the approach starts, and the anchor at t_s (the first tick at or after it: a tick's
-    // time may miss t_s by rounding, never by a microsecond).
-    const std::array<double, 3>& d = end_effector_.end_effector != std::array<double, 3>{0, 0, 0}
-                                         ? end_effector_.end_effector
-                                         : config_.robot.end_effector_target;
-    if (!spiral_from_) {
-      spiral_from_ = p0 + R0 * Vector3(d[0], d[1], d[2]);
-      spiral_base_ = p0;
-    }
     namespace spiral = control::triangular_spiral;
-    if (!spiral_anchor_ && t >= end_effector_start_ + spiral::kApproach - 1e-6) spiral_anchor_ = p0;
     // Without it, the world-frame target pulls the trunk along (the position reference restarts
     // from the measured trunk each tick), and the centralized MPC walked it off its feet.
     const bool world_target =
         t <= end_effector_start_ + spiral::kApproach + spiral::kDuration + spiral::kReturn;
-    if (world_target && command_.forward == 0 && command_.lateral == 0 && command_.yaw_rate == 0) {
+    if (world_target && spiral_base_ && command_.forward == 0 && command_.lateral == 0 &&
+        command_.yaw_rate == 0) {
       base_origin.head<2>() = spiral_base_->head<2>();
     }
-  }
-  for (int i = 0; i < nf; ++i) {
-    const bool s = scheduler_.stance(i, t) && !landing(i, t);
-    // The last position on the ground, or where a foot held up is.
-    if (s || was_stance_[i] || scheduler_.off(i, t)) liftoff_[i] = feet_now[i];
-    was_stance_[i] = s;
   }
   // On the hind feet alone the centre of mass must stay over them: standing, the trunk's (x, y)
   // reference is their midpoint; walking, the footholds are under the trunk, not the hips.
@@ -324,8 +339,7 @@ std::vector<control::StageReference> ReferenceGenerator::make(double t, const Ve
     p = base_origin + yaw_rotation(yaw0 + 0.5 * command_.yaw_rate * h) * v_cmd * h +
         yaw_rotation(yaw) * Vector3(0, sway, 0);
     if (landing_end > t) {
-      const double f = std::clamp(h / (landing_end - t), 0.0, 1.0);
-      p.head<2>() += f * f * (3 - 2 * f) * (landing_target - p0).head<2>();
+      p.head<2>() += smoothstep(h / (landing_end - t)) * (landing_target - p0).head<2>();
     }
     p.z() = height_;
   };
@@ -380,14 +394,13 @@ std::vector<control::StageReference> ReferenceGenerator::make(double t, const Ve
           p_td + yaw_rotation(yaw_td) * (under + 0.5 * scheduler_.stance_duration() * v_cmd +
                                          config_.gait.raibert_gain * (v_heading - v_cmd));
       if (landing(i, tk)) {  // from where it is held straight down onto its foothold
-        const double f = std::clamp((tk - landing_start_[i]) / kLandingTime, 0.0, 1.0);
+        const double f = smoothstep((tk - landing_start_[i]) / kLandingTime);
         foothold.z() = radius;
-        s.foot_position[i] = liftoff_[i] + f * f * (3 - 2 * f) * (foothold - liftoff_[i]);
+        s.foot_position[i] = liftoff_[i] + f * (foothold - liftoff_[i]);
         continue;
       }
       const double s_phase = scheduler_.swing_phase(i, tk);
-      const double blend = s_phase * s_phase * (3 - 2 * s_phase);  // smoothstep
-      s.foot_position[i] = liftoff_[i] + blend * (foothold - liftoff_[i]);
+      s.foot_position[i] = liftoff_[i] + smoothstep(s_phase) * (foothold - liftoff_[i]);
       s.foot_position[i].z() =
           radius + config_.gait.step_height * 0.5 * (1 - std::cos(2 * kPi * s_phase));
     }

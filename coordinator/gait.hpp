@@ -94,14 +94,26 @@ class ReferenceGenerator {
   const VelocityCommand& command() const { return command_; }
   /// The end-effector part of command c (control::MotionCommand), in force from time t; the
   /// same request as before keeps its start time (a circle goes on). A triangular spiral
-  /// (common/control/triangular_spiral.hpp) starts at t_s = t + kApproach: make() anchors it at
-  /// the measured trunk position of its first call at or after t_s. While its target is in the
+  /// (common/control/triangular_spiral.hpp) starts at t_s = t + kApproach: update() anchors it
+  /// at the measured trunk position of its first call at or after t_s. While its target is in the
   /// world (approach, spiral, way back) and no velocity is commanded, the base position
   /// reference holds the trunk's position of the command's start (x, y) instead of following
   /// the measured one: the world-frame task must not walk the trunk away.
   void set_end_effector(const control::MotionCommand& c, double t);
-  /// References for stages starting at t, t + dt_0, ... (q, v: the whole robot, measured).
-  std::vector<control::StageReference> make(double t, const VectorX& q, const VectorX& v);
+  /// One tick's step of what the references remember, at time t with the whole robot measured
+  /// at q: where each foot last left the ground (a swing starts from there), and a triangular
+  /// spiral's start, held trunk position and anchor (set once each). Call once per tick, before
+  /// references(); the only call besides the setters that changes the generator.
+  void update(double t, const VectorX& q);
+  /// References for stages starting at t, t + dt_0, ... (q, v: the whole robot, measured) from
+  /// what update() left; changes nothing, so it may be called again with the same result.
+  std::vector<control::StageReference> references(double t, const VectorX& q,
+                                                  const VectorX& v) const;
+  /// One tick's references: update(t, q), then references(t, q, v).
+  std::vector<control::StageReference> make(double t, const VectorX& q, const VectorX& v) {
+    update(t, q);
+    return references(t, q, v);
+  }
   /// World positions of the feet at q (robot foot order).
   std::vector<Vector3> foot_positions(const VectorX& q) const;
 
@@ -114,19 +126,19 @@ class ReferenceGenerator {
   std::vector<int> foot_frames_;
   std::vector<Vector3>
       nominal_foot_base_;                ///< foot under its hip, base frame, at the nominal posture
-  std::vector<Vector3> liftoff_;         ///< where each foot last left the ground
+  std::vector<Vector3> liftoff_;         ///< where each foot last left the ground (update())
   control::MotionCommand end_effector_;  ///< its end-effector fields, from end_effector_start_
   double end_effector_start_ = 0;
   // A triangular spiral's: where its approach starts (world, the target at the command's first
-  // make()), the trunk origin then (world: the base position reference holds it), and the trunk
-  // origin at t_s (world); unset until then.
+  // update()), the trunk origin then (world: the base position reference holds it), and the
+  // trunk origin at t_s (world); unset until then (update() sets them).
   std::optional<Vector3> spiral_from_, spiral_base_, spiral_anchor_;
   /// The end-effector target of a stage at time t, and its frame, with the trunk measured at
   /// (trunk_p, trunk_R) (world): a trunk-frame target, or a spiral's world-frame one (before
   /// its anchor, centred on the trunk as measured now).
   void end_effector_at(double t, const Vector3& trunk_p, const rbd::Matrix3& trunk_R,
                        control::StageReference& s) const;
-  std::vector<bool> was_stance_;
+  std::vector<bool> was_stance_;  ///< each foot's contact at the last update()
   /// s: when each foot held up (ContactScheduler::off) started coming down, on a gait switch.
   std::vector<double> landing_start_;
   bool landing(int foot, double t) const;
@@ -137,6 +149,7 @@ class ReferenceGenerator {
   /// over the lead-in. Zero in any other gait.
   double lateral_sway(double t, double& rate) const;
   double sway_start_ = 0;  ///< s: when the two-foot walk was switched to
+  double gravity_;         ///< m/s^2, the model's (rbd::Model::gravity), as a magnitude
   double weight_;          ///< N
   double height_, roll_ = 0, pitch_ = 0;
 };

@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "common/control/smoothstep.hpp"
+
 namespace concord::simulator {
 
 namespace {
@@ -171,15 +173,12 @@ void SimulatorCore::safe_stop(const std::string& why) {
 void SimulatorCore::set_safe_stop_command(double elapsed) {
   // Two smooth (C1) blends: from the posture at the start to the standing one, then to the rest.
   const SafeStopOptions& ss = options_.safe_stop;
-  auto smooth = [](double x) {
-    x = std::clamp(x, 0.0, 1.0);
-    return x * x * (3 - 2 * x);
-  };
   if (elapsed < ss.stand_time) {
-    const double a = smooth(elapsed / ss.stand_time);
+    const double a = control::smoothstep(elapsed / ss.stand_time);
     safe_command_.q_des = safe_from_ + a * (safe_stand_ - safe_from_);
   } else {
-    const double a = ss.lower_time > 0 ? smooth((elapsed - ss.stand_time) / ss.lower_time) : 1.0;
+    const double a =
+        ss.lower_time > 0 ? control::smoothstep((elapsed - ss.stand_time) / ss.lower_time) : 1.0;
     safe_command_.q_des = safe_stand_ + a * (safe_rest_ - safe_stand_);
   }
   plant_.set_command(safe_command_);
