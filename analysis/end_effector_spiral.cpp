@@ -12,6 +12,7 @@
 
 #include "analysis/run_report.hpp"
 #include "analysis/text.hpp"
+#include "common/control/motion_command.hpp"
 #include "common/control/triangular_spiral.hpp"
 #include "concord/lcm/validate.hpp"
 
@@ -53,7 +54,8 @@ std::vector<SpiralScore> score_spirals(const RunLog& run, EndEffector& ee,
   const concord::motion_command_t* previous = nullptr;
   for (const auto& logged : run.active_commands) {
     const auto& c = logged.msg;
-    if (c.end_effector_trajectory == "triangular_spiral" &&
+    if (control::kEndEffectorTrajectoryNames.parse(c.end_effector_trajectory) ==
+            control::EndEffectorTrajectory::kTriangularSpiral &&
         !(previous && same_end_effector(*previous, c))) {
       SpiralScore s;
       s.index = static_cast<int>(out.size()) + 1;

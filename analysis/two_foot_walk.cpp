@@ -18,7 +18,8 @@ namespace {
 using text::fmt;
 
 bool two_foot_gait(const std::string& gait) {
-  return gait == "two_foot_stand" || gait == "two_foot_walk";
+  const auto g = control::kGaitNames.parse(gait);
+  return g && control::on_two_feet(*g);
 }
 
 std::string json_number(double x) {

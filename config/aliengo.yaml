@@ -56,7 +56,7 @@ ocp:
     - {term: contact_force, weight: 1.0e-2, stages: running}  # toward m g / n_stance (N)
 
 gait:
-  type: trot                               # stand | trot | pace | crawl
+  type: trot                               # a gait of docs/config.md
   frequency: 1.4                           # Hz
   duty: 0.65                               # stance fraction of a cycle
   step_height: 0.08                        # m, peak of the swing bump

@@ -77,7 +77,7 @@ ocp:
       # not stand"); lower, the distributed trot slows (0.254 m/s at 3e-3 for 0.3)
 
 gait:
-  type: trot                               # stand | trot | pace | crawl
+  type: trot                               # a gait of docs/config.md
   frequency: 1.4                           # Hz
   duty: 0.65                               # stance fraction of a cycle
   step_height: 0.08                        # m, peak of the swing bump

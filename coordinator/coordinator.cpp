@@ -104,7 +104,7 @@ int Coordinator::begin_tick(const control::RobotState& s, std::int64_t tick) {
   const control::MotionCommand& c = commands_.update(s.time);
   references_->set_command({c.forward, c.lateral, c.yaw_rate});
   references_->set_pose(c.trunk_height, c.roll, c.pitch);
-  if (!c.gait.empty()) references_->set_gait(c.gait, s.time);
+  if (c.gait) references_->set_gait(*c.gait, s.time);
   references_->set_end_effector(c, s.time);
   const std::vector<control::StageReference> ref = references_->make(s.time, s.q, s.v);
   shift_consensus(ref);

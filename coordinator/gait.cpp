@@ -12,13 +12,10 @@
 namespace concord::coordinator {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
+using control::Gait;
 using control::smoothstep;
 
-bool two_foot(const std::string& type) {
-  return type == "two_foot_stand" || type == "two_foot_walk";
-}
-
-double gait_offset(const std::string& type, const std::string& foot) {
+double gait_offset(Gait type, const std::string& foot) {
   const std::string leg = foot.substr(0, 2);
   const std::vector<std::string> legs = {"FL", "FR", "RL", "RR"};
   double trot[] = {0.0, 0.5, 0.5, 0.0}, pace[] = {0.0, 0.5, 0.0, 0.5},
@@ -26,11 +23,21 @@ double gait_offset(const std::string& type, const std::string& foot) {
          two_foot_walk[] = {0.0, 0.0, 0.0, 0.5};
   for (int i = 0; i < 4; ++i) {
     if (legs[i] != leg) continue;
-    if (type == "trot") return trot[i];
-    if (type == "pace") return pace[i];
-    if (type == "crawl") return crawl[i];
-    if (type == "bound") return bound[i];
-    if (type == "two_foot_walk") return two_foot_walk[i];
+    switch (type) {
+      case Gait::kTrot:
+        return trot[i];
+      case Gait::kPace:
+        return pace[i];
+      case Gait::kCrawl:
+        return crawl[i];
+      case Gait::kBound:
+        return bound[i];
+      case Gait::kTwoFootWalk:
+        return two_foot_walk[i];
+      case Gait::kStand:
+      case Gait::kTwoFootStand:
+        return 0.0;
+    }
     return 0.0;
   }
   throw std::runtime_error("gait: cannot place foot '" + foot +
@@ -62,12 +69,12 @@ double heading_of(const VectorX& q, double roll, double pitch) {
 
 ContactScheduler::ContactScheduler(const config::GaitConfig& gait,
                                    const std::vector<std::string>& feet)
-    : duty_(gait.type == "crawl" ? std::max(gait.duty, 0.75) : gait.duty),
+    : duty_(gait.type == Gait::kCrawl ? std::max(gait.duty, 0.75) : gait.duty),
       frequency_(gait.frequency),
-      stand_(gait.type == "stand" || gait.type == "two_foot_stand") {
+      stand_(gait.type == Gait::kStand || gait.type == Gait::kTwoFootStand) {
   for (const auto& f : feet) {
     offset_.push_back(gait_offset(gait.type, f));
-    off_.push_back(two_foot(gait.type) && f.front() == 'F');
+    off_.push_back(control::on_two_feet(gait.type) && f.front() == 'F');
   }
 }
 
@@ -122,7 +129,7 @@ ReferenceGenerator::ReferenceGenerator(const config::Config& config, const rbd::
   weight_ = robot.total_mass() * gravity_;
 }
 
-void ReferenceGenerator::set_gait(const std::string& type, double t) {
+void ReferenceGenerator::set_gait(Gait type, double t) {
   if (type == gait_.type) return;
   const ContactScheduler before = scheduler_;
   gait_.type = type;
@@ -131,7 +138,7 @@ void ReferenceGenerator::set_gait(const std::string& type, double t) {
   // Onto the hind feet walking, the trunk's sway builds up for a lead-in before the first lift,
   // the front feet staying up.
   const bool lifts = scheduler_.holds_a_foot_up() && !before.holds_a_foot_up();
-  const bool walks_on_two = type == "two_foot_walk";
+  const bool walks_on_two = type == Gait::kTwoFootWalk;
   scheduler_.start(
       t, lifts ? kWeightShiftTime : (walks_on_two ? kSwayLeadCycles / gait_.frequency : 0.0));
   if (!lifts && before.holds_a_foot_up()) scheduler_.hold_from(t);
@@ -144,7 +151,7 @@ void ReferenceGenerator::set_gait(const std::string& type, double t) {
 
 double ReferenceGenerator::lateral_sway(double t, double& rate) const {
   rate = 0;
-  if (gait_.type != "two_foot_walk") return 0;
+  if (gait_.type != Gait::kTwoFootWalk) return 0;
   // The first foot walking: its swing is centred at phase (1 + duty) / 2, the centre of mass then
   // over the other foot (on the side opposite to it).
   int foot = 0;
@@ -203,12 +210,12 @@ void ReferenceGenerator::end_effector_at(double t, const Vector3& trunk_p,
   const auto& target = set ? e.end_effector : config_.robot.end_effector_target;
   Vector3 p(target[0], target[1], target[2]);
   s.end_effector_frame = control::EndEffectorFrame::kTrunk;
-  if (e.end_effector_trajectory == "circle") {
+  if (e.end_effector_trajectory == control::EndEffectorTrajectory::kCircle) {
     const double tau = std::max(0.0, t - end_effector_start_);
     const double r = e.end_effector_radius * std::min(1.0, tau);  // grows over the first 1 s
     const double phase = 2 * kPi * e.end_effector_frequency * tau;
     p += r * Vector3(0, std::sin(phase), std::cos(phase));
-  } else if (e.end_effector_trajectory == "triangular_spiral") {
+  } else if (e.end_effector_trajectory == control::EndEffectorTrajectory::kTriangularSpiral) {
     // Approach (1 s, from the target as it was at the command to p(0)), the spiral, the way back
     // (1 s, from p(12) to the target as the trunk is now), each blended with a smoothstep; then
     // the target in the trunk frame again.
@@ -233,7 +240,7 @@ void ReferenceGenerator::end_effector_at(double t, const Vector3& trunk_p,
 
 void ReferenceGenerator::update(double t, const VectorX& q) {
   const Vector3 p0 = q.head<3>();
-  if (end_effector_.end_effector_trajectory == "triangular_spiral") {
+  if (end_effector_.end_effector_trajectory == control::EndEffectorTrajectory::kTriangularSpiral) {
     // Where the approach starts, and the anchor at t_s (the first tick at or after it: a tick's
     // time may miss t_s by rounding, never by a microsecond).
     const std::array<double, 3>& d = end_effector_.end_effector != std::array<double, 3>{0, 0, 0}
@@ -274,7 +281,7 @@ std::vector<control::StageReference> ReferenceGenerator::references(double t, co
   const std::vector<Vector3> feet_now = foot_positions(q);
   const rbd::Matrix3 R0 = r.normalized().toRotationMatrix();
   Vector3 base_origin = p0;  // where the base position reference starts
-  if (end_effector_.end_effector_trajectory == "triangular_spiral") {
+  if (end_effector_.end_effector_trajectory == control::EndEffectorTrajectory::kTriangularSpiral) {
     namespace spiral = control::triangular_spiral;
     // Without it, the world-frame target pulls the trunk along (the position reference restarts
     // from the measured trunk each tick), and the centralized MPC walked it off its feet.
@@ -287,7 +294,7 @@ std::vector<control::StageReference> ReferenceGenerator::references(double t, co
   }
   // On the hind feet alone the centre of mass must stay over them: standing, the trunk's (x, y)
   // reference is their midpoint; walking, the footholds are under the trunk, not the hips.
-  const bool on_two_feet = two_foot(gait_.type);
+  const bool on_two_feet = control::on_two_feet(gait_.type);
   // The centre of the feet the gait keeps down (at `points`: measured, or last on the ground).
   auto centre_of_feet_down = [&](const std::vector<Vector3>& points) {
     Vector3 centre = Vector3::Zero();
@@ -299,12 +306,12 @@ std::vector<control::StageReference> ReferenceGenerator::references(double t, co
     }
     return n > 0 ? Vector3(centre / n) : p0;
   };
-  if (gait_.type == "two_foot_stand" && v_cmd.isZero()) {
+  if (gait_.type == Gait::kTwoFootStand && v_cmd.isZero()) {
     base_origin.head<2>() = centre_of_feet_down(feet_now).head<2>();
   }
   // Walking on them, the trunk sways about the centre of the hind feet (laterally; forward it
   // follows the command from where it is).
-  if (gait_.type == "two_foot_walk") {
+  if (gait_.type == Gait::kTwoFootWalk) {
     const Vector3 lateral_axis = yaw_rotation(yaw0) * Vector3::UnitY();
     base_origin += lateral_axis * lateral_axis.dot(centre_of_feet_down(liftoff_) - p0);
   }

@@ -80,10 +80,10 @@ class ReferenceGenerator {
   /// robot: the whole robot's model (to place the feet under the hips and weigh the robot).
   ReferenceGenerator(const config::Config& config, const rbd::Model& robot);
   ContactScheduler& scheduler() { return scheduler_; }
-  /// Switches to gait `type` (config::known_gait) with its phase starting at time t; the gait in
-  /// use already: nothing changes.
-  void set_gait(const std::string& type, double t);
-  const std::string& gait() const { return gait_.type; }
+  /// Switches to gait `type` with its phase starting at time t; the gait in use already: nothing
+  /// changes.
+  void set_gait(control::Gait type, double t);
+  control::Gait gait() const { return gait_.type; }
   void set_command(const VelocityCommand& c) { command_ = c; }
   /// The trunk's height (m) and its roll and pitch offsets (rad) in the references.
   void set_pose(double height, double roll, double pitch) {

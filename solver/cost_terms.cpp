@@ -16,7 +16,9 @@ ConfiguredTerm::ConfiguredTerm(const config::CostTermConfig& c, bool scales_with
 
 int ConfiguredTerm::dimension(const OcpProblem& p, int k) const {
   const bool terminal = k == p.num_stages();
-  if ((config_.stages == "running" && terminal) || (config_.stages == "terminal" && !terminal)) {
+  using config::CostStages;
+  if ((config_.stages == CostStages::kRunning && terminal) ||
+      (config_.stages == CostStages::kTerminal && !terminal)) {
     return 0;
   }
   return components(p, k);

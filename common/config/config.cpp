@@ -1,90 +1,15 @@
 #include "common/config/config.hpp"
 
-#include "common/control/motion_command.hpp"
-
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
-#include <sstream>
 #include <stdexcept>
 
-#include "common/config/yaml_include.hpp"
+#include "common/config/reader.hpp"
 
 namespace concord::config {
 namespace {
-
-class Reader {
- public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
-
-  [[noreturn]] void fail(const std::string& field, const std::string& what) const {
-    throw std::runtime_error(file_ + ": " + field + ": " + what);
-  }
-
-  YAML::Node child(const YAML::Node& node, const std::string& path, const std::string& key) const {
-    if (!node.IsMap()) fail(path, "expected a map");
-    const YAML::Node c = node[key];
-    if (!c) fail(path.empty() ? key : path + "." + key, "missing");
-    return c;
-  }
-
-  double number(const YAML::Node& node, const std::string& path, const std::string& key) const {
-    return number(child(node, path, key), path + "." + key);
-  }
-
-  /// The number held by c (named `full` in errors).
-  double number(const YAML::Node& c, const std::string& full) const {
-    double value = 0;
-    try {
-      value = c.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(full, "expected a number, got '" +
-                     (c.IsScalar() ? c.Scalar() : std::string("non-scalar")) + "'");
-    }
-    if (!std::isfinite(value)) fail(full, "must be finite");
-    return value;
-  }
-
-  double non_negative(const YAML::Node& node, const std::string& path,
-                      const std::string& key) const {
-    const double v = number(node, path, key);
-    if (v < 0) fail(path + "." + key, "must be >= 0, got " + std::to_string(v));
-    return v;
-  }
-
-  double positive(const YAML::Node& node, const std::string& path, const std::string& key) const {
-    const double v = number(node, path, key);
-    if (!(v > 0)) fail(path + "." + key, "must be > 0, got " + std::to_string(v));
-    return v;
-  }
-
-  std::string text(const YAML::Node& node, const std::string& path, const std::string& key) const {
-    const YAML::Node c = child(node, path, key);
-    if (!c.IsScalar()) fail(path + "." + key, "expected a string");
-    return c.Scalar();
-  }
-
-  std::vector<std::string> list(const YAML::Node& node, const std::string& path,
-                                const std::string& key) const {
-    const YAML::Node c = child(node, path, key);
-    std::vector<std::string> out;
-    if (c.IsScalar() && c.Scalar() == "all") return {"all"};
-    if (!c.IsSequence()) fail(path + "." + key, "expected a list or 'all'");
-    for (const auto& e : c) out.push_back(e.as<std::string>());
-    return out;
-  }
-
-  std::string path_relative_to_file(const std::string& p) const {
-    const std::filesystem::path fp(p);
-    if (fp.is_absolute()) return p;
-    return (std::filesystem::path(file_).parent_path() / fp).lexically_normal().string();
-  }
-
- private:
-  std::string file_;
-};
 
 std::vector<CostTermConfig> read_costs(const Reader& r, const YAML::Node& node) {
   if (!node.IsSequence() || node.size() == 0) {
@@ -94,6 +19,7 @@ std::vector<CostTermConfig> read_costs(const Reader& r, const YAML::Node& node) 
   for (std::size_t i = 0; i < node.size(); ++i) {
     CostTermConfig c;
     c.where = "ocp.costs[" + std::to_string(i) + "]";
+    r.keys(node[i], c.where, {"term", "weight", "stages"});
     c.term = r.text(node[i], c.where, "term");
     const YAML::Node w = r.child(node[i], c.where, "weight");
     if (w.IsSequence()) {
@@ -106,12 +32,7 @@ std::vector<CostTermConfig> read_costs(const Reader& r, const YAML::Node& node) 
     } else {
       c.weight.push_back(r.non_negative(node[i], c.where, "weight"));
     }
-    if (node[i]["stages"]) {
-      c.stages = r.text(node[i], c.where, "stages");
-      if (c.stages != "all" && c.stages != "running" && c.stages != "terminal") {
-        r.fail(c.where + ".stages", "expected all, running or terminal, got '" + c.stages + "'");
-      }
-    }
+    if (node[i]["stages"]) c.stages = r.named(node[i], c.where, "stages", kCostStagesNames);
     costs.push_back(c);
   }
   return costs;
@@ -130,23 +51,24 @@ const SubsystemConfig& Config::subsystem(const std::string& name) const {
 
 Config load(const std::string& path) {
   // An included config's model paths are its own (yaml_include.hpp).
-  const YAML::Node root =
-      load_with_includes(path, "configuration file", {"robot.urdf", "robot.mjcf"});
-  const Reader r(path);
+  const Reader r(load_with_includes(path, "configuration file", {"robot.urdf", "robot.mjcf"}));
+  const YAML::Node& root = r.root();
   Config c;
   c.source = path;
+  r.keys(root, "", {"robot", "subsystems", "ocp", "gait", "control", "safe_stop"});
 
   const YAML::Node robot = r.child(root, "", "robot");
-  c.robot.urdf = r.path_relative_to_file(r.text(robot, "robot", "urdf"));
-  if (robot["mjcf"]) c.robot.mjcf = r.path_relative_to_file(r.text(robot, "robot", "mjcf"));
+  r.keys(robot, "robot", {"urdf", "mjcf", "feet", "foot_radius", "nominal_joints", "end_effector"});
+  c.robot.urdf = r.path_relative_to_file(r.text(robot, "robot", "urdf"), "robot.urdf");
+  if (robot["mjcf"])
+    c.robot.mjcf = r.path_relative_to_file(r.text(robot, "robot", "mjcf"), "robot.mjcf");
   c.robot.feet = r.list(robot, "robot", "feet");
   c.robot.foot_radius = r.non_negative(robot, "robot", "foot_radius");
   if (const YAML::Node ee = robot["end_effector"]) {
+    r.keys(ee, "robot.end_effector", {"frame", "target"});
     c.robot.end_effector_frame = r.text(ee, "robot.end_effector", "frame");
-    const YAML::Node t = r.child(ee, "robot.end_effector", "target");
-    if (!t.IsSequence() || t.size() != 3)
-      r.fail("robot.end_effector.target", "expected [x, y, z] in m");
-    for (int i = 0; i < 3; ++i) c.robot.end_effector_target[i] = t[i].as<double>();
+    const auto t = r.numbers(ee, "robot.end_effector", "target", 3, "[x, y, z] in m");
+    for (int i = 0; i < 3; ++i) c.robot.end_effector_target[i] = t[i];
   }
   const YAML::Node nominal = r.child(robot, "robot", "nominal_joints");
   if (!nominal.IsMap()) r.fail("robot.nominal_joints", "expected a map joint: angle");
@@ -161,6 +83,7 @@ Config load(const std::string& path) {
     SubsystemConfig s;
     s.name = kv.first.as<std::string>();
     const std::string p = "subsystems." + s.name;
+    r.keys(kv.second, p, {"joints", "feet", "base_share"});
     s.joints = r.list(kv.second, p, "joints");
     s.feet = r.list(kv.second, p, "feet");
     if (s.feet.size() == 1 && s.feet[0] == "all") s.feet = c.robot.feet;
@@ -175,11 +98,15 @@ Config load(const std::string& path) {
   }
 
   const YAML::Node ocp = r.child(root, "", "ocp");
+  r.keys(ocp, "ocp",
+         {"horizon", "friction_mu", "max_normal_force", "costs", "constraints", "terminal_factor",
+          "posture_follows_stance", "swing_clearance", "touchdown_height"});
   const YAML::Node horizon = r.child(ocp, "ocp", "horizon");
   if (!horizon.IsSequence() || horizon.size() == 0)
     r.fail("ocp.horizon", "expected a list of {count, dt}");
   for (std::size_t i = 0; i < horizon.size(); ++i) {
     const std::string p = "ocp.horizon[" + std::to_string(i) + "]";
+    r.keys(horizon[i], p, {"count", "dt"});
     const double count = r.number(horizon[i], p, "count");
     if (!(count >= 1) || count != std::floor(count)) {
       r.fail(p + ".count", "must be a positive integer, got " + std::to_string(count));
@@ -190,10 +117,10 @@ Config load(const std::string& path) {
   c.ocp.friction_mu = r.positive(ocp, "ocp", "friction_mu");
   c.ocp.max_normal_force = r.positive(ocp, "ocp", "max_normal_force");
   c.ocp.costs = read_costs(r, r.child(ocp, "ocp", "costs"));
+  if (ocp["constraints"]) c.ocp.constraints = r.strings(ocp, "ocp", "constraints");
   c.ocp.terminal_factor = r.non_negative(ocp, "ocp", "terminal_factor");
-  if (ocp["posture_follows_stance"]) {
-    c.ocp.posture_follows_stance = ocp["posture_follows_stance"].as<bool>();
-  }
+  c.ocp.posture_follows_stance =
+      r.boolean_or(ocp, "ocp", "posture_follows_stance", c.ocp.posture_follows_stance);
   if (ocp["swing_clearance"]) {
     c.ocp.swing_clearance = r.non_negative(ocp, "ocp", "swing_clearance");
     if (c.ocp.swing_clearance >= 1) r.fail("ocp.swing_clearance", "must lie in [0, 1)");
@@ -203,11 +130,8 @@ Config load(const std::string& path) {
   }
 
   const YAML::Node gait = r.child(root, "", "gait");
-  c.gait.type = r.text(gait, "gait", "type");
-  if (!known_gait(c.gait.type)) {
-    r.fail("gait.type", "unknown gait '" + c.gait.type +
-                            "' (stand, trot, pace, crawl, bound, two_foot_stand, two_foot_walk)");
-  }
+  r.keys(gait, "gait", {"type", "frequency", "duty", "step_height", "base_height", "raibert_gain"});
+  c.gait.type = r.named(gait, "gait", "type", control::kGaitNames);
   c.gait.frequency = r.positive(gait, "gait", "frequency");
   c.gait.duty = r.positive(gait, "gait", "duty");
   if (c.gait.duty > 1.0) r.fail("gait.duty", "must lie in (0, 1]");
@@ -215,10 +139,12 @@ Config load(const std::string& path) {
   c.gait.base_height = r.positive(gait, "gait", "base_height");
   c.gait.raibert_gain = r.non_negative(gait, "gait", "raibert_gain");
   if (const YAML::Node control = root["control"]) {
+    r.keys(control, "control", {"kp", "kd"});
     c.control.kp = r.non_negative(control, "control", "kp");
     c.control.kd = r.non_negative(control, "control", "kd");
   }
   if (const YAML::Node ss = root["safe_stop"]) {
+    r.keys(ss, "safe_stop", {"rest_joints", "stand_time", "lower_time", "kp", "kd"});
     const YAML::Node rest = r.child(ss, "safe_stop", "rest_joints");
     if (!rest.IsMap()) r.fail("safe_stop.rest_joints", "expected a map joint: angle");
     for (const auto& kv : rest) {
@@ -251,7 +177,5 @@ void check_subsystem(const Config& config, const SubsystemConfig& sub,
     }
   }
 }
-
-bool known_gait(const std::string& type) { return control::is_gait(type); }
 
 }  // namespace concord::config

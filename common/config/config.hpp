@@ -1,11 +1,16 @@
 #pragma once
 // The robot, subsystem, OCP and gait configuration read from one YAML file (config/*.yaml).
-// Every error names the file, the field and the value; nothing is solved with a bad config.
+// Every error names the file, the field and the value; nothing is solved with a bad config. A key
+// the reader does not know is an error too (naming the file that writes it, the key's path and
+// the known keys): a typo never falls back to a default silently.
 
 #include <array>
 #include <map>
 #include <string>
 #include <vector>
+
+#include "common/control/motion_command.hpp"
+#include "common/control/name_table.hpp"
 
 namespace concord::config {
 
@@ -14,13 +19,23 @@ struct HorizonSegment {
   double dt = 0.0;  ///< s, duration of each
 };
 
+/// The stages a cost term acts on: all, the running ones (k < N) or the terminal one (k = N).
+enum class CostStages { kAll, kRunning, kTerminal };
+/// Their names (`ocp.costs[i].stages`).
+inline constexpr control::NameTable<CostStages, 3> kCostStagesNames{
+    "cost stages",
+    {{{CostStages::kAll, "all"},
+      {CostStages::kRunning, "running"},
+      {CostStages::kTerminal, "terminal"}}}};
+inline const char* to_string(CostStages s) { return kCostStagesNames.name(s); }
+
 /// One entry of `ocp.costs`: a cost term of solver/cost_terms.hpp by name, its weight (one value,
 /// or one per component of the term's period, e.g. [x, y, z]) and the stages it acts on.
 struct CostTermConfig {
   std::string term;            ///< e.g. base_position, swing_foot (docs/ocp.md lists them)
   std::vector<double> weight;  ///< multiplied by each stage's dt
-  std::string stages = "all";  ///< all | running (k < N) | terminal (k = N)
-  std::string where;           ///< "ocp.costs[i]", for errors
+  CostStages stages = CostStages::kAll;
+  std::string where;  ///< "ocp.costs[i]", for errors
 };
 
 struct OcpConfig {
@@ -28,6 +43,8 @@ struct OcpConfig {
   double friction_mu = 0.5;
   double max_normal_force = 400;  ///< N
   std::vector<CostTermConfig> costs;
+  /// The constraint terms by name (`ocp.constraints`, a list like `ocp.costs`'s terms).
+  std::vector<std::string> constraints{"friction_cone", "no_slip"};
   double terminal_factor = 1;  ///< terminal stage weight = factor x the last stage's dt
   /// A swing foot's height must reach this share of its reference's lift above the floor (a row
   /// per foot and stage, solver/ocp.hpp); 0: no such rows, the swing height is a cost alone.
@@ -50,12 +67,12 @@ struct SubsystemConfig {
 };
 
 struct GaitConfig {
-  std::string type = "trot";   ///< stand | trot | pace | crawl | bound
-  double frequency = 1.4;      ///< Hz
-  double duty = 0.65;          ///< stance fraction
-  double step_height = 0.08;   ///< m
-  double base_height = 0.375;  ///< m
-  double raibert_gain = 0.03;  ///< s
+  control::Gait type = control::Gait::kTrot;  ///< control::kGaitNames
+  double frequency = 1.4;                     ///< Hz
+  double duty = 0.65;                         ///< stance fraction
+  double step_height = 0.08;                  ///< m
+  double base_height = 0.375;                 ///< m
+  double raibert_gain = 0.03;                 ///< s
 };
 
 struct RobotConfig {
@@ -104,8 +121,5 @@ Config load(const std::string& path);
 /// it.
 void check_subsystem(const Config& config, const SubsystemConfig& sub,
                      const std::vector<std::string>& robot_joints);
-
-/// Whether the gait type is one concord has (GaitConfig::type).
-bool known_gait(const std::string& type);
 
 }  // namespace concord::config

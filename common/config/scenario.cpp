@@ -6,27 +6,15 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "common/config/yaml_include.hpp"
+#include "common/config/reader.hpp"
 
 namespace concord::config {
 namespace {
 
-double number(const YAML::Node& n, const std::string& file, const std::string& key,
-              double fallback) {
-  if (!n[key]) return fallback;
-  try {
-    return n[key].as<double>();
-  } catch (const YAML::Exception&) {
-    throw std::runtime_error(file + ": " + key + ": expected a number, got '" + n[key].Scalar() +
-                             "'");
-  }
-}
-
 /// The `commands` timeline (see Scenario::commands), or the stand-then-trot default.
-std::vector<control::TimedCommand> command_timeline(const YAML::Node& root, const std::string& path,
-                                                    double stand, double speed) {
+std::vector<control::TimedCommand> command_timeline(const Reader& r, double stand, double speed) {
   std::vector<control::TimedCommand> out;
-  const YAML::Node list = root["commands"];
+  const YAML::Node list = r.root()["commands"];
   if (!list) {
     out.push_back({0.0, {}});
     out.back().command.source = "scenario";
@@ -36,61 +24,105 @@ std::vector<control::TimedCommand> command_timeline(const YAML::Node& root, cons
     return out;
   }
   if (!list.IsSequence() || list.size() == 0)
-    throw std::runtime_error(path + ": commands: expected a non-empty list of {t: s, ...}");
+    r.fail("commands", "expected a non-empty list of {t: s, ...}");
   control::MotionCommand c;
   c.source = "scenario";
   double last_t = -1;
   for (std::size_t i = 0; i < list.size(); ++i) {
     const YAML::Node e = list[i];
-    const std::string f = path + ": commands[" + std::to_string(i) + "]";
-    if (!e.IsMap() || !e["t"]) throw std::runtime_error(f + ": expected a map with t");
-    for (const auto& kv : e) {
-      static const char* const known[] = {"t",    "forward", "lateral", "yaw_rate", "trunk_height",
-                                          "roll", "pitch",   "stop",    "gait",     "end_effector"};
-      const std::string key = kv.first.as<std::string>();
-      if (std::find(std::begin(known), std::end(known), key) == std::end(known))
-        throw std::runtime_error(f + ": unknown key '" + key + "'");
-    }
-    const double t = number(e, f, "t", 0);
-    if (!(t > last_t)) throw std::runtime_error(f + ".t: times must increase from 0");
+    const std::string f = "commands[" + std::to_string(i) + "]";
+    if (!e.IsMap() || !e["t"]) r.fail(f, "expected a map with t");
+    r.keys(e, f,
+           {"t", "forward", "lateral", "yaw_rate", "trunk_height", "roll", "pitch", "stop", "gait",
+            "end_effector"});
+    const double t = r.number(e, f, "t");
+    if (!(t > last_t)) r.fail(f + ".t", "times must increase from 0");
     last_t = t;
-    c.forward = number(e, f, "forward", c.forward);
-    c.lateral = number(e, f, "lateral", c.lateral);
-    c.yaw_rate = number(e, f, "yaw_rate", c.yaw_rate);
-    c.trunk_height = number(e, f, "trunk_height", c.trunk_height);
-    c.roll = number(e, f, "roll", c.roll);
-    c.pitch = number(e, f, "pitch", c.pitch);
-    if (e["stop"]) c.stop = e["stop"].as<bool>();
-    if (e["gait"]) {
-      c.gait = e["gait"].as<std::string>();
-      if (!control::is_gait(c.gait))
-        throw std::runtime_error(f + ".gait: unknown gait '" + c.gait + "'");
-    }
+    c.forward = r.number_or(e, f, "forward", c.forward);
+    c.lateral = r.number_or(e, f, "lateral", c.lateral);
+    c.yaw_rate = r.number_or(e, f, "yaw_rate", c.yaw_rate);
+    c.trunk_height = r.number_or(e, f, "trunk_height", c.trunk_height);
+    c.roll = r.number_or(e, f, "roll", c.roll);
+    c.pitch = r.number_or(e, f, "pitch", c.pitch);
+    c.stop = r.boolean_or(e, f, "stop", c.stop);
+    if (e["gait"]) c.gait = r.named(e, f, "gait", control::kGaitNames);
     if (const YAML::Node ee = e["end_effector"]) {  // {target: [x, y, z], trajectory, radius, ..}
       const std::string g = f + ".end_effector";
-      if (!ee.IsMap()) throw std::runtime_error(g + ": expected {target, trajectory, ...}");
-      if (const YAML::Node t3 = ee["target"]) {
-        if (!t3.IsSequence() || t3.size() != 3)
-          throw std::runtime_error(g + ".target: expected [x, y, z] in m (trunk frame)");
-        for (int d = 0; d < 3; ++d) c.end_effector[d] = t3[d].as<double>();
+      if (!ee.IsMap()) r.fail(g, "expected {target, trajectory, ...}");
+      r.keys(ee, g, {"target", "trajectory", "radius", "frequency"});
+      if (ee["target"]) {
+        const auto t3 = r.numbers(ee, g, "target", 3, "[x, y, z] in m (trunk frame)");
+        for (int d = 0; d < 3; ++d) c.end_effector[d] = t3[d];
       }
-      c.end_effector_trajectory =
-          ee["trajectory"] ? ee["trajectory"].as<std::string>() : std::string();
-      if (!control::is_end_effector_trajectory(c.end_effector_trajectory))
-        throw std::runtime_error(g + ".trajectory: unknown trajectory '" +
-                                 c.end_effector_trajectory + "' (circle, triangular_spiral)");
-      if (c.end_effector_trajectory == "triangular_spiral" && (ee["radius"] || ee["frequency"]))
-        throw std::runtime_error(g +
-                                 ": triangular_spiral has its own radius and timing "
-                                 "(DESIGN.md section 8); radius and frequency are the circle's");
-      c.end_effector_radius = number(ee, g, "radius", 0);
-      c.end_effector_frequency = number(ee, g, "frequency", 0);
+      c.end_effector_trajectory.reset();  // without the key: hold the target
+      if (ee["trajectory"])
+        c.end_effector_trajectory =
+            r.named(ee, g, "trajectory", control::kEndEffectorTrajectoryNames);
+      if (c.end_effector_trajectory == control::EndEffectorTrajectory::kTriangularSpiral &&
+          (ee["radius"] || ee["frequency"]))
+        r.fail(g,
+               "triangular_spiral has its own radius and timing "
+               "(common/control/triangular_spiral.hpp); radius and frequency are the circle's");
+      c.end_effector_radius = r.number_or(ee, g, "radius", 0);
+      c.end_effector_frequency = r.number_or(ee, g, "frequency", 0);
       if (c.end_effector_radius < 0 || c.end_effector_frequency < 0)
-        throw std::runtime_error(g + ": radius and frequency must be >= 0");
+        r.fail(g, "radius and frequency must be >= 0");
     }
     out.push_back({t, c});
   }
   return out;
+}
+
+AdmmConfig read_admm(const Reader& r, const YAML::Node& a) {
+  AdmmConfig c;
+  const std::string f = "admm";
+  r.keys(a, f,
+         {"max_iterations", "first_tick_iterations", "first_tick_ipopt_iterations",
+          "ipopt_iterations", "rho", "sigma", "eps_abs", "eps_rel", "time_budget", "adaptive_rho",
+          "over_relaxation", "shift_consensus_with_reference", "wrench_relaxation", "coupling",
+          "wrench_weight", "subsystem_wrench_weight", "twist_weight"});
+  c.max_iterations = r.integer_or(a, f, "max_iterations", c.max_iterations);
+  c.first_tick_iterations = r.integer_or(a, f, "first_tick_iterations", c.first_tick_iterations);
+  c.first_tick_ipopt_iterations =
+      r.integer_or(a, f, "first_tick_ipopt_iterations", c.first_tick_ipopt_iterations);
+  c.ipopt_iterations = r.integer_or(a, f, "ipopt_iterations", c.ipopt_iterations);
+  c.rho = r.number_or(a, f, "rho", c.rho);
+  c.sigma = r.number_or(a, f, "sigma", c.sigma);
+  c.eps_abs = r.number_or(a, f, "eps_abs", c.eps_abs);
+  c.eps_rel = r.number_or(a, f, "eps_rel", c.eps_rel);
+  c.time_budget = r.number_or(a, f, "time_budget", c.time_budget);
+  c.over_relaxation = r.number_or(a, f, "over_relaxation", c.over_relaxation);
+  if (!(c.over_relaxation > 0 && c.over_relaxation < 2))
+    r.fail(f + ".over_relaxation", "must lie in (0, 2)");
+  c.wrench_relaxation = r.number_or(a, f, "wrench_relaxation", c.wrench_relaxation);
+  if (!(c.wrench_relaxation > 0 && c.wrench_relaxation <= 1))
+    r.fail(f + ".wrench_relaxation", "must lie in (0, 1]");
+  c.wrench_weight = r.number_or(a, f, "wrench_weight", c.wrench_weight);
+  if (!(c.wrench_weight > 0)) r.fail(f + ".wrench_weight", "must be > 0");
+  if (const YAML::Node m = a["subsystem_wrench_weight"]) {
+    const std::string g = f + ".subsystem_wrench_weight";
+    if (!m.IsMap()) r.fail(g, "expected a map subsystem: weight");
+    for (const auto& kv : m) {
+      const std::string name = kv.first.as<std::string>();
+      const double w = r.number(m, g, name);
+      if (!(w > 0)) r.fail(join(g, name), "must be > 0");
+      c.subsystem_wrench_weight[name] = w;
+    }
+  }
+  if (a["coupling"]) c.coupling = r.named(a, f, "coupling", kCouplingNames);
+  c.adaptive_rho = r.boolean_or(a, f, "adaptive_rho", c.adaptive_rho);
+  c.shift_consensus_with_reference =
+      r.boolean_or(a, f, "shift_consensus_with_reference", c.shift_consensus_with_reference);
+  if (a["twist_weight"]) {
+    const auto w = r.numbers(a, f, "twist_weight", 6, "6 numbers");
+    for (int i = 0; i < 6; ++i) c.twist_weight[i] = w[i];
+  }
+  if (c.max_iterations < 1 || c.first_tick_iterations < 1 || c.first_tick_ipopt_iterations < 1 ||
+      c.ipopt_iterations < 1) {
+    r.fail(f, "iteration counts must be >= 1");
+  }
+  if (c.rho < 0 || c.sigma < 0) r.fail(f, "rho and sigma must be >= 0");
+  return c;
 }
 
 }  // namespace
@@ -101,154 +133,94 @@ double AdmmConfig::wrench_weight_of(const std::string& subsystem) const {
 }
 
 Scenario load_scenario(const std::string& path) {
-  const YAML::Node root = load_with_includes(path, "scenario file", {"config"});
+  const Reader r(load_with_includes(path, "scenario file", {"config"}));
+  const YAML::Node& root = r.root();
   Scenario s;
   s.source = path;
   s.name = std::filesystem::path(path).stem().string();
-  if (!root["config"]) throw std::runtime_error(path + ": config: missing (the robot config file)");
-  s.config_path = root["config"].as<std::string>();
+  r.keys(root, "",
+         {"config", "gait", "solvers", "stand", "duration", "speed", "commands", "pushes",
+          "command_limits", "fall", "mpc_rate", "solver_timeout", "startup_timeout",
+          "resend_period", "plan_hold", "admm"});
+  if (!root["config"]) r.fail("config", "missing (the robot config file)");
+  s.config_path = r.text(root, "", "config");
   s.config = load(s.config_path);
   if (const YAML::Node g = root["gait"]) {  // a motion's own gait over the robot config's
-    const std::string f = path + ": gait";
     GaitConfig& gait = s.config.gait;
-    if (g["type"]) gait.type = g["type"].as<std::string>();
-    if (!known_gait(gait.type))
-      throw std::runtime_error(f + ".type: unknown gait '" + gait.type + "'");
-    gait.frequency = number(g, f, "frequency", gait.frequency);
-    gait.duty = number(g, f, "duty", gait.duty);
-    gait.step_height = number(g, f, "step_height", gait.step_height);
+    r.keys(g, "gait", {"type", "frequency", "duty", "step_height"});
+    if (g["type"]) gait.type = r.named(g, "gait", "type", control::kGaitNames);
+    gait.frequency = r.number_or(g, "gait", "frequency", gait.frequency);
+    gait.duty = r.number_or(g, "gait", "duty", gait.duty);
+    gait.step_height = r.number_or(g, "gait", "step_height", gait.step_height);
     if (!(gait.frequency > 0) || !(gait.duty > 0 && gait.duty <= 1) || gait.step_height < 0)
-      throw std::runtime_error(f + ": frequency > 0, duty in (0, 1], step_height >= 0");
+      r.fail("gait", "frequency > 0, duty in (0, 1], step_height >= 0");
   }
-  if (!root["solvers"] || !root["solvers"].IsSequence() || root["solvers"].size() == 0) {
-    throw std::runtime_error(path + ": solvers: expected a non-empty list of subsystem names");
-  }
-  for (const auto& n : root["solvers"]) {
-    s.solvers.push_back(n.as<std::string>());
-    s.config.subsystem(s.solvers.back());  // throws naming the known subsystems
-  }
-  s.stand = number(root, path, "stand", s.stand);
-  s.duration = number(root, path, "duration", s.duration);
-  if (!(s.duration > 0)) throw std::runtime_error(path + ": duration must be > 0 s");
-  s.speed = number(root, path, "speed", s.speed);
-  s.commands = command_timeline(root, path, s.stand, s.speed);
+  if (!root["solvers"] || !root["solvers"].IsSequence() || root["solvers"].size() == 0)
+    r.fail("solvers", "expected a non-empty list of subsystem names");
+  s.solvers = r.strings(root, "", "solvers");
+  for (const auto& name : s.solvers) s.config.subsystem(name);  // throws naming the known ones
+  s.stand = r.number_or(root, "", "stand", s.stand);
+  s.duration = r.number_or(root, "", "duration", s.duration);
+  if (!(s.duration > 0)) r.fail("duration", "must be > 0 s");
+  s.speed = r.number_or(root, "", "speed", s.speed);
+  s.commands = command_timeline(r, s.stand, s.speed);
   if (const YAML::Node list = root["pushes"]) {
-    if (!list.IsSequence()) throw std::runtime_error(path + ": pushes: expected a list");
+    if (!list.IsSequence()) r.fail("pushes", "expected a list");
     for (std::size_t i = 0; i < list.size(); ++i) {
-      const std::string f = path + ": pushes[" + std::to_string(i) + "]";
+      const std::string f = "pushes[" + std::to_string(i) + "]";
+      r.keys(list[i], f, {"t", "force", "duration"});
       Push p;
-      p.t = number(list[i], f, "t", -1);
-      p.duration = number(list[i], f, "duration", 0);
-      const YAML::Node force = list[i]["force"];
-      if (!force || !force.IsSequence() || force.size() != 3)
-        throw std::runtime_error(f + ".force: expected [x, y, z] in N (world frame)");
-      for (int d = 0; d < 3; ++d) p.force[d] = force[d].as<double>();
+      p.t = r.number_or(list[i], f, "t", -1);
+      p.duration = r.number_or(list[i], f, "duration", 0);
+      const auto force = r.numbers(list[i], f, "force", 3, "[x, y, z] in N (world frame)");
+      for (int d = 0; d < 3; ++d) p.force[d] = force[d];
       if (!(p.t >= 0) || !(p.duration > 0) || (!s.pushes.empty() && p.t <= s.pushes.back().t))
-        throw std::runtime_error(f + ": t >= 0 (increasing) and duration > 0 expected");
+        r.fail(f, "t >= 0 (increasing) and duration > 0 expected");
       s.pushes.push_back(p);
     }
   }
   if (const YAML::Node l = root["command_limits"]) {
-    const std::string f = path + ": command_limits";
+    const std::string f = "command_limits";
+    r.keys(l, f, {"linear_acceleration", "yaw_acceleration", "height_rate", "angle_rate"});
     CommandLimits& c = s.command_limits;
-    c.linear_acceleration = number(l, f, "linear_acceleration", 0);
-    c.yaw_acceleration = number(l, f, "yaw_acceleration", 0);
-    c.height_rate = number(l, f, "height_rate", 0);
-    c.angle_rate = number(l, f, "angle_rate", 0);
+    c.linear_acceleration = r.number_or(l, f, "linear_acceleration", 0);
+    c.yaw_acceleration = r.number_or(l, f, "yaw_acceleration", 0);
+    c.height_rate = r.number_or(l, f, "height_rate", 0);
+    c.angle_rate = r.number_or(l, f, "angle_rate", 0);
     if (c.linear_acceleration < 0 || c.yaw_acceleration < 0 || c.height_rate < 0 ||
         c.angle_rate < 0)
-      throw std::runtime_error(f + ": limits must be >= 0 (0: a step)");
+      r.fail(f, "limits must be >= 0 (0: a step)");
   }
   if (const YAML::Node l = root["fall"]) {
-    const std::string f = path + ": fall";
-    control::FallRule& r = s.fall;
-    r.min_height = number(l, f, "min_height", r.min_height);
-    r.max_roll = number(l, f, "max_roll", r.max_roll);
-    r.max_pitch = number(l, f, "max_pitch", r.max_pitch);
+    const std::string f = "fall";
+    r.keys(l, f, {"min_height", "max_roll", "max_pitch"});
+    control::FallRule& rule = s.fall;
+    rule.min_height = r.number_or(l, f, "min_height", rule.min_height);
+    rule.max_roll = r.number_or(l, f, "max_roll", rule.max_roll);
+    rule.max_pitch = r.number_or(l, f, "max_pitch", rule.max_pitch);
     try {
-      control::check_fall_rule(r);
+      control::check_fall_rule(rule);
     } catch (const std::invalid_argument& e) {
-      throw std::runtime_error(f + ": " + e.what());
+      r.fail(f, e.what());
     }
   }
-  s.mpc_rate = number(root, path, "mpc_rate", s.mpc_rate);
-  s.solver_timeout = number(root, path, "solver_timeout", s.solver_timeout);
-  s.startup_timeout = number(root, path, "startup_timeout", s.startup_timeout);
-  if (!(s.mpc_rate > 0)) throw std::runtime_error(path + ": mpc_rate must be > 0");
-  if (!(s.solver_timeout > 0)) throw std::runtime_error(path + ": solver_timeout must be > 0");
-  s.resend_period = number(root, path, "resend_period", s.resend_period);
-  s.plan_hold = number(root, path, "plan_hold", s.plan_hold);
-  if (!(s.resend_period > 0)) throw std::runtime_error(path + ": resend_period must be > 0");
-  if (!(s.plan_hold >= 0)) throw std::runtime_error(path + ": plan_hold must be >= 0");
-  if (const YAML::Node a = root["admm"]) {
-    AdmmConfig& c = s.admm;
-    const std::string f = path + ": admm";
-    c.max_iterations = static_cast<int>(number(a, f, "max_iterations", c.max_iterations));
-    c.first_tick_iterations =
-        static_cast<int>(number(a, f, "first_tick_iterations", c.first_tick_iterations));
-    c.first_tick_ipopt_iterations = static_cast<int>(
-        number(a, f, "first_tick_ipopt_iterations", c.first_tick_ipopt_iterations));
-    c.ipopt_iterations = static_cast<int>(number(a, f, "ipopt_iterations", c.ipopt_iterations));
-    c.rho = number(a, f, "rho", c.rho);
-    c.sigma = number(a, f, "sigma", c.sigma);
-    c.eps_abs = number(a, f, "eps_abs", c.eps_abs);
-    c.eps_rel = number(a, f, "eps_rel", c.eps_rel);
-    c.time_budget = number(a, f, "time_budget", c.time_budget);
-    c.over_relaxation = number(a, f, "over_relaxation", c.over_relaxation);
-    if (!(c.over_relaxation > 0 && c.over_relaxation < 2))
-      throw std::runtime_error(f + ".over_relaxation must lie in (0, 2)");
-    c.wrench_relaxation = number(a, f, "wrench_relaxation", c.wrench_relaxation);
-    if (!(c.wrench_relaxation > 0 && c.wrench_relaxation <= 1))
-      throw std::runtime_error(f + ".wrench_relaxation must lie in (0, 1]");
-    c.wrench_weight = number(a, f, "wrench_weight", c.wrench_weight);
-    if (!(c.wrench_weight > 0)) throw std::runtime_error(f + ".wrench_weight must be > 0");
-    if (const YAML::Node m = a["subsystem_wrench_weight"]) {
-      if (!m.IsMap()) {
-        throw std::runtime_error(f + ".subsystem_wrench_weight: expected a map subsystem: weight");
-      }
-      for (const auto& kv : m) {
-        const std::string name = kv.first.as<std::string>();
-        const std::string key = f + ".subsystem_wrench_weight." + name;
-        const double w = number(m, f + ".subsystem_wrench_weight", name, 0.0);
-        if (!(w > 0)) throw std::runtime_error(key + " must be > 0");
-        c.subsystem_wrench_weight[name] = w;
-      }
-    }
-    if (const YAML::Node m = a["coupling"]) {
-      const std::string v = m.as<std::string>();
-      if (v == "formula") {
-        c.coupling = AdmmConfig::Coupling::kFormula;
-      } else if (v == "sharing") {
-        c.coupling = AdmmConfig::Coupling::kSharing;
-      } else {
-        throw std::runtime_error(f + ".coupling is '" + v + "', expected formula or sharing");
-      }
-    }
-    if (a["adaptive_rho"]) c.adaptive_rho = a["adaptive_rho"].as<bool>();
-    if (a["shift_consensus_with_reference"]) {
-      c.shift_consensus_with_reference = a["shift_consensus_with_reference"].as<bool>();
-    }
-    if (a["twist_weight"]) {
-      if (!a["twist_weight"].IsSequence() || a["twist_weight"].size() != 6) {
-        throw std::runtime_error(f + ".twist_weight: expected 6 numbers");
-      }
-      for (int i = 0; i < 6; ++i) c.twist_weight[i] = a["twist_weight"][i].as<double>();
-    }
-    if (c.max_iterations < 1 || c.first_tick_iterations < 1 || c.first_tick_ipopt_iterations < 1 ||
-        c.ipopt_iterations < 1) {
-      throw std::runtime_error(f + ": iteration counts must be >= 1");
-    }
-    if (c.rho < 0 || c.sigma < 0) throw std::runtime_error(f + ": rho and sigma must be >= 0");
-  }
+  s.mpc_rate = r.number_or(root, "", "mpc_rate", s.mpc_rate);
+  s.solver_timeout = r.number_or(root, "", "solver_timeout", s.solver_timeout);
+  s.startup_timeout = r.number_or(root, "", "startup_timeout", s.startup_timeout);
+  if (!(s.mpc_rate > 0)) r.fail("mpc_rate", "must be > 0");
+  if (!(s.solver_timeout > 0)) r.fail("solver_timeout", "must be > 0");
+  s.resend_period = r.number_or(root, "", "resend_period", s.resend_period);
+  s.plan_hold = r.number_or(root, "", "plan_hold", s.plan_hold);
+  if (!(s.resend_period > 0)) r.fail("resend_period", "must be > 0");
+  if (!(s.plan_hold >= 0)) r.fail("plan_hold", "must be >= 0");
+  if (const YAML::Node a = root["admm"]) s.admm = read_admm(r, a);
   for (const auto& kv : s.admm.subsystem_wrench_weight) {
     if (std::find(s.solvers.begin(), s.solvers.end(), kv.first) == s.solvers.end()) {
-      throw std::runtime_error(path + ": admm.subsystem_wrench_weight." + kv.first +
-                               ": not one of the scenario's solvers");
+      r.fail("admm.subsystem_wrench_weight." + kv.first, "not one of the scenario's solvers");
     }
   }
-  if (s.solvers.size() > 1 && !(s.admm.rho > 0)) {
-    throw std::runtime_error(path + ": admm.rho must be > 0 with more than one solver");
-  }
+  if (s.solvers.size() > 1 && !(s.admm.rho > 0))
+    r.fail("admm.rho", "must be > 0 with more than one solver");
   return s;
 }
 

@@ -45,6 +45,11 @@ struct AdmmConfig {
   std::array<double, 6> twist_weight{1, 1, 1, 1, 1, 1};  ///< diagonal weight of the base twist
 };
 
+/// The couplings' names (`admm.coupling`).
+inline constexpr control::NameTable<AdmmConfig::Coupling, 2> kCouplingNames{
+    "coupling",
+    {{{AdmmConfig::Coupling::kFormula, "formula"}, {AdmmConfig::Coupling::kSharing, "sharing"}}}};
+
 /// How fast the references may follow a change of the command (0 = at once, a step).
 struct CommandLimits {
   double linear_acceleration = 0;  ///< m/s^2, forward and lateral

@@ -35,8 +35,18 @@ void resolve_path(YAML::Node node, const std::string& dotted, const fs::path& di
   node[key] = p.is_absolute() ? p.string() : fs::absolute(dir / p).lexically_normal().string();
 }
 
-YAML::Node load(const std::string& path, const std::string& kind,
-                const std::vector<std::string>& path_keys, std::vector<std::string>& chain) {
+/// Records `file` as the writer of every key of the map node, below `prefix`, maps recursively.
+void record_origin(const YAML::Node& node, const std::string& prefix, const std::string& file,
+                   std::map<std::string, std::string>& origin) {
+  for (const auto& kv : node) {
+    const std::string key = prefix.empty() ? kv.first.Scalar() : prefix + "." + kv.first.Scalar();
+    origin[key] = file;
+    if (kv.second.IsMap()) record_origin(kv.second, key, file, origin);
+  }
+}
+
+Document load(const std::string& path, const std::string& kind,
+              const std::vector<std::string>& path_keys, std::vector<std::string>& chain) {
   if (!fs::is_regular_file(path)) throw std::runtime_error(path + ": " + kind + " not found");
   const std::string canonical = fs::weakly_canonical(path).string();
   if (std::find(chain.begin(), chain.end(), canonical) != chain.end())
@@ -50,7 +60,9 @@ YAML::Node load(const std::string& path, const std::string& kind,
   if (!node.IsMap()) throw std::runtime_error(path + ": expected a map of keys");
   const fs::path dir = fs::path(path).parent_path();
   for (const auto& k : path_keys) resolve_path(node, k, dir);
-  YAML::Node merged(YAML::NodeType::Map);
+  Document doc;
+  doc.path = path;
+  doc.root = YAML::Node(YAML::NodeType::Map);
   if (const YAML::Node inc = node["include"]) {
     if (!inc.IsScalar() && !inc.IsSequence())
       throw std::runtime_error(path + ": include: expected a file or a list of files");
@@ -65,19 +77,33 @@ YAML::Node load(const std::string& path, const std::string& kind,
       const std::string p = file.is_absolute() ? f : (dir / file).lexically_normal().string();
       if (!fs::is_regular_file(p))
         throw std::runtime_error(path + ": include: " + f + ": no such file (" + p + ")");
-      merge_into(merged, load(p, kind, path_keys, chain));
+      const Document included = load(p, kind, path_keys, chain);
+      merge_into(doc.root, included.root);
+      for (const auto& kv : included.origin) doc.origin[kv.first] = kv.second;
     }
     chain.pop_back();
     node.remove("include");
   }
-  merge_into(merged, node);
-  return merged;
+  merge_into(doc.root, node);
+  record_origin(node, "", path, doc.origin);
+  return doc;
 }
 
 }  // namespace
 
-YAML::Node load_with_includes(const std::string& path, const std::string& kind,
-                              const std::vector<std::string>& path_keys) {
+const std::string& Document::file_of(const std::string& key_path) const {
+  std::string p = key_path;
+  while (!p.empty()) {
+    const auto it = origin.find(p);
+    if (it != origin.end()) return it->second;
+    const auto cut = p.find_last_of(".[");
+    p = cut == std::string::npos ? std::string() : p.substr(0, cut);
+  }
+  return path;
+}
+
+Document load_with_includes(const std::string& path, const std::string& kind,
+                            const std::vector<std::string>& path_keys) {
   std::vector<std::string> chain;
   return load(path, kind, path_keys, chain);
 }

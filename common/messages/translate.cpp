@@ -326,9 +326,10 @@ void to_message(const control::MotionCommand& c, double sim_time, concord::motio
   msg.roll = c.roll;
   msg.pitch = c.pitch;
   msg.stop = c.stop;
-  msg.gait = c.gait;
+  msg.gait = c.gait ? control::to_string(*c.gait) : "";  // "": keep the gait
   for (int i = 0; i < 3; ++i) msg.end_effector[i] = c.end_effector[i];
-  msg.end_effector_trajectory = c.end_effector_trajectory;
+  msg.end_effector_trajectory =
+      c.end_effector_trajectory ? control::to_string(*c.end_effector_trajectory) : "";  // hold
   msg.end_effector_radius = c.end_effector_radius;
   msg.end_effector_frequency = c.end_effector_frequency;
   msg.deadman_timeout = c.deadman_timeout;
@@ -343,9 +344,10 @@ void from_message(const concord::motion_command_t& msg, control::MotionCommand& 
   c.roll = msg.roll;
   c.pitch = msg.pitch;
   c.stop = msg.stop;
-  c.gait = msg.gait;
+  c.gait = control::kGaitNames.parse(msg.gait);  // "" (or a name validate refuses): keep it
   for (int i = 0; i < 3; ++i) c.end_effector[i] = msg.end_effector[i];
-  c.end_effector_trajectory = msg.end_effector_trajectory;
+  c.end_effector_trajectory =
+      control::kEndEffectorTrajectoryNames.parse(msg.end_effector_trajectory);
   c.end_effector_radius = msg.end_effector_radius;
   c.end_effector_frequency = msg.end_effector_frequency;
   c.deadman_timeout = msg.deadman_timeout;

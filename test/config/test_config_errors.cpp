@@ -218,14 +218,14 @@ TEST(ScenarioCommands, TimelineDefaultsErrorsAndCarriedFields) {
   // A gait switch in the timeline.
   const auto sw = config::load_scenario(dir + "quadruped_gait_switch_distributed.yaml");
   ASSERT_EQ(sw.commands.size(), 4u);
-  EXPECT_EQ(sw.commands[2].command.gait, "crawl");
+  EXPECT_EQ(sw.commands[2].command.gait, control::Gait::kCrawl);
   EXPECT_EQ(sw.commands[2].command.forward, 0.3);  // carried over
-  EXPECT_EQ(sw.commands[3].command.gait, "trot");
+  EXPECT_EQ(sw.commands[3].command.gait, control::Gait::kTrot);
   const auto hop = write_file(tmp, "hop.yaml", head + "  - {t: 0, gait: hop}\n");
   expect_error([&] { config::load_scenario(hop); }, {hop, "commands[0].gait", "hop"});
   // A motion's own gait over the robot config's.
   const auto bound = config::load_scenario(dir + "quadruped_bound_distributed.yaml");
-  EXPECT_EQ(bound.config.gait.type, "bound");
+  EXPECT_EQ(bound.config.gait.type, control::Gait::kBound);
   EXPECT_EQ(bound.config.gait.frequency, trot.config.gait.frequency);  // the rest: the config's
   const auto gallop = write_file(tmp, "gallop.yaml", head + "  - {t: 0}\ngait: {type: gallop}\n");
   expect_error([&] { config::load_scenario(gallop); }, {gallop, "gait.type", "gallop"});
@@ -234,19 +234,20 @@ TEST(ScenarioCommands, TimelineDefaultsErrorsAndCarriedFields) {
 }
 
 TEST(ScenarioCommands, TheTriangularSpiral) {
+  constexpr auto kSpiral = control::EndEffectorTrajectory::kTriangularSpiral;
   const std::string dir = std::string(CONCORD_CONFIG_DIR) + "/scenarios/";
   for (const char* name :
        {"arm_triangular_spiral_centralized.yaml", "arm_triangular_spiral_distributed.yaml"}) {
     const auto sc = config::load_scenario(dir + name);
     ASSERT_EQ(sc.commands.size(), 5u) << name;
-    EXPECT_EQ(sc.config.gait.type, "stand");
-    EXPECT_EQ(sc.commands[1].command.end_effector_trajectory, "triangular_spiral");
-    EXPECT_EQ(sc.commands[2].command.gait, "trot");
-    EXPECT_EQ(sc.commands[2].command.forward, 0.0);                                  // in place
-    EXPECT_EQ(sc.commands[2].command.end_effector_trajectory, "triangular_spiral");  // carried
-    EXPECT_EQ(sc.commands[3].command.end_effector_trajectory, "");
-    EXPECT_EQ(sc.commands[4].command.end_effector_trajectory, "triangular_spiral");
-    EXPECT_EQ(sc.commands[4].command.gait, "trot");
+    EXPECT_EQ(sc.config.gait.type, control::Gait::kStand);
+    EXPECT_EQ(sc.commands[1].command.end_effector_trajectory, kSpiral);
+    EXPECT_EQ(sc.commands[2].command.gait, control::Gait::kTrot);
+    EXPECT_EQ(sc.commands[2].command.forward, 0.0);                      // in place
+    EXPECT_EQ(sc.commands[2].command.end_effector_trajectory, kSpiral);  // carried
+    EXPECT_FALSE(sc.commands[3].command.end_effector_trajectory);        // hold
+    EXPECT_EQ(sc.commands[4].command.end_effector_trajectory, kSpiral);
+    EXPECT_EQ(sc.commands[4].command.gait, control::Gait::kTrot);
   }
   const std::string tmp = ::testing::TempDir() + "concord_spiral";
   const std::string head = "config: " + std::string(CONCORD_CONFIG_DIR) +

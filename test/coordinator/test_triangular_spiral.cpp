@@ -100,7 +100,7 @@ struct Generator : ::testing::Test {
   }
   control::MotionCommand spiral_command() const {
     control::MotionCommand c;
-    c.end_effector_trajectory = "triangular_spiral";
+    c.end_effector_trajectory = control::EndEffectorTrajectory::kTriangularSpiral;
     return c;
   }
 };
@@ -182,7 +182,7 @@ TEST_F(Generator, ASecondSpiralIsAnchoredAtItsOwnStart) {
 TEST_F(Generator, TheCircleAndTheTargetStayInTheTrunkFrame) {
   control::MotionCommand circle;
   circle.end_effector = {0.45, 0, 0.30};
-  circle.end_effector_trajectory = "circle";
+  circle.end_effector_trajectory = control::EndEffectorTrajectory::kCircle;
   circle.end_effector_radius = 0.1;
   circle.end_effector_frequency = 0.25;
   gen.set_end_effector(circle, 1.0);

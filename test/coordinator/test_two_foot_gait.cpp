@@ -22,7 +22,7 @@ const config::Config& quadruped() {
 
 TEST(TwoFootGait, FrontFeetUpAfterTheWeightShiftAndTheHindFeetAlternateWalking) {
   config::GaitConfig gait = quadruped().gait;
-  gait.type = "two_foot_walk";
+  gait.type = control::Gait::kTwoFootWalk;
   ContactScheduler s(gait, quadruped().robot.feet);  // FL FR RL RR
   s.start(1.0, coordinator::kWeightShiftTime);
   for (int f = 0; f < 4; ++f) EXPECT_TRUE(s.stance(f, 1.5)) << f;  // shifting the weight
@@ -40,7 +40,7 @@ TEST(TwoFootGait, FrontFeetUpAfterTheWeightShiftAndTheHindFeetAlternateWalking) 
   EXPECT_GT(rl_only, 0);
   EXPECT_GT(rr_only, 0);
   EXPECT_EQ(both_up, 0);  // duty 0.65 > 0.5: never both hind feet up
-  gait.type = "two_foot_stand";
+  gait.type = control::Gait::kTwoFootStand;
   ContactScheduler stand(gait, quadruped().robot.feet);
   stand.start(0.0);
   EXPECT_TRUE(stand.off(0, 0.0) && stand.stance(2, 5.0) && stand.stance(3, 5.0));
@@ -64,7 +64,7 @@ TEST(TwoFootGait, ReferencesHoldTheFrontFeetUpAndBringThemDownOnTheWayBack) {
   ReferenceGenerator& g = fixture.g;
   const Eigen::VectorXd& q = fixture.st.q;
   const Eigen::VectorXd& v = fixture.st.v;
-  g.set_gait("two_foot_stand", 0.0);
+  g.set_gait(control::Gait::kTwoFootStand, 0.0);
   const double up = coordinator::kWeightShiftTime + 0.1;
   const auto ref = g.make(up, q, v);
   const auto feet = g.foot_positions(q);
@@ -78,7 +78,7 @@ TEST(TwoFootGait, ReferencesHoldTheFrontFeetUpAndBringThemDownOnTheWayBack) {
     // Standing on two feet: the trunk's (x, y) over the hind feet.
     EXPECT_NEAR(s.base_position.x(), 0.5 * (feet[2].x() + feet[3].x()), 1e-9);
   }
-  g.set_gait("stand", 5.0);  // back onto four feet: the front feet come down first
+  g.set_gait(control::Gait::kStand, 5.0);  // back onto four feet: the front feet come down first
   const auto down = g.make(5.0, q, v);
   EXPECT_FALSE(down.front().contact[0] || down.front().contact[1]);
   EXPECT_TRUE(down.front().contact[2] && down.front().contact[3]);
@@ -101,9 +101,9 @@ TEST(TwoFootGait, ComingDownTheTrunkMovesOverTheFourFootStance) {
   q.tail(12) << 0.003, 0.782, -1.598, 0.004, 0.783, -1.601, 0.010, 0.900, -1.486, -0.001, 0.900,
       -1.489;
   const Eigen::VectorXd v = Eigen::VectorXd::Zero(robot.nv);
-  g.set_gait("two_foot_stand", 0.0);
+  g.set_gait(control::Gait::kTwoFootStand, 0.0);
   g.make(coordinator::kWeightShiftTime + 0.1, q, v);
-  g.set_gait("stand", 5.0);
+  g.set_gait(control::Gait::kStand, 5.0);
   const auto down = g.make(5.0, q, v);
   const auto feet = g.foot_positions(q);
   const double hind_x = 0.5 * (feet[2].x() + feet[3].x());
@@ -129,7 +129,7 @@ TEST(TwoFootGait, FarPitchedUpTheHeadingIgnoresASidewaysTilt) {
   ReferenceGenerator& g = fixture.g;
   const double pitch = -1.4;  // nose-up, as the motions command it
   g.set_pose(0.70, 0, pitch);
-  g.set_gait("two_foot_stand", 0.0);
+  g.set_gait(control::Gait::kTwoFootStand, 0.0);
   Eigen::VectorXd q = fixture.st.q;
   const Eigen::Quaterniond tilted = Eigen::AngleAxisd(5 * M_PI / 180, Eigen::Vector3d::UnitX()) *
                                     Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY());
@@ -157,9 +157,9 @@ TEST(TwoFootGait, TheWalkLeadsInWithTheFrontFeetUpAndSwaysOverTheStanceFoot) {
   const config::Config& c = fixture.c;
   ReferenceGenerator& g = fixture.g;
   const control::RobotState& st = fixture.st;
-  g.set_gait("two_foot_stand", 0.0);
+  g.set_gait(control::Gait::kTwoFootStand, 0.0);
   const double walk = 3.0, period = 1.0 / c.gait.frequency;
-  g.set_gait("two_foot_walk", walk);
+  g.set_gait(control::Gait::kTwoFootWalk, walk);
   // The lead-in: a cycle with both hind feet down and the front feet still up.
   const double first_lift = walk + coordinator::kSwayLeadCycles * period;
   for (double t = walk; t < first_lift; t += 0.01) {
@@ -193,7 +193,7 @@ TEST(TwoFootGait, TheWalkLeadsInWithTheFrontFeetUpAndSwaysOverTheStanceFoot) {
   EXPECT_GE(checked, 4);
   EXPECT_GT(amplitude, 0.01);
   // In any other gait, no sway: the stand on two feet centres the trunk over them.
-  g.set_gait("two_foot_stand", 10.0);
+  g.set_gait(control::Gait::kTwoFootStand, 10.0);
   EXPECT_NEAR(g.make(10.0, st.q, st.v).front().base_linear_velocity.norm(), 0, 1e-12);
 }
 
@@ -201,8 +201,9 @@ TEST(TwoFootGait, ASwitchBetweenFourFootGaitsDoesNotWait) {
   const config::Config& c = quadruped();
   const rbd::Model robot = rbd::build_model(c.robot.urdf);
   ReferenceGenerator g(c, robot);
-  g.set_gait("stand", 0.0);
-  g.set_gait("trot", 1.0);  // trot offsets: FL 0, RR 0 start in stance, FR and RL at phase 0.5
+  g.set_gait(control::Gait::kStand, 0.0);
+  // trot offsets: FL 0, RR 0 start in stance, FR and RL at phase 0.5
+  g.set_gait(control::Gait::kTrot, 1.0);
   const double t = 1.0 + 0.9 / c.gait.frequency;  // FL's phase 0.9: past the duty, in swing
   EXPECT_FALSE(g.scheduler().stance(0, t));
 }

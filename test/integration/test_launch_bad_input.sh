@@ -62,6 +62,10 @@ expect_refusal "NaN value" "gait.duty" \
   --scenario "$(variant nan 's/^  duty: 0.65 .*/  duty: .nan/')"
 expect_refusal "unknown joint in the safe stop" "safe_stop.rest_joints.XX_joint" \
   --scenario "$(variant safe_stop_joint 's/^    RR_calf_joint: -2.7/    XX_joint: -2.7/')"
+printf 'include: %s\nadmm: {rhoo: 1}\n' "$root/config/scenarios/quadruped_trot_distributed.yaml" \
+  >"$tmp/typo_scenario.yaml"
+expect_refusal "an unknown key (a typo of admm.rho)" "admm.rhoo: unknown key" \
+  --scenario "$tmp/typo_scenario.yaml"
 out=$("$build/solver/concord_solver" --config "$config" --subsystem whole --threads -4 --check 2>&1)
 rc=$?
 check "concord_solver --threads -4: exit 2 ($rc: $out)" "r == 2" -v r="$rc"

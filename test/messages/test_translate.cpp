@@ -265,7 +265,8 @@ TEST(Translate, MotionCommandRoundTrip) {
   c.roll = 0.05;
   c.pitch = -0.1;
   c.stop = true;
-  c.gait = "crawl";
+  c.gait = control::Gait::kCrawl;
+  c.end_effector_trajectory = control::EndEffectorTrajectory::kTriangularSpiral;
   c.deadman_timeout = 0.5;
   c.source = "teleop";
   concord::motion_command_t m;

@@ -607,15 +607,18 @@ std::optional<std::string> find_error(const concord::motion_command_t& msg) {
   }
   CONCORD_RETURN_IF_ERROR(check_scalar(type, "trunk_height", msg.trunk_height, Sign::kNotNegative));
   CONCORD_RETURN_IF_ERROR(check_boolean(type, "stop", msg.stop));
-  if (!msg.gait.empty() && !control::is_gait(msg.gait))
-    return std::string(type) + ".gait is '" + msg.gait + "', not a gait concord has";
+  if (!msg.gait.empty() && !control::kGaitNames.parse(msg.gait))
+    return std::string(type) + ".gait is '" + msg.gait + "', not a gait concord has (" +
+           control::kGaitNames.list() + ")";
   CONCORD_RETURN_IF_ERROR(check_values(type, "end_effector", msg.end_effector, 3));
   for (double p : msg.end_effector) {
     if (std::abs(p) > 2.0) return std::string(type) + ".end_effector is beyond 2 m of the trunk";
   }
-  if (!control::is_end_effector_trajectory(msg.end_effector_trajectory))
+  if (!msg.end_effector_trajectory.empty() &&
+      !control::kEndEffectorTrajectoryNames.parse(msg.end_effector_trajectory))
     return std::string(type) + ".end_effector_trajectory is '" + msg.end_effector_trajectory +
-           "', not a trajectory concord has (\"\", circle or triangular_spiral)";
+           "', not a trajectory concord has (\"\" to hold the target, " +
+           control::kEndEffectorTrajectoryNames.list() + ")";
   CONCORD_RETURN_IF_ERROR(
       check_scalar(type, "end_effector_radius", msg.end_effector_radius, Sign::kNotNegative));
   CONCORD_RETURN_IF_ERROR(
