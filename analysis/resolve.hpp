@@ -215,7 +215,7 @@ void write_csv(std::ostream& out, const ResolveReport& report);
 struct ResolveCommand {
   std::string log_path;
   std::string scenario;  ///< NAME (in the data directory's config/scenarios) or a file
-  std::string csv_path;                ///< empty: no CSV
+  std::string csv_path;  ///< empty: no CSV
   std::optional<std::int64_t> run_id;  ///< keep this run's messages (default: the log's run)
   double tolerance = -1;               ///< N m; < 0: not checked
   bool quiet = false;                  ///< no progress lines
