@@ -59,7 +59,7 @@ Eigen::Quaterniond yaw_rotation(double yaw) {
 /// The x axis itself will not do far pitched: on two feet at 80 degrees it points nearly straight
 /// up, and its yaw swings with every small sideways tilt (by 45 degrees for a tilt of 5).
 double heading_of(const VectorX& q, double roll, double pitch) {
-  const Eigen::Quaterniond r(q[3], q[4], q[5], q[6]);
+  const Eigen::Quaterniond r = rbd::base_orientation(q);
   const Eigen::Quaterniond tilt =
       Eigen::AngleAxisd(pitch, Vector3::UnitY()) * Eigen::AngleAxisd(roll, Vector3::UnitX());
   const Vector3 forward = rotate(r.normalized(), tilt.conjugate() * Vector3::UnitX());
@@ -114,7 +114,7 @@ ReferenceGenerator::ReferenceGenerator(const config::Config& config, const rbd::
   VectorX q = robot.neutral();
   const auto names = robot.joint_names();
   for (std::size_t j = 0; j < names.size(); ++j)
-    q[7 + j] = config.robot.nominal_joints.at(names[j]);
+    q[rbd::kBaseCoordinates + j] = config.robot.nominal_joints.at(names[j]);
   rbd::forward_kinematics(robot, data, q);
   for (const auto& foot : config.robot.feet) {
     foot_frames_.push_back(robot.frame_id(foot));
@@ -180,7 +180,7 @@ bool ReferenceGenerator::landing(int foot, double t) const {
 std::vector<Vector3> ReferenceGenerator::foot_positions(const VectorX& q) const {
   rbd::Data data(robot_);
   VectorX qn = q;
-  qn.segment<4>(3).normalize();
+  rbd::base_quaternion(qn).normalize();
   rbd::forward_kinematics(robot_, data, qn);
   std::vector<Vector3> out;
   for (int f : foot_frames_) {
@@ -247,7 +247,7 @@ void ReferenceGenerator::update(double t, const VectorX& q) {
                                          ? end_effector_.end_effector
                                          : config_.robot.end_effector_target;
     if (!spiral_from_) {
-      const Eigen::Quaterniond r(q[3], q[4], q[5], q[6]);
+      const Eigen::Quaterniond r = rbd::base_orientation(q);
       const rbd::Matrix3 R0 = r.normalized().toRotationMatrix();
       spiral_from_ = p0 + R0 * Vector3(d[0], d[1], d[2]);
       spiral_base_ = p0;
@@ -274,7 +274,7 @@ std::vector<control::StageReference> ReferenceGenerator::references(double t, co
   const Vector3 p0 = q.head<3>();
   const Vector3 v_cmd(command_.forward, command_.lateral, 0);
   // Measured velocity in the heading frame, for the Raibert correction.
-  const Eigen::Quaterniond r(q[3], q[4], q[5], q[6]);
+  const Eigen::Quaterniond r = rbd::base_orientation(q);
   const Vector3 v_world = rotate(r.normalized(), v.head<3>());
   const Vector3 v_heading = rotate(yaw_rotation(yaw0).conjugate(), v_world);
 

@@ -12,7 +12,6 @@
 namespace concord::solver {
 namespace {
 
-constexpr double kGravity = 9.81;
 
 /// Left-multiplication matrix: a (x) b = left(a) b, quaternions as (w, x, y, z).
 Eigen::Matrix4d quat_left(const Eigen::Vector4d& a) {
@@ -162,7 +161,7 @@ OcpProblem::OcpProblem(const config::Config& config, const std::string& name, in
   v0_.setZero(nv_);
   ref_.assign(N_ + 1, StageReference{});
   const double weight =
-      robot.total_mass() * kGravity / std::max<std::size_t>(1, config.robot.feet.size());
+      robot.total_mass() * -robot.gravity[2] / std::max<std::size_t>(1, config.robot.feet.size());
   for (auto& r : ref_) {
     r.base_position = q0_.head<3>();
     r.contact.assign(config.robot.feet.size(), true);
