@@ -12,7 +12,6 @@
 namespace concord::solver {
 namespace {
 
-
 /// Left-multiplication matrix: a (x) b = left(a) b, quaternions as (w, x, y, z).
 Eigen::Matrix4d quat_left(const Eigen::Vector4d& a) {
   Eigen::Matrix4d m;
