@@ -4,8 +4,11 @@ function(concord_warnings target)
   if(CONCORD_SANITIZE)
     # GCC 12's flow analysis under -fsanitize at -O1 reports uninitialized members inside
     # libstdc++ (std::regex's automaton in test_config_errors.cpp) that are not: the warning stays
-    # on in the normal build, which is where it means something.
-    target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
+    # on in the normal build, which is where it means something. On a CPU with AVX-512
+    # (-march=native) it also reports the deliberately undefined operand of GCC's own AVX-512
+    # intrinsics (_mm512_undefined_pd in avx512fintrin.h, inlined into Eigen's packet transpose)
+    # as used uninitialized: -Wuninitialized too, under the sanitizers only.
+    target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized -Wno-uninitialized)
   endif()
   if(CONCORD_NATIVE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     # With AVX (-march=native), GCC 12 flags Eigen's vectorized assignment of a 3-vector into a
