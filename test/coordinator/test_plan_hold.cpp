@@ -45,8 +45,10 @@ TEST(PlanHold, CommandsFromTheLastPlanForPlanHoldThenRunsOut) {
   EXPECT_EQ(rule.plan_time(), 1.00);
   // Two ticks on: the plan's stage 3 (its own command is stage 1).
   ASSERT_TRUE(rule.command(1.02, "no answer", f.command, f.health));
-  EXPECT_DOUBLE_EQ(f.command.q_des[1], 3.0);
-  EXPECT_DOUBLE_EQ(f.command.tau_ff[3], 200.0);
+  // Stage times come from sums of dt (1.02 - 1.00 is not 0.02 exactly): equal to rounding, which
+  // differs between builds (the sanitizer build's -O1 gave 5 ulps).
+  EXPECT_NEAR(f.command.q_des[1], 3.0, 1e-9);
+  EXPECT_NEAR(f.command.tau_ff[3], 200.0, 1e-9);
   EXPECT_EQ(f.command.q_des[0], -1);
   ASSERT_EQ(f.health.size(), 1u);
   EXPECT_EQ(f.health[0].kind, control::HealthKind::kFallback);
