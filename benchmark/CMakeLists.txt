@@ -13,3 +13,8 @@ target_link_libraries(bench_pipeline PRIVATE concord_in_process concord_analysis
 target_compile_definitions(bench_pipeline PRIVATE CONCORD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                   CONCORD_BINARY_DIR="${PROJECT_BINARY_DIR}")
 concord_warnings(bench_pipeline)
+
+add_executable(bench_admm_convergence bench_admm_convergence.cpp)
+target_link_libraries(bench_admm_convergence PRIVATE concord_ocp concord_admm concord_cli)
+target_compile_definitions(bench_admm_convergence PRIVATE CONCORD_CONFIG_DIR="${CONCORD_CONFIG_DIR}")
+concord_warnings(bench_admm_convergence)
