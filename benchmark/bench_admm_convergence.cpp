@@ -242,7 +242,6 @@ class Distributed {
   }
   /// One ADMM iteration: every subsystem's call, then the coordinator's update.
   Residual iterate() {
-    const int S = admm_.num_stages() + 1;
     for (std::size_t i = 0; i < solvers_.size(); ++i) {
       AdmmIterate it;
       it.tick = tick_;
@@ -253,18 +252,10 @@ class Distributed {
       it.reference = problem_.ref;
       it.max_ipopt_iterations = it.cold_ipopt_iterations = 1;
       control::AdmmInputs& a = it.admm;
-      a.rho = admm_.rho();
       a.sigma = sc_.admm.sigma;
       for (int d = 0; d < 6; ++d) a.twist_weight[d] = sc_.admm.twist_weight[d];
       a.wrench_weight = sc_.admm.wrench_weight_of(it.subsystem);
-      a.z.resize(S);
-      a.y.resize(S);
-      a.wrench.resize(S - 1);
-      for (int k = 0; k < S; ++k) {
-        a.z[k] = admm_.z(k);
-        a.y[k] = admm_.y(static_cast<int>(i), k);
-        if (k < S - 1) a.wrench[k] = admm_.wrench(static_cast<int>(i), k);
-      }
+      admm_.inputs(static_cast<int>(i), a);
       answers_[i] = solvers_[i]->solve(it);
       if (!answers_[i].usable) ++unusable_;
     }

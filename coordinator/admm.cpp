@@ -123,4 +123,17 @@ void Admm::update(const std::vector<SubsystemSolution>& answers) {
   }
 }
 
+void Admm::inputs(int i, control::AdmmInputs& a) const {
+  const int S = N_ + 1;
+  a.rho = rho_;
+  a.z.resize(S);
+  a.y.resize(S);
+  a.wrench.resize(S - 1);
+  for (int k = 0; k < S; ++k) {
+    a.z[k] = z(k);
+    a.y[k] = y(i, k);
+    if (k < S - 1) a.wrench[k] = wrench(i, k);
+  }
+}
+
 }  // namespace concord::coordinator

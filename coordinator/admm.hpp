@@ -37,6 +37,9 @@ class Admm {
   const Vector6& y(int i, int k) const { return y_[i][k]; }
   /// The target of subsystem i's interface wrench at stage k (its weight: AdmmConfig).
   const Vector6& wrench(int i, int k) const { return wrench_[i][k]; }
+  /// What subsystem i's next solve takes from the coordinator's state: rho, z_k and y_ik for the
+  /// N + 1 stages, the wrench targets F_ik for the N stages (the rest of `a` is left as it is).
+  void inputs(int i, control::AdmmInputs& a) const;
   /// The impulse imbalance sqrt(n) ||mean_i F_ik dt_k|| over the stages (N s; sharing only).
   double wrench_residual() const { return wrench_residual_; }
   int num_subsystems() const { return n_; }

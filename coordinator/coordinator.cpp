@@ -136,19 +136,9 @@ void Coordinator::set_tick_inputs(const control::RobotState& s, std::int64_t tic
 }
 
 void Coordinator::fill_iterates() {
-  const int S = admm_.num_stages() + 1;
   for (std::size_t i = 0; i < iterates_.size(); ++i) {
-    control::AdmmInputs& a = iterates_[i].admm;
     iterates_[i].iteration = iteration_;
-    a.rho = admm_.rho();
-    a.z.resize(S);
-    a.y.resize(S);
-    a.wrench.resize(S - 1);
-    for (int k = 0; k < S; ++k) {
-      a.z[k] = admm_.z(k);
-      a.y[k] = admm_.y(static_cast<int>(i), k);
-      if (k < S - 1) a.wrench[k] = admm_.wrench(static_cast<int>(i), k);
-    }
+    admm_.inputs(static_cast<int>(i), iterates_[i].admm);
   }
   answered_.assign(answered_.size(), false);
 }
