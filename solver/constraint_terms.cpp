@@ -10,6 +10,11 @@
 namespace concord::solver {
 namespace {
 
+/// The constant-structure encoding: every foot keeps its stance rows (solver/ocp.hpp).
+bool constant_structure(const OcpProblem& p) {
+  return p.contact_encoding() == ContactEncoding::kConstantStructure;
+}
+
 /// Friction pyramid of each foot, 4 rows: +-lambda_x - mu lambda_z <= 0, +-lambda_y - mu lambda_z
 /// <= 0 (mu = ocp.friction_mu). A swing foot's rows are free with the bounds encoding; with the
 /// constant one every foot keeps the stance rows (its placeholder force lies inside the pyramid).
@@ -21,7 +26,7 @@ class FrictionCone final : public ConstraintTerm {
   StageVariables reads() const override { return {false, false, true, false, false}; }
   void bounds(const OcpProblem& p, int k, double* lower, double* upper) const override {
     for (int i = 0; i < p.num_feet(); ++i) {
-      const bool stance = p.stance(k, i) || constant(p);
+      const bool stance = p.stance(k, i) || constant_structure(p);
       for (int r = 0; r < 4; ++r) {
         lower[4 * i + r] = -kInfinity;
         upper[4 * i + r] = stance ? 0.0 : kInfinity;
@@ -48,11 +53,6 @@ class FrictionCone final : public ConstraintTerm {
       }
     }
   }
-
- private:
-  static bool constant(const OcpProblem& p) {
-    return p.contact_encoding() == ContactEncoding::kConstantStructure;
-  }
 };
 
 /// No slip, 3 rows per foot: a stance foot's velocity at (q_k, v_{k+1}) is zero (m/s, world);
@@ -66,9 +66,8 @@ class NoSlip final : public ConstraintTerm {
   int rows_per_foot() const override { return 3; }
   StageVariables reads() const override { return {false, true, true, true, false}; }
   void bounds(const OcpProblem& p, int k, double* lower, double* upper) const override {
-    const bool constant = p.contact_encoding() == ContactEncoding::kConstantStructure;
     for (int i = 0; i < p.num_feet(); ++i) {
-      const bool stance = p.stance(k, i) || constant;
+      const bool stance = p.stance(k, i) || constant_structure(p);
       for (int r = 0; r < 3; ++r) {
         lower[3 * i + r] = stance ? 0.0 : -kInfinity;
         upper[3 * i + r] = stance ? 0.0 : kInfinity;
@@ -85,7 +84,7 @@ class NoSlip final : public ConstraintTerm {
   }
   void jacobian(const ConstraintPoint& s, int first_row, TripletWriter& w) const override {
     const OcpProblem& p = s.problem;
-    const bool constant = p.contact_encoding() == ContactEncoding::kConstantStructure;
+    const bool constant = constant_structure(p);
     const int iq = p.idx_q(s.k), ivn = p.idx_v(s.k + 1), nq = p.model().nq, nv = p.model().nv;
     for (int i = 0; i < p.num_feet(); ++i) {
       const double moving = p.placeholder(s.k, i) ? 0.0 : 1.0;

@@ -62,20 +62,14 @@ OcpProblem::OcpProblem(const config::Config& config, const std::string& name, in
   model_ = rbd::build_model(config.robot.urdf, options);
 
   dt_ = config.ocp.stage_dt;
-  N_ = static_cast<int>(dt_.size());
-  nv_ = model_.nv;
-  nq_ = model_.nq;
-  nj_ = model_.num_joints();
-  nf_ = static_cast<int>(sub_.feet.size());
+  layout_.N = static_cast<int>(dt_.size());
+  layout_.nv = model_.nv;
+  layout_.nq = model_.nq;
+  layout_.nj = model_.num_joints();
+  layout_.nf = static_cast<int>(sub_.feet.size());
   // The whole robot has no interface; every other subsystem gets its interface wrench as a
   // variable.
-  nw_ = (sub_.joints.size() == 1 && sub_.joints[0] == "all") ? 0 : 6;
-  layout_.N = N_;
-  layout_.nv = nv_;
-  layout_.nq = nq_;
-  layout_.nj = nj_;
-  layout_.nf = nf_;
-  layout_.nw = nw_;
+  layout_.nw = (sub_.joints.size() == 1 && sub_.joints[0] == "all") ? 0 : 6;
   // The path constraints' rows follow the transition rows in their listed order (below).
 
   for (const auto& j : model_.joint_names()) {

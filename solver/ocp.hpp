@@ -215,8 +215,9 @@ class OcpProblem {
   rbd::Model model_;
   int threads_;
   OcpLayout layout_;
-  // Short names of the layout's sizes, for the evaluation code (set with layout_).
-  int N_ = 0, nv_ = 0, nq_ = 0, nj_ = 0, nf_ = 0, nw_ = 0;
+  // Short names of the layout's sizes for the evaluation code: the layout's own, not copies.
+  const int &N_ = layout_.N, &nv_ = layout_.nv, &nq_ = layout_.nq, &nj_ = layout_.nj,
+            &nf_ = layout_.nf, &nw_ = layout_.nw;
   int nnz_jac_ = 0, nnz_hess_ = 0;
   std::vector<double> dt_;
   std::vector<int> foot_frame_, foot_body_, foot_robot_index_, joint_robot_index_;
