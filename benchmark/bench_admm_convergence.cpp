@@ -219,8 +219,10 @@ Residual residual(const std::vector<SubsystemSolution>& a, const std::vector<dou
 /// call (the cold start too), without the stopping test.
 class Distributed {
  public:
-  explicit Distributed(const config::Scenario& sc)
-      : sc_(sc), admm_(sc.admm, static_cast<int>(sc.solvers.size()), sc.config.ocp.stage_dt) {
+  Distributed(const config::Scenario& sc, int ipopt_iterations)
+      : sc_(sc),
+        ipopt_iterations_(ipopt_iterations),
+        admm_(sc.admm, sc.solvers, sc.config.ocp.stage_dt) {
     for (const auto& name : sc.solvers)
       solvers_.push_back(std::make_unique<solver::SolverCore>(sc.config, name));
     answers_.resize(solvers_.size());
@@ -250,11 +252,10 @@ class Distributed {
       it.q = problem_.q;
       it.v = problem_.v;
       it.reference = problem_.ref;
-      it.max_ipopt_iterations = it.cold_ipopt_iterations = 1;
+      it.max_ipopt_iterations = it.cold_ipopt_iterations = ipopt_iterations_;
       control::AdmmInputs& a = it.admm;
       a.sigma = sc_.admm.sigma;
       for (int d = 0; d < 6; ++d) a.twist_weight[d] = sc_.admm.twist_weight[d];
-      a.wrench_weight = sc_.admm.wrench_weight_of(it.subsystem);
       admm_.inputs(static_cast<int>(i), a);
       answers_[i] = solvers_[i]->solve(it);
       if (!answers_[i].usable) ++unusable_;
@@ -275,6 +276,7 @@ class Distributed {
 
  private:
   const config::Scenario& sc_;
+  int ipopt_iterations_;
   coordinator::Admm admm_;
   std::vector<std::unique_ptr<solver::SolverCore>> solvers_;
   std::vector<SubsystemSolution> answers_;
@@ -380,6 +382,11 @@ int main(int argc, char** argv) {
   std::string only;
   int max_iterations = 400;
   bool equal_weights = false;
+  int ipopt_iterations = 1;
+  double rho = 0, wrench_weight = 0;
+  std::string subsystem_weights;
+  double angular_twist_weight = 0;
+  std::string sharing_dual;
   std::vector<std::string> names;
   for (const Case& c : cases()) names.push_back(c.name);
   cli::Parser parser(
@@ -395,12 +402,24 @@ int main(int argc, char** argv) {
   parser.choice("--case", only, names, "one case only (default: all)")
       .option("--max-iterations", max_iterations, "N", "ADMM iterations per start (default 400)")
       .flag("--equal-wrench-weights", equal_weights,
-            "every subsystem with the scenario's wrench_weight (no\nsubsystem_wrench_weight)");
+            "every subsystem with the scenario's wrench_weight (no\nsubsystem_wrench_weight)")
+      .option("--ipopt-iterations", ipopt_iterations, "N",
+              "Ipopt iterations per subsystem and ADMM iteration (default 1, as\nin the closed "
+              "loop; more: ADMM with nearly exact subsystem solves)")
+      .option("--rho", rho, "RHO", "the twist consensus penalty (default: the scenario's)")
+      .option("--wrench-weight", wrench_weight, "RHO_F",
+              "rho_F of every subsystem (default: the scenario's)")
+      .option("--angular-twist-weight", angular_twist_weight, "W",
+              "the twist consensus weight of the angular components (default:\nthe scenario's)")
+      .option("--subsystem-wrench-weights", subsystem_weights, "NAME=W,...",
+              "rho_F of the subsystems named (after --wrench-weight)")
+      .choice("--sharing-dual", sharing_dual, config::kSharingDualNames.names(),
+              "the sharing dual (default: the scenario's; docs/admm.md)");
   int code = 0;
   if (!cli::parse_or_exit(parser, argc, argv, code)) return code;
-  if (max_iterations < 1) {
-    std::fprintf(stderr, "bench_admm_convergence: --max-iterations %d: at least 1\n",
-                 max_iterations);
+  if (max_iterations < 1 || ipopt_iterations < 1) {
+    std::fprintf(stderr,
+                 "bench_admm_convergence: --max-iterations and --ipopt-iterations: at least 1\n");
     return 2;
   }
   std::vector<std::pair<std::string, Run>> table;
@@ -411,6 +430,29 @@ int main(int argc, char** argv) {
     config::Scenario sc = config::load_scenario(
         config::scenario_file(c.scenario, std::string(CONCORD_CONFIG_DIR) + "/scenarios"));
     if (equal_weights) sc.admm.subsystem_wrench_weight.clear();
+    if (rho > 0) sc.admm.rho = rho;
+    if (!sharing_dual.empty())
+      sc.admm.sharing_dual = *config::kSharingDualNames.parse(sharing_dual);
+    if (angular_twist_weight > 0) {
+      for (int d = 3; d < 6; ++d) sc.admm.twist_weight[d] = angular_twist_weight;
+    }
+    if (wrench_weight > 0) {
+      sc.admm.wrench_weight = wrench_weight;
+      sc.admm.subsystem_wrench_weight.clear();
+    }
+    for (std::size_t at = 0; at < subsystem_weights.size();) {
+      std::size_t end = subsystem_weights.find(',', at);
+      if (end == std::string::npos) end = subsystem_weights.size();
+      const std::string item = subsystem_weights.substr(at, end - at);
+      const std::size_t eq = item.find('=');
+      if (eq == std::string::npos) {
+        std::fprintf(stderr, "bench_admm_convergence: --subsystem-wrench-weights %s: NAME=W\n",
+                     item.c_str());
+        return 2;
+      }
+      sc.admm.subsystem_wrench_weight[item.substr(0, eq)] = std::stod(item.substr(eq + 1));
+      at = end + 1;
+    }
     const rbd::Model model =
         rbd::build_model(sc.config.robot.urdf, {{}, 1.0, sc.config.robot.feet});
     const Problem p0 = c.make(sc.config, model);
@@ -427,7 +469,7 @@ int main(int argc, char** argv) {
                       c_step = centralized(sc.config, p_step);
     // Two runs of the same cold start (the solvers cannot be copied): one goes on to the push,
     // the other to the command step.
-    Distributed a(sc), b(sc);
+    Distributed a(sc, ipopt_iterations), b(sc, ipopt_iterations);
     const Run cold = run_from(a, p0, nullptr, "cold", max_iterations, c_0);
     const Run push = run_from(a, p_push, nullptr, "push", max_iterations, c_push);
     run_from(b, p0, nullptr, "cold", max_iterations, c_0);

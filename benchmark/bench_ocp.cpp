@@ -122,10 +122,12 @@ void set_centralized_wrench(const config::Config& cfg, solver::OcpProblem& p) {
   solver::SubsystemSolver s(whole, o);
   s.solve();
   std::vector<coordinator::SubsystemSolution> answers;
+  std::vector<std::string> halves;
   int self = -1;
   for (const auto& sub : cfg.subsystems) {
     if (sub.name == "whole") continue;
     const std::string half = sub.name;
+    halves.push_back(half);
     if (p.subsystem().name == half) self = static_cast<int>(answers.size());
     solver::OcpProblem h(cfg, half);
     standing(h);
@@ -137,7 +139,7 @@ void set_centralized_wrench(const config::Config& cfg, solver::OcpProblem& p) {
   }
   config::AdmmConfig ac;
   ac.rho = 1;
-  coordinator::Admm admm(ac, static_cast<int>(answers.size()), cfg.ocp.stage_dt);
+  coordinator::Admm admm(ac, halves, cfg.ocp.stage_dt);
   admm.update(answers);
   solver::AdmmTerms& terms = solver::add_admm_terms(p);
   for (int k = 0; k < p.num_stages(); ++k) terms.wrench[k] = admm.wrench(self, k);

@@ -16,10 +16,18 @@ Vector6 free_increment(const SubsystemSolution& a, int k) {
 }
 }  // namespace
 
-Admm::Admm(const config::AdmmConfig& config, int num_subsystems,
+Admm::Admm(const config::AdmmConfig& config, const std::vector<std::string>& subsystems,
            const std::vector<double>& stage_dt)
-    : config_(config), n_(num_subsystems), N_(static_cast<int>(stage_dt.size())), dt_(stage_dt) {
+    : config_(config),
+      n_(static_cast<int>(subsystems.size())),
+      N_(static_cast<int>(stage_dt.size())),
+      dt_(stage_dt) {
   for (int d = 0; d < 6; ++d) weight_[d] = config.twist_weight[d];
+  const bool common = config.sharing_dual == config::AdmmConfig::SharingDual::kCommon;
+  for (const std::string& name : subsystems) {
+    wrench_weight_.push_back(config.wrench_weight_of(name));
+    share_.push_back(common ? config.wrench_weight / wrench_weight_.back() : 1.0);
+  }
   reset();
 }
 
@@ -67,17 +75,25 @@ void Admm::update(const std::vector<SubsystemSolution>& answers) {
   for (int i = 0; i < n_; ++i) {
     for (int k = 1; k <= N_; ++k) y2 += sw.cwiseProduct(rho_ * y_[i][k]).squaredNorm();
   }
-  // Sharing: the constraint sum_i F_ik = 0 and its scaled dual.
+  // Sharing: the constraint sum_i F_ik = 0. Boyd's sharing ADMM with copies G_i of F_i (sum G_i =
+  // 0) and penalties rho_F,i: its G-step gives every subsystem the same multiplier lambda_k, which
+  // grows by sum_i F_ik / sum_j (1 / rho_F,j); subsystem i's target is then F_ik - (that growth +
+  // lambda_k) / rho_F,i. Kept as u_k = lambda_k / wrench_weight and the shares s_i =
+  // wrench_weight / rho_F,i. With the scaled dual shared instead (kScaled) every s_i is 1. Equal
+  // weights (s_i = 1 in both): u_k += mean_i F_ik, target F_ik - mean - u_k.
   double f2 = 0;
   const bool sharing = config_.coupling == config::AdmmConfig::Coupling::kSharing;
   if (sharing && have_wrenches_) {
+    double shares = 0;
+    for (int i = 0; i < n_; ++i) shares += share_[i];
     for (int k = 0; k < N_; ++k) {
-      Vector6 mean = Vector6::Zero();
-      for (int i = 0; i < n_; ++i) mean += answers[i].wrench[k];
-      mean /= n_;
-      u_[k] += mean;
-      for (int i = 0; i < n_; ++i) wrench_[i][k] = answers[i].wrench[k] - mean - u_[k];
-      f2 += n_ * (mean * dt_[k]).squaredNorm();
+      Vector6 sum = Vector6::Zero();
+      for (int i = 0; i < n_; ++i) sum += answers[i].wrench[k];
+      const Vector6 step = sum / shares;
+      u_[k] += step;
+      for (int i = 0; i < n_; ++i)
+        wrench_[i][k] = answers[i].wrench[k] - share_[i] * step - share_[i] * u_[k];
+      f2 += n_ * (sum / n_ * dt_[k]).squaredNorm();
     }
   }
   wrench_residual_ = std::sqrt(f2);
@@ -126,6 +142,7 @@ void Admm::update(const std::vector<SubsystemSolution>& answers) {
 void Admm::inputs(int i, control::AdmmInputs& a) const {
   const int S = N_ + 1;
   a.rho = rho_;
+  a.wrench_weight = wrench_weight_[i];
   a.z.resize(S);
   a.y.resize(S);
   a.wrench.resize(S - 1);

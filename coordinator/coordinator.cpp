@@ -11,7 +11,7 @@ using control::StopReason;
 Coordinator::Coordinator(const config::Scenario& scenario)
     : scenario_(scenario),
       robot_(rbd::build_model(scenario.config.robot.urdf, {{}, 1.0, scenario.config.robot.feet})),
-      admm_(scenario.admm, static_cast<int>(scenario.solvers.size()), scenario.config.ocp.stage_dt),
+      admm_(scenario.admm, scenario.solvers, scenario.config.ocp.stage_dt),
       commands_(scenario),
       loss_(scenario.mpc_rate) {
   references_ = std::make_unique<ReferenceGenerator>(scenario_.config, robot_);
@@ -127,7 +127,6 @@ void Coordinator::set_tick_inputs(const control::RobotState& s, std::int64_t tic
     it.reference = ref;
     it.admm.sigma = scenario_.admm.sigma;
     for (int d = 0; d < 6; ++d) it.admm.twist_weight[d] = scenario_.admm.twist_weight[d];
-    it.admm.wrench_weight = scenario_.admm.wrench_weight_of(it.subsystem);
     it.max_ipopt_iterations = first_tick_.cold() ? scenario_.admm.first_tick_ipopt_iterations
                                                  : scenario_.admm.ipopt_iterations;
     it.cold_ipopt_iterations = scenario_.admm.first_tick_ipopt_iterations;  // a (re)started solver

@@ -80,7 +80,7 @@ AdmmConfig read_admm(const Reader& r, const YAML::Node& a) {
          {"max_iterations", "first_tick_iterations", "first_tick_ipopt_iterations",
           "ipopt_iterations", "rho", "sigma", "eps_abs", "eps_rel", "time_budget", "adaptive_rho",
           "over_relaxation", "shift_consensus_with_reference", "wrench_relaxation", "coupling",
-          "wrench_weight", "subsystem_wrench_weight", "twist_weight"});
+          "sharing_dual", "wrench_weight", "subsystem_wrench_weight", "twist_weight"});
   c.max_iterations = r.integer_or(a, f, "max_iterations", c.max_iterations);
   c.first_tick_iterations = r.integer_or(a, f, "first_tick_iterations", c.first_tick_iterations);
   c.first_tick_ipopt_iterations =
@@ -110,6 +110,7 @@ AdmmConfig read_admm(const Reader& r, const YAML::Node& a) {
     }
   }
   if (a["coupling"]) c.coupling = r.named(a, f, "coupling", kCouplingNames);
+  if (a["sharing_dual"]) c.sharing_dual = r.named(a, f, "sharing_dual", kSharingDualNames);
   c.adaptive_rho = r.boolean_or(a, f, "adaptive_rho", c.adaptive_rho);
   c.shift_consensus_with_reference =
       r.boolean_or(a, f, "shift_consensus_with_reference", c.shift_consensus_with_reference);

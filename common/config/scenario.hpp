@@ -37,9 +37,18 @@ struct AdmmConfig {
   /// by ADMM (Boyd et al. 7.3) next to the twist consensus.
   enum class Coupling { kFormula, kSharing };
   Coupling coupling = Coupling::kFormula;
+  /// Which multiplier of sum_i F_i = 0 each subsystem sees (sharing; docs/admm.md): kCommon, one
+  /// for all (the fixed point is the centralized optimum whatever the weights); kScaled, the scaled
+  /// dual u shared, so subsystem i sees rho_F,i u: with unequal weights a subsystem with a small
+  /// rho_F plans as if its wrench cost the others almost nothing (a biased fixed point, which the
+  /// arm and the two-foot controllers need at one ADMM iteration per tick). Equal weights: the
+  /// same.
+  enum class SharingDual { kCommon, kScaled };
+  SharingDual sharing_dual = SharingDual::kCommon;
   double wrench_weight = 1e6;  ///< weight of ||F_i - target||^2 in each subsystem (rho_F)
   /// Per-subsystem rho_F overriding wrench_weight (scenario key subsystem_wrench_weight: a map
-  /// from subsystem name to weight), e.g. a light arm whose base should follow the trunk freely.
+  /// from subsystem name to weight), e.g. a light arm whose base should follow the trunk freely
+  /// (with sharing_dual kScaled; with kCommon the weights change the rate, not the fixed point).
   std::map<std::string, double> subsystem_wrench_weight;
   double wrench_weight_of(const std::string& subsystem) const;
   std::array<double, 6> twist_weight{1, 1, 1, 1, 1, 1};  ///< diagonal weight of the base twist
@@ -49,6 +58,11 @@ struct AdmmConfig {
 inline constexpr control::NameTable<AdmmConfig::Coupling, 2> kCouplingNames{
     "coupling",
     {{{AdmmConfig::Coupling::kFormula, "formula"}, {AdmmConfig::Coupling::kSharing, "sharing"}}}};
+
+/// The sharing duals' names (`admm.sharing_dual`).
+inline constexpr control::NameTable<AdmmConfig::SharingDual, 2> kSharingDualNames{
+    "sharing_dual",
+    {{{AdmmConfig::SharingDual::kCommon, "common"}, {AdmmConfig::SharingDual::kScaled, "scaled"}}}};
 
 /// How fast the references may follow a change of the command (0 = at once, a step).
 struct CommandLimits {

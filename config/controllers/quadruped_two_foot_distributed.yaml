@@ -17,3 +17,7 @@ admm:
   max_iterations: 8
   rho: 5
   subsystem_wrench_weight: {hind: 3.0e-3}   # rho_F of the hind half (wrench_weight: the front's)
+  # The front half plans with a third of the hind half's price of the wrench: a biased fixed point
+  # (docs/admm.md, "The sharing dual"). With one multiplier for both (sharing_dual: common) the
+  # launched walk fell at 7.8 s (2026-12-25).
+  sharing_dual: scaled

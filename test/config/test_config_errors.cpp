@@ -315,7 +315,15 @@ TEST(ScenarioErrors, UnknownCouplingAndBadWrenchWeight) {
   const auto u = scenario_variant("unknown", "wrench_weight",
                                   "wrench_weight: 1.0e-3\n  subsystem_wrench_weight: {tail: 1.0}");
   expect_error([&] { config::load_scenario(u); }, {u, "subsystem_wrench_weight.tail", "solvers"});
-  for (const auto& f : {good, p, w, u}) std::filesystem::remove(f);
+  const auto d = scenario_variant("dual", "coupling", "coupling: sharing\n  sharing_dual: mean");
+  expect_error([&] { config::load_scenario(d); }, {d, "admm.sharing_dual", "mean", "common"});
+  const auto scaled =
+      scenario_variant("scaled", "coupling", "coupling: sharing\n  sharing_dual: scaled");
+  EXPECT_EQ(config::load_scenario(scaled).admm.sharing_dual,
+            config::AdmmConfig::SharingDual::kScaled);
+  EXPECT_EQ(config::load_scenario(good).admm.sharing_dual,
+            config::AdmmConfig::SharingDual::kCommon);  // the default
+  for (const auto& f : {good, p, w, u, d, scaled}) std::filesystem::remove(f);
 }
 
 TEST(ScenarioErrors, OverRelaxationOutOfRangeAndTheConsensusShiftSwitch) {

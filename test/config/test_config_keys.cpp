@@ -216,6 +216,7 @@ TEST(NameTables, EveryEnumerationRoundTrips) {
   expect_round_trip(control::kEndEffectorTrajectoryNames);
   expect_round_trip(config::kCostStagesNames);
   expect_round_trip(config::kCouplingNames);
+  expect_round_trip(config::kSharingDualNames);
   // The list is the one the programs and the docs give (the two-foot gaits included).
   EXPECT_EQ(control::kGaitNames.list(),
             "stand, trot, pace, crawl, bound, two_foot_stand, two_foot_walk");
@@ -229,7 +230,8 @@ TEST(NameTables, EveryEnumerationRoundTrips) {
   const std::string docs = read(kConfigDir + "/../docs/config.md");
   for (const std::string& list :
        {control::kGaitNames.list(), control::kEndEffectorTrajectoryNames.list(),
-        config::kCostStagesNames.list(), config::kCouplingNames.list()})
+        config::kCostStagesNames.list(), config::kCouplingNames.list(),
+        config::kSharingDualNames.list()})
     EXPECT_NE(docs.find("| " + list + " |"), std::string::npos) << list;
   // A config's and a scenario's unknown names list the table.
   const std::string dir = ::testing::TempDir() + "concord_names";

@@ -5,6 +5,8 @@
 // same holds for the torques, with a residual that falls far more slowly (the last test).
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include <algorithm>
 
 #include "../solver/ocp_fixtures.hpp"
@@ -38,7 +40,7 @@ AdmmRun run_admm(const config::Config& cfg, const VectorX& q, const VectorX& v,
     solvers.push_back(std::make_unique<solver::SubsystemSolver>(p, solver::SolverOptions{}));
     if (xc) solvers.back()->warm_start_from(solver::restrict_from(p, *whole, *xc, {}));
   }
-  coordinator::Admm admm(ac, 2, cfg.ocp.stage_dt);
+  coordinator::Admm admm(ac, {"front", "hind"}, cfg.ocp.stage_dt);
   AdmmRun run;
   run.tau.setZero(nj);
   std::vector<coordinator::SubsystemSolution> answers(2);
@@ -48,7 +50,7 @@ AdmmRun run_admm(const config::Config& cfg, const VectorX& q, const VectorX& v,
       auto& a = solvers[i]->admm();
       a.rho = admm.rho();
       a.sigma = ac.sigma;
-      a.wrench_weight = ac.wrench_weight_of(p.subsystem().name);
+      a.wrench_weight = admm.wrench_weight(i);
       for (int k = 0; k <= p.num_stages(); ++k) {
         a.z[k] = admm.z(k);
         a.y[k] = admm.y(i, k);
@@ -75,17 +77,20 @@ AdmmRun run_admm(const config::Config& cfg, const VectorX& q, const VectorX& v,
 }
 
 /// Sharing ADMM from a cold start (every stage at the measured state, no duals) with the settings
-/// of config/controllers/quadruped_distributed.yaml; prints the residual every iterations / 10.
+/// of config/controllers/quadruped_distributed.yaml, the halves' rho_F overridden by
+/// wrench_weights; prints the residual every iterations / 10.
 struct ColdSharing {
   double first_residual, final_residual, torque_error;
 };
 ColdSharing sharing_from_cold(const config::Config& cfg, const VectorX& q, const VectorX& v,
                               const std::vector<control::StageReference>& ref, int iterations,
-                              const VectorX& tau_c) {
+                              const VectorX& tau_c,
+                              const std::map<std::string, double>& wrench_weights = {}) {
   config::AdmmConfig ac;
   ac.coupling = config::AdmmConfig::Coupling::kSharing;
   ac.rho = 10.0;
   ac.wrench_weight = 1e-3;
+  ac.subsystem_wrench_weight = wrench_weights;
   const AdmmRun run = run_admm(cfg, q, v, ref, ac, iterations, static_cast<int>(tau_c.size()));
   // Iteration 0 only evaluates the cold start (both halves at rest: no residual yet).
   const ColdSharing c{run.residual[1], run.residual.back(),
@@ -154,6 +159,15 @@ TEST_F(AdmmEquivalence, SharingFromColdReachesTheCentralizedOptimum) {
   EXPECT_LT(c.torque_error, 0.01);
   EXPECT_LT(c.final_residual, 1e-6);
   EXPECT_LT(c.final_residual, 0.01 * c.first_residual);
+}
+
+// With unequal weights (the hind half's rho_F ten times the front's) the fixed point is still the
+// centralized optimum: one multiplier of sum_i F_i = 0 for both halves (docs/admm.md).
+TEST_F(AdmmEquivalence, SharingWithUnequalWeightsReachesTheCentralizedOptimum) {
+  const ColdSharing c =
+      sharing_from_cold(cfg, q, v, ref, /*iterations=*/300, tau_c, {{"hind", 3e-3}});
+  EXPECT_LT(c.torque_error, 1e-3);
+  EXPECT_LT(c.final_residual, 1e-5);
 }
 
 // On two feet (the stance of quadruped_two_foot_stand: trunk pitched 40 degrees nose-up, only the

@@ -1,6 +1,7 @@
 // The coordinator's ADMM step on synthetic answers: consensus is the mean of twist plus dual, the
 // duals accumulate the disagreement, residuals follow Boyd's definitions, adaptive rho rescales the
-// scaled duals, and the interface wrenches equalize the free increments and cancel.
+// scaled duals, the interface wrenches equalize the free increments and cancel, and sharing with
+// unequal weights (one multiplier) reaches the joint optimum.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -23,6 +24,14 @@ SubsystemSolution random_answer(std::mt19937& rng, int N, double mobility_scale)
   return a;
 }
 
+/// n subsystem names ("s0", "s1", ...): their rho_F is the config's wrench_weight unless its
+/// subsystem_wrench_weight names them.
+std::vector<std::string> subsystems(int n) {
+  std::vector<std::string> names;
+  for (int i = 0; i < n; ++i) names.push_back("s" + std::to_string(i));
+  return names;
+}
+
 TEST(AdmmUpdate, OverRelaxationAndTheConsensusShift) {
   // z = mean(alpha x_i + (1 - alpha) z_old + y_i), y_i += alpha x_i + (1 - alpha) z_old - z
   // (Boyd 3.4.3); shift_z moves z and leaves the duals.
@@ -31,7 +40,7 @@ TEST(AdmmUpdate, OverRelaxationAndTheConsensusShift) {
   config::AdmmConfig c;
   c.rho = 1.0;
   c.over_relaxation = 1.6;
-  Admm admm(c, 2, dt);
+  Admm admm(c, subsystems(2), dt);
   const std::vector<SubsystemSolution> first = {random_answer(rng, 2, 1.0),
                                                 random_answer(rng, 2, 1.0)};
   admm.update(first);  // z_old = 0, y = 0: z = alpha mean(x)
@@ -56,7 +65,7 @@ TEST(AdmmUpdate, ConsensusDualsAndResiduals) {
   const std::vector<double> dt = {0.01, 0.01, 0.03};
   config::AdmmConfig c;
   c.rho = 2.0;
-  Admm admm(c, 3, dt);
+  Admm admm(c, subsystems(3), dt);
   std::vector<SubsystemSolution> answers = {random_answer(rng, 3, 1.0), random_answer(rng, 3, 0.5),
                                             random_answer(rng, 3, 2.0)};
   admm.update(answers);
@@ -82,7 +91,7 @@ TEST(AdmmUpdate, ConsensusDualsAndResiduals) {
   // When every subsystem agrees, the next update leaves z unchanged and the primal residual is
   // zero.
   for (auto& a : answers) a.base_twist = answers[0].base_twist;
-  Admm agree(c, 3, dt);
+  Admm agree(c, subsystems(3), dt);
   agree.update(answers);
   EXPECT_NEAR(agree.primal_residual(), 0.0, 1e-12);
   agree.update(answers);
@@ -95,7 +104,7 @@ TEST(AdmmUpdate, WrenchesEqualizeTheFreeIncrementsAndCancel) {
   const std::vector<double> dt = {0.01, 0.03};
   config::AdmmConfig c;
   c.rho = 1.0;
-  Admm admm(c, 3, dt);
+  Admm admm(c, subsystems(3), dt);
   const std::vector<SubsystemSolution> answers = {
       random_answer(rng, 2, 1.0), random_answer(rng, 2, 0.3), random_answer(rng, 2, 3.0)};
   admm.update(answers);
@@ -119,9 +128,9 @@ TEST(AdmmUpdate, AdaptiveRhoRescalesTheScaledDuals) {
   const std::vector<double> dt = {0.01};
   config::AdmmConfig c;
   c.rho = 1.0;
-  Admm fixed(c, 2, dt);
+  Admm fixed(c, subsystems(2), dt);
   c.adaptive_rho = true;
-  Admm adaptive(c, 2, dt);
+  Admm adaptive(c, subsystems(2), dt);
   // Opposite twists: z stays 0 (dual residual 0) while the primal residual is large.
   std::vector<SubsystemSolution> answers = {random_answer(rng, 1, 1.0), random_answer(rng, 1, 1.0)};
   answers[1].base_twist[1] = -answers[0].base_twist[1];
@@ -132,6 +141,59 @@ TEST(AdmmUpdate, AdaptiveRhoRescalesTheScaledDuals) {
   EXPECT_DOUBLE_EQ(adaptive.rho(), 2.0);  // residual balancing doubles rho ...
   for (int i = 0; i < 2; ++i) {           // ... and halves the scaled duals: rho y is unchanged
     EXPECT_LT((adaptive.rho() * adaptive.y(i, 1) - fixed.rho() * fixed.y(i, 1)).norm(), 1e-12);
+  }
+}
+
+TEST(AdmmUpdate, SharingWithUnequalWeightsReachesTheJointOptimum) {
+  // Three subsystems whose wrench is their only choice: subsystem i answers a target t with
+  // argmin_F 1/2 (F - a_i)^T H_i (F - a_i) + rho_F,i/2 ||F - t||^2. The joint problem (the sum of
+  // the three costs, sum_i F_i = 0) has F_i = a_i - H_i^-1 lambda with lambda = (sum_j H_j^-1)^-1
+  // sum_j a_j. With one multiplier for all, the sharing ADMM reaches it whatever the weights; a
+  // scaled dual shared by unequal weights would leave H_i (a_i - F_i) = rho_F,i u, not the same
+  // for every i.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const std::vector<double> dt = {0.02, 0.03};
+  const int n = 3, N = static_cast<int>(dt.size());
+  config::AdmmConfig c;
+  c.coupling = config::AdmmConfig::Coupling::kSharing;
+  c.wrench_weight = 1.0;
+  c.subsystem_wrench_weight = {{"s1", 4.0}, {"s2", 0.2}};
+  Admm admm(c, subsystems(n), dt);
+  std::vector<Matrix6> H(n);
+  std::vector<std::vector<Vector6>> a(n, std::vector<Vector6>(N));
+  std::vector<SubsystemSolution> answers;
+  for (int i = 0; i < n; ++i) {
+    const Matrix6 B = Matrix6::NullaryExpr([&] { return u(rng); });
+    H[i] = B * B.transpose() + 0.5 * Matrix6::Identity();
+    for (auto& ak : a[i]) ak = Vector6::NullaryExpr([&] { return 10 * u(rng); });
+    answers.push_back(random_answer(rng, N, 1.0));
+    answers[i].wrench.assign(N, Vector6::Zero());
+  }
+  EXPECT_DOUBLE_EQ(admm.wrench_weight(1), 4.0);
+  for (int iteration = 0; iteration < 300; ++iteration) {
+    admm.update(answers);
+    for (int i = 0; i < n; ++i) {
+      control::AdmmInputs in;
+      admm.inputs(i, in);
+      const Matrix6 K = H[i] + in.wrench_weight * Matrix6::Identity();
+      for (int k = 0; k < N; ++k)
+        answers[i].wrench[k] = K.ldlt().solve(H[i] * a[i][k] + in.wrench_weight * in.wrench[k]);
+    }
+  }
+  for (int k = 0; k < N; ++k) {
+    Matrix6 sum_inv = Matrix6::Zero();
+    Vector6 sum_a = Vector6::Zero();
+    for (int i = 0; i < n; ++i) {
+      sum_inv += H[i].inverse();
+      sum_a += a[i][k];
+    }
+    const Vector6 lambda = sum_inv.ldlt().solve(sum_a);
+    for (int i = 0; i < n; ++i) {
+      const Vector6 optimum = a[i][k] - H[i].ldlt().solve(lambda);
+      EXPECT_LT((answers[i].wrench[k] - optimum).norm(), 1e-8 * optimum.norm())
+          << "stage " << k << " subsystem " << i;
+    }
   }
 }
 

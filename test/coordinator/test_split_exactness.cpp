@@ -48,7 +48,7 @@ TEST(SplitExactness, SubsystemDynamicsVanishAtTheCentralizedOptimum) {
   }
   config::AdmmConfig ac;
   ac.rho = 1.0;
-  coordinator::Admm admm(ac, 2, cfg.ocp.stage_dt);
+  coordinator::Admm admm(ac, {"front", "hind"}, cfg.ocp.stage_dt);
   admm.update(answers);
   for (int i = 0; i < 2; ++i) {
     auto& p = *subs[i];
