@@ -156,6 +156,8 @@ const std::vector<Case>& cases() {
       {"bound_flight", "quadruped_bound_distributed",
        "quadruped, front/hind, the bound's front pair in the air", bound_flight},
       {"arm", "arm_trot_distributed", "quadruped with arm, front/hind/arm, standing", four_feet},
+      {"four_legs", "quadruped_trot_four_legs_distributed",
+       "quadruped split per leg, standing on four feet", four_feet},
   };
   return c;
 }
