@@ -9,12 +9,14 @@
 namespace concord::simulator {
 
 struct CommandLine {
-  std::string config;        ///< --config FILE (required unless --help)
-  std::string fall_rule;     ///< --fall-rule H,ROLL,PITCH (into options.fall)
-  SimulatorOptions options;  ///< --clock, --rate, --duration, --deadline, --damping-kd, ...
-  bool viewer = false;       ///< --viewer
-  bool check = false;        ///< --check: load the config and the scene, then exit
-  std::string lcm_url;       ///< --lcm-url URL; empty: LCM_DEFAULT_URL or the default
+  std::string config;         ///< --config FILE (required unless --help)
+  std::string fall_rule;      ///< --fall-rule H,ROLL,PITCH (into options.fall)
+  std::string payload;        ///< --payload KG,X,Y,Z (into options.mismatch)
+  int perturbation_seed = 0;  ///< --perturb-seed N (into options.perturbation_seed)
+  SimulatorOptions options;   ///< --clock, --rate, --duration, --deadline, --damping-kd, ...
+  bool viewer = false;        ///< --viewer
+  bool check = false;         ///< --check: load the config and the scene, then exit
+  std::string lcm_url;        ///< --lcm-url URL; empty: LCM_DEFAULT_URL or the default
   std::int64_t run_id = 0;  ///< --run-id N: stamped on what it publishes, required of what it takes
   bool help = false;        ///< --help (or -h): print usage() and exit 0
 };

@@ -2,10 +2,12 @@
 
 #include <mujoco/mujoco.h>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <random>
 #include <stdexcept>
 
 namespace concord::simulator {
@@ -90,6 +92,84 @@ void MujocoPlant::reset(const std::string& keyframe) {
   command_.damping = false;
   push_until_ = -1;
   last_tau_.setZero();
+}
+
+void MujocoPlant::apply_mismatch(const PlantMismatch& x) {
+  if (!(std::isfinite(x.trunk_mass_scale) && x.trunk_mass_scale > 0))
+    throw std::invalid_argument("trunk mass scale must be > 0");
+  if (!(std::isfinite(x.payload_mass) && x.payload_mass >= 0 && x.payload_position.allFinite()))
+    throw std::invalid_argument("payload: a mass >= 0 kg at a finite position");
+  if (!(std::isfinite(x.friction) && x.friction >= 0))
+    throw std::invalid_argument("friction must be >= 0 (0: the scene's)");
+  if (!x.any()) return;  // the scene as loaded, to the bit
+  if (x.friction > 0) {
+    // A contact takes the larger of its two geoms' friction: set both sides.
+    if (floor_geom_ >= 0) m_->geom_friction[3 * floor_geom_] = x.friction;
+    for (int g : foot_geom_) m_->geom_friction[3 * g] = x.friction;
+  }
+  if (x.trunk_mass_scale != 1.0 || x.payload_mass != 0) set_trunk_inertia(x);
+  mj_setConst(m_, d_);  // the derived quantities (subtree masses, ...) from the new ones
+}
+
+void MujocoPlant::set_trunk_inertia(const PlantMismatch& x) {
+  const int b = trunk_;
+  // The trunk's inertia about its centre of mass, in the body frame (MuJoCo keeps its principal
+  // axes: body_iquat, body_inertia), scaled; the payload adds a point mass; then back to principal
+  // axes about the new centre of mass.
+  const Eigen::Quaterniond iq(m_->body_iquat[4 * b], m_->body_iquat[4 * b + 1],
+                              m_->body_iquat[4 * b + 2], m_->body_iquat[4 * b + 3]);
+  const Eigen::Matrix3d R = iq.toRotationMatrix();
+  const Eigen::Vector3d principal(m_->body_inertia[3 * b], m_->body_inertia[3 * b + 1],
+                                  m_->body_inertia[3 * b + 2]);
+  const double mass = m_->body_mass[b] * x.trunk_mass_scale;
+  const Eigen::Vector3d com(m_->body_ipos[3 * b], m_->body_ipos[3 * b + 1],
+                            m_->body_ipos[3 * b + 2]);
+  Eigen::Matrix3d I = x.trunk_mass_scale * (R * principal.asDiagonal() * R.transpose());
+  const double total = mass + x.payload_mass;
+  const Eigen::Vector3d c = (mass * com + x.payload_mass * x.payload_position) / total;
+  auto shifted = [](double m, const Eigen::Vector3d& d) {  // a point mass m at d from the axis
+    return Eigen::Matrix3d(m * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose()));
+  };
+  I += shifted(mass, com - c) + shifted(x.payload_mass, x.payload_position - c);
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(I);
+  Eigen::Matrix3d axes = eig.eigenvectors();
+  if (axes.determinant() < 0) axes.col(2) *= -1;  // a rotation
+  const Eigen::Quaterniond q(axes);
+  m_->body_mass[b] = total;
+  for (int i = 0; i < 3; ++i) {
+    m_->body_ipos[3 * b + i] = c[i];
+    m_->body_inertia[3 * b + i] = eig.eigenvalues()[i];
+  }
+  m_->body_iquat[4 * b] = q.w();
+  m_->body_iquat[4 * b + 1] = q.x();
+  m_->body_iquat[4 * b + 2] = q.y();
+  m_->body_iquat[4 * b + 3] = q.z();
+}
+
+double MujocoPlant::total_mass() const {
+  double m = 0;
+  for (int b = 0; b < m_->nbody; ++b) m += m_->body_mass[b];
+  return m;
+}
+
+void MujocoPlant::perturb(unsigned seed, double joint_rad, double height_m, double angle_rad) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int i = 0; i < num_joints(); ++i) d_->qpos[qpos_adr_[i]] += joint_rad * u(rng);
+  d_->qpos[free_qpos_ + 2] += height_m * u(rng);
+  const double roll = angle_rad * u(rng), pitch = angle_rad * u(rng);
+  const int a = free_qpos_ + 3;
+  const Eigen::Quaterniond q0(d_->qpos[a], d_->qpos[a + 1], d_->qpos[a + 2], d_->qpos[a + 3]);
+  const Eigen::Quaterniond q = q0 * Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()) *
+                               Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY());
+  d_->qpos[a] = q.w();
+  d_->qpos[a + 1] = q.x();
+  d_->qpos[a + 2] = q.y();
+  d_->qpos[a + 3] = q.z();
+  for (int i = 0; i < m_->nv; ++i) d_->qvel[i] = 0;
+  mj_forward(m_, d_);
+  find_floor_contacts();
+  command_.q_des = state().q.tail(num_joints());
 }
 
 void MujocoPlant::set_hold_gains(double kp, double kd) {

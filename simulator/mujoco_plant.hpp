@@ -21,6 +21,16 @@ namespace concord::simulator {
 using JointCommand = control::JointCommand;
 using PlantState = control::RobotState;
 
+/// How the plant differs from the scene it was loaded from (the controller's model), to measure
+/// the controller's margin (tools/margin_table.sh): made on the plant's side only.
+struct PlantMismatch {
+  double trunk_mass_scale = 1.0;  ///< the trunk's mass and inertia times this
+  double payload_mass = 0;        ///< kg: a point mass fixed to the trunk ...
+  Eigen::Vector3d payload_position = Eigen::Vector3d::Zero();  ///< ... here, trunk frame (m)
+  double friction = 0;  ///< the floor's and the feet's sliding friction; 0: the scene's
+  bool any() const { return trunk_mass_scale != 1.0 || payload_mass != 0 || friction != 0; }
+};
+
 class MujocoPlant {
  public:
   /// Loads the MJCF scene; joints are looked up by name in the controller's order, feet by body
@@ -31,6 +41,15 @@ class MujocoPlant {
   MujocoPlant(const MujocoPlant&) = delete;
   MujocoPlant& operator=(const MujocoPlant&) = delete;
 
+  /// Changes the model (see PlantMismatch); throws std::invalid_argument on a scale or mass that
+  /// is not positive, a negative friction or a non-finite value. Takes effect from the next reset.
+  void apply_mismatch(const PlantMismatch& mismatch);
+  /// Moves the current state by seeded random offsets (uniform: joints within +-joint_rad, the
+  /// trunk's height within +-height_m, its roll and pitch within +-angle_rad), keeping the
+  /// velocities zero; the posture hold follows the new joints.
+  void perturb(unsigned seed, double joint_rad, double height_m, double angle_rad);
+  /// The robot's total mass (kg), the mismatch included.
+  double total_mass() const;
   /// Resets to a keyframe of the scene (e.g. "stand"), or to the model's default if empty, and
   /// holds its posture (PD with the hold gains, by default kp 20, kd 3) until the next command. An
   /// unknown keyframe throws std::runtime_error and leaves the plant as it was. MuJoCo's time
@@ -69,6 +88,8 @@ class MujocoPlant {
 
  private:
   void apply_control();
+  /// The trunk's mass, centre of mass and inertia with the mismatch's scale and payload.
+  void set_trunk_inertia(const PlantMismatch& mismatch);
   void find_floor_contacts();
   mjModel_* m_ = nullptr;
   mjData_* d_ = nullptr;

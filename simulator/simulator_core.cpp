@@ -93,8 +93,27 @@ SimulatorCore::SimulatorCore(MujocoPlant& plant, const SimulatorOptions& options
                format("--rate %g: the control period must be a whole number of the scene's "
                       "timesteps (%g s)",
                       options_.rate, dt));
+  check_option(options_.latency_ticks >= 0,
+               format("--latency-ticks %d: must be >= 0", options_.latency_ticks));
+  try {
+    plant_.apply_mismatch(options_.mismatch);
+  } catch (const std::invalid_argument& e) {
+    check_option(false, e.what());
+  }
   plant_.set_hold_gains(options_.hold_kp, options_.hold_kd);
   plant_.reset("stand");
+  if (options_.perturbation_seed != 0)
+    plant_.perturb(options_.perturbation_seed, 0.03, 0.005, 1.0 * M_PI / 180);
+  const PlantMismatch& x = options_.mismatch;
+  if (x.any() || options_.latency_ticks > 0 || options_.perturbation_seed != 0) {
+    event(format(
+        "the plant differs from the controller's model: trunk mass x %g, payload %g kg "
+        "at (%g, %g, %g) m, friction %s, commands %d tick(s) late, perturbation seed %u; "
+        "robot mass %.3f kg",
+        x.trunk_mass_scale, x.payload_mass, x.payload_position[0], x.payload_position[1],
+        x.payload_position[2], x.friction > 0 ? format("%g", x.friction).c_str() : "the scene's",
+        options_.latency_ticks, options_.perturbation_seed, plant_.total_mass()));
+  }
   const int nj = plant_.num_joints();
   safe_stand_ = ss.stand.size() ? ss.stand : Eigen::VectorXd(plant_.state().q.tail(nj));
   safe_rest_ = ss.rest.size() ? ss.rest : safe_stand_;
@@ -151,10 +170,19 @@ void SimulatorCore::apply(const JointCommand& command, double wall_time, std::in
     safe_stop("commanded by the controller");
     return;
   }
+  ++stats_.applied;
+  if (options_.latency_ticks > 0) {  // the command of latency_ticks ticks ago, if there was one
+    delayed_.push_back(command);
+    if (static_cast<int>(delayed_.size()) <= options_.latency_ticks) return;
+    plant_.set_command(delayed_.front());
+    mode_ = delayed_.front().damping ? Mode::kDamping : Mode::kCommand;
+    delayed_.pop_front();
+    command_tick_ = tick >= 0 ? tick - options_.latency_ticks : -1;
+    return;
+  }
   plant_.set_command(command);
   mode_ = command.damping ? Mode::kDamping : Mode::kCommand;
   command_tick_ = tick;
-  ++stats_.applied;
 }
 
 void SimulatorCore::safe_stop(const std::string& why) {
@@ -250,6 +278,7 @@ void SimulatorCore::reset(const std::string& keyframe) {
   plant_.reset(key);  // throws on an unknown keyframe, before changing anything
   mode_ = Mode::kHold;
   have_command_ = false;
+  delayed_.clear();
   command_tick_ = -1;
   is_fallen_ = fallen(state(), options_.fall);
   ++stats_.resets;

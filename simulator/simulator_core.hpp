@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <deque>
 #include <functional>
 #include <string>
 #include <vector>
@@ -60,6 +61,13 @@ struct SimulatorOptions {
   double progress_period = 1.0;  ///< s simulated between progress lines
   bool quiet = false;            ///< no progress lines (events and the summary still printed)
   control::FallRule fall;        ///< what counts as a fall (the scenario's `fall`)
+  /// The controller's margin (tools/margin_table.sh): the plant unlike the controller's model,
+  /// each command applied latency_ticks control periods late, and the start moved by seeded
+  /// random offsets (perturbation_seed 0: none; joints +-0.03 rad, trunk height +-5 mm, roll and
+  /// pitch +-1 degree).
+  PlantMismatch mismatch;
+  int latency_ticks = 0;
+  unsigned perturbation_seed = 0;
 };
 
 /// What the plant applies (robot_state_t.mode).
@@ -203,8 +211,9 @@ class SimulatorCore {
   std::vector<std::string> floor_contacts_;  ///< as in the last state: health on each change
   Eigen::VectorXd safe_from_, safe_stand_, safe_rest_;  ///< joints at its start, stand, rest
   JointCommand safe_command_;
-  double safe_start_ = 0;           ///< s simulated
-  std::int64_t command_tick_ = -1;  ///< the tick of the command in force (-1: none or unknown)
+  std::deque<JointCommand> delayed_;  ///< commands not applied yet (latency_ticks)
+  double safe_start_ = 0;             ///< s simulated
+  std::int64_t command_tick_ = -1;    ///< the tick of the command in force (-1: none or unknown)
   std::int64_t next_progress_step_ = 0;
   bool told_invalid_ = false, told_stale_ = false, told_mismatched_ = false, told_ignored_ = false,
        told_foreign_ = false;

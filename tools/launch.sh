@@ -28,7 +28,7 @@ usage: tools/launch.sh [--scenario NAME|FILE] [--duration S] [--clock lockstep|r
                        [--lcm-url URL] [--log-dir DIR] [--grace S] [--viewer] [--pin-solvers]
                        [--linear-solver S] [--ipopt-call lean|stock]
                        [--dispatch parallel|sequential] [--no-restart]
-                       [--solver-netns NS] [--pictures] [--help]
+                       [--solver-netns NS] [--plant "OPTIONS"] [--pictures] [--help]
 
 Runs lcm-logger, the scenario's solvers, the coordinator and the simulator (started in that order,
 all on the same LCM URL) until the simulator has simulated --duration seconds, then stops them and
@@ -67,6 +67,9 @@ summary.json, the timing report (report.txt, CSVs) and its plots (PNGs).
                         meanwhile the coordinator commands its joints from its last plan)
   --solver-netns NS     start the solvers in the network namespace NS (ip netns exec; needs
                         root): another "host" (tools/two_hosts.sh sets it up)
+  --plant "OPTIONS"     more options for the simulator, a plant unlike the controller's model
+                        (concord_simulator --help): e.g. --plant "--trunk-mass-scale 1.05
+                        --latency-ticks 1"; tools/margin_table.sh uses it
   --pictures            after the run, render its pictures (tools/render.sh: snapshot PNGs,
                         strip.png, video.mp4 where ffmpeg is on PATH; its own Xvfb when there is
                         no display); off by default
@@ -104,6 +107,7 @@ ipopt_call= # the solver's default
 dispatch=parallel
 restart=1
 solver_netns=
+plant_options=
 pictures=0
 readonly max_restarts=3
 while (($# > 0)); do
@@ -118,7 +122,7 @@ while (($# > 0)); do
     has_value=0
   fi
   case $opt in
-    --scenario | --duration | --clock | --real-time-factor | --lcm-url | --log-dir | --grace | --linear-solver | --ipopt-call | --dispatch | --solver-netns)
+    --scenario | --duration | --clock | --real-time-factor | --lcm-url | --log-dir | --grace | --linear-solver | --ipopt-call | --dispatch | --solver-netns | --plant)
       if ((!has_value)); then
         (($# > 0)) || die_usage "$opt needs a value"
         value=$1
@@ -149,6 +153,7 @@ while (($# > 0)); do
     --dispatch) dispatch=$value ;;
     --no-restart) restart=0 ;;
     --solver-netns) solver_netns=$value ;;
+    --plant) plant_options=$value ;;
     --pictures) pictures=1 ;;
   esac
 done
@@ -237,7 +242,9 @@ precheck() {
   fi
 }
 precheck "$coordinator_exe" --scenario "$scenario_file"
-precheck "$simulator_exe" --config "$config_file"
+plant_args=()
+[[ -n $plant_options ]] && read -r -a plant_args <<<"$plant_options"
+precheck "$simulator_exe" --config "$config_file" ${plant_args[@]+"${plant_args[@]}"}
 for s in "${solvers[@]}"; do precheck "$solver_exe" --config "$config_file" --subsystem "$s"; done
 
 # ---- LCM URL: one of its own, never one a live run uses -------------------------------------------
@@ -492,6 +499,7 @@ fi
 if [[ -z $died ]] && ((interrupts == 0)); then
   sim_args=(--config "$config_file" --clock "$clock" --real-time-factor "$real_time_factor" --rate "$rate" --fall-rule "$fall_rule" --duration "$duration" --lcm-url "$url" --run-id "$run_id")
   ((viewer)) && sim_args+=(--viewer)
+  sim_args+=(${plant_args[@]+"${plant_args[@]}"})
   start concord_simulator simulator.log "$simulator_exe" "${sim_args[@]}"
   simulator_pid=$started_pid
   say "running: $(for p in "${order[@]}"; do printf '%s (pid %s) ' "${label[$p]}" "$p"; done)"

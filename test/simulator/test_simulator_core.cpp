@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <mujoco/mujoco.h>
+
 #include "simulator/command_line.hpp"
 #include "simulator/simulator_core.hpp"
 #include "simulator_fixture.hpp"
@@ -90,6 +92,23 @@ TEST(SimulatorCommandLine, EveryOption) {
   EXPECT_TRUE(parse({"--help"}).help);  // no --config needed
 }
 
+TEST(SimulatorCommandLine, MismatchOptions) {
+  const CommandLine cl =
+      parse({"--config", "a", "--trunk-mass-scale", "1.05", "--payload", "1,0.1,-0.05,0.02",
+             "--friction", "0.6", "--latency-ticks", "1", "--perturb-seed", "3"});
+  EXPECT_EQ(cl.options.mismatch.trunk_mass_scale, 1.05);
+  EXPECT_EQ(cl.options.mismatch.payload_mass, 1.0);
+  EXPECT_EQ(cl.options.mismatch.payload_position, Eigen::Vector3d(0.1, -0.05, 0.02));
+  EXPECT_EQ(cl.options.mismatch.friction, 0.6);
+  EXPECT_EQ(cl.options.latency_ticks, 1);
+  EXPECT_EQ(cl.options.perturbation_seed, 3u);
+  EXPECT_FALSE(parse({"--config", "a"}).options.mismatch.any());
+  EXPECT_NE(parse_error({"--config", "a", "--payload", "1,2,3"}).find("KG,X,Y,Z"),
+            std::string::npos);
+  EXPECT_NE(parse_error({"--config", "a", "--perturb-seed", "-1"}).find("--perturb-seed"),
+            std::string::npos);
+}
+
 TEST(SimulatorCommandLine, ErrorsNameTheOption) {
   EXPECT_NE(parse_error({}).find("--config"), std::string::npos);
   EXPECT_NE(parse_error({"--config", "a", "--rate", "fast"}).find("--rate fast"),
@@ -158,6 +177,77 @@ TEST_F(SimulatorCoreTest, OptionsOutOfRangeAreRejected) {
   o = {};
   o.rate = 200;
   EXPECT_EQ(SimulatorCore(plant_, o).substeps(), 5);
+}
+
+TEST_F(SimulatorCoreTest, ModelMismatchChangesThePlantOnly) {
+  const mjModel_* m = plant_.model();
+  const int trunk = plant_.trunk_body();
+  const double mass = plant_.total_mass(), trunk_mass = m->body_mass[trunk];
+  const Eigen::Vector3d com(m->body_ipos[3 * trunk], m->body_ipos[3 * trunk + 1],
+                            m->body_ipos[3 * trunk + 2]);
+  options_.mismatch.trunk_mass_scale = 1.05;
+  options_.mismatch.payload_mass = 1.0;
+  options_.mismatch.payload_position = Eigen::Vector3d(0.15, 0.05, 0.0);
+  options_.mismatch.friction = 0.6;
+  SimulatorCore core(plant_, options_, output());
+  EXPECT_NEAR(plant_.total_mass(), mass + 0.05 * trunk_mass + 1.0, 1e-9);
+  // The trunk's centre of mass moves toward the payload by its share of the new mass.
+  const Eigen::Vector3d expected =
+      (1.05 * trunk_mass * com + Eigen::Vector3d(0.15, 0.05, 0.0)) / (1.05 * trunk_mass + 1.0);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(m->body_ipos[3 * trunk + i], expected[i], 1e-12);
+  // Held in its posture, the heavier robot still stands (the hold's gains carry it).
+  for (int k = 0; k < 100; ++k) core.advance_tick();
+  EXPECT_GT(core.state().q[2], 0.3);
+  // Out-of-range values are refused, naming what is wrong.
+  simulator::MujocoPlant other(robot().config.robot.mjcf, robot().joints,
+                               robot().config.robot.feet);
+  SimulatorOptions bad;
+  bad.mismatch.trunk_mass_scale = 0;
+  EXPECT_THROW(SimulatorCore(other, bad), std::invalid_argument);
+  bad = {};
+  bad.mismatch.friction = -1;
+  EXPECT_THROW(SimulatorCore(other, bad), std::invalid_argument);
+  bad = {};
+  bad.latency_ticks = -1;
+  EXPECT_THROW(SimulatorCore(other, bad), std::invalid_argument);
+}
+
+TEST_F(SimulatorCoreTest, LatencyAppliesEachCommandOneTickLate) {
+  options_.latency_ticks = 1;
+  SimulatorCore core(plant_, options_, output());
+  const int n = core.num_joints();
+  auto torque = [&](double tau) {  // a pure feed-forward command, distinct per tick
+    simulator::JointCommand c = stand_command(n, 0, 0);
+    c.tau_ff.setConstant(n, tau);
+    return c;
+  };
+  core.apply(torque(1.0), 0, 0);
+  EXPECT_EQ(core.mode(), Mode::kHold);  // nothing applied yet: the hold goes on
+  core.advance_tick();
+  EXPECT_GT((core.state().tau.array() - 1.0).abs().maxCoeff(), 1e-3);
+  core.apply(torque(2.0), 0, 1);
+  EXPECT_EQ(core.mode(), Mode::kCommand);
+  core.advance_tick();
+  EXPECT_TRUE(core.state().tau.isApproxToConstant(1.0, 1e-12));  // the command of tick 0
+  core.apply(torque(3.0), 0, 2);
+  core.advance_tick();
+  EXPECT_TRUE(core.state().tau.isApproxToConstant(2.0, 1e-12));
+  EXPECT_EQ(core.state().command_age, 2);  // tick 3 now, the command in force is tick 1's
+}
+
+TEST_F(SimulatorCoreTest, PerturbedStartIsSeeded) {
+  options_.perturbation_seed = 7;
+  SimulatorCore a(plant_, options_, output());
+  const simulator::PlantState sa = a.state();
+  simulator::MujocoPlant other(robot().config.robot.mjcf, robot().joints,
+                               robot().config.robot.feet);
+  SimulatorCore b(other, options_, output());
+  EXPECT_EQ(sa.q, b.state().q);  // the same seed, the same start
+  const Eigen::VectorXd dq = sa.q.tail(a.num_joints()) - stand_joints();
+  EXPECT_GT(dq.cwiseAbs().maxCoeff(), 1e-3);
+  EXPECT_LE(dq.cwiseAbs().maxCoeff(), 0.03 + 1e-12);
+  EXPECT_LE(std::abs(sa.q[2] - kStandHeight), 0.005 + 1e-12);
+  EXPECT_EQ(sa.v.norm(), 0.0);
 }
 
 TEST_F(SimulatorCoreTest, TicksAndSimTime) {
