@@ -26,6 +26,7 @@ done
   { echo "margin_table.sh: --controller $controller: distributed or centralized" >&2; exit 2; }
 build=${CONCORD_BUILD_DIR:-$root/build}
 native=$(sed -n 's/^CONCORD_NATIVE:BOOL=//p' "$build/CMakeCache.txt" 2>/dev/null || echo "?")
+build_name=${build#"$root"/}  # relative to the repository when inside it
 
 # The motions: scenario (without the controller), duration (empty: the scenario's), condition.
 motions=(
@@ -48,7 +49,6 @@ mismatches=(
   "start seed 3|--perturb-seed 3"
 )
 runs=$(mktemp -d "${TMPDIR:-/tmp}/concord_margin.XXXXXX")
-url='udpm://239.255.76.67:7721?ttl=0'
 rows=()
 start=$(date +%s)
 for m in "${mismatches[@]}"; do
@@ -62,14 +62,14 @@ for m in "${mismatches[@]}"; do
     mkdir -p "$dir"
     echo "margin_table.sh: $scenario, $name ($(( $(date +%s) - start )) s so far)" >&2
     "$root/tools/launch.sh" --scenario "$scenario" ${duration:+--duration "$duration"} \
-      --lcm-url "$url" --log-dir "$dir" ${options:+--plant "$options"} >"$dir.out" 2>&1 ||
+      --log-dir "$dir" ${options:+--plant "$options"} >"$dir.out" 2>&1 ||
       echo "margin_table.sh: $scenario ($name): launch failed (see $dir.out)" >&2
     json=$(find "$dir" -maxdepth 2 -name summary.json | head -n 1)
     rows+=("$name|$scenario|$condition|${json:-none}")
   done
 done
 elapsed=$(( $(date +%s) - start ))
-python3 - "$out" "$controller" "$build" "$native" "$elapsed" "${rows[@]}" <<'PY'
+python3 - "$out" "$controller" "$build_name" "$native" "$elapsed" "${rows[@]}" <<'PY'
 import json, sys
 out, controller, build, native, elapsed, rows = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4], sys.argv[5], sys.argv[6:]
 
