@@ -7,7 +7,8 @@
 # builds, e.g. CONCORD_BUILD_DIR=build-portable (configured with -DCONCORD_NATIVE=OFF); the table
 # names the build it ran. Usage:
 # tools/margin_table.sh [--controller distributed|centralized] [--only REGEX] [--out FILE]
-#   --only REGEX  only the mismatches whose name matches (nominal, mass-5%, ...)
+#   --only REGEX  only the mismatches whose name matches (nominal, mass-5%, ...); their columns
+#                 replace those of an existing --out table, the others are kept
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 controller=distributed
@@ -51,26 +52,28 @@ mismatches=(
 runs=$(mktemp -d "${TMPDIR:-/tmp}/concord_margin.XXXXXX")
 rows=()
 start=$(date +%s)
+index=0
 for m in "${mismatches[@]}"; do
+  index=$((index + 1))
   name=${m%%|*}
   options=${m#*|}
   [[ -z $only || $name =~ $only ]] || continue
   for motion in "${motions[@]}"; do
     IFS='|' read -r base duration condition <<<"$motion"
     scenario=${base}_$controller
-    dir=$runs/$(echo "$name" | tr -c 'A-Za-z0-9\n' '_')_$scenario
+    dir=$runs/${index}_$scenario
     mkdir -p "$dir"
     echo "margin_table.sh: $scenario, $name ($(( $(date +%s) - start )) s so far)" >&2
     "$root/tools/launch.sh" --scenario "$scenario" ${duration:+--duration "$duration"} \
       --log-dir "$dir" ${options:+--plant "$options"} >"$dir.out" 2>&1 ||
-      echo "margin_table.sh: $scenario ($name): launch failed (see $dir.out)" >&2
+      echo "margin_table.sh: $scenario ($name): launch exited non-zero (a fall ends a run so; see $dir.out)" >&2
     json=$(find "$dir" -maxdepth 2 -name summary.json | head -n 1)
     rows+=("$name|$scenario|$condition|${json:-none}")
   done
 done
 elapsed=$(( $(date +%s) - start ))
-python3 - "$out" "$controller" "$build_name" "$native" "$elapsed" "${rows[@]}" <<'PY'
-import json, sys
+CONCORD_MARGIN_ONLY=$only python3 - "$out" "$controller" "$build_name" "$native" "$elapsed" "${rows[@]}" <<'PY'
+import json, os, sys
 out, controller, build, native, elapsed, rows = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4], sys.argv[5], sys.argv[6:]
 
 def judge(condition, d):
@@ -103,6 +106,17 @@ for row in rows:
         cells[(scenario, name)] = judge(condition, json.load(open(path)))
     except Exception:
         cells[(scenario, name)] = "run failed"
+note = f"the sweep took {int(elapsed) // 60} min {int(elapsed) % 60} s"
+if os.environ.get("CONCORD_MARGIN_ONLY") and os.path.exists(out):  # keep the other columns
+    table = [l for l in open(out).read().splitlines() if l.startswith("| ")]
+    head = [c.strip() for c in table[0].strip("|").split("|")][1:]
+    for l in table[1:]:
+        parts = [c.strip() for c in l.strip("|").split("|")]
+        if parts[0] not in scenarios: scenarios.append(parts[0])
+        for n, c in zip(head, parts[1:]):
+            if (parts[0], n) not in cells: cells[(parts[0], n)] = c
+    names = [n for n in head if n] + [n for n in names if n not in head]
+    note = f"the columns matching '{os.environ['CONCORD_MARGIN_ONLY']}' were rerun alone ({note})"
 passed = sum(c.startswith("pass") for c in cells.values())
 lines = [f"# Margin: motions under plants unlike the controller's model (`tools/margin_table.sh`)", "",
          f"Controller: {controller}. Build: {build} (CONCORD_NATIVE {native}). Lockstep, launched; the",
@@ -111,7 +125,7 @@ lines = [f"# Margin: motions under plants unlike the controller's model (`tools/
          "Conditions (docs/motions.md#pass-conditions): no fall, and the trot's forward RMS error below",
          "0.05 m/s, the turn's yaw-rate RMS error below 0.1 rad/s, the push scenario's first (50 N) push",
          "survived (7 s), the two-foot walk's and the spiral's own conditions.",
-         f"{passed} of {len(cells)} pass; the sweep took {int(elapsed) // 60} min {int(elapsed) % 60} s.", "",
+         f"{passed} of {len(cells)} pass; {note}.", "",
          "| motion | " + " | ".join(names) + " |",
          "|---|" + "---|" * len(names)]
 for s in scenarios:
