@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -447,12 +448,15 @@ int main(int argc, char** argv) {
       if (end == std::string::npos) end = subsystem_weights.size();
       const std::string item = subsystem_weights.substr(at, end - at);
       const std::size_t eq = item.find('=');
-      if (eq == std::string::npos) {
-        std::fprintf(stderr, "bench_admm_convergence: --subsystem-wrench-weights %s: NAME=W\n",
+      char* rest = nullptr;
+      const double w = eq == std::string::npos ? 0 : std::strtod(item.c_str() + eq + 1, &rest);
+      if (eq == std::string::npos || rest == item.c_str() + eq + 1 || *rest != '\0' || !(w > 0)) {
+        std::fprintf(stderr,
+                     "bench_admm_convergence: --subsystem-wrench-weights %s: NAME=W, W > 0\n",
                      item.c_str());
         return 2;
       }
-      sc.admm.subsystem_wrench_weight[item.substr(0, eq)] = std::stod(item.substr(eq + 1));
+      sc.admm.subsystem_wrench_weight[item.substr(0, eq)] = w;
       at = end + 1;
     }
     const rbd::Model model =

@@ -102,6 +102,9 @@ void MujocoPlant::apply_mismatch(const PlantMismatch& x) {
   if (!(std::isfinite(x.friction) && x.friction >= 0))
     throw std::invalid_argument("friction must be >= 0 (0: the scene's)");
   if (!x.any()) return;  // the scene as loaded, to the bit
+  // The changes are relative to the model in memory: a second one would compound the first.
+  if (mismatched_) throw std::invalid_argument("the plant already has a mismatch (one per plant)");
+  mismatched_ = true;
   if (x.friction > 0) {
     // A contact takes the larger of its two geoms' friction: set both sides.
     if (floor_geom_ >= 0) m_->geom_friction[3 * floor_geom_] = x.friction;

@@ -42,7 +42,8 @@ class MujocoPlant {
   MujocoPlant& operator=(const MujocoPlant&) = delete;
 
   /// Changes the model (see PlantMismatch); throws std::invalid_argument on a scale or mass that
-  /// is not positive, a negative friction or a non-finite value. Takes effect from the next reset.
+  /// is not positive, a negative friction or a non-finite value, and on a second mismatch (one
+  /// per plant: the changes would compound). Takes effect from the next reset.
   void apply_mismatch(const PlantMismatch& mismatch);
   /// Moves the current state by seeded random offsets (uniform: joints within +-joint_rad, the
   /// trunk's height within +-height_m, its roll and pitch within +-angle_rad), keeping the
@@ -99,6 +100,7 @@ class MujocoPlant {
   JointCommand command_;
   double hold_kp_ = 20, hold_kd_ = 3;
   double push_until_ = -1;
+  bool mismatched_ = false;  ///< apply_mismatch changed the model
   Eigen::Vector3d push_force_ = Eigen::Vector3d::Zero();
   Eigen::VectorXd last_tau_;
 };

@@ -210,6 +210,8 @@ TEST_F(SimulatorCoreTest, ModelMismatchChangesThePlantOnly) {
   bad = {};
   bad.latency_ticks = -1;
   EXPECT_THROW(SimulatorCore(other, bad), std::invalid_argument);
+  // One mismatch per plant: a second would compound the first.
+  EXPECT_THROW(SimulatorCore(plant_, options_), std::invalid_argument);
 }
 
 TEST_F(SimulatorCoreTest, LatencyAppliesEachCommandOneTickLate) {
